@@ -1,0 +1,7 @@
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(src ${bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gyrocomp_core gyrocomp_sim benchmark::benchmark benchmark::benchmark_main)
+  target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
+endforeach()

@@ -1,0 +1,45 @@
+# Helpers that keep each folder's CMakeLists.txt a few lines.
+
+# Project code is warning-clean.
+set(GYROCOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+# gyrocomp_library(NAME [DEPS public...] [PRIVATE_DEPS private...])
+# One static library from every *.cc in the calling folder. Includes are
+# repo-rooted ("core/nn/network.h").
+function(gyrocomp_library name)
+  cmake_parse_arguments(A "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  list(FILTER srcs EXCLUDE REGEX ".*_main\\.cc$")
+  if(NOT srcs)
+    # A folder whose sources have not landed yet: header-only for now.
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    target_link_libraries(${name} INTERFACE ${A_DEPS})
+    return()
+  endif()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}>)
+  target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE ${A_PRIVATE_DEPS})
+  target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# gyrocomp_test(NAME [DEPS libs...])
+# One GoogleTest executable from every *_test.cc in the calling folder; each
+# test case is registered with CTest.
+function(gyrocomp_test name)
+  cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${A_DEPS} gyrocomp_testutil
+                        GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT
+                       "GYROCOMP_BUILD_DIR=${PROJECT_BINARY_DIR};GYROCOMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

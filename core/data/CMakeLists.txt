@@ -1,0 +1,1 @@
+gyrocomp_library(gyrocomp_data DEPS absl::status absl::statusor absl::strings)

@@ -1,0 +1,1 @@
+gyrocomp_library(gyrocomp_metrics DEPS absl::status absl::statusor)

@@ -1,0 +1,56 @@
+#ifndef GYROCOMP_CORE_MODEL_COMPENSATOR_H_
+#define GYROCOMP_CORE_MODEL_COMPENSATOR_H_
+
+#include <memory>
+#include <vector>
+
+#include "core/data/record.h"
+#include "core/model/model.h"
+
+namespace gyrocomp {
+
+// Drift reconstruction (SEED-METHOD step 6): the predicted normalised steps
+// are summed into a drift curve and de-normalised,
+//   D_0 = D_1 = 0,  D_t = D_{t-1} + (b_max - b_min) * ŷ_t   (t >= 2),
+//   compensated_t = b_t - D_t.
+// A mean offset is irrelevant to the bias std, so D starts at zero.
+struct Compensation {
+  std::vector<double> compensated_bias_hz;
+  std::vector<double> predicted_drift_hz;
+};
+
+// Whole record at once. The record is used as given (no preprocessing).
+Compensation CompensateRecord(const Model& model, const Record& record);
+
+// Sample-by-sample compensation with O(1) state per record: the last two
+// normalised intensities and the accumulated drift. Step() does not allocate
+// and gives bit-identical numbers to CompensateRecord() on the same record.
+//
+// Thread safety: one instance per stream; the Model may be shared.
+class StreamingCompensator {
+ public:
+  explicit StreamingCompensator(std::shared_ptr<const Model> model);
+
+  // Forget the current record's state; the next Step() is sample 0.
+  void StartRecord();
+
+  struct Output {
+    double compensated_bias_hz;
+    double predicted_drift_hz;
+  };
+  Output Step(double bias_hz, double intensity_v);
+
+  const Model& model() const { return *model_; }
+  long samples_in_record() const { return index_; }
+
+ private:
+  std::shared_ptr<const Model> model_;
+  long index_ = 0;
+  double prev_i_ = 0.0;       // Ī_{t-1}
+  double prev_di_ = 0.0;      // ΔĪ_{t-1}
+  double drift_hz_ = 0.0;     // D_{t-1}
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_MODEL_COMPENSATOR_H_

@@ -1,0 +1,1 @@
+gyrocomp_library(gyrocomp_registry DEPS absl::status absl::statusor absl::time PRIVATE_DEPS SQLiteCpp)

@@ -1,0 +1,157 @@
+#ifndef GYROCOMP_REGISTRY_MODEL_REGISTRY_H_
+#define GYROCOMP_REGISTRY_MODEL_REGISTRY_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/time/time.h"
+
+namespace gyrocomp {
+
+// Metadata of one immutable model version. Versions are numbered 1, 2, 3, ...
+// per serial and never change once written.
+struct ModelVersionInfo {
+  std::string serial;
+  std::int64_t version = 0;
+  std::string recipe;             // recipe name that trained it
+  std::string report_json;        // training report (JSON text)
+  std::string data_fingerprint;   // hex SHA-256 of the training data
+  std::string station;            // station id that trained / imported it
+  std::string notes;              // free text, stored verbatim
+  std::optional<std::int64_t> parent_version;  // lineage, if any
+  absl::Time created_at;
+  std::int64_t model_size_bytes = 0;
+};
+
+// A version with its encoded model bytes (core/model/model_codec.h).
+struct StoredModel {
+  ModelVersionInfo info;
+  std::string model_bytes;  // empty unless asked for
+};
+
+// What a caller hands in to create the next version.
+struct NewModelVersion {
+  std::string serial;
+  std::string model_bytes;
+  std::string recipe;
+  std::string report_json;
+  std::string data_fingerprint;
+  std::string station;
+  std::string notes;
+  std::optional<std::int64_t> parent_version;
+  // When set, this alias is pointed at the new version in the same
+  // transaction (and the move is recorded in the history).
+  std::optional<std::string> set_alias;
+  std::string actor;  // who asked (token name or station); for history
+};
+
+struct AliasInfo {
+  std::string alias;
+  std::int64_t version = 0;
+  absl::Time updated_at;
+};
+
+// One alias move. from_version is nullopt when the alias was created;
+// to_version is nullopt when it was removed.
+struct AliasEvent {
+  std::int64_t id = 0;  // monotonically increasing per registry
+  std::string serial;
+  std::string alias;
+  std::optional<std::int64_t> from_version;
+  std::optional<std::int64_t> to_version;
+  std::string actor;
+  absl::Time at;
+};
+
+struct GyroInfo {
+  std::string serial;
+  std::int64_t num_versions = 0;
+  std::int64_t latest_version = 0;
+  absl::Time created_at;
+};
+
+// Keyset paging: an empty page_token starts at the beginning; the returned
+// next_page_token is empty on the last page. page_size 0 means the default
+// (100); at most 1000.
+struct PageRequest {
+  int page_size = 0;
+  std::string page_token;
+};
+template <typename T>
+struct Page {
+  std::vector<T> items;
+  std::string next_page_token;
+};
+
+// The model registry: gyros, immutable model versions, aliases and their
+// history. Implementations are safe to call from many threads at once and
+// from several processes sharing one store.
+//
+// Errors: INVALID_ARGUMENT for a malformed serial (see ValidateSerial),
+// alias, selector or page token; NOT_FOUND for an unknown serial, version or
+// alias; FAILED_PRECONDITION for a compare-and-set mismatch or deleting an
+// aliased version; RESOURCE_EXHAUSTED when the store is full; UNAVAILABLE
+// when the store cannot be reached or stays busy; INTERNAL otherwise.
+class ModelRegistry {
+ public:
+  virtual ~ModelRegistry() = default;
+
+  // Writes the next version of `serial` (creating the gyro on first use) in
+  // one transaction: after a crash the version is there entirely or not at
+  // all. Concurrent calls for one serial get distinct consecutive versions.
+  virtual absl::StatusOr<ModelVersionInfo> PutVersion(
+      const NewModelVersion& version) = 0;
+
+  // One version; model_bytes only when include_model.
+  virtual absl::StatusOr<StoredModel> GetVersion(const std::string& serial,
+                                                 std::int64_t version,
+                                                 bool include_model) = 0;
+
+  // Resolves a selector: a decimal version number, "latest", or an alias
+  // name. NOT_FOUND names what was not found.
+  virtual absl::StatusOr<std::int64_t> Resolve(const std::string& serial,
+                                               const std::string& selector) = 0;
+
+  virtual absl::StatusOr<Page<GyroInfo>> ListGyros(const PageRequest& page) = 0;
+  // Newest version first.
+  virtual absl::StatusOr<Page<ModelVersionInfo>> ListModels(
+      const std::string& serial, const PageRequest& page) = 0;
+
+  // Points `alias` at `version` (which must exist). When expected_version is
+  // set, the move happens only if the alias currently points there
+  // (expected 0 = the alias must not exist yet); otherwise
+  // FAILED_PRECONDITION naming the actual current version.
+  virtual absl::StatusOr<AliasEvent> SetAlias(
+      const std::string& serial, const std::string& alias,
+      std::int64_t version, std::optional<std::int64_t> expected_version,
+      const std::string& actor) = 0;
+  virtual absl::StatusOr<std::vector<AliasInfo>> ListAliases(
+      const std::string& serial) = 0;
+  // Oldest first; alias empty means every alias of the serial.
+  virtual absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
+      const std::string& serial, const std::string& alias) = 0;
+
+  // Deletes a version. FAILED_PRECONDITION while any alias points at it.
+  // Version numbers are never reused.
+  virtual absl::Status DeleteVersion(const std::string& serial,
+                                     std::int64_t version) = 0;
+
+  // Runs the store's own consistency check (SQLite: PRAGMA integrity_check).
+  virtual absl::Status CheckIntegrity() = 0;
+};
+
+// Serial numbers: 1..64 bytes of printable ASCII (0x21..0x7E, no spaces or
+// control characters). INVALID_ARGUMENT naming the problem otherwise.
+absl::Status ValidateSerial(const std::string& serial);
+// Alias names: 1..64 bytes of [A-Za-z0-9_.-], starting with a letter, and
+// not "latest" or all digits (those are selectors).
+absl::Status ValidateAlias(const std::string& alias);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_REGISTRY_MODEL_REGISTRY_H_

@@ -1,0 +1,1 @@
+gyrocomp_library(gyrocomp_sim DEPS gyrocomp_data absl::status absl::statusor)

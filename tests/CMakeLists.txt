@@ -1,0 +1,11 @@
+add_library(gyrocomp_testutil INTERFACE)
+target_include_directories(gyrocomp_testutil INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gyrocomp_testutil INTERFACE absl::status absl::statusor GTest::gmock)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(registry)
+if(TARGET gyrocomp_rpc)
+  add_subdirectory(server)
+endif()
+add_subdirectory(client)

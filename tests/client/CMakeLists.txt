@@ -1,0 +1,1 @@
+gyrocomp_test(client_tests DEPS gyrocomp_core gyrocomp_sim)

@@ -1,0 +1,5 @@
+add_subdirectory(data)
+add_subdirectory(nn)
+add_subdirectory(metrics)
+add_subdirectory(model)
+add_subdirectory(train)

@@ -1,0 +1,1 @@
+gyrocomp_test(registry_tests DEPS gyrocomp_registry)
