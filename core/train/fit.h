@@ -1,0 +1,76 @@
+#ifndef GYROCOMP_CORE_TRAIN_FIT_H_
+#define GYROCOMP_CORE_TRAIN_FIT_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/data/record.h"
+#include "core/model/model.h"
+#include "core/train/recipe.h"
+
+namespace gyrocomp {
+
+// Progress of a running fit, reported at least once a second while it runs.
+struct FitProgress {
+  std::string phase;           // "preprocess", "train", "select", "sweep"
+  int restart = 0;             // which restart / ensemble member
+  int epoch = 0;
+  double train_rmse_hz = 0.0;  // per-step RMSE on training samples, Hz
+  double validation_rmse_hz = 0.0;  // on validation samples (0 if none)
+};
+
+struct FitHooks {
+  // Called from the fitting thread; must be cheap.
+  std::function<void(const FitProgress&)> on_progress;
+  // Polled between epochs; returning true aborts with CANCELLED.
+  std::function<bool()> cancelled;
+};
+
+// One row of an architecture sweep (SEED-METHOD Table 1).
+struct SweepRow {
+  std::vector<int> hidden;           // e.g. {5} or {2, 3}
+  double train_rmse_hz = 0.0;
+  double test_rmse_hz = 0.0;
+  double heldout_ratio = 0.0;        // compensated std / raw std on test
+};
+
+struct FitReport {
+  std::string recipe;
+  std::vector<int> layer_sizes;      // of the (first) network, e.g. {3,5,1}
+  int ensemble_size = 1;
+  int epochs = 0;                    // of the selected member
+  double train_rmse_hz = 0.0;        // per-step, Hz
+  double validation_rmse_hz = 0.0;   // per-step on held-out samples, Hz
+  double validation_ratio = 0.0;     // compensated std ratio on held-out data
+  int glitches_replaced = 0;
+  int num_records = 0;
+  long num_samples = 0;
+  std::string data_fingerprint;      // hex SHA-256 of the raw training data
+};
+
+struct FitResult {
+  Model model;
+  FitReport report;
+};
+
+// Trains a model for `serial` on `records` with `recipe`: validates records,
+// preprocesses, fits the normaliser on the training records, builds
+// features, trains (restarts / ensemble as the recipe says), selects by the
+// held-out compensated std ratio and reports per-step RMSE beside it.
+// INVALID_ARGUMENT for bad records or too few samples (message names the
+// record and sample); CANCELLED when hooks.cancelled() returned true.
+// Deterministic: same records and recipe (including its seed) give a
+// bit-identical model.
+absl::StatusOr<FitResult> Fit(const std::string& serial,
+                              const std::vector<Record>& records,
+                              const Recipe& recipe, const FitHooks& hooks = {});
+
+// Hex SHA-256 over the raw samples of the records (bit patterns of t_s,
+// bias_hz, intensity_v, record boundaries). Independent of names.
+std::string FingerprintRecords(const std::vector<Record>& records);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_TRAIN_FIT_H_

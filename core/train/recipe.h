@@ -1,0 +1,46 @@
+#ifndef GYROCOMP_CORE_TRAIN_RECIPE_H_
+#define GYROCOMP_CORE_TRAIN_RECIPE_H_
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/data/preprocess.h"
+
+namespace gyrocomp {
+
+enum class TrainerKind {
+  kLinear,    // closed-form least squares on the features (prior art)
+  kTraingdx,  // gradient descent, momentum, adaptive rate (MATLAB traingdx)
+  kTrainlm,   // Levenberg-Marquardt (MATLAB trainlm)
+};
+
+// A named, fully specified way of training a model. Every field has a
+// documented default; RecipeByName() returns the named presets.
+struct Recipe {
+  std::string name = "custom";
+  PreprocessOptions preprocess;
+  std::vector<int> hidden = {5};     // hidden layer sizes; empty = linear
+  TrainerKind trainer = TrainerKind::kTraingdx;
+  int max_epochs = 1000;
+  double goal_rmse_hz = 0.0;         // stop when training RMSE reaches it
+  double min_grad = 1e-5;
+  int max_fail = 6;                  // early-stopping patience (validation)
+  int restarts = 1;                  // independent initialisations tried
+  int ensemble = 1;                  // best members averaged
+  double weight_decay = 0.0;         // L2 penalty on weights (normalised units)
+  double validation_fraction = 0.2;  // tail of each record held out
+  std::uint64_t seed = 1;
+};
+
+// Presets: "paper" (3x5x1 traingdx, faithful), "linear" (prior art), and
+// the improved recipes. The default is DefaultRecipeName().
+absl::StatusOr<Recipe> RecipeByName(std::string_view name);
+std::vector<std::string> RecipeNames();
+std::string DefaultRecipeName();
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_TRAIN_RECIPE_H_
