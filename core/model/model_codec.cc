@@ -1,0 +1,159 @@
+#include "core/model/model_codec.h"
+
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "core/data/features.h"
+#include "core/model/byte_io.h"
+#include "core/status_macros.h"
+
+namespace gyrocomp {
+namespace {
+
+constexpr std::string_view kMagic("GYROMDL\0", 8);
+constexpr std::size_t kDigestBytes = 32;
+constexpr std::uint32_t kMaxString = 4096;
+constexpr std::uint32_t kMaxMembers = 64;
+constexpr std::uint32_t kMaxLayers = 16;
+
+void EncodeNetwork(const Network& net, ByteWriter& w) {
+  w.U32(static_cast<std::uint32_t>(net.layer_sizes().size()));
+  for (int size : net.layer_sizes()) w.I32(size);
+  w.U32(static_cast<std::uint32_t>(net.num_params()));
+  for (double p : net.params()) w.F64(p);
+}
+
+absl::StatusOr<Network> DecodeNetwork(ByteReader& r, std::uint32_t member) {
+  const std::string what = absl::StrCat("network ", member);
+  GYRO_ASSIGN_OR_RETURN(auto num_layers, r.U32(what + " layer count"));
+  if (num_layers < 2 || num_layers > kMaxLayers) {
+    return absl::DataLossError(absl::StrCat(what, ": ", num_layers, " layers is impossible"));
+  }
+  std::vector<int> sizes;
+  for (std::uint32_t l = 0; l < num_layers; ++l) {
+    GYRO_ASSIGN_OR_RETURN(auto size, r.I32(what + " layer size"));
+    sizes.push_back(size);
+  }
+  if (sizes.front() != kNumFeatures || sizes.back() != 1) {
+    return absl::DataLossError(absl::StrCat(what, ": needs ", kNumFeatures,
+                                            " inputs and 1 output"));
+  }
+  auto net = Network::Create(sizes);
+  if (!net.ok()) return absl::DataLossError(absl::StrCat(what, ": ", net.status().message()));
+  GYRO_ASSIGN_OR_RETURN(auto num_params, r.U32(what + " parameter count"));
+  if (static_cast<int>(num_params) != net->num_params()) {
+    return absl::DataLossError(absl::StrCat(what, ": ", num_params, " parameters, layers need ",
+                                            net->num_params()));
+  }
+  Eigen::VectorXd params(net->num_params());
+  for (int i = 0; i < net->num_params(); ++i) {
+    GYRO_ASSIGN_OR_RETURN(auto p, r.F64(what + " parameter"));
+    if (!std::isfinite(p)) return absl::DataLossError(what + ": non-finite parameter");
+    params[i] = p;
+  }
+  net->set_params(params);
+  return *std::move(net);
+}
+
+absl::StatusOr<Model> DecodePayload(ByteReader& r) {
+  Model m;
+  GYRO_ASSIGN_OR_RETURN(auto serial, r.Str("serial", kMaxString));
+  GYRO_ASSIGN_OR_RETURN(auto recipe, r.Str("recipe", kMaxString));
+  m.serial = std::move(serial);
+  m.recipe = std::move(recipe);
+  GYRO_ASSIGN_OR_RETURN(auto deglitch, r.U8("preprocess.deglitch"));
+  GYRO_ASSIGN_OR_RETURN(auto half_window, r.I32("preprocess.hampel_half_window"));
+  GYRO_ASSIGN_OR_RETURN(auto threshold, r.F64("preprocess.hampel_threshold"));
+  GYRO_ASSIGN_OR_RETURN(auto factor, r.I32("preprocess.average_factor"));
+  m.preprocess = {deglitch != 0, half_window, threshold, factor};
+  GYRO_ASSIGN_OR_RETURN(auto period, r.F64("sample_period_s"));
+  m.sample_period_s = period;
+  GYRO_ASSIGN_OR_RETURN(auto bmin, r.F64("normaliser.bias_min_hz"));
+  GYRO_ASSIGN_OR_RETURN(auto bmax, r.F64("normaliser.bias_max_hz"));
+  GYRO_ASSIGN_OR_RETURN(auto imin, r.F64("normaliser.intensity_min_v"));
+  GYRO_ASSIGN_OR_RETURN(auto imax, r.F64("normaliser.intensity_max_v"));
+  m.normaliser = {bmin, bmax, imin, imax};
+  const double spans[] = {m.normaliser.bias_span_hz(), m.normaliser.intensity_span_v(), period};
+  for (double s : spans) {
+    if (!std::isfinite(s) || !(s > 0)) {
+      return absl::DataLossError("normaliser or sample period is not a positive finite number");
+    }
+  }
+  if (half_window < 1 || !(threshold > 0) || factor < 1) {
+    return absl::DataLossError("preprocessing options out of range");
+  }
+  GYRO_ASSIGN_OR_RETURN(auto members, r.U32("ensemble size"));
+  if (members < 1 || members > kMaxMembers) {
+    return absl::DataLossError(absl::StrCat("ensemble size ", members, " is impossible"));
+  }
+  for (std::uint32_t k = 0; k < members; ++k) {
+    GYRO_ASSIGN_OR_RETURN(auto net, DecodeNetwork(r, k));
+    m.ensemble.push_back(std::move(net));
+  }
+  if (r.remaining() != 0) {
+    return absl::DataLossError(absl::StrCat(r.remaining(), " unexpected bytes after the model"));
+  }
+  return m;
+}
+
+}  // namespace
+
+std::string EncodeModel(const Model& model) {
+  ByteWriter payload;
+  payload.Str(model.serial);
+  payload.Str(model.recipe);
+  payload.U8(model.preprocess.deglitch ? 1 : 0);
+  payload.I32(model.preprocess.hampel_half_window);
+  payload.F64(model.preprocess.hampel_threshold);
+  payload.I32(model.preprocess.average_factor);
+  payload.F64(model.sample_period_s);
+  payload.F64(model.normaliser.bias_min_hz);
+  payload.F64(model.normaliser.bias_max_hz);
+  payload.F64(model.normaliser.intensity_min_v);
+  payload.F64(model.normaliser.intensity_max_v);
+  payload.U32(static_cast<std::uint32_t>(model.ensemble.size()));
+  for (const Network& net : model.ensemble) EncodeNetwork(net, payload);
+
+  ByteWriter file;
+  file.Bytes(kMagic);
+  file.U32(kModelFormatVersion);
+  file.U64(payload.out().size());
+  file.Bytes(payload.out());
+  const std::string digest = Sha256(file.out());
+  file.Bytes(digest);
+  return std::move(file.out());
+}
+
+absl::StatusOr<Model> DecodeModel(std::string_view bytes) {
+  constexpr std::size_t kHeader = 8 + 4 + 8;
+  if (bytes.size() < kHeader + kDigestBytes) {
+    return absl::DataLossError(absl::StrCat("model is truncated: ", bytes.size(), " bytes"));
+  }
+  if (bytes.substr(0, kMagic.size()) != kMagic) {
+    return absl::DataLossError("not a gyrocomp model (bad magic)");
+  }
+  ByteReader header(bytes.substr(kMagic.size(), kHeader - kMagic.size()));
+  const std::uint32_t version = *header.U32("format version");
+  const std::uint64_t length = *header.U64("payload length");
+  // The length is only compared, never used to allocate.
+  if (length != bytes.size() - kHeader - kDigestBytes) {
+    return absl::DataLossError(absl::StrCat("model is truncated or padded: header says ", length,
+                                            " payload bytes, file has ",
+                                            bytes.size() - kHeader - kDigestBytes));
+  }
+  const std::string_view body = bytes.substr(0, bytes.size() - kDigestBytes);
+  if (Sha256(body) != bytes.substr(bytes.size() - kDigestBytes)) {
+    return absl::DataLossError("model checksum mismatch (corrupt bytes)");
+  }
+  if (version != kModelFormatVersion) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "model format version ", version, " is not supported (this build reads ",
+        kModelFormatVersion, ")"));
+  }
+  ByteReader payload(bytes.substr(kHeader, length));
+  return DecodePayload(payload);
+}
+
+}  // namespace gyrocomp

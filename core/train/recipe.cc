@@ -1,0 +1,72 @@
+#include "core/train/recipe.h"
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+
+namespace gyrocomp {
+namespace {
+
+// The paper, as published: 3x5x1, traingdx with MATLAB's defaults, one
+// initialisation, no early stopping beyond MATLAB's own.
+Recipe PaperRecipe() {
+  Recipe r;
+  r.name = "paper";
+  r.hidden = {5};
+  r.trainer = TrainerKind::kTraingdx;
+  r.max_epochs = 1000;
+  r.restarts = 1;
+  r.ensemble = 1;
+  return r;
+}
+
+// Prior art: multivariate linear regression of the bias step on the same
+// three features.
+Recipe LinearRecipe() {
+  Recipe r;
+  r.name = "linear";
+  r.hidden = {};
+  r.trainer = TrainerKind::kLinear;
+  r.restarts = 1;
+  return r;
+}
+
+// Levenberg-Marquardt from several initialisations, selected by the held-out
+// compensated std ratio.
+Recipe LmRecipe() {
+  Recipe r;
+  r.name = "lm";
+  r.hidden = {5};
+  r.trainer = TrainerKind::kTrainlm;
+  r.max_epochs = 200;
+  r.restarts = 8;
+  r.ensemble = 1;
+  return r;
+}
+
+// The lm recipe's best members averaged: averaging cancels the independent
+// part of each member's per-step bias, which integration would otherwise
+// turn into a linear drift.
+Recipe EnsembleRecipe() {
+  Recipe r = LmRecipe();
+  r.name = "ensemble";
+  r.restarts = 10;
+  r.ensemble = 5;
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> RecipeNames() { return {"paper", "linear", "lm", "ensemble"}; }
+
+std::string DefaultRecipeName() { return "ensemble"; }
+
+absl::StatusOr<Recipe> RecipeByName(std::string_view name) {
+  if (name == "paper") return PaperRecipe();
+  if (name == "linear") return LinearRecipe();
+  if (name == "lm") return LmRecipe();
+  if (name == "ensemble") return EnsembleRecipe();
+  return absl::NotFoundError(absl::StrCat("unknown recipe '", name, "' (known: ",
+                                          absl::StrJoin(RecipeNames(), ", "), ")"));
+}
+
+}  // namespace gyrocomp

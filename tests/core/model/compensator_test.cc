@@ -1,0 +1,74 @@
+#include "core/model/compensator.h"
+
+#include <cstring>
+#include <memory>
+
+#include "gtest/gtest.h"
+#include "tests/testutil/models.h"
+
+namespace gyrocomp {
+namespace {
+
+using testing::RandomModel;
+using testing::SmoothRecord;
+
+bool BitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(CompensatorTest, StreamingIsBitIdenticalToBatch) {
+  for (auto hidden : {std::vector<int>{5}, std::vector<int>{2, 3}, std::vector<int>{}}) {
+    auto model = std::make_shared<const Model>(RandomModel(hidden, 3, 7));
+    const Record rec = SmoothRecord(5000);
+    const Compensation batch = CompensateRecord(*model, rec);
+    StreamingCompensator stream(model);
+    for (std::size_t t = 0; t < rec.size(); ++t) {
+      const auto out = stream.Step(rec.bias_hz[t], rec.intensity_v[t]);
+      ASSERT_TRUE(BitEqual(out.compensated_bias_hz, batch.compensated_bias_hz[t])) << t;
+      ASSERT_TRUE(BitEqual(out.predicted_drift_hz, batch.predicted_drift_hz[t])) << t;
+    }
+  }
+}
+
+TEST(CompensatorTest, DriftIsZeroForTheFirstTwoSamplesAndAccumulatesAfter) {
+  const Model model = RandomModel({5}, 1, 3);
+  const Record rec = SmoothRecord(10);
+  const Compensation c = CompensateRecord(model, rec);
+  EXPECT_EQ(c.predicted_drift_hz[0], 0.0);
+  EXPECT_EQ(c.predicted_drift_hz[1], 0.0);
+  // D_2 = span * f(x_2) with x_2 computed by hand.
+  const Normaliser& n = model.normaliser;
+  const double i0 = n.NormaliseIntensity(rec.intensity_v[0]);
+  const double i1 = n.NormaliseIntensity(rec.intensity_v[1]);
+  const double i2 = n.NormaliseIntensity(rec.intensity_v[2]);
+  const double x[3] = {i2, i2 - i1, (i2 - i1) - (i1 - i0)};
+  EXPECT_DOUBLE_EQ(c.predicted_drift_hz[2], n.bias_span_hz() * model.PredictStep(x));
+  for (std::size_t t = 0; t < rec.size(); ++t) {
+    EXPECT_DOUBLE_EQ(c.compensated_bias_hz[t], rec.bias_hz[t] - c.predicted_drift_hz[t]);
+  }
+}
+
+TEST(CompensatorTest, StartRecordResetsState) {
+  auto model = std::make_shared<const Model>(RandomModel({5}, 2, 11));
+  const Record a = SmoothRecord(300, 0.0);
+  const Record b = SmoothRecord(200, 1.0);
+  StreamingCompensator stream(model);
+  for (std::size_t t = 0; t < a.size(); ++t) stream.Step(a.bias_hz[t], a.intensity_v[t]);
+  stream.StartRecord();
+  EXPECT_EQ(stream.samples_in_record(), 0);
+  const Compensation expected = CompensateRecord(*model, b);
+  for (std::size_t t = 0; t < b.size(); ++t) {
+    const auto out = stream.Step(b.bias_hz[t], b.intensity_v[t]);
+    ASSERT_TRUE(BitEqual(out.compensated_bias_hz, expected.compensated_bias_hz[t])) << t;
+  }
+}
+
+TEST(CompensatorTest, HandlesTinyRecords) {
+  const Model model = RandomModel({5}, 1, 3);
+  for (int n : {0, 1, 2, 3}) {
+    const Compensation c = CompensateRecord(model, SmoothRecord(n));
+    EXPECT_EQ(c.compensated_bias_hz.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(c.predicted_drift_hz.size(), static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace
+}  // namespace gyrocomp

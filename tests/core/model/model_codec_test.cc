@@ -1,0 +1,90 @@
+#include "core/model/model_codec.h"
+
+#include <cstring>
+#include <string>
+
+#include "core/model/byte_io.h"
+#include "core/model/compensator.h"
+#include "gtest/gtest.h"
+#include "tests/testutil/models.h"
+#include "tests/testutil/status_matchers.h"
+
+namespace gyrocomp {
+namespace {
+
+using testing::IsOk;
+using testing::RandomModel;
+using testing::SmoothRecord;
+using testing::StatusIs;
+using ::testing::HasSubstr;
+
+TEST(ModelCodecTest, RoundTripIsBitExact) {
+  Model model = RandomModel({2, 3}, 3, 42);
+  model.serial = "SN 'x'; DROP";
+  model.recipe = "robust";
+  model.preprocess.average_factor = 10;
+  model.sample_period_s = 10.0;
+  const std::string bytes = EncodeModel(model);
+  GYRO_ASSERT_OK_AND_ASSIGN(Model decoded, DecodeModel(bytes));
+  EXPECT_EQ(decoded.serial, model.serial);
+  EXPECT_EQ(decoded.recipe, model.recipe);
+  EXPECT_EQ(decoded.preprocess.average_factor, 10);
+  EXPECT_EQ(decoded.sample_period_s, 10.0);
+  ASSERT_EQ(decoded.ensemble.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(decoded.ensemble[k].layer_sizes(), model.ensemble[k].layer_sizes());
+    ASSERT_EQ(decoded.ensemble[k].params().size(), model.ensemble[k].params().size());
+    EXPECT_EQ(std::memcmp(decoded.ensemble[k].params().data(), model.ensemble[k].params().data(),
+                          sizeof(double) * model.ensemble[k].params().size()),
+              0);
+  }
+  EXPECT_EQ(EncodeModel(decoded), bytes);
+  const Record rec = SmoothRecord(500);
+  EXPECT_EQ(CompensateRecord(decoded, rec).compensated_bias_hz,
+            CompensateRecord(model, rec).compensated_bias_hz);
+}
+
+TEST(ModelCodecTest, EveryTruncationIsDataLoss) {
+  const std::string bytes = EncodeModel(RandomModel({5}, 1, 1));
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    EXPECT_THAT(DecodeModel(std::string_view(bytes).substr(0, n)),
+                StatusIs(absl::StatusCode::kDataLoss))
+        << "length " << n;
+  }
+}
+
+TEST(ModelCodecTest, EverySingleBitFlipIsRejected) {
+  const std::string bytes = EncodeModel(RandomModel({5}, 2, 1));
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string corrupt = bytes;
+    corrupt[i] = static_cast<char>(corrupt[i] ^ 0x10);
+    auto decoded = DecodeModel(corrupt);
+    ASSERT_FALSE(decoded.ok()) << "byte " << i;
+    EXPECT_TRUE(decoded.status().code() == absl::StatusCode::kDataLoss) << decoded.status();
+  }
+}
+
+TEST(ModelCodecTest, TrailingBytesAreRejected) {
+  EXPECT_THAT(DecodeModel(EncodeModel(RandomModel({5}, 1, 1)) + "x"),
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("payload")));
+}
+
+TEST(ModelCodecTest, UnknownVersionIsFailedPrecondition) {
+  // Re-encode with a future version and a valid checksum: the version check
+  // must speak, not the checksum.
+  std::string bytes = EncodeModel(RandomModel({5}, 1, 1));
+  std::string body = bytes.substr(0, bytes.size() - 32);
+  body[8] = 99;
+  const std::string digest = Sha256(body);
+  EXPECT_THAT(DecodeModel(body + digest),
+              StatusIs(absl::StatusCode::kFailedPrecondition, HasSubstr("version 99")));
+}
+
+TEST(ModelCodecTest, GarbageIsDataLoss) {
+  EXPECT_THAT(DecodeModel(""), StatusIs(absl::StatusCode::kDataLoss));
+  EXPECT_THAT(DecodeModel(std::string(1000, '\xff')),
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("magic")));
+}
+
+}  // namespace
+}  // namespace gyrocomp
