@@ -1,0 +1,35 @@
+# gyrocomp_proto: generated protobuf and gRPC code only (quarantined here).
+# Generated headers land in the build tree and are included as
+# "gyrocomp/v1/<name>.pb.h" / "gyrocomp/v1/<name>.grpc.pb.h".
+set(proto_names samples compensation registry)
+set(proto_root ${CMAKE_CURRENT_SOURCE_DIR})
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR})
+set(gen_srcs)
+foreach(name ${proto_names})
+  set(src ${proto_root}/gyrocomp/v1/${name}.proto)
+  set(out ${gen_dir}/gyrocomp/v1/${name})
+  add_custom_command(
+    OUTPUT ${out}.pb.cc ${out}.pb.h ${out}.grpc.pb.cc ${out}.grpc.pb.h
+    COMMAND protobuf::protoc
+      --proto_path=${proto_root}
+      --cpp_out=${gen_dir}
+      --grpc_out=${gen_dir}
+      --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
+      ${src}
+    DEPENDS ${src} ${proto_root}/gyrocomp/v1/samples.proto
+    COMMENT "protoc gyrocomp/v1/${name}.proto"
+    VERBATIM)
+  list(APPEND gen_srcs ${out}.pb.cc ${out}.grpc.pb.cc)
+endforeach()
+
+add_library(gyrocomp_proto STATIC ${gen_srcs})
+target_include_directories(gyrocomp_proto PUBLIC ${gen_dir})
+target_link_libraries(gyrocomp_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+set_target_properties(gyrocomp_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The .proto sources, for code generators of other languages (tests/server).
+set(GYROCOMP_PROTO_ROOT ${proto_root} CACHE INTERNAL "gyrocomp .proto root")
+set(GYROCOMP_PROTO_FILES
+    ${proto_root}/gyrocomp/v1/samples.proto
+    ${proto_root}/gyrocomp/v1/compensation.proto
+    ${proto_root}/gyrocomp/v1/registry.proto
+    CACHE INTERNAL "gyrocomp .proto files")
