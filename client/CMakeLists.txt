@@ -1,8 +1,19 @@
-# The CLI's offline verbs need only core and sim; remote verbs join with the client library.
-add_executable(gyrocomp cli/gyrocomp_main.cc)
+# gyrocomp_client: the C++ client library (remote calls + LocalCompensator),
+# from client/*.cc, once the protocol exists.
+if(TARGET gyrocomp_proto)
+  file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  if(client_srcs)
+    gyrocomp_library(gyrocomp_client DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor)
+  endif()
+endif()
+
+# The `gyrocomp` CLI: offline verbs need only core and sim; remote verbs use
+# the client library.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
-list(FILTER cli_srcs EXCLUDE REGEX ".*_main\\.cc$")
-target_sources(gyrocomp PRIVATE ${cli_srcs})
+add_executable(gyrocomp ${cli_srcs})
 target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET gyrocomp_client)
+  target_link_libraries(gyrocomp PRIVATE gyrocomp_client)
+endif()
 target_include_directories(gyrocomp PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(gyrocomp PRIVATE ${GYROCOMP_WARNINGS})
