@@ -1,0 +1,40 @@
+#include "core/model/evaluate.h"
+
+#include "absl/strings/str_cat.h"
+#include "core/data/preprocess.h"
+#include "core/status_macros.h"
+
+namespace gyrocomp {
+
+RecordScore ScoreRecord(const Model& model, const Record& record,
+                        const Compensation& compensation) {
+  return ScoreCompensation(record.t_s, record.bias_hz, compensation.compensated_bias_hz,
+                           model.sample_period_s);
+}
+
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
+                                         const std::vector<Record>& records) {
+  Evaluation out;
+  std::vector<RecordScore> scores;
+  for (const Record& raw : records) {
+    GYRO_RETURN_IF_ERROR(ValidateRecord(raw, 3));
+    PreprocessReport report;
+    GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, model.preprocess, &report));
+    if (rec.size() < 3) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "record '", raw.name, "': ", rec.size(),
+          " samples after preprocessing, at least 3 are needed to score"));
+    }
+    const Compensation comp = CompensateRecord(model, rec);
+    RecordEvaluation ev;
+    ev.name = raw.name;
+    ev.score = ScoreRecord(model, rec, comp);
+    ev.glitches_replaced = report.bias_replaced + report.intensity_replaced;
+    scores.push_back(ev.score);
+    out.records.push_back(std::move(ev));
+  }
+  out.overall = AggregateScores(scores);
+  return out;
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,41 @@
+#ifndef GYROCOMP_CORE_MODEL_EVALUATE_H_
+#define GYROCOMP_CORE_MODEL_EVALUATE_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/data/record.h"
+#include "core/metrics/score.h"
+#include "core/model/compensator.h"
+#include "core/model/model.h"
+
+namespace gyrocomp {
+
+// One record run through a model and scored.
+struct RecordEvaluation {
+  std::string name;          // the record's name
+  RecordScore score;
+  int glitches_replaced = 0;  // by the model's preprocessing
+};
+
+struct Evaluation {
+  std::vector<RecordEvaluation> records;
+  OverallScore overall;
+};
+
+// Replays the model's preprocessing on each record, compensates it and
+// scores it (what `gyrocomp score` and the Evaluate RPC report).
+// INVALID_ARGUMENT naming the record and sample for a bad record or one too
+// short to score (fewer than 3 samples after preprocessing).
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
+                                         const std::vector<Record>& records);
+
+// Scores an already-preprocessed record against its compensation, with the
+// model's sample period.
+RecordScore ScoreRecord(const Model& model, const Record& record,
+                        const Compensation& compensation);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_MODEL_EVALUATE_H_
