@@ -18,11 +18,11 @@ namespace gyrocomp {
 struct ModelVersionInfo {
   std::string serial;
   std::int64_t version = 0;
-  std::string recipe;             // recipe name that trained it
-  std::string report_json;        // training report (JSON text)
-  std::string data_fingerprint;   // hex SHA-256 of the training data
-  std::string station;            // station id that trained / imported it
-  std::string notes;              // free text, stored verbatim
+  std::string recipe;            // recipe name that trained it
+  std::string report_json;       // training report (JSON text)
+  std::string data_fingerprint;  // hex SHA-256 of the training data
+  std::string station;           // station id that trained / imported it
+  std::string notes;             // free text, stored verbatim
   std::optional<std::int64_t> parent_version;  // lineage, if any
   absl::Time created_at;
   std::int64_t model_size_bytes = 0;
@@ -93,10 +93,14 @@ struct Page {
 // from several processes sharing one store.
 //
 // Errors: INVALID_ARGUMENT for a malformed serial (see ValidateSerial),
-// alias, selector or page token; NOT_FOUND for an unknown serial, version or
-// alias; FAILED_PRECONDITION for a compare-and-set mismatch or deleting an
-// aliased version; RESOURCE_EXHAUSTED when the store is full; UNAVAILABLE
-// when the store cannot be reached or stays busy; INTERNAL otherwise.
+// alias (see ValidateAlias), version number (< 1), selector, page size or
+// page token; NOT_FOUND for an unknown serial, version or alias (the message
+// names which); FAILED_PRECONDITION for a compare-and-set mismatch or
+// deleting an aliased version; RESOURCE_EXHAUSTED when the store is full;
+// UNAVAILABLE when the store cannot be reached or stays busy (safe to retry);
+// DATA_LOSS when the store is corrupt; INTERNAL otherwise.
+// Text fields (notes, recipe, actor, ...) and model bytes are stored and
+// returned byte for byte. Times are stored with microsecond resolution.
 class ModelRegistry {
  public:
   virtual ~ModelRegistry() = default;
@@ -104,44 +108,66 @@ class ModelRegistry {
   // Writes the next version of `serial` (creating the gyro on first use) in
   // one transaction: after a crash the version is there entirely or not at
   // all. Concurrent calls for one serial get distinct consecutive versions.
+  // Returns the stored metadata (version, created_at, model_size_bytes
+  // filled in). INVALID_ARGUMENT for a malformed serial or set_alias, empty
+  // model_bytes or parent_version < 1 (parent_version is lineage only: it is
+  // not required to exist, e.g. for imported models). With set_alias the
+  // alias moves unconditionally and one history row is appended; a failure
+  // anywhere leaves nothing behind (no gyro, version, alias or history, and
+  // the version number is not consumed).
   virtual absl::StatusOr<ModelVersionInfo> PutVersion(
       const NewModelVersion& version) = 0;
 
-  // One version; model_bytes only when include_model.
+  // One version; model_bytes only when include_model. NOT_FOUND names the
+  // serial (unknown gyro) or the version (deleted or never written).
   virtual absl::StatusOr<StoredModel> GetVersion(const std::string& serial,
                                                  std::int64_t version,
                                                  bool include_model) = 0;
 
-  // Resolves a selector: a decimal version number, "latest", or an alias
-  // name. NOT_FOUND names what was not found.
+  // Resolves a selector: a decimal version number (must exist), "latest"
+  // (the highest existing version), or an alias name. NOT_FOUND names what
+  // was not found; INVALID_ARGUMENT for an empty selector, version 0, a
+  // number out of int64 range or a malformed alias.
   virtual absl::StatusOr<std::int64_t> Resolve(const std::string& serial,
                                                const std::string& selector) = 0;
 
+  // Gyros in ascending byte order of serial. num_versions and
+  // latest_version count existing (not deleted) versions; 0 when none.
   virtual absl::StatusOr<Page<GyroInfo>> ListGyros(const PageRequest& page) = 0;
-  // Newest version first.
+  // Newest version first. NOT_FOUND for an unknown serial; INVALID_ARGUMENT
+  // for a page token of another serial's listing.
   virtual absl::StatusOr<Page<ModelVersionInfo>> ListModels(
       const std::string& serial, const PageRequest& page) = 0;
 
   // Points `alias` at `version` (which must exist). When expected_version is
   // set, the move happens only if the alias currently points there
   // (expected 0 = the alias must not exist yet); otherwise
-  // FAILED_PRECONDITION naming the actual current version.
+  // FAILED_PRECONDITION naming the actual current version. Every successful
+  // call appends one history row in the same transaction (also when the
+  // alias already pointed at `version`) and returns it.
+  // NOT_FOUND names the serial or version; INVALID_ARGUMENT for version < 1
+  // or expected_version < 0.
   virtual absl::StatusOr<AliasEvent> SetAlias(
-      const std::string& serial, const std::string& alias,
-      std::int64_t version, std::optional<std::int64_t> expected_version,
+      const std::string& serial, const std::string& alias, std::int64_t version,
+      std::optional<std::int64_t> expected_version,
       const std::string& actor) = 0;
+  // Sorted by alias name. NOT_FOUND for an unknown serial.
   virtual absl::StatusOr<std::vector<AliasInfo>> ListAliases(
       const std::string& serial) = 0;
-  // Oldest first; alias empty means every alias of the serial.
+  // Oldest first; alias empty means every alias of the serial. NOT_FOUND
+  // for an unknown serial; an alias that never existed has an empty
+  // history.
   virtual absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
       const std::string& serial, const std::string& alias) = 0;
 
-  // Deletes a version. FAILED_PRECONDITION while any alias points at it.
-  // Version numbers are never reused.
+  // Deletes a version. FAILED_PRECONDITION (naming the aliases) while any
+  // alias points at it; NOT_FOUND names the serial or version. Version
+  // numbers are never reused. The gyro itself stays.
   virtual absl::Status DeleteVersion(const std::string& serial,
                                      std::int64_t version) = 0;
 
-  // Runs the store's own consistency check (SQLite: PRAGMA integrity_check).
+  // Runs the store's own consistency check (SQLite: PRAGMA integrity_check
+  // and foreign_key_check). DATA_LOSS listing the problems when it fails.
   virtual absl::Status CheckIntegrity() = 0;
 };
 
@@ -149,7 +175,7 @@ class ModelRegistry {
 // control characters). INVALID_ARGUMENT naming the problem otherwise.
 absl::Status ValidateSerial(const std::string& serial);
 // Alias names: 1..64 bytes of [A-Za-z0-9_.-], starting with a letter, and
-// not "latest" or all digits (those are selectors).
+// not "latest" or all digits (those are selectors). Case-sensitive.
 absl::Status ValidateAlias(const std::string& alias);
 
 }  // namespace gyrocomp

@@ -1,0 +1,148 @@
+#include "registry/sqlite_statements.h"
+
+#include <optional>
+#include <string>
+
+#include "SQLiteCpp/Column.h"
+#include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
+
+namespace gyrocomp::registry_internal {
+namespace {
+
+// The ModelVersionInfo columns, in the order VersionInfoFromRow reads them.
+constexpr char kInfoColumns[] =
+    "serial, version, recipe, report_json, data_fingerprint, station, notes, "
+    "parent_version, created_at, size";
+constexpr int kModelColumn = 10;
+
+constexpr char kHistoryColumns[] =
+    "id, serial, alias, from_version, to_version, actor, at";
+
+std::optional<std::int64_t> OptionalInt(const SQLite::Column& column) {
+  if (column.isNull()) return std::nullopt;
+  return column.getInt64();
+}
+
+// Byte-exact text or blob (embedded NULs included).
+std::string Bytes(const SQLite::Column& column) {
+  // sqlite3_column_blob before sqlite3_column_bytes, as SQLite recommends.
+  const void* data = column.getBlob();
+  const int size = column.getBytes();
+  if (data == nullptr || size <= 0) return std::string();
+  return std::string(static_cast<const char*>(data),
+                     static_cast<std::size_t>(size));
+}
+
+}  // namespace
+
+Statements::Statements(SQLite::Database& db)
+    : insert_gyro(db,
+                  "INSERT INTO gyros (serial, created_at, next_version) "
+                  "VALUES (?1, ?2, 1) ON CONFLICT (serial) DO NOTHING"),
+      select_gyro(db, "SELECT created_at FROM gyros WHERE serial = ?1"),
+      select_next_version(db,
+                          "SELECT next_version FROM gyros WHERE serial = ?1"),
+      bump_next_version(db,
+                        "UPDATE gyros SET next_version = next_version + 1 "
+                        "WHERE serial = ?1"),
+      insert_version(db,
+                     absl::StrCat("INSERT INTO model_versions (", kInfoColumns,
+                                  ", model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
+                                  "?7, ?8, ?9, ?10, ?11)")),
+      select_version_info(db,
+                          absl::StrCat("SELECT ", kInfoColumns,
+                                       " FROM model_versions "
+                                       "WHERE serial = ?1 AND version = ?2")),
+      select_version_with_model(
+          db, absl::StrCat("SELECT ", kInfoColumns,
+                           ", model FROM model_versions "
+                           "WHERE serial = ?1 AND version = ?2")),
+      select_latest_version(
+          db, "SELECT MAX(version) FROM model_versions WHERE serial = ?1"),
+      delete_version(
+          db, "DELETE FROM model_versions WHERE serial = ?1 AND version = ?2"),
+      list_gyros(db,
+                 "SELECT g.serial, g.created_at, COUNT(v.version), "
+                 "COALESCE(MAX(v.version), 0) "
+                 "FROM gyros AS g LEFT JOIN model_versions AS v "
+                 "ON v.serial = g.serial "
+                 "WHERE g.serial > ?1 GROUP BY g.serial ORDER BY g.serial "
+                 "LIMIT ?2"),
+      list_models(db, absl::StrCat("SELECT ", kInfoColumns,
+                                   " FROM model_versions "
+                                   "WHERE serial = ?1 AND version < ?2 "
+                                   "ORDER BY version DESC LIMIT ?3")),
+      select_alias(db,
+                   "SELECT version FROM aliases "
+                   "WHERE serial = ?1 AND alias = ?2"),
+      upsert_alias(db,
+                   "INSERT INTO aliases (serial, alias, version, updated_at) "
+                   "VALUES (?1, ?2, ?3, ?4) ON CONFLICT (serial, alias) "
+                   "DO UPDATE SET version = excluded.version, "
+                   "updated_at = excluded.updated_at"),
+      list_aliases(db,
+                   "SELECT alias, version, updated_at FROM aliases "
+                   "WHERE serial = ?1 ORDER BY alias"),
+      aliases_of_version(db,
+                         "SELECT alias FROM aliases "
+                         "WHERE serial = ?1 AND version = ?2 ORDER BY alias"),
+      insert_history(db,
+                     "INSERT INTO alias_history "
+                     "(serial, alias, from_version, to_version, actor, at) "
+                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6)"),
+      history_of_serial(db, absl::StrCat("SELECT ", kHistoryColumns,
+                                         " FROM alias_history "
+                                         "WHERE serial = ?1 ORDER BY id")),
+      history_of_alias(db, absl::StrCat("SELECT ", kHistoryColumns,
+                                        " FROM alias_history "
+                                        "WHERE serial = ?1 AND alias = ?2 "
+                                        "ORDER BY id")),
+      integrity_check(db, "PRAGMA integrity_check"),
+      foreign_key_check(db, "PRAGMA foreign_key_check") {}
+
+ScopedStatement::ScopedStatement(SQLite::Statement& statement)
+    : statement_(statement) {}
+
+ScopedStatement::~ScopedStatement() {
+  statement_.tryReset();
+  try {
+    statement_.clearBindings();
+  } catch (...) {
+    // sqlite3_clear_bindings cannot fail on a valid statement; a destructor
+    // never throws regardless.
+  }
+}
+
+ModelVersionInfo VersionInfoFromRow(const SQLite::Statement& row) {
+  ModelVersionInfo info;
+  info.serial = Bytes(row.getColumn(0));
+  info.version = row.getColumn(1).getInt64();
+  info.recipe = Bytes(row.getColumn(2));
+  info.report_json = Bytes(row.getColumn(3));
+  info.data_fingerprint = Bytes(row.getColumn(4));
+  info.station = Bytes(row.getColumn(5));
+  info.notes = Bytes(row.getColumn(6));
+  info.parent_version = OptionalInt(row.getColumn(7));
+  info.created_at = absl::FromUnixMicros(row.getColumn(8).getInt64());
+  info.model_size_bytes = row.getColumn(9).getInt64();
+  return info;
+}
+
+std::string ModelBytesFromRow(const SQLite::Statement& row) {
+  return Bytes(row.getColumn(kModelColumn));
+}
+
+AliasEvent AliasEventFromRow(const SQLite::Statement& row) {
+  AliasEvent event;
+  event.id = row.getColumn(0).getInt64();
+  event.serial = Bytes(row.getColumn(1));
+  event.alias = Bytes(row.getColumn(2));
+  event.from_version = OptionalInt(row.getColumn(3));
+  event.to_version = OptionalInt(row.getColumn(4));
+  event.actor = Bytes(row.getColumn(5));
+  event.at = absl::FromUnixMicros(row.getColumn(6).getInt64());
+  return event;
+}
+
+}  // namespace gyrocomp::registry_internal
