@@ -1,0 +1,157 @@
+#include "core/train/recipe_options.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "core/nn/network.h"
+
+namespace gyrocomp {
+namespace {
+
+// Bounds that keep one training call inside what a server can afford.
+constexpr int kMaxHiddenLayers = 4;
+constexpr int kMaxEpochs = 100000;
+constexpr int kMaxRestarts = 64;
+
+absl::Status Bad(std::string_view key, std::string_view value, std::string_view why) {
+  return absl::InvalidArgumentError(
+      absl::StrCat("recipe option ", key, "='", value, "': ", why));
+}
+
+absl::Status ParseInt(std::string_view key, std::string_view value, int lo, int hi, int& out) {
+  int v = 0;
+  if (!absl::SimpleAtoi(value, &v)) return Bad(key, value, "not an integer");
+  if (v < lo || v > hi) return Bad(key, value, absl::StrCat("must be in [", lo, ", ", hi, "]"));
+  out = v;
+  return absl::OkStatus();
+}
+
+absl::Status ParseDouble(std::string_view key, std::string_view value, double lo, double hi,
+                         double& out) {
+  double v = 0;
+  if (!absl::SimpleAtod(value, &v) || !std::isfinite(v)) return Bad(key, value, "not a number");
+  if (v < lo || v > hi) return Bad(key, value, absl::StrCat("must be in [", lo, ", ", hi, "]"));
+  out = v;
+  return absl::OkStatus();
+}
+
+absl::Status ParseHidden(std::string_view value, std::vector<int>& out) {
+  std::vector<int> sizes;
+  if (!value.empty()) {
+    for (std::string_view part : absl::StrSplit(value, ',')) {
+      int v = 0;
+      if (absl::Status s = ParseInt("hidden", part, 1, Network::kMaxWidth, v); !s.ok()) return s;
+      sizes.push_back(v);
+    }
+  }
+  if (static_cast<int>(sizes.size()) > kMaxHiddenLayers) {
+    return Bad("hidden", value, absl::StrCat("at most ", kMaxHiddenLayers, " hidden layers"));
+  }
+  out = std::move(sizes);
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+std::string_view TrainerName(TrainerKind kind) {
+  switch (kind) {
+    case TrainerKind::kLinear:
+      return "linear";
+    case TrainerKind::kTraingdx:
+      return "traingdx";
+    case TrainerKind::kTrainlm:
+      return "trainlm";
+  }
+  return "unknown";
+}
+
+absl::Status ApplyRecipeOption(Recipe& r, std::string_view key, std::string_view value) {
+  if (key == "hidden") return ParseHidden(value, r.hidden);
+  if (key == "trainer") {
+    for (TrainerKind k : {TrainerKind::kLinear, TrainerKind::kTraingdx, TrainerKind::kTrainlm}) {
+      if (value == TrainerName(k)) {
+        r.trainer = k;
+        return absl::OkStatus();
+      }
+    }
+    return Bad(key, value, "expected linear, traingdx or trainlm");
+  }
+  if (key == "max_epochs") return ParseInt(key, value, 1, kMaxEpochs, r.max_epochs);
+  if (key == "goal_rmse_hz") return ParseDouble(key, value, 0.0, 1e6, r.goal_rmse_hz);
+  if (key == "min_grad") return ParseDouble(key, value, 0.0, 1.0, r.min_grad);
+  if (key == "max_fail") return ParseInt(key, value, 1, kMaxEpochs, r.max_fail);
+  if (key == "restarts") return ParseInt(key, value, 1, kMaxRestarts, r.restarts);
+  if (key == "ensemble") return ParseInt(key, value, 1, kMaxRestarts, r.ensemble);
+  if (key == "weight_decay") return ParseDouble(key, value, 0.0, 1.0, r.weight_decay);
+  if (key == "validation_fraction") {
+    return ParseDouble(key, value, 0.0, 0.5, r.validation_fraction);
+  }
+  if (key == "seed") {
+    std::uint64_t v = 0;
+    if (!absl::SimpleAtoi(value, &v)) return Bad(key, value, "not an unsigned integer");
+    r.seed = v;
+    return absl::OkStatus();
+  }
+  if (key == "deglitch") {
+    if (value == "true" || value == "1") {
+      r.preprocess.deglitch = true;
+    } else if (value == "false" || value == "0") {
+      r.preprocess.deglitch = false;
+    } else {
+      return Bad(key, value, "expected true or false");
+    }
+    return absl::OkStatus();
+  }
+  if (key == "hampel_half_window") {
+    return ParseInt(key, value, 1, 1000, r.preprocess.hampel_half_window);
+  }
+  if (key == "hampel_threshold") {
+    return ParseDouble(key, value, 0.5, 100.0, r.preprocess.hampel_threshold);
+  }
+  if (key == "average_factor") return ParseInt(key, value, 1, 10000, r.preprocess.average_factor);
+  return absl::InvalidArgumentError(absl::StrCat("unknown recipe option '", key, "'"));
+}
+
+absl::Status ValidateRecipe(const Recipe& r) {
+  if (static_cast<int>(r.hidden.size()) > kMaxHiddenLayers) {
+    return absl::InvalidArgumentError("recipe: too many hidden layers");
+  }
+  for (int h : r.hidden) {
+    if (h < 1 || h > Network::kMaxWidth) {
+      return absl::InvalidArgumentError(absl::StrCat("recipe: hidden layer size ", h));
+    }
+  }
+  if (r.trainer == TrainerKind::kLinear && !r.hidden.empty()) {
+    return absl::InvalidArgumentError("recipe: the linear trainer takes no hidden layers");
+  }
+  if (r.trainer != TrainerKind::kLinear && r.hidden.empty()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("recipe: ", TrainerName(r.trainer), " needs at least one hidden layer"));
+  }
+  if (r.max_epochs < 1 || r.max_epochs > kMaxEpochs) {
+    return absl::InvalidArgumentError("recipe: max_epochs out of range");
+  }
+  if (r.restarts < 1 || r.restarts > kMaxRestarts) {
+    return absl::InvalidArgumentError("recipe: restarts out of range");
+  }
+  if (r.ensemble < 1 || r.ensemble > r.restarts) {
+    return absl::InvalidArgumentError("recipe: ensemble must be in [1, restarts]");
+  }
+  if (!(r.validation_fraction >= 0.0 && r.validation_fraction <= 0.5)) {
+    return absl::InvalidArgumentError("recipe: validation_fraction must be in [0, 0.5]");
+  }
+  if (r.preprocess.hampel_half_window < 1 || !(r.preprocess.hampel_threshold > 0) ||
+      r.preprocess.average_factor < 1) {
+    return absl::InvalidArgumentError("recipe: preprocessing options out of range");
+  }
+  if (!(r.weight_decay >= 0.0) || !(r.goal_rmse_hz >= 0.0) || !(r.min_grad >= 0.0) ||
+      r.max_fail < 1) {
+    return absl::InvalidArgumentError("recipe: a stopping or penalty option is negative");
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace gyrocomp

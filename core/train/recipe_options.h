@@ -1,0 +1,29 @@
+#ifndef GYROCOMP_CORE_TRAIN_RECIPE_OPTIONS_H_
+#define GYROCOMP_CORE_TRAIN_RECIPE_OPTIONS_H_
+
+#include <string>
+#include <string_view>
+
+#include "absl/status/status.h"
+#include "core/train/recipe.h"
+
+namespace gyrocomp {
+
+// Overrides one recipe field from text, as a bench operator or a TrainSpec
+// gives it. Keys: hidden ("5", "2,3", "" for none), trainer
+// (linear|traingdx|trainlm), max_epochs, goal_rmse_hz, min_grad, max_fail,
+// restarts, ensemble, weight_decay, validation_fraction, seed, deglitch
+// (true|false), hampel_half_window, hampel_threshold, average_factor.
+// INVALID_ARGUMENT naming the key for an unknown key, unparsable value or a
+// value outside its bounds (documented in the implementation's table).
+absl::Status ApplyRecipeOption(Recipe& recipe, std::string_view key, std::string_view value);
+
+// OK when every field is inside its bounds; INVALID_ARGUMENT naming the
+// field otherwise. Fit() calls this first.
+absl::Status ValidateRecipe(const Recipe& recipe);
+
+std::string_view TrainerName(TrainerKind kind);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_TRAIN_RECIPE_OPTIONS_H_
