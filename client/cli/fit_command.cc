@@ -1,0 +1,89 @@
+#include <iostream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "client/cli/exit_codes.h"
+#include "client/cli/inputs.h"
+#include "client/cli/offline_verbs.h"
+#include "client/cli/progress.h"
+#include "client/cli/table.h"
+#include "core/model/model_file.h"
+#include "core/train/fit.h"
+#include "nlohmann/json.hpp"
+
+namespace gyrocomp::cli {
+namespace {
+
+struct FitArgs {
+  std::string serial;
+  std::string recipe;
+  std::vector<std::string> options;
+  std::string out;
+  std::vector<std::string> inputs;
+  bool json = false;
+};
+
+nlohmann::json ReportJson(const FitReport& r) {
+  return {{"recipe", r.recipe},
+          {"layer_sizes", r.layer_sizes},
+          {"ensemble_size", r.ensemble_size},
+          {"epochs", r.epochs},
+          {"train_rmse_hz", r.train_rmse_hz},
+          {"validation_rmse_hz", r.validation_rmse_hz},
+          {"validation_ratio", r.validation_ratio},
+          {"glitches_replaced", r.glitches_replaced},
+          {"num_records", r.num_records},
+          {"num_samples", r.num_samples},
+          {"data_fingerprint", r.data_fingerprint}};
+}
+
+int RunFit(const FitArgs& a) {
+  auto recipe = ResolveRecipe(a.recipe, a.options);
+  if (!recipe.ok()) return Fail(recipe.status());
+  auto records = ReadRecords(a.inputs);
+  if (!records.ok()) return Fail(records.status());
+  ProgressLine progress;
+  FitHooks hooks;
+  hooks.on_progress = [&](const FitProgress& p) {
+    progress.Update(absl::StrCat(p.phase, " member ", p.restart + 1, " epoch ", p.epoch,
+                                 " train ", Sci(p.train_rmse_hz), " Hz  val ",
+                                 Sci(p.validation_rmse_hz), " Hz"));
+  };
+  auto fit = Fit(a.serial, *records, *recipe, hooks);
+  if (!fit.ok()) return Fail(fit.status());
+  if (absl::Status s = SaveModelFile(a.out, fit->model); !s.ok()) return Fail(s);
+  const FitReport& r = fit->report;
+  if (a.json) {
+    nlohmann::json j = ReportJson(r);
+    j["serial"] = a.serial;
+    j["model"] = a.out;
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  Table t({"serial", "recipe", "architecture", "members", "epochs", "train_rmse_hz",
+           "validation_rmse_hz", "validation_ratio"});
+  t.AddRow({a.serial, r.recipe, absl::StrJoin(r.layer_sizes, "x"),
+            std::to_string(r.ensemble_size), std::to_string(r.epochs), Sci(r.train_rmse_hz, 4),
+            Sci(r.validation_rmse_hz, 4), Percent(r.validation_ratio)});
+  t.Print(std::cout);
+  std::cout << "model written to " << a.out << " (" << r.num_records << " records, "
+            << r.num_samples << " samples, " << r.glitches_replaced << " glitches replaced)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddFitCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand("fit", "train a model offline from CSV records");
+  cmd->add_option("--serial", args->serial, "gyro serial number")->required();
+  cmd->add_option("--recipe", args->recipe, "recipe preset (default: " + DefaultRecipeName() + ")");
+  cmd->add_option("--set", args->options, "recipe override key=value (repeatable)");
+  cmd->add_option("--out", args->out, "model file to write")->required();
+  cmd->add_option("inputs", args->inputs, "training CSV files (each one record)")
+      ->required();
+  cmd->add_flag("--json", args->json, "print the report as JSON");
+  cmd->callback([args, exit_code] { *exit_code = RunFit(*args); });
+}
+
+}  // namespace gyrocomp::cli

@@ -1,0 +1,45 @@
+#include <iostream>
+
+#include "client/cli/exit_codes.h"
+#include "client/cli/inputs.h"
+#include "client/cli/offline_verbs.h"
+#include "client/cli/score_output.h"
+#include "core/model/evaluate.h"
+#include "core/model/model_file.h"
+
+namespace gyrocomp::cli {
+namespace {
+
+struct ScoreArgs {
+  std::string model;
+  std::vector<std::string> inputs;
+  bool json = false;
+};
+
+int RunScore(const ScoreArgs& a) {
+  auto model = LoadModelFile(a.model);
+  if (!model.ok()) return Fail(model.status());
+  auto records = ReadRecords(a.inputs);
+  if (!records.ok()) return Fail(records.status());
+  auto evaluation = EvaluateModel(*model, *records);
+  if (!evaluation.ok()) return Fail(evaluation.status());
+  if (a.json) {
+    std::cout << EvaluationJson(*evaluation).dump(2) << '\n';
+  } else {
+    PrintEvaluation(std::cout, *evaluation);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddScoreCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<ScoreArgs>();
+  CLI::App* cmd = app.add_subcommand("score", "score a model on test records");
+  cmd->add_option("--model", args->model, "model file")->required();
+  cmd->add_option("inputs", args->inputs, "test CSV files")->required();
+  cmd->add_flag("--json", args->json, "JSON output");
+  cmd->callback([args, exit_code] { *exit_code = RunScore(*args); });
+}
+
+}  // namespace gyrocomp::cli

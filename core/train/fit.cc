@@ -1,0 +1,158 @@
+#include "core/train/fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "absl/strings/str_cat.h"
+#include "core/data/features.h"
+#include "core/data/preprocess.h"
+#include "core/metrics/statistics.h"
+#include "core/model/compensator.h"
+#include "core/status_macros.h"
+#include "core/train/record_split.h"
+#include "core/train/recipe_options.h"
+#include "core/train/train_member.h"
+
+namespace gyrocomp {
+namespace {
+
+// Fewest feature samples a fit accepts: a 3x5x1 network has 26 parameters.
+constexpr int kMinTrainingSamples = 50;
+
+// A restart's network and how it did on the held-out records.
+struct Candidate {
+  TrainedMember member;
+  double ratio = 0.0;  // compensated std / raw std, pooled over held-out records
+  int index = 0;
+};
+
+// Pooled (degrees-of-freedom weighted) std ratio of a model over records,
+// each compensated on its own: the figure that selects models.
+double CompensatedRatio(const Model& model, const std::vector<Record>& records) {
+  double before = 0.0;
+  double after = 0.0;
+  for (const Record& r : records) {
+    const Compensation c = CompensateRecord(model, r);
+    const double dof = static_cast<double>(r.size()) - 1.0;
+    const double sb = StdDev(r.bias_hz);
+    const double sa = StdDev(c.compensated_bias_hz);
+    before += dof * sb * sb;
+    after += dof * sa * sa;
+  }
+  if (before <= 0.0) return after <= 0.0 ? 1.0 : INFINITY;
+  return std::sqrt(after / before);
+}
+
+// Mean squared per-step error of the model on features, normalised units.
+double FeatureMse(const Model& model, const FeatureSet& f) {
+  if (f.num_samples() == 0) return 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < f.num_samples(); ++i) {
+    const double e = f.y[static_cast<std::size_t>(i)] - model.PredictStep(&f.x[3 * static_cast<std::size_t>(i)]);
+    sum += e * e;
+  }
+  return sum / f.num_samples();
+}
+
+std::uint64_t MemberSeed(std::uint64_t recipe_seed, int restart) {
+  // SplitMix64 step: decorrelates consecutive restarts' initialisations.
+  std::uint64_t z = recipe_seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restart + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+absl::Status CheckRecords(const std::vector<Record>& records) {
+  if (records.empty()) return absl::InvalidArgumentError("no training records");
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    GYRO_RETURN_IF_ERROR(ValidateRecord(records[k], 3));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Record>& records,
+                              const Recipe& recipe, const FitHooks& hooks) {
+  GYRO_RETURN_IF_ERROR(ValidateRecipe(recipe));
+  GYRO_RETURN_IF_ERROR(CheckRecords(records));
+  auto progress = [&](FitProgress p) {
+    if (hooks.on_progress) hooks.on_progress(p);
+  };
+  progress({"preprocess", 0, 0, 0.0, 0.0});
+
+  FitReport report;
+  report.recipe = recipe.name;
+  report.num_records = static_cast<int>(records.size());
+  report.data_fingerprint = FingerprintRecords(records);
+  std::vector<Record> clean;
+  for (const Record& raw : records) {
+    PreprocessReport pre;
+    GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, recipe.preprocess, &pre));
+    report.glitches_replaced += pre.bias_replaced + pre.intensity_replaced;
+    report.num_samples += static_cast<long>(rec.size());
+    if (rec.size() >= 3) clean.push_back(std::move(rec));
+  }
+
+  Model model;
+  model.serial = serial;
+  model.recipe = recipe.name;
+  model.preprocess = recipe.preprocess;
+  model.sample_period_s = 1.0;
+  if (!clean.empty() && clean.front().size() > 1) {
+    const Record& r = clean.front();
+    model.sample_period_s = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.size() - 1);
+  }
+  if (clean.empty()) {
+    return absl::InvalidArgumentError("no record has 3 samples after preprocessing");
+  }
+  GYRO_ASSIGN_OR_RETURN(model.normaliser, Normaliser::Fit(clean));
+
+  const RecordSplit split = SplitRecords(clean, recipe.validation_fraction);
+  const FeatureSet train = MakeFeatures(split.train, model.normaliser);
+  const FeatureSet held_out = MakeFeatures(split.held_out, model.normaliser);
+  if (train.num_samples() < kMinTrainingSamples) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "too few samples to train: ", train.num_samples(), " training steps after preprocessing",
+        " and hold-out, at least ", kMinTrainingSamples, " are needed"));
+  }
+  // Selection records: the held-out tails, or the training records
+  // themselves when every record was too short to hold a tail out.
+  const std::vector<Record>& selection = split.held_out.empty() ? split.train : split.held_out;
+  const double span_hz = model.normaliser.bias_span_hz();
+  const double goal_mse = std::pow(recipe.goal_rmse_hz / span_hz, 2.0);
+
+  const int restarts = recipe.trainer == TrainerKind::kLinear ? 1 : recipe.restarts;
+  std::vector<Candidate> candidates;
+  for (int k = 0; k < restarts; ++k) {
+    auto on_epoch = [&](int epoch, double mse, double val_mse) {
+      progress({"train", k, epoch, std::sqrt(mse) * span_hz, std::sqrt(val_mse) * span_hz});
+    };
+    GYRO_ASSIGN_OR_RETURN(TrainedMember member,
+                          TrainMember(recipe, train, held_out, goal_mse,
+                                      MemberSeed(recipe.seed, k), on_epoch, hooks.cancelled));
+    Model single = model;
+    single.ensemble = {member.network};
+    Candidate c{std::move(member), CompensatedRatio(single, selection), k};
+    candidates.push_back(std::move(c));
+  }
+
+  progress({"select", 0, 0, 0.0, 0.0});
+  // Best held-out compensated ratio first; the restart index breaks ties so
+  // the choice is deterministic.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.ratio < b.ratio; });
+  const int members = std::min<int>(recipe.ensemble, static_cast<int>(candidates.size()));
+  for (int k = 0; k < members; ++k) model.ensemble.push_back(candidates[k].member.network);
+
+  report.layer_sizes = model.ensemble.front().layer_sizes();
+  report.ensemble_size = members;
+  report.epochs = candidates.front().member.epochs;
+  report.train_rmse_hz = std::sqrt(FeatureMse(model, train)) * span_hz;
+  report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
+  report.validation_ratio = CompensatedRatio(model, selection);
+  return FitResult{std::move(model), std::move(report)};
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,41 @@
+#include "core/train/sweep.h"
+
+#include "core/model/evaluate.h"
+#include "core/status_macros.h"
+#include "core/train/recipe_options.h"
+
+namespace gyrocomp {
+
+std::vector<std::vector<int>> PaperSweepArchitectures() {
+  return {{2}, {3}, {4}, {5}, {2, 3}, {1, 4}, {6}, {7}, {8}};
+}
+
+absl::StatusOr<SweepResult> Sweep(const std::string& serial, const std::vector<Record>& train,
+                                  const std::vector<Record>& test, const Recipe& base,
+                                  const std::vector<std::vector<int>>& architectures,
+                                  const FitHooks& hooks) {
+  if (test.empty()) return absl::InvalidArgumentError("sweep needs at least one test record");
+  if (architectures.empty()) return absl::InvalidArgumentError("sweep needs an architecture");
+  if (base.trainer == TrainerKind::kLinear) {
+    return absl::InvalidArgumentError("sweep varies hidden layers; the linear recipe has none");
+  }
+  SweepResult result;
+  for (const std::vector<int>& hidden : architectures) {
+    Recipe recipe = base;
+    recipe.hidden = hidden;
+    GYRO_ASSIGN_OR_RETURN(FitResult fit, Fit(serial, train, recipe, hooks));
+    GYRO_ASSIGN_OR_RETURN(Evaluation eval, EvaluateModel(fit.model, test));
+    SweepRow row;
+    row.hidden = hidden;
+    row.train_rmse_hz = fit.report.train_rmse_hz;
+    row.test_rmse_hz = eval.overall.step_rmse_hz;
+    row.heldout_ratio = eval.overall.ratio;
+    result.rows.push_back(row);
+    if (row.heldout_ratio < result.rows[result.picked].heldout_ratio) {
+      result.picked = static_cast<int>(result.rows.size()) - 1;
+    }
+  }
+  return result;
+}
+
+}  // namespace gyrocomp
