@@ -1,0 +1,99 @@
+#include "experiments/reproduction.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "core/model/evaluate.h"
+#include "core/status_macros.h"
+#include "core/train/fit.h"
+#include "core/train/recipe.h"
+#include "sim/simulator.h"
+
+namespace gyrocomp {
+namespace {
+
+constexpr sim::Scenario kScenarios[] = {sim::Scenario::kStartup, sim::Scenario::kModeHop,
+                                        sim::Scenario::kCurrentStep};
+
+absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial, sim::Scenario scenario,
+                                              std::uint64_t first_seed, int count) {
+  std::vector<Record> out;
+  for (int k = 0; k < count; ++k) {
+    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+    GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s, sim::Simulate(serial, scenario, seed));
+    s.record.name = absl::StrCat(serial, "/", sim::ScenarioName(scenario), "/seed", seed);
+    out.push_back(std::move(s.record));
+  }
+  return out;
+}
+
+// Accumulates pooled variances like AggregateScores does.
+struct Pool {
+  double dof = 0.0, before = 0.0, after = 0.0, steps = 0.0, step_sq = 0.0;
+  void Add(const OverallScore& s) {
+    const double d = static_cast<double>(s.num_samples - s.num_records);
+    dof += d;
+    before += d * s.std_before_hz * s.std_before_hz;
+    after += d * s.std_after_hz * s.std_after_hz;
+    steps += static_cast<double>(s.num_steps);
+    step_sq += static_cast<double>(s.num_steps) * s.step_rmse_hz * s.step_rmse_hz;
+  }
+};
+
+}  // namespace
+
+std::vector<PaperResult> PaperResults() {
+  return {{sim::Scenario::kStartup, 0.0977, 0.0113, 0.116},
+          {sim::Scenario::kModeHop, 0.0403, 0.0126, 0.313},
+          {sim::Scenario::kCurrentStep, 0.2947, 0.0448, 0.152}};
+}
+
+absl::StatusOr<ReproductionResult> RunReproduction(
+    const ReproductionOptions& options, const std::function<void(const std::string&)>& on_status) {
+  const auto start = std::chrono::steady_clock::now();
+  ReproductionResult result;
+  for (const std::string& recipe_name : options.recipes) {
+    GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeByName(recipe_name));
+    Pool pools[3];
+    std::vector<double> serial_ratios[3];
+    for (const std::string& serial : options.serials) {
+      std::vector<Record> train;
+      std::vector<Record> tests[3];
+      for (int s = 0; s < 3; ++s) {
+        GYRO_ASSIGN_OR_RETURN(std::vector<Record> tr,
+                              Simulated(serial, kScenarios[s], 1,
+                                        options.train_records_per_scenario));
+        for (Record& r : tr) train.push_back(std::move(r));
+        GYRO_ASSIGN_OR_RETURN(tests[s], Simulated(serial, kScenarios[s], 1001,
+                                                  options.test_records_per_scenario));
+      }
+      GYRO_ASSIGN_OR_RETURN(FitResult fit, Fit(serial, train, recipe));
+      if (on_status) {
+        on_status(absl::StrCat(recipe_name, " ", serial, ": validation ratio ",
+                               fit.report.validation_ratio));
+      }
+      for (int s = 0; s < 3; ++s) {
+        GYRO_ASSIGN_OR_RETURN(Evaluation eval, EvaluateModel(fit.model, tests[s]));
+        pools[s].Add(eval.overall);
+        serial_ratios[s].push_back(eval.overall.ratio);
+      }
+    }
+    for (int s = 0; s < 3; ++s) {
+      ReproductionRow row;
+      row.recipe = recipe_name;
+      row.scenario = kScenarios[s];
+      row.std_before_hz = std::sqrt(pools[s].before / pools[s].dof);
+      row.std_after_hz = std::sqrt(pools[s].after / pools[s].dof);
+      row.ratio = row.std_after_hz / row.std_before_hz;
+      row.serial_ratios = serial_ratios[s];
+      row.step_rmse_hz = std::sqrt(pools[s].step_sq / pools[s].steps);
+      result.rows.push_back(std::move(row));
+    }
+  }
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,56 @@
+#ifndef GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
+#define GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "sim/scenario.h"
+
+namespace gyrocomp {
+
+// The paper's experiment on simulated benches: for each serial, one model is
+// trained on records of all three scenarios (SEED-METHOD step 7: a model
+// must see every kind of event), then scored on fresh records of each
+// scenario (other seeds, never seen in training).
+struct ReproductionOptions {
+  std::vector<std::string> serials = {"DILAG-1001", "DILAG-1002", "DILAG-1003"};
+  int train_records_per_scenario = 2;  // seeds 1 .. n
+  int test_records_per_scenario = 2;   // seeds 1001 .. 1000 + n
+  std::vector<std::string> recipes = {"paper", "linear", "lm", "ensemble"};
+};
+
+// The paper's results (SEED-METHOD.md): std before, after, after/before.
+struct PaperResult {
+  sim::Scenario scenario;
+  double std_before_hz;
+  double std_after_hz;
+  double ratio;
+};
+std::vector<PaperResult> PaperResults();
+
+// One (recipe, scenario) cell, pooled over serials and test records.
+struct ReproductionRow {
+  std::string recipe;
+  sim::Scenario scenario;
+  double std_before_hz = 0.0;
+  double std_after_hz = 0.0;
+  double ratio = 0.0;               // pooled over serials
+  std::vector<double> serial_ratios;  // one per serial, in options order
+  double step_rmse_hz = 0.0;
+};
+
+struct ReproductionResult {
+  std::vector<ReproductionRow> rows;  // recipes x scenarios, options order
+  double seconds = 0.0;               // wall time of the whole run
+};
+
+// Runs the experiment. on_status gets a line per fitted model.
+absl::StatusOr<ReproductionResult> RunReproduction(
+    const ReproductionOptions& options,
+    const std::function<void(const std::string&)>& on_status = {});
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_EXPERIMENTS_REPRODUCTION_H_

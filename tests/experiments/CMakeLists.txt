@@ -1,0 +1,1 @@
+gyrocomp_test(experiments_tests DEPS gyrocomp_experiments)
