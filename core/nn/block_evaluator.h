@@ -1,0 +1,65 @@
+#ifndef GYROCOMP_CORE_NN_BLOCK_EVALUATOR_H_
+#define GYROCOMP_CORE_NN_BLOCK_EVALUATOR_H_
+
+#include <vector>
+
+#include "Eigen/Core"
+#include "core/nn/network.h"
+
+namespace gyrocomp {
+
+// The batched engine behind Network::ForwardBatch and the derivatives in
+// core/nn/derivatives.h. Samples are processed in blocks of kBlockSize laid
+// out structure-of-arrays (one row of kBlockSize lanes per neuron), so the
+// inner loops run over samples and vectorise, while every lane performs
+// exactly the operations of Network::Forward in the same order: outputs are
+// bit-identical to Forward() on the same column.
+//
+// All kBlockSize lanes are always computed (fixed trip counts); lanes past
+// `count` in a short last block hold stale values and must be ignored.
+//
+// Thread safety: an instance owns mutable workspace; use one per thread. The
+// Network must outlive it and must not change while it is in use.
+class BlockEvaluator {
+ public:
+  static constexpr int kBlockSize = 64;
+
+  // Sizes the workspace for `net`'s shape (the only allocation).
+  explicit BlockEvaluator(const Network& net);
+
+  // Loads samples [first, first + count) (columns of x) and runs the forward
+  // pass, keeping every layer's activations.
+  // REQUIRES: x.rows() == net.num_inputs(), 0 < count <= kBlockSize,
+  // first + count <= x.cols().
+  void Forward(const Eigen::MatrixXd& x, Eigen::Index first, int count);
+
+  // First network output per lane, after Forward(): kBlockSize values.
+  const double* outputs() const { return Activations(num_layers_); }
+
+  // Derivative of the first output with respect to every parameter, per lane:
+  // jacobian(s, p) = d yhat_s / d p for the block of the last Forward().
+  // REQUIRES: jacobian is kBlockSize x net.num_params().
+  void OutputJacobian(Eigen::MatrixXd* jacobian);
+
+ private:
+  const double* Activations(int layer) const {
+    return activations_.data() + row_offset_[layer] * kBlockSize;
+  }
+  double* Activations(int layer) {
+    return activations_.data() + row_offset_[layer] * kBlockSize;
+  }
+  double* Deltas(int layer) {
+    return deltas_.data() + row_offset_[layer] * kBlockSize;
+  }
+
+  const Network& net_;
+  int num_layers_;                 // layers after the input, L
+  std::vector<int> row_offset_;    // first row of layer l; size L + 2
+  std::vector<int> param_offset_;  // first parameter of W_l; size L + 1
+  std::vector<double> activations_;  // rows x kBlockSize, layers 0..L
+  std::vector<double> deltas_;       // d yhat / d z, same shape
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_NN_BLOCK_EVALUATOR_H_
