@@ -16,7 +16,10 @@ inline constexpr int kFirstFeatureSample = 2;
 // Training pairs from records, computed inside one record only:
 //   x_t = [Ī_t, Ī_t - Ī_{t-1}, Ī_t - 2 Ī_{t-1} + Ī_{t-2}]
 //   y_t = b̄_t - b̄_{t-1}
-// for t = 2 .. n-1 of each record (records shorter than 3 contribute none).
+// for t = 2 .. n-1 of each record (records shorter than 3 contribute none),
+// records in order. In floating point Δ²Ī_t is evaluated as
+// (Ī_t - Ī_{t-1}) - (Ī_{t-1} - Ī_{t-2}), i.e. ΔĪ_t - ΔĪ_{t-1}, the same
+// order a streaming compensator holding ΔĪ_{t-1} uses.
 // x is kNumFeatures x N (one column per sample), y has N entries.
 struct FeatureSet {
   std::vector<double> x;  // column-major kNumFeatures x N

@@ -17,12 +17,12 @@ namespace gyrocomp {
 // every value is finite and t_s is strictly increasing. temperature_c and
 // current_ma are either empty (not measured) or the same length.
 struct Record {
-  std::string name;                  // file name or "record N"; used in errors
-  std::vector<double> t_s;           // sample time, seconds
-  std::vector<double> bias_hz;       // gyro bias (beat-frequency null), Hz
-  std::vector<double> intensity_v;   // light-intensity monitor, volts
-  std::vector<double> temperature_c; // optional block temperature, deg C
-  std::vector<double> current_ma;    // optional discharge current, mA
+  std::string name;                   // file name or "record N"; used in errors
+  std::vector<double> t_s;            // sample time, seconds
+  std::vector<double> bias_hz;        // gyro bias (beat-frequency null), Hz
+  std::vector<double> intensity_v;    // light-intensity monitor, volts
+  std::vector<double> temperature_c;  // optional block temperature, deg C
+  std::vector<double> current_ma;     // optional discharge current, mA
 
   std::size_t size() const { return t_s.size(); }
   bool empty() const { return t_s.empty(); }
