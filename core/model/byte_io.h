@@ -48,26 +48,26 @@ class ByteReader {
  public:
   explicit ByteReader(std::string_view bytes) : rest_(bytes) {}
 
-  absl::StatusOr<std::uint8_t> U8(std::string_view what) {
+  absl::StatusOr<std::uint8_t> U8(const std::string& what) {
     if (rest_.empty()) return Truncated(what);
     auto v = static_cast<std::uint8_t>(rest_[0]);
     rest_.remove_prefix(1);
     return v;
   }
-  absl::StatusOr<std::uint32_t> U32(std::string_view what) { return Raw<std::uint32_t>(what); }
-  absl::StatusOr<std::uint64_t> U64(std::string_view what) { return Raw<std::uint64_t>(what); }
-  absl::StatusOr<std::int32_t> I32(std::string_view what) {
+  absl::StatusOr<std::uint32_t> U32(const std::string& what) { return Raw<std::uint32_t>(what); }
+  absl::StatusOr<std::uint64_t> U64(const std::string& what) { return Raw<std::uint64_t>(what); }
+  absl::StatusOr<std::int32_t> I32(const std::string& what) {
     auto v = Raw<std::uint32_t>(what);
     if (!v.ok()) return v.status();
     return static_cast<std::int32_t>(*v);
   }
-  absl::StatusOr<double> F64(std::string_view what) {
+  absl::StatusOr<double> F64(const std::string& what) {
     auto v = Raw<std::uint64_t>(what);
     if (!v.ok()) return v.status();
     return std::bit_cast<double>(*v);
   }
   // u32 length + bytes; the length may not exceed max_len nor what is left.
-  absl::StatusOr<std::string> Str(std::string_view what, std::uint32_t max_len) {
+  absl::StatusOr<std::string> Str(const std::string& what, std::uint32_t max_len) {
     auto len = U32(what);
     if (!len.ok()) return len.status();
     if (*len > max_len) {
@@ -75,7 +75,7 @@ class ByteReader {
     }
     return Take(what, *len);
   }
-  absl::StatusOr<std::string> Take(std::string_view what, std::uint64_t len) {
+  absl::StatusOr<std::string> Take(const std::string& what, std::uint64_t len) {
     if (len > rest_.size()) return Truncated(what);
     std::string s(rest_.substr(0, len));
     rest_.remove_prefix(len);
@@ -85,14 +85,14 @@ class ByteReader {
 
  private:
   template <typename T>
-  absl::StatusOr<T> Raw(std::string_view what) {
+  absl::StatusOr<T> Raw(const std::string& what) {
     if (rest_.size() < sizeof(T)) return Truncated(what);
     T v;
     std::memcpy(&v, rest_.data(), sizeof(T));
     rest_.remove_prefix(sizeof(T));
     return v;
   }
-  static absl::Status Truncated(std::string_view what) {
+  static absl::Status Truncated(const std::string& what) {
     return absl::DataLossError(absl::StrCat("truncated while reading ", what));
   }
   std::string_view rest_;

@@ -38,6 +38,7 @@ Recipe LmRecipe() {
   r.hidden = {5};
   r.trainer = TrainerKind::kTrainlm;
   r.max_epochs = 200;
+  r.min_grad = 1e-7;  // MATLAB trainlm's default
   r.restarts = 8;
   r.ensemble = 1;
   return r;
@@ -60,7 +61,7 @@ std::vector<std::string> RecipeNames() { return {"paper", "linear", "lm", "ensem
 
 std::string DefaultRecipeName() { return "ensemble"; }
 
-absl::StatusOr<Recipe> RecipeByName(std::string_view name) {
+absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   if (name == "paper") return PaperRecipe();
   if (name == "linear") return LinearRecipe();
   if (name == "lm") return LmRecipe();

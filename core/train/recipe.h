@@ -3,7 +3,7 @@
 
 #include <cstdint>
 #include <string>
-#include <string_view>
+#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -37,7 +37,7 @@ struct Recipe {
 
 // Presets: "paper" (3x5x1 traingdx, faithful), "linear" (prior art), and
 // the improved recipes. The default is DefaultRecipeName().
-absl::StatusOr<Recipe> RecipeByName(std::string_view name);
+absl::StatusOr<Recipe> RecipeByName(absl::string_view name);
 std::vector<std::string> RecipeNames();
 std::string DefaultRecipeName();
 

@@ -16,12 +16,12 @@ constexpr int kMaxHiddenLayers = 4;
 constexpr int kMaxEpochs = 100000;
 constexpr int kMaxRestarts = 64;
 
-absl::Status Bad(std::string_view key, std::string_view value, std::string_view why) {
+absl::Status Bad(absl::string_view key, absl::string_view value, absl::string_view why) {
   return absl::InvalidArgumentError(
       absl::StrCat("recipe option ", key, "='", value, "': ", why));
 }
 
-absl::Status ParseInt(std::string_view key, std::string_view value, int lo, int hi, int& out) {
+absl::Status ParseInt(absl::string_view key, absl::string_view value, int lo, int hi, int& out) {
   int v = 0;
   if (!absl::SimpleAtoi(value, &v)) return Bad(key, value, "not an integer");
   if (v < lo || v > hi) return Bad(key, value, absl::StrCat("must be in [", lo, ", ", hi, "]"));
@@ -29,7 +29,7 @@ absl::Status ParseInt(std::string_view key, std::string_view value, int lo, int 
   return absl::OkStatus();
 }
 
-absl::Status ParseDouble(std::string_view key, std::string_view value, double lo, double hi,
+absl::Status ParseDouble(absl::string_view key, absl::string_view value, double lo, double hi,
                          double& out) {
   double v = 0;
   if (!absl::SimpleAtod(value, &v) || !std::isfinite(v)) return Bad(key, value, "not a number");
@@ -38,10 +38,10 @@ absl::Status ParseDouble(std::string_view key, std::string_view value, double lo
   return absl::OkStatus();
 }
 
-absl::Status ParseHidden(std::string_view value, std::vector<int>& out) {
+absl::Status ParseHidden(absl::string_view value, std::vector<int>& out) {
   std::vector<int> sizes;
   if (!value.empty()) {
-    for (std::string_view part : absl::StrSplit(value, ',')) {
+    for (absl::string_view part : absl::StrSplit(value, ',')) {
       int v = 0;
       if (absl::Status s = ParseInt("hidden", part, 1, Network::kMaxWidth, v); !s.ok()) return s;
       sizes.push_back(v);
@@ -56,7 +56,7 @@ absl::Status ParseHidden(std::string_view value, std::vector<int>& out) {
 
 }  // namespace
 
-std::string_view TrainerName(TrainerKind kind) {
+absl::string_view TrainerName(TrainerKind kind) {
   switch (kind) {
     case TrainerKind::kLinear:
       return "linear";
@@ -68,7 +68,7 @@ std::string_view TrainerName(TrainerKind kind) {
   return "unknown";
 }
 
-absl::Status ApplyRecipeOption(Recipe& r, std::string_view key, std::string_view value) {
+absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key, absl::string_view value) {
   if (key == "hidden") return ParseHidden(value, r.hidden);
   if (key == "trainer") {
     for (TrainerKind k : {TrainerKind::kLinear, TrainerKind::kTraingdx, TrainerKind::kTrainlm}) {

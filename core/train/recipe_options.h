@@ -2,7 +2,7 @@
 #define GYROCOMP_CORE_TRAIN_RECIPE_OPTIONS_H_
 
 #include <string>
-#include <string_view>
+#include "absl/strings/string_view.h"
 
 #include "absl/status/status.h"
 #include "core/train/recipe.h"
@@ -16,13 +16,13 @@ namespace gyrocomp {
 // (true|false), hampel_half_window, hampel_threshold, average_factor.
 // INVALID_ARGUMENT naming the key for an unknown key, unparsable value or a
 // value outside its bounds (documented in the implementation's table).
-absl::Status ApplyRecipeOption(Recipe& recipe, std::string_view key, std::string_view value);
+absl::Status ApplyRecipeOption(Recipe& recipe, absl::string_view key, absl::string_view value);
 
 // OK when every field is inside its bounds; INVALID_ARGUMENT naming the
 // field otherwise. Fit() calls this first.
 absl::Status ValidateRecipe(const Recipe& recipe);
 
-std::string_view TrainerName(TrainerKind kind);
+absl::string_view TrainerName(TrainerKind kind);
 
 }  // namespace gyrocomp
 

@@ -1,0 +1,62 @@
+#include "core/train/train_member.h"
+
+#include <optional>
+#include <utility>
+
+#include "core/status_macros.h"
+#include "core/train/dataset.h"
+#include "core/train/linear_fit.h"
+#include "core/train/traingdx.h"
+#include "core/train/trainlm.h"
+
+namespace gyrocomp {
+
+absl::StatusOr<TrainedMember> TrainMember(const Recipe& recipe, const FeatureSet& train,
+                                          const FeatureSet& validation, double goal_mse,
+                                          std::uint64_t seed, const MemberEpochFn& on_epoch,
+                                          const std::function<bool()>& cancelled) {
+  GYRO_ASSIGN_OR_RETURN(const Dataset train_set, Dataset::FromFeatures(train));
+  std::optional<Dataset> val_set;
+  if (validation.num_samples() > 0) {
+    GYRO_ASSIGN_OR_RETURN(val_set, Dataset::FromFeatures(validation));
+  }
+  const Dataset* val = val_set ? &*val_set : nullptr;
+
+  TrainHooks hooks;
+  hooks.cancelled = cancelled;
+  if (on_epoch) {
+    hooks.on_epoch = [&on_epoch](const EpochReport& e) {
+      on_epoch(e.epoch, e.train_perf, e.validation_perf);
+    };
+  }
+
+  auto train_one = [&]() -> absl::StatusOr<TrainResult> {
+    if (recipe.trainer == TrainerKind::kLinear) {
+      return TrainLinear(train_set, val, recipe.weight_decay);
+    }
+    std::vector<int> sizes = {kNumFeatures};
+    sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
+    sizes.push_back(1);
+    GYRO_ASSIGN_OR_RETURN(const Network initial, Network::CreateRandom(sizes, seed));
+    if (recipe.trainer == TrainerKind::kTraingdx) {
+      GdxOptions o;
+      o.epochs = recipe.max_epochs;
+      o.goal = goal_mse;
+      o.min_grad = recipe.min_grad;
+      o.max_fail = recipe.max_fail;
+      o.weight_decay = recipe.weight_decay;
+      return TrainGdx(initial, train_set, val, o, hooks);
+    }
+    LmOptions o;
+    o.epochs = recipe.max_epochs;
+    o.goal = goal_mse;
+    o.min_grad = recipe.min_grad;
+    o.max_fail = recipe.max_fail;
+    o.weight_decay = recipe.weight_decay;
+    return TrainLm(initial, train_set, val, o, hooks);
+  };
+  GYRO_ASSIGN_OR_RETURN(TrainResult result, train_one());
+  return TrainedMember{std::move(result.network), result.epochs, result.train_perf};
+}
+
+}  // namespace gyrocomp
