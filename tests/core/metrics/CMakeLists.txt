@@ -1,1 +1,1 @@
-gyrocomp_test(core_metrics_tests DEPS gyrocomp_core gyrocomp_sim)
+gyrocomp_test(core_metrics_tests DEPS gyrocomp_metrics)

@@ -1,0 +1,46 @@
+#include "core/metrics/statistics.h"
+
+#include <cmath>
+#include <limits>
+#include <span>
+
+namespace gyrocomp {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+double Mean(std::span<const double> values) {
+  if (values.empty()) return kNaN;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+double Variance(std::span<const double> values) {
+  if (values.size() < 2) return kNaN;
+  const double mean = Mean(values);
+  // Σ (x - mean)^2, plus the compensated-summation correction
+  // (Σ (x - mean))^2 / n that removes the rounding error left in `mean`.
+  double sum_sq = 0.0;
+  double sum = 0.0;
+  for (double v : values) {
+    const double d = v - mean;
+    sum_sq += d * d;
+    sum += d;
+  }
+  const double n = static_cast<double>(values.size());
+  return (sum_sq - sum * sum / n) / (n - 1.0);
+}
+
+double StdDev(std::span<const double> values) {
+  return std::sqrt(Variance(values));
+}
+
+double Rms(std::span<const double> values) {
+  if (values.empty()) return kNaN;
+  double sum_sq = 0.0;
+  for (double v : values) sum_sq += v * v;
+  return std::sqrt(sum_sq / static_cast<double>(values.size()));
+}
+
+}  // namespace gyrocomp
