@@ -49,9 +49,9 @@ void Engine::Shutdown() {
   }
 }
 
-absl::StatusOr<std::int64_t> Engine::Resolve(const std::string& serial,
-                                             const VersionSelection& selection,
-                                             std::string* resolved_from) {
+absl::StatusOr<std::int64_t> Engine::ResolveVersion(const std::string& serial,
+                                                    const VersionSelection& selection,
+                                                    std::string* resolved_from) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   std::string selector;
   switch (selection.kind) {
@@ -79,7 +79,7 @@ absl::StatusOr<std::int64_t> Engine::Resolve(const std::string& serial,
 absl::StatusOr<ResolvedModel> Engine::LoadModel(const std::string& serial,
                                                 const VersionSelection& selection) {
   ResolvedModel out;
-  absl::StatusOr<std::int64_t> version = Resolve(serial, selection, &out.resolved_from);
+  absl::StatusOr<std::int64_t> version = ResolveVersion(serial, selection, &out.resolved_from);
   if (!version.ok()) return version.status();
   out.version = *version;
   absl::StatusOr<std::shared_ptr<const Model>> model = cache_.Get(serial, *version);
@@ -146,7 +146,7 @@ absl::StatusOr<Evaluation> Engine::Evaluate(const std::string& serial,
 absl::StatusOr<ExportedModel> Engine::Export(const std::string& serial,
                                              const VersionSelection& selection) {
   std::string resolved_from;
-  absl::StatusOr<std::int64_t> version = Resolve(serial, selection, &resolved_from);
+  absl::StatusOr<std::int64_t> version = ResolveVersion(serial, selection, &resolved_from);
   if (!version.ok()) return version.status();
   absl::StatusOr<StoredModel> stored = registry_->GetVersion(serial, *version, true);
   if (!stored.ok()) return stored.status();

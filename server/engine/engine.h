@@ -67,6 +67,12 @@ class Engine {
   absl::StatusOr<ResolvedModel> LoadModel(const std::string& serial,
                                           const VersionSelection& selection);
 
+  // The version a selector picks; *resolved_from says how ("alias
+  // production", "version 3", "latest"). Errors as LoadModel.
+  absl::StatusOr<std::int64_t> ResolveVersion(const std::string& serial,
+                                              const VersionSelection& selection,
+                                              std::string* resolved_from);
+
   absl::StatusOr<std::unique_ptr<CompensationSession>> OpenCompensation(
       const std::string& serial, const VersionSelection& selection);
 
@@ -110,10 +116,6 @@ class Engine {
   ModelCache::Stats cache_stats() const { return cache_.stats(); }
 
  private:
-  absl::StatusOr<std::int64_t> Resolve(const std::string& serial,
-                                       const VersionSelection& selection,
-                                       std::string* resolved_from);
-
   EngineOptions options_;
   std::unique_ptr<ModelRegistry> registry_;
   ModelCache cache_;

@@ -1,0 +1,93 @@
+#include "server/rpc/compensate_reactor.h"
+
+#include "server/rpc/proto_convert.h"
+#include "server/rpc/status_mapping.h"
+#include "spdlog/spdlog.h"
+
+namespace gyrocomp {
+
+CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
+                                     const ServiceContext& services)
+    : context_(context), services_(services) {
+  absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kCompensate);
+  if (!caller.ok()) {
+    Finish(ToGrpcStatus(caller.status()));
+    return;
+  }
+  StartRead(&request_);
+}
+
+absl::Status CompensateReactor::HandleRequest() {
+  switch (request_.kind_case()) {
+    case v1::CompensateRequest::kHeader: {
+      if (session_ != nullptr) {
+        return absl::InvalidArgumentError("a second header in one Compensate stream");
+      }
+      const v1::StreamHeader& header = request_.header();
+      absl::StatusOr<VersionSelection> selection =
+          FromProto(header.selector(), header.has_selector());
+      if (!selection.ok()) return selection.status();
+      absl::StatusOr<std::unique_ptr<CompensationSession>> session =
+          services_.engine->OpenCompensation(header.serial(), *selection);
+      if (!session.ok()) return session.status();
+      session_ = *std::move(session);
+      spdlog::debug("compensate {}: version {} ({})", session_->serial(), session_->version(),
+                    session_->resolved_from());
+      v1::StreamOpened* opened = response_.mutable_opened();
+      opened->set_serial(session_->serial());
+      opened->set_version(session_->version());
+      opened->set_resolved_from(session_->resolved_from());
+      opened->set_recipe(session_->model().recipe);
+      opened->set_sample_period_s(session_->model().sample_period_s);
+      return absl::OkStatus();
+    }
+    case v1::CompensateRequest::kBatch: {
+      if (session_ == nullptr) {
+        return absl::InvalidArgumentError(
+            "sample batch before the header (send the header first)");
+      }
+      const v1::SampleBatch& in = request_.batch();
+      const SampleBatchView view = ViewBatch(in);
+      v1::CompensatedBatch* out = response_.mutable_batch();
+      const int n = in.t_s_size();
+      out->set_record_index(in.record_index());
+      out->mutable_t_s()->CopyFrom(in.t_s());
+      out->mutable_compensated_bias_hz()->Resize(n, 0.0);
+      out->mutable_predicted_drift_hz()->Resize(n, 0.0);
+      const auto size = static_cast<std::size_t>(n);
+      return session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
+                               {out->mutable_predicted_drift_hz()->mutable_data(), size});
+    }
+    case v1::CompensateRequest::KIND_NOT_SET:
+      break;
+  }
+  return absl::InvalidArgumentError("CompensateRequest carries neither header nor batch");
+}
+
+void CompensateReactor::OnReadDone(bool ok) {
+  if (!ok) {
+    if (context_->IsCancelled()) {
+      Finish(ToGrpcStatus(absl::CancelledError("Compensate cancelled by the client")));
+    } else if (session_ == nullptr) {
+      Finish(ToGrpcStatus(absl::InvalidArgumentError("Compensate stream ended without a header")));
+    } else {
+      Finish(grpc::Status::OK);
+    }
+    return;
+  }
+  if (absl::Status s = HandleRequest(); !s.ok()) {
+    Finish(ToGrpcStatus(s));
+    return;
+  }
+  StartWrite(&response_);
+}
+
+void CompensateReactor::OnWriteDone(bool ok) {
+  if (!ok) {
+    Finish(ToGrpcStatus(absl::CancelledError("Compensate stream broke")));
+    return;
+  }
+  StartRead(&request_);
+}
+
+}  // namespace gyrocomp

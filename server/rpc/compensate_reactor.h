@@ -1,0 +1,40 @@
+#ifndef GYROCOMP_SERVER_RPC_COMPENSATE_REACTOR_H_
+#define GYROCOMP_SERVER_RPC_COMPENSATE_REACTOR_H_
+
+#include <memory>
+
+#include <grpcpp/grpcpp.h>
+
+#include "gyrocomp/v1/compensation.pb.h"
+#include "server/engine/compensation_session.h"
+#include "server/rpc/service_context.h"
+
+namespace gyrocomp {
+
+// One Compensate call: header, then one response per batch, in lock step
+// (read, compensate, write, read ...), so at most one operation is in
+// flight and no lock is needed. The response message is reused, so after
+// the first batches the per-sample path does not allocate.
+// Deletes itself in OnDone.
+class CompensateReactor
+    : public grpc::ServerBidiReactor<v1::CompensateRequest, v1::CompensateResponse> {
+ public:
+  CompensateReactor(grpc::CallbackServerContext* context, const ServiceContext& services);
+
+  void OnReadDone(bool ok) override;
+  void OnWriteDone(bool ok) override;
+  void OnDone() override { delete this; }
+
+ private:
+  absl::Status HandleRequest();
+
+  grpc::CallbackServerContext* const context_;
+  const ServiceContext services_;
+  v1::CompensateRequest request_;
+  v1::CompensateResponse response_;
+  std::unique_ptr<CompensationSession> session_;
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_SERVER_RPC_COMPENSATE_REACTOR_H_

@@ -1,0 +1,84 @@
+#include "server/rpc/evaluate_reactor.h"
+
+#include "server/rpc/proto_convert.h"
+#include "server/rpc/status_mapping.h"
+
+namespace gyrocomp {
+namespace {
+
+// Scoring needs at least one step: three samples.
+constexpr std::size_t kMinScoredSamplesPerRecord = 3;
+
+}  // namespace
+
+EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
+                                 const ServiceContext& services, v1::EvaluateResponse* response)
+    : context_(context),
+      services_(services),
+      response_(response),
+      assembler_(services.engine->options().limits) {
+  absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kEvaluate);
+  if (!caller.ok()) {
+    Finish(ToGrpcStatus(caller.status()));
+    return;
+  }
+  StartRead(&request_);
+}
+
+absl::Status EvaluateReactor::HandleRequest() {
+  switch (request_.kind_case()) {
+    case v1::EvaluateRequest::kHeader: {
+      if (have_header_) return absl::InvalidArgumentError("a second header in one Evaluate stream");
+      const v1::StreamHeader& header = request_.header();
+      absl::StatusOr<VersionSelection> selection =
+          FromProto(header.selector(), header.has_selector());
+      if (!selection.ok()) return selection.status();
+      absl::StatusOr<ResolvedModel> model =
+          services_.engine->LoadModel(header.serial(), *selection);
+      if (!model.ok()) return model.status();
+      model_ = *std::move(model);
+      serial_ = header.serial();
+      have_header_ = true;
+      return absl::OkStatus();
+    }
+    case v1::EvaluateRequest::kBatch:
+      if (!have_header_) {
+        return absl::InvalidArgumentError("sample batch before the header (send the header first)");
+      }
+      return assembler_.Add(ViewBatch(request_.batch()));
+    case v1::EvaluateRequest::KIND_NOT_SET:
+      break;
+  }
+  return absl::InvalidArgumentError("EvaluateRequest carries neither header nor batch");
+}
+
+absl::Status EvaluateReactor::Score() {
+  if (!have_header_) return absl::InvalidArgumentError("Evaluate stream ended without a header");
+  absl::StatusOr<std::vector<Record>> records =
+      std::move(assembler_).Finish(kMinScoredSamplesPerRecord);
+  if (!records.ok()) return records.status();
+  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model_.model, *records);
+  if (!evaluation.ok()) return evaluation.status();
+  response_->set_serial(serial_);
+  response_->set_version(model_.version);
+  ToProto(*evaluation, response_);
+  return absl::OkStatus();
+}
+
+void EvaluateReactor::OnReadDone(bool ok) {
+  if (!ok) {
+    if (context_->IsCancelled()) {
+      Finish(ToGrpcStatus(absl::CancelledError("Evaluate cancelled by the client")));
+      return;
+    }
+    Finish(ToGrpcStatus(Score()));
+    return;
+  }
+  if (absl::Status s = HandleRequest(); !s.ok()) {
+    Finish(ToGrpcStatus(s));
+    return;
+  }
+  StartRead(&request_);
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,40 @@
+#ifndef GYROCOMP_SERVER_RPC_EVALUATE_REACTOR_H_
+#define GYROCOMP_SERVER_RPC_EVALUATE_REACTOR_H_
+
+#include <grpcpp/grpcpp.h>
+
+#include "gyrocomp/v1/compensation.pb.h"
+#include "server/engine/engine.h"
+#include "server/engine/record_assembler.h"
+#include "server/rpc/service_context.h"
+
+namespace gyrocomp {
+
+// One Evaluate call: the header picks the model (resolved at once, so an
+// unknown serial fails before any data is sent), the batches become
+// records, and the half-close scores them. Deletes itself in OnDone.
+class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
+ public:
+  EvaluateReactor(grpc::CallbackServerContext* context, const ServiceContext& services,
+                  v1::EvaluateResponse* response);
+
+  void OnReadDone(bool ok) override;
+  void OnDone() override { delete this; }
+
+ private:
+  absl::Status HandleRequest();
+  absl::Status Score();
+
+  grpc::CallbackServerContext* const context_;
+  const ServiceContext services_;
+  v1::EvaluateResponse* const response_;
+  v1::EvaluateRequest request_;
+  bool have_header_ = false;
+  std::string serial_;
+  ResolvedModel model_;
+  RecordAssembler assembler_;
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_SERVER_RPC_EVALUATE_REACTOR_H_

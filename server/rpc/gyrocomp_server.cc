@@ -1,0 +1,132 @@
+#include "server/rpc/gyrocomp_server.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+
+#include "absl/strings/str_cat.h"
+#include "registry/sqlite_registry.h"
+#include "spdlog/spdlog.h"
+
+namespace gyrocomp {
+namespace {
+
+constexpr const char* kServiceNames[] = {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"};
+
+absl::StatusOr<std::string> ReadFile(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read ", what, " ", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
+    const ServerOptions& options) {
+  if (options.tls_cert_path.empty()) return grpc::InsecureServerCredentials();
+  absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_path, "TLS certificate");
+  if (!cert.ok()) return cert.status();
+  absl::StatusOr<std::string> key = ReadFile(options.tls_key_path, "TLS key");
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  if (!options.tls_client_ca_path.empty()) {
+    absl::StatusOr<std::string> ca = ReadFile(options.tls_client_ca_path, "TLS client CA");
+    if (!ca.ok()) return ca.status();
+    ssl.pem_root_certs = *ca;
+    ssl.client_certificate_request = GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY;
+  } else {
+    ssl.client_certificate_request = GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE;
+  }
+  return grpc::SslServerCredentials(ssl);
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
+    const ServerOptions& options) {
+  if (absl::Status s = ValidateServerOptions(options); !s.ok()) return s;
+  std::unique_ptr<GyrocompServer> server(new GyrocompServer());
+
+  if (options.tokens_path.empty()) {
+    if (!IsLoopbackAddress(options.listen)) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "refusing to listen on ", options.listen,
+          " without a tokens file: without one every call is allowed, which is only done "
+          "on a loopback address (give --tokens)"));
+    }
+    spdlog::warn("no tokens file: every call is allowed (listening on loopback {} only)",
+                 options.listen);
+    server->authorizer_ = std::make_unique<Authorizer>(Authorizer::Open());
+  } else {
+    absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
+    if (!authorizer.ok()) return authorizer.status();
+    spdlog::info("{} bearer tokens loaded from {}", authorizer->num_tokens(), options.tokens_path);
+    server->authorizer_ = std::make_unique<Authorizer>(*std::move(authorizer));
+  }
+
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeCredentials(options);
+  if (!credentials.ok()) return credentials.status();
+
+  absl::StatusOr<std::unique_ptr<ModelRegistry>> registry =
+      OpenSqliteRegistry(options.registry_path);
+  if (!registry.ok()) return registry.status();
+  server->engine_ = std::make_unique<Engine>(*std::move(registry), options.engine);
+
+  ServiceContext services;
+  services.engine = server->engine_.get();
+  services.authorizer = server->authorizer_.get();
+  server->compensation_ = std::make_unique<CompensationService>(services);
+  server->registry_service_ = std::make_unique<RegistryService>(services);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  builder.AddListeningPort(options.listen, *credentials, &server->port_);
+  builder.SetMaxReceiveMessageSize(options.max_message_bytes);
+  builder.SetMaxSendMessageSize(options.max_message_bytes);
+  builder.RegisterService(server->compensation_.get());
+  builder.RegisterService(server->registry_service_.get());
+  server->server_ = builder.BuildAndStart();
+  if (server->server_ == nullptr || server->port_ == 0) {
+    server->engine_.reset();
+    return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen));
+  }
+  grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService();
+  if (health != nullptr) {
+    health->SetServingStatus(true);
+    for (const char* name : kServiceNames) health->SetServingStatus(name, true);
+  }
+  spdlog::info("gyrocomp-server listening on {} (port {}, {}), registry {}", options.listen,
+               server->port_,
+               options.tls_cert_path.empty()          ? "plaintext"
+               : options.tls_client_ca_path.empty() ? "TLS"
+                                                      : "mutual TLS",
+               options.registry_path);
+  return server;
+}
+
+GyrocompServer::~GyrocompServer() { Shutdown(std::chrono::milliseconds(0)); }
+
+void GyrocompServer::Shutdown(std::chrono::milliseconds grace) {
+  std::lock_guard<std::mutex> lock(shutdown_mu_);
+  if (shut_down_) return;
+  shut_down_ = true;
+  if (server_ != nullptr) {
+    if (grpc::HealthCheckServiceInterface* health = server_->GetHealthCheckService()) {
+      health->SetServingStatus(false);
+    }
+    // New trainings are refused from now on; running ones may finish
+    // within the grace period.
+    spdlog::info("shutting down: in-flight calls have {} ms", grace.count());
+    server_->Shutdown(std::chrono::system_clock::now() + grace);
+  }
+  if (engine_ != nullptr) engine_->Shutdown();
+  server_.reset();
+  engine_.reset();  // joins the workers, then closes the registry
+  spdlog::info("shut down; registry closed");
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,60 @@
+#ifndef GYROCOMP_SERVER_RPC_GYROCOMP_SERVER_H_
+#define GYROCOMP_SERVER_RPC_GYROCOMP_SERVER_H_
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+
+#include <grpcpp/grpcpp.h>
+
+#include "absl/status/statusor.h"
+#include "server/engine/engine.h"
+#include "server/rpc/auth.h"
+#include "server/rpc/compensation_service.h"
+#include "server/rpc/registry_service.h"
+#include "server/rpc/server_options.h"
+
+namespace gyrocomp {
+
+// A running gyrocomp server: the registry, the engine, the Compensation and
+// Registry services, the standard grpc.health.v1 health service and server
+// reflection, on one listening port (plaintext or TLS / mutual TLS).
+//
+// Thread-safe.
+class GyrocompServer {
+ public:
+  // Opens the registry, loads the tokens, listens and starts serving.
+  // INVALID_ARGUMENT for bad options; NOT_FOUND for unreadable TLS or
+  // tokens files; FAILED_PRECONDITION when there is no tokens file and the
+  // address is not loopback; UNAVAILABLE when the address cannot be bound;
+  // the registry's error when it cannot be opened.
+  static absl::StatusOr<std::unique_ptr<GyrocompServer>> Start(const ServerOptions& options);
+
+  // Shutdown(0) if it was not called.
+  ~GyrocompServer();
+
+  // The port actually listened on (useful with port 0).
+  int port() const { return port_; }
+  Engine& engine() { return *engine_; }
+
+  // Stops accepting calls, lets in-flight calls run up to `grace`, cancels
+  // the rest (trainings stop and store nothing), waits for the workers and
+  // closes the registry. Idempotent.
+  void Shutdown(std::chrono::milliseconds grace);
+
+ private:
+  GyrocompServer() = default;
+
+  std::mutex shutdown_mu_;
+  bool shut_down_ = false;
+  int port_ = 0;
+  std::unique_ptr<Authorizer> authorizer_;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<CompensationService> compensation_;
+  std::unique_ptr<RegistryService> registry_service_;
+  std::unique_ptr<grpc::Server> server_;
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_SERVER_RPC_GYROCOMP_SERVER_H_

@@ -1,0 +1,195 @@
+#include "server/rpc/proto_convert.h"
+
+#include <map>
+
+#include "absl/strings/str_join.h"
+#include "absl/time/time.h"
+#include "google/protobuf/util/time_util.h"
+
+namespace gyrocomp {
+namespace {
+
+std::span<const double> View(const google::protobuf::RepeatedField<double>& field) {
+  return {field.data(), static_cast<std::size_t>(field.size())};
+}
+
+void SetTime(absl::Time t, google::protobuf::Timestamp* out) {
+  const std::int64_t us = absl::ToUnixMicros(t);
+  *out = google::protobuf::util::TimeUtil::MicrosecondsToTimestamp(us);
+}
+
+void SetOptional(const std::optional<double>& value, google::protobuf::DoubleValue* out,
+                 v1::RecordScore* parent, void (v1::RecordScore::*clear)()) {
+  if (value.has_value()) {
+    out->set_value(*value);
+  } else {
+    (parent->*clear)();
+  }
+}
+
+template <typename Score>
+void ScoreToProto(const Score& s, const std::string& name, std::int64_t num_samples,
+                  double sample_period_s, v1::RecordScore* out) {
+  out->set_name(name);
+  out->set_num_samples(num_samples);
+  out->set_sample_period_s(sample_period_s);
+  out->set_std_before_hz(s.std_before_hz);
+  out->set_std_after_hz(s.std_after_hz);
+  out->set_ratio(s.ratio);
+  out->set_num_steps(s.num_steps);
+  out->set_step_rmse_hz(s.step_rmse_hz);
+  SetOptional(s.stability_10s_before_hz, out->mutable_stability_10s_before_hz(), out,
+              &v1::RecordScore::clear_stability_10s_before_hz);
+  SetOptional(s.stability_10s_after_hz, out->mutable_stability_10s_after_hz(), out,
+              &v1::RecordScore::clear_stability_10s_after_hz);
+  SetOptional(s.stability_100s_before_hz, out->mutable_stability_100s_before_hz(), out,
+              &v1::RecordScore::clear_stability_100s_before_hz);
+  SetOptional(s.stability_100s_after_hz, out->mutable_stability_100s_after_hz(), out,
+              &v1::RecordScore::clear_stability_100s_after_hz);
+  // Before and after share taus; pair them by tau in increasing order.
+  std::map<double, v1::AllanPoint> by_tau;
+  for (const AllanPoint& p : s.adev_before) {
+    v1::AllanPoint& q = by_tau[p.tau_s];
+    q.set_tau_s(p.tau_s);
+    q.set_adev_before_hz(p.adev_hz);
+    q.set_num_terms(p.num_terms);
+  }
+  for (const AllanPoint& p : s.adev_after) {
+    v1::AllanPoint& q = by_tau[p.tau_s];
+    q.set_tau_s(p.tau_s);
+    q.set_adev_after_hz(p.adev_hz);
+    q.set_num_terms(p.num_terms);
+  }
+  for (auto& [tau, point] : by_tau) *out->add_allan() = std::move(point);
+}
+
+}  // namespace
+
+SampleBatchView ViewBatch(const v1::SampleBatch& batch) {
+  SampleBatchView v;
+  v.record_index = batch.record_index();
+  v.record_name = batch.record_name();
+  v.t_s = View(batch.t_s());
+  v.bias_hz = View(batch.bias_hz());
+  v.intensity_v = View(batch.intensity_v());
+  v.temperature_c = View(batch.temperature_c());
+  v.current_ma = View(batch.current_ma());
+  return v;
+}
+
+absl::StatusOr<VersionSelection> FromProto(const v1::VersionSelector& selector,
+                                           bool has_selector) {
+  if (!has_selector) return VersionSelection();
+  switch (selector.selector_case()) {
+    case v1::VersionSelector::kVersion:
+      return VersionSelection::Version(selector.version());
+    case v1::VersionSelector::kAlias:
+      return VersionSelection::Alias(selector.alias());
+    case v1::VersionSelector::kLatest:
+      if (!selector.latest()) {
+        return absl::InvalidArgumentError("selector.latest must be true when set");
+      }
+      return VersionSelection::Latest();
+    case v1::VersionSelector::SELECTOR_NOT_SET:
+      break;
+  }
+  return VersionSelection();
+}
+
+TrainingSpec FromProto(const v1::TrainSpec& spec, const std::string& actor) {
+  TrainingSpec out;
+  out.serial = spec.serial();
+  out.recipe_name = spec.recipe();
+  for (const auto& [key, value] : spec.recipe_options()) out.recipe_options[key] = value;
+  out.station_id = spec.station_id();
+  out.notes = spec.notes();
+  out.set_alias = spec.set_alias();
+  if (spec.parent_version() != 0) out.parent_version = spec.parent_version();
+  out.actor = actor;
+  return out;
+}
+
+void ToProto(const TrainingJob::Snapshot& snapshot, v1::TrainProgress* out) {
+  out->set_phase(snapshot.phase);
+  out->set_restart(snapshot.progress.restart);
+  out->set_epoch(snapshot.progress.epoch);
+  out->set_train_rmse_hz(snapshot.progress.train_rmse_hz);
+  out->set_validation_rmse_hz(snapshot.progress.validation_rmse_hz);
+  out->set_elapsed_s(snapshot.elapsed_s);
+}
+
+void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
+  const FitReport& r = outcome.report;
+  out->set_serial(outcome.info.serial);
+  out->set_version(outcome.info.version);
+  for (int size : r.layer_sizes) out->add_layer_sizes(size);
+  out->set_architecture(absl::StrJoin(r.layer_sizes, "x"));
+  out->set_recipe(outcome.info.recipe);
+  out->set_ensemble_size(r.ensemble_size);
+  out->set_epochs(r.epochs);
+  out->set_train_rmse_hz(r.train_rmse_hz);
+  out->set_test_rmse_hz(r.validation_rmse_hz);
+  out->set_heldout_ratio(r.validation_ratio);
+  out->set_data_fingerprint(r.data_fingerprint);
+  out->set_num_records(r.num_records);
+  out->set_num_samples(r.num_samples);
+  out->set_glitches_replaced(r.glitches_replaced);
+  out->set_alias_set(outcome.alias_set);
+  out->set_elapsed_s(outcome.elapsed_s);
+}
+
+void ToProto(const Evaluation& evaluation, v1::EvaluateResponse* out) {
+  for (std::size_t k = 0; k < evaluation.records.size(); ++k) {
+    const RecordScore& s = evaluation.records[k];
+    ScoreToProto(s, evaluation.record_names[k], s.num_samples, s.sample_period_s,
+                 out->add_records());
+  }
+  // Pooled over records: there is no single sample period.
+  ScoreToProto(evaluation.overall, "overall", evaluation.overall.num_samples, 0.0,
+               out->mutable_overall());
+}
+
+void ToProto(const ModelVersionInfo& info, v1::ModelInfo* out) {
+  out->set_serial(info.serial);
+  out->set_version(info.version);
+  out->set_recipe(info.recipe);
+  out->set_report_json(info.report_json);
+  out->set_data_fingerprint(info.data_fingerprint);
+  out->set_station(info.station);
+  out->set_notes(info.notes);
+  out->set_parent_version(info.parent_version.value_or(0));
+  SetTime(info.created_at, out->mutable_created_at());
+  out->set_model_size_bytes(info.model_size_bytes);
+}
+
+void ToProto(const GyroInfo& info, v1::GyroSummary* out) {
+  out->set_serial(info.serial);
+  out->set_num_versions(info.num_versions);
+  out->set_latest_version(info.latest_version);
+  SetTime(info.created_at, out->mutable_created_at());
+}
+
+void ToProto(const AliasEvent& event, v1::AliasEvent* out) {
+  out->set_id(event.id);
+  out->set_serial(event.serial);
+  out->set_alias(event.alias);
+  out->set_from_version(event.from_version.value_or(0));
+  out->set_to_version(event.to_version.value_or(0));
+  out->set_actor(event.actor);
+  SetTime(event.at, out->mutable_at());
+}
+
+void ToProto(const AliasInfo& info, v1::AliasInfo* out) {
+  out->set_alias(info.alias);
+  out->set_version(info.version);
+  SetTime(info.updated_at, out->mutable_updated_at());
+}
+
+PageRequest FromProto(const v1::PageRequest& page) {
+  PageRequest out;
+  out.page_size = page.page_size();
+  out.page_token = page.page_token();
+  return out;
+}
+
+}  // namespace gyrocomp

@@ -1,0 +1,67 @@
+#ifndef GYROCOMP_SERVER_RPC_SERVER_OPTIONS_H_
+#define GYROCOMP_SERVER_RPC_SERVER_OPTIONS_H_
+
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "server/engine/engine.h"
+
+namespace gyrocomp {
+
+// Everything gyrocomp-server can be told, with its default. The same
+// settings come from flags or from a config file (server/README.md).
+struct ServerOptions {
+  // host:port to listen on; port 0 picks a free port (see --port-file).
+  std::string listen = "127.0.0.1:50051";
+  // SQLite registry file (created with its directory when missing).
+  std::string registry_path = "./var/registry.db";
+  // PEM server certificate chain and private key: both or neither. With
+  // neither the server speaks plaintext.
+  std::string tls_cert_path;
+  std::string tls_key_path;
+  // PEM CA bundle: when set, clients must present a certificate it signed
+  // (mutual TLS). Requires tls_cert_path.
+  std::string tls_client_ca_path;
+  // Bearer tokens file (see server/rpc/auth.h). Without one every call is
+  // allowed, which the server accepts only on a loopback address.
+  std::string tokens_path;
+  // Largest message received or sent, bytes; a bigger one is
+  // RESOURCE_EXHAUSTED.
+  int max_message_bytes = 64 * 1024 * 1024;
+  // Engine settings: worker pool, queue, cache and per-call limits.
+  EngineOptions engine;
+  // On SIGINT/SIGTERM: seconds in-flight calls may still run before they
+  // are cancelled.
+  double shutdown_grace_s = 10.0;
+  // trace, debug, info, warn, error, critical, off.
+  std::string log_level = "info";
+  // When set, the selected port is written there (decimal, newline) once
+  // the server listens.
+  std::string port_file;
+};
+
+// Result of parsing the command line: options, or "exit now" after --help
+// or a usage error (the message is already printed).
+struct ParsedCommandLine {
+  ServerOptions options;
+  bool exit_now = false;
+  int exit_code = 0;
+};
+
+// Parses gyrocomp-server's flags. --config FILE reads the same settings
+// from a file of "key = value" lines (keys are the long flag names without
+// dashes, e.g. `listen = 0.0.0.0:50051`, `tls-cert = /etc/gyro/cert.pem`;
+// '#' starts a comment); flags given on the command line win over the file.
+ParsedCommandLine ParseCommandLine(int argc, const char* const* argv);
+
+// True when `listen` names a loopback address (127.0.0.0/8, ::1,
+// localhost) or a unix socket.
+bool IsLoopbackAddress(const std::string& listen);
+
+// Cross-field checks (TLS pairs, positive limits). INVALID_ARGUMENT naming
+// the setting.
+absl::Status ValidateServerOptions(const ServerOptions& options);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_SERVER_RPC_SERVER_OPTIONS_H_
