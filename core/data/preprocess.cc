@@ -13,15 +13,42 @@
 namespace gyrocomp {
 namespace {
 
-// Median of buffer[0..n) (reorders it). n >= 1. For even n, the mean of the
-// two middle values.
-double MedianInPlace(double* buffer, std::size_t n) {
-  double* middle = buffer + n / 2;
-  std::nth_element(buffer, middle, buffer + n);
-  if (n % 2 == 1) return *middle;
-  // After nth_element the lower half holds the n/2 smallest values.
-  const double lower = *std::max_element(buffer, middle);
-  return 0.5 * (lower + *middle);
+// Median of a sorted window; for an even size, the mean of the two middle
+// values.
+double SortedMedian(const std::vector<double>& sorted) {
+  const std::size_t n = sorted.size();
+  if (n % 2 == 1) return sorted[n / 2];
+  return 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+// Median of |sorted[j] - median| without sorting the deviations: left of the
+// median they grow leftwards, right of it rightwards, so merging the two runs
+// outwards from the median yields them in increasing order.
+double SortedMad(const std::vector<double>& sorted, double median) {
+  const std::size_t n = sorted.size();
+  auto right = static_cast<std::size_t>(
+      std::lower_bound(sorted.begin(), sorted.end(), median) - sorted.begin());
+  std::size_t left = right;  // sorted[left - 1] is the next one to the left
+  double previous = 0.0;
+  double current = 0.0;
+  for (std::size_t k = 0; k <= n / 2; ++k) {
+    previous = current;
+    if (left > 0 &&
+        (right >= n || median - sorted[left - 1] <= sorted[right] - median)) {
+      current = median - sorted[--left];
+    } else {
+      current = sorted[right++] - median;
+    }
+  }
+  return n % 2 == 1 ? current : 0.5 * (previous + current);
+}
+
+void InsertSorted(std::vector<double>& sorted, double value) {
+  sorted.insert(std::upper_bound(sorted.begin(), sorted.end(), value), value);
+}
+
+void EraseSorted(std::vector<double>& sorted, double value) {
+  sorted.erase(std::lower_bound(sorted.begin(), sorted.end(), value));
 }
 
 std::vector<double> AverageBlocks(const std::vector<double>& values,
@@ -42,20 +69,19 @@ int HampelFilter(std::vector<double>& values, int half_window,
   const std::size_t n = values.size();
   const auto h = static_cast<std::size_t>(half_window);
   const std::vector<double> input = values;  // windows see unfiltered data
-  std::vector<double> window(2 * h + 1);
+  // The window [i - h, i + h] ∩ [0, n), kept sorted as it slides: one
+  // insertion and one removal per sample, O(h) each.
+  std::vector<double> window;
+  window.reserve(2 * h + 1);
+  for (std::size_t j = 0; j < std::min(n, h); ++j)
+    InsertSorted(window, input[j]);
   constexpr double kMadToSigma = 1.4826;
   int replaced = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t begin = i >= h ? i - h : 0;
-    const std::size_t end = std::min(n, i + h + 1);
-    const std::size_t size = end - begin;
-    std::copy(input.begin() + static_cast<std::ptrdiff_t>(begin),
-              input.begin() + static_cast<std::ptrdiff_t>(end), window.begin());
-    const double median = MedianInPlace(window.data(), size);
-    for (std::size_t j = 0; j < size; ++j) {
-      window[j] = std::abs(input[begin + j] - median);
-    }
-    const double mad = MedianInPlace(window.data(), size);
+    if (i + h < n) InsertSorted(window, input[i + h]);
+    if (i > h) EraseSorted(window, input[i - h - 1]);
+    const double median = SortedMedian(window);
+    const double mad = SortedMad(window, median);
     if (std::abs(input[i] - median) > threshold * kMadToSigma * mad) {
       values[i] = median;
       ++replaced;

@@ -1,5 +1,6 @@
 #include "core/data/preprocess.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -94,6 +95,57 @@ TEST(HampelFilterTest, MedianOfWindowByHand) {
   EXPECT_THAT(two, ElementsAre(0.0, 10.0));
   EXPECT_EQ(HampelFilter(two, 3, 0.5), 2);
   EXPECT_THAT(two, ElementsAre(5.0, 5.0));
+}
+
+// The definition written out directly: copy the window, sort, take medians.
+int ReferenceHampel(std::vector<double>& values, int h, double threshold) {
+  const std::vector<double> input = values;
+  const int n = static_cast<int>(values.size());
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size();
+    return m % 2 == 1 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
+  };
+  int replaced = 0;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> window(input.begin() + std::max(0, i - h),
+                               input.begin() + std::min(n, i + h + 1));
+    const double med = median(window);
+    for (double& w : window) w = std::abs(w - med);
+    const double mad = median(window);
+    if (std::abs(input[i] - med) > threshold * 1.4826 * mad) {
+      values[i] = med;
+      ++replaced;
+    }
+  }
+  return replaced;
+}
+
+TEST(HampelFilterTest, MatchesDefinitionBitForBit) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_int_distribution<int> level(0, 3);
+  for (int h : {1, 2, 5, 15}) {
+    for (double threshold : {1.0, 2.5, 5.0}) {
+      // Quantised noise has many ties and windows with MAD = 0.
+      std::vector<double> values(300);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        values[i] = i % 3 == 0 ? level(rng) * 0.25 : noise(rng);
+      }
+      values[17] = 40.0;
+      std::vector<double> expected = values;
+      const int expected_count = ReferenceHampel(expected, h, threshold);
+      EXPECT_EQ(HampelFilter(values, h, threshold), expected_count);
+      EXPECT_EQ(values, expected) << "h=" << h << " threshold=" << threshold;
+    }
+  }
+  for (int n : {0, 1, 2, 3, 4}) {  // windows clipped at both ends at once
+    std::vector<double> values(n);
+    for (int i = 0; i < n; ++i) values[i] = noise(rng);
+    std::vector<double> expected = values;
+    EXPECT_EQ(HampelFilter(values, 5, 0.3), ReferenceHampel(expected, 5, 0.3));
+    EXPECT_EQ(values, expected);
+  }
 }
 
 TEST(BlockAverageTest, AveragesEveryChannelAndDropsPartialBlock) {
