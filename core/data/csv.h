@@ -48,8 +48,9 @@ struct CsvReadOptions {
 absl::StatusOr<std::vector<Record>> ParseCsv(
     std::string_view text, const std::string& source_name,
     const CsvReadOptions& options = {});
-// Reads the whole stream, then ParseCsv(). DATA_LOSS when the stream fails
-// while reading.
+// Reads the whole stream, then ParseCsv(). FAILED_PRECONDITION when the
+// stream is already failed (e.g. an ifstream that did not open); DATA_LOSS
+// when it goes bad while reading.
 absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in,
                                             const std::string& source_name,
                                             const CsvReadOptions& options = {});

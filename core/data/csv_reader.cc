@@ -8,7 +8,6 @@
 #include <istream>
 #include <iterator>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -336,13 +335,20 @@ absl::StatusOr<std::vector<Record>> ParseCsv(std::string_view text,
 absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in,
                                             const std::string& source_name,
                                             const CsvReadOptions& options) {
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  if (!in) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "file '", source_name, "': stream is not readable (not opened?)"));
+  }
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) {
     return absl::DataLossError(
         absl::StrCat("file '", source_name, "': read failed"));
   }
-  return ParseCsv(buffer.view(), source_name, options);
+  return ParseCsv(text, source_name, options);
 }
 
 absl::StatusOr<std::vector<Record>> ReadCsvFile(const std::string& path,

@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -262,6 +264,32 @@ TEST(CsvWriteTest, WritesHeaderOptionalChannelsAndExtras) {
             "0.5,-2,1e-20,2,0.3333333333333333\n");
 }
 
+// A stream buffer that hands out `good` and then fails like a broken device.
+class FailingBuffer : public std::streambuf {
+ public:
+  explicit FailingBuffer(std::string good) : good_(std::move(good)) {
+    setg(good_.data(), good_.data(), good_.data() + good_.size());
+  }
+
+ protected:
+  int_type underflow() override {
+    throw std::ios_base::failure("device error");
+  }
+
+ private:
+  std::string good_;
+};
+
+TEST(CsvReadTest, StreamFailures) {
+  FailingBuffer buffer("t_s,bias_hz,intensity_v\n0,1,2\n");
+  std::istream broken(&buffer);
+  EXPECT_THAT(ReadCsv(broken, "dev.csv"),
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("dev.csv")));
+  std::ifstream unopened("/nonexistent/dir/x.csv");
+  EXPECT_THAT(ReadCsv(unopened, "x.csv"),
+              StatusIs(absl::StatusCode::kFailedPrecondition));
+}
+
 class CsvFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -292,6 +320,12 @@ TEST_F(CsvFileTest, WriteThenReadFile) {
 TEST_F(CsvFileTest, ReadMissingFileIsNotFound) {
   EXPECT_THAT(ReadCsvFile(Path("absent.csv")),
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("absent.csv")));
+}
+
+TEST_F(CsvFileTest, ReadDirectoryFails) {
+  EXPECT_THAT(ReadCsvFile(dir_.string()),
+              StatusIs(absl::StatusCode::kFailedPrecondition,
+                       HasSubstr("cannot read file")));
 }
 
 TEST_F(CsvFileTest, ParseErrorsNameThePath) {
