@@ -1,9 +1,16 @@
 # gyrocomp_client: the C++ client library (remote calls + LocalCompensator),
 # from client/*.cc, once the protocol exists.
 if(TARGET gyrocomp_proto)
+  # LocalCompensator reads export files with the gRPC-free export library
+  # that lives with the server; build it here if the server tree does not.
+  if(NOT TARGET gyrocomp_export AND EXISTS ${PROJECT_SOURCE_DIR}/server/export/CMakeLists.txt)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/server/export ${PROJECT_BINARY_DIR}/server/export)
+  endif()
   file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(client_srcs)
-    gyrocomp_library(gyrocomp_client DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor)
+    gyrocomp_library(gyrocomp_client
+      DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor absl::time
+      PRIVATE_DEPS gyrocomp_export absl::strings)
   endif()
 endif()
 
@@ -11,7 +18,7 @@ endif()
 # the client library.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(gyrocomp ${cli_srcs})
-target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_sim gyrocomp_experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET gyrocomp_client)
   target_link_libraries(gyrocomp PRIVATE gyrocomp_client)
 endif()

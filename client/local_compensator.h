@@ -1,0 +1,109 @@
+#ifndef GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+#define GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "client/registry_types.h"
+#include "client/sample_batch.h"
+#include "core/data/record.h"
+#include "core/model/compensator.h"
+#include "core/model/model.h"
+
+namespace gyrocomp {
+
+// Compensates in-process with one model and no network: the way navigation
+// software runs offline. Load a model once, from an export file
+// (`gyrocomp models export`, Client::ExportModel) or from the model bytes of
+// Client::GetModel(..., include_model = true), then compensate records or
+// live sample streams.
+//
+// It runs the same core code as gyrocomp-server's Compensate stream
+// (core/model/compensator.h StreamingCompensator, no preprocessing), so for
+// the same model and samples its output is bit-identical to the server's;
+// CompensateRecord() equals the stream fed the whole record.
+//
+// Thread safety: a LocalCompensator is immutable and may be shared by any
+// number of threads; each thread opens its own Stream. Copies share the
+// model.
+class LocalCompensator {
+ public:
+  // Reads and verifies an export file ("GYROEXP" format). NOT_FOUND /
+  // PERMISSION_DENIED naming the path when it cannot be read; DATA_LOSS for
+  // a truncated or corrupt file (checksum, metadata, model digest, model
+  // bytes); FAILED_PRECONDITION for a format version this build does not
+  // know.
+  static absl::StatusOr<LocalCompensator> LoadExportFile(const std::string& path);
+  // The same from the file's bytes (e.g. ExportedModelFile::file_bytes).
+  static absl::StatusOr<LocalCompensator> FromExportFile(std::string_view file_bytes);
+  // From encoded model bytes (core model codec) and the metadata that came
+  // with them; DATA_LOSS / FAILED_PRECONDITION as DecodeModel. When
+  // info.serial is empty it is taken from the model.
+  static absl::StatusOr<LocalCompensator> FromModelBytes(std::string_view model_bytes,
+                                                         ModelInfo info = {});
+
+  // Registry metadata of the loaded version (serial, version, recipe, ...).
+  const ModelInfo& info() const { return info_; }
+  const Model& model() const { return *model_; }
+  std::shared_ptr<const Model> shared_model() const { return model_; }
+
+  // Compensates one whole record (a new record: drift starts at zero).
+  // INVALID_ARGUMENT naming the record and sample when the record fails
+  // ValidateRecord (empty, ragged, NaN/Inf, t_s not increasing).
+  absl::StatusOr<Compensation> CompensateRecord(const Record& record) const;
+
+  // A live stream with the server stream's rules: batches of record 0, 1,
+  // 2, ... in order (SampleBatch); a batch with the next record index resets
+  // the state. O(1) state; Process() allocates only to grow `out`.
+  //
+  // Not thread-safe: one per stream.
+  class Stream {
+   public:
+    // Compensates `batch` into `out` (resized to the batch). On error
+    // nothing is consumed and the stream stays where it was:
+    // INVALID_ARGUMENT naming record and sample for a record index that is
+    // neither the current nor the next one, an empty batch, columns of
+    // different lengths, NaN/Inf, or t_s not strictly increasing within the
+    // record (across batches too).
+    absl::Status Process(const SampleBatch& batch, CompensatedBatch* out);
+    absl::StatusOr<CompensatedBatch> Process(const SampleBatch& batch);
+
+    // The per-sample path for callers that check their own samples: starts
+    // a new record, or compensates the next sample of the current one.
+    // Never fails, never allocates.
+    void StartRecord();
+    StreamingCompensator::Output Step(double bias_hz, double intensity_v) {
+      return compensator_.Step(bias_hz, intensity_v);
+    }
+
+    // Index of the current record, -1 before the first batch.
+    std::int64_t record_index() const { return record_index_; }
+
+   private:
+    friend class LocalCompensator;
+    explicit Stream(std::shared_ptr<const Model> model) : compensator_(std::move(model)) {}
+    absl::Status Check(const SampleBatch& batch) const;
+
+    StreamingCompensator compensator_;
+    std::int64_t record_index_ = -1;
+    std::int64_t record_samples_ = 0;
+    double last_t_s_ = 0.0;
+    std::string record_name_;
+  };
+  Stream OpenStream() const { return Stream(model_); }
+
+ private:
+  LocalCompensator(std::shared_ptr<const Model> model, ModelInfo info)
+      : model_(std::move(model)), info_(std::move(info)) {}
+
+  std::shared_ptr<const Model> model_;
+  ModelInfo info_;
+};
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_

@@ -1,0 +1,205 @@
+#include "client/proto_convert.h"
+
+#include <algorithm>
+
+#include "google/protobuf/timestamp.pb.h"
+#include "google/protobuf/wrappers.pb.h"
+
+namespace gyrocomp {
+namespace {
+
+absl::Time FromTimestamp(const google::protobuf::Timestamp& t) {
+  return absl::FromUnixSeconds(t.seconds()) + absl::Nanoseconds(t.nanos());
+}
+
+template <typename Repeated>
+std::vector<double> Doubles(const Repeated& values) {
+  return std::vector<double>(values.begin(), values.end());
+}
+
+template <typename Repeated>
+void Assign(const std::vector<double>& values, Repeated* out) {
+  out->Assign(values.begin(), values.end());
+}
+
+// values[begin, end), clamped to the vector (an optional channel may be
+// empty; a short one is the receiver's to report).
+template <typename Repeated>
+void AssignSlice(const std::vector<double>& values, std::size_t begin, std::size_t end,
+                 Repeated* out) {
+  end = std::min(end, values.size());
+  if (begin >= end) return;
+  out->Assign(values.begin() + static_cast<std::ptrdiff_t>(begin),
+              values.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+}  // namespace
+
+void ToProto(const ModelSelector& selector, v1::VersionSelector* out) {
+  switch (selector.kind()) {
+    case ModelSelector::Kind::kVersion:
+      out->set_version(selector.version());
+      return;
+    case ModelSelector::Kind::kLatest:
+      out->set_latest(true);
+      return;
+    case ModelSelector::Kind::kAlias:
+      out->set_alias(selector.alias());
+      return;
+  }
+}
+
+void ToProto(const SampleBatch& batch, v1::SampleBatch* out) {
+  out->set_record_index(batch.record_index);
+  if (!batch.record_name.empty()) out->set_record_name(batch.record_name);
+  Assign(batch.t_s, out->mutable_t_s());
+  Assign(batch.bias_hz, out->mutable_bias_hz());
+  Assign(batch.intensity_v, out->mutable_intensity_v());
+  Assign(batch.temperature_c, out->mutable_temperature_c());
+  Assign(batch.current_ma, out->mutable_current_ma());
+}
+
+void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
+                        std::size_t end, v1::SampleBatch* out) {
+  out->set_record_index(record_index);
+  if (begin == 0 && !record.name.empty()) out->set_record_name(record.name);
+  AssignSlice(record.t_s, begin, end, out->mutable_t_s());
+  AssignSlice(record.bias_hz, begin, end, out->mutable_bias_hz());
+  AssignSlice(record.intensity_v, begin, end, out->mutable_intensity_v());
+  AssignSlice(record.temperature_c, begin, end, out->mutable_temperature_c());
+  AssignSlice(record.current_ma, begin, end, out->mutable_current_ma());
+}
+
+void ToProto(const TrainSpec& spec, v1::TrainSpec* out) {
+  out->set_serial(spec.serial);
+  out->set_recipe(spec.recipe);
+  for (const auto& [key, value] : spec.recipe_options) (*out->mutable_recipe_options())[key] = value;
+  out->set_station_id(spec.station_id);
+  out->set_notes(spec.notes);
+  out->set_set_alias(spec.set_alias);
+  out->set_parent_version(spec.parent_version);
+}
+
+CompensatedBatch FromProto(const v1::CompensatedBatch& batch) {
+  CompensatedBatch out;
+  out.record_index = batch.record_index();
+  out.t_s = Doubles(batch.t_s());
+  out.compensated_bias_hz = Doubles(batch.compensated_bias_hz());
+  out.predicted_drift_hz = Doubles(batch.predicted_drift_hz());
+  return out;
+}
+
+TrainProgress FromProto(const v1::TrainProgress& p) {
+  TrainProgress out;
+  out.phase = p.phase();
+  out.restart = p.restart();
+  out.epoch = p.epoch();
+  out.train_rmse_hz = p.train_rmse_hz();
+  out.validation_rmse_hz = p.validation_rmse_hz();
+  out.elapsed_s = p.elapsed_s();
+  return out;
+}
+
+TrainResult FromProto(const v1::TrainResult& r) {
+  TrainResult out;
+  out.serial = r.serial();
+  out.version = r.version();
+  out.layer_sizes.assign(r.layer_sizes().begin(), r.layer_sizes().end());
+  out.architecture = r.architecture();
+  out.recipe = r.recipe();
+  out.ensemble_size = r.ensemble_size();
+  out.epochs = r.epochs();
+  out.train_rmse_hz = r.train_rmse_hz();
+  out.test_rmse_hz = r.test_rmse_hz();
+  out.heldout_ratio = r.heldout_ratio();
+  for (const v1::SweepRow& row : r.sweep()) {
+    SweepRow s;
+    s.hidden.assign(row.hidden().begin(), row.hidden().end());
+    s.train_rmse_hz = row.train_rmse_hz();
+    s.test_rmse_hz = row.test_rmse_hz();
+    s.heldout_ratio = row.heldout_ratio();
+    out.sweep.push_back(std::move(s));
+  }
+  out.data_fingerprint = r.data_fingerprint();
+  out.num_records = r.num_records();
+  out.num_samples = r.num_samples();
+  out.glitches_replaced = r.glitches_replaced();
+  out.alias_set = r.alias_set();
+  out.elapsed_s = r.elapsed_s();
+  return out;
+}
+
+EvaluatedRecord FromProto(const v1::RecordScore& s) {
+  EvaluatedRecord out;
+  out.name = s.name();
+  out.num_samples = s.num_samples();
+  out.sample_period_s = s.sample_period_s();
+  out.std_before_hz = s.std_before_hz();
+  out.std_after_hz = s.std_after_hz();
+  out.ratio = s.ratio();
+  out.num_steps = s.num_steps();
+  out.step_rmse_hz = s.step_rmse_hz();
+  if (s.has_stability_10s_before_hz()) out.stability_10s_before_hz = s.stability_10s_before_hz().value();
+  if (s.has_stability_10s_after_hz()) out.stability_10s_after_hz = s.stability_10s_after_hz().value();
+  if (s.has_stability_100s_before_hz()) {
+    out.stability_100s_before_hz = s.stability_100s_before_hz().value();
+  }
+  if (s.has_stability_100s_after_hz()) {
+    out.stability_100s_after_hz = s.stability_100s_after_hz().value();
+  }
+  for (const v1::AllanPoint& p : s.allan()) {
+    out.allan.push_back({p.tau_s(), p.adev_before_hz(), p.adev_after_hz(), p.num_terms()});
+  }
+  return out;
+}
+
+EvaluateResult FromProto(const v1::EvaluateResponse& r) {
+  EvaluateResult out;
+  out.serial = r.serial();
+  out.version = r.version();
+  for (const v1::RecordScore& s : r.records()) out.records.push_back(FromProto(s));
+  out.overall = FromProto(r.overall());
+  return out;
+}
+
+ModelInfo FromProto(const v1::ModelInfo& m) {
+  ModelInfo out;
+  out.serial = m.serial();
+  out.version = m.version();
+  out.recipe = m.recipe();
+  out.report_json = m.report_json();
+  out.data_fingerprint = m.data_fingerprint();
+  out.station = m.station();
+  out.notes = m.notes();
+  out.parent_version = m.parent_version();
+  out.created_at = FromTimestamp(m.created_at());
+  out.model_size_bytes = m.model_size_bytes();
+  return out;
+}
+
+GyroSummary FromProto(const v1::GyroSummary& g) {
+  GyroSummary out;
+  out.serial = g.serial();
+  out.num_versions = g.num_versions();
+  out.latest_version = g.latest_version();
+  out.created_at = FromTimestamp(g.created_at());
+  return out;
+}
+
+AliasBinding FromProto(const v1::AliasInfo& a) {
+  return {a.alias(), a.version(), FromTimestamp(a.updated_at())};
+}
+
+AliasMove FromProto(const v1::AliasEvent& e) {
+  AliasMove out;
+  out.id = e.id();
+  out.serial = e.serial();
+  out.alias = e.alias();
+  out.from_version = e.from_version();
+  out.to_version = e.to_version();
+  out.actor = e.actor();
+  out.at = FromTimestamp(e.at());
+  return out;
+}
+
+}  // namespace gyrocomp

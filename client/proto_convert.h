@@ -1,0 +1,42 @@
+#ifndef GYROCOMP_CLIENT_PROTO_CONVERT_H_
+#define GYROCOMP_CLIENT_PROTO_CONVERT_H_
+
+// Internal to gyrocomp_client: the one place client types and gyrocomp.v1
+// messages are converted.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "client/evaluate_types.h"
+#include "client/model_selector.h"
+#include "client/registry_types.h"
+#include "client/sample_batch.h"
+#include "client/train_types.h"
+#include "core/data/record.h"
+#include "gyrocomp/v1/compensation.pb.h"
+#include "gyrocomp/v1/registry.pb.h"
+#include "gyrocomp/v1/samples.pb.h"
+
+namespace gyrocomp {
+
+void ToProto(const ModelSelector& selector, v1::VersionSelector* out);
+void ToProto(const SampleBatch& batch, v1::SampleBatch* out);
+void ToProto(const TrainSpec& spec, v1::TrainSpec* out);
+// Samples [begin, end) of `record` as a batch of record `record_index`; the
+// name goes with the record's first batch (begin == 0).
+void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
+                        std::size_t end, v1::SampleBatch* out);
+
+CompensatedBatch FromProto(const v1::CompensatedBatch& batch);
+TrainProgress FromProto(const v1::TrainProgress& progress);
+TrainResult FromProto(const v1::TrainResult& result);
+EvaluatedRecord FromProto(const v1::RecordScore& score);
+EvaluateResult FromProto(const v1::EvaluateResponse& response);
+ModelInfo FromProto(const v1::ModelInfo& info);
+GyroSummary FromProto(const v1::GyroSummary& gyro);
+AliasBinding FromProto(const v1::AliasInfo& alias);
+AliasMove FromProto(const v1::AliasEvent& event);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CLIENT_PROTO_CONVERT_H_
