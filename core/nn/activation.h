@@ -19,7 +19,8 @@ namespace gyrocomp {
 //
 // Math. For a = |z| clamped to 20 (tanh(20) rounds to 1.0 in double, as does
 // tanh of anything larger):
-//   tanh(a) = (e^{2a} - 1) / (e^{2a} + 1) = m / (m + 2),  m = expm1(2a).
+//   tanh(a) = (e^{2a} - 1) / (e^{2a} + 1) = m / (m + 2) = 1 - 2 / (m + 2),
+//   m = expm1(2a).
 // Writing it through expm1 avoids the cancellation of 1 - 2/(e^{2a}+1) near 0.
 // expm1(y), y = 2a in [0, 40]:
 //   y = k ln2 + r, k = round(y / ln2) in [0, 58], |r| <= ~ln2/2;
@@ -91,7 +92,16 @@ inline double Tanh(double z) {
   const double two_k = std::bit_cast<double>((t_bits + 1023u) << 52);
 
   const double m = two_k * expm1_r + (two_k - 1.0);  // expm1(y)
-  const double tanh_a = m / (m + 2.0);
+  // tanh(a) = m / (m + 2) = 1 - d with d = 2 / (m + 2). Below a = 0.625 the
+  // first form (as m d / 2, one division for both) avoids the cancellation
+  // in 1 - d; above it 1 - d is accurate and, unlike the quotient, rounds
+  // monotonically into 1.0 where tanh saturates.
+  const double d = 2.0 / (m + 2.0);
+  // The choice is a 0/1 weight, not a branch or select: either would let the
+  // compiler split the loop and stop vectorising it. Both products are exact.
+  const double use_quotient = static_cast<double>(a < 0.625);
+  const double tanh_a =
+      use_quotient * ((m * d) * 0.5) + (1.0 - use_quotient) * (1.0 - d);
   return std::copysign(tanh_a, z);
 }
 

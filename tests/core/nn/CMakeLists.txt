@@ -1,1 +1,1 @@
-gyrocomp_test(core_nn_tests DEPS gyrocomp_core gyrocomp_sim)
+gyrocomp_test(core_nn_tests DEPS gyrocomp_nn)
