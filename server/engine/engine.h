@@ -11,10 +11,10 @@
 
 #include "absl/status/statusor.h"
 #include "core/data/record.h"
+#include "core/model/evaluate.h"
 #include "core/model/model.h"
 #include "registry/model_registry.h"
 #include "server/engine/compensation_session.h"
-#include "server/engine/evaluation.h"
 #include "server/engine/model_cache.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"

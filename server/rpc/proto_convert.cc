@@ -139,9 +139,8 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
 }
 
 void ToProto(const Evaluation& evaluation, v1::EvaluateResponse* out) {
-  for (std::size_t k = 0; k < evaluation.records.size(); ++k) {
-    const RecordScore& s = evaluation.records[k];
-    ScoreToProto(s, evaluation.record_names[k], s.num_samples, s.sample_period_s,
+  for (const RecordEvaluation& r : evaluation.records) {
+    ScoreToProto(r.score, r.name, r.score.num_samples, r.score.sample_period_s,
                  out->add_records());
   }
   // Pooled over records: there is no single sample period.
