@@ -22,7 +22,7 @@ absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial, sim::Sc
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
     GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s, sim::Simulate(serial, scenario, seed));
-    s.record.name = absl::StrCat(serial, "/", sim::ScenarioName(scenario), "/seed", seed);
+    s.record.name = absl::StrCat(serial, "/", std::string(sim::ScenarioName(scenario)), "/seed", seed);
     out.push_back(std::move(s.record));
   }
   return out;
