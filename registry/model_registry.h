@@ -110,11 +110,11 @@ class ModelRegistry {
   // all. Concurrent calls for one serial get distinct consecutive versions.
   // Returns the stored metadata (version, created_at, model_size_bytes
   // filled in). INVALID_ARGUMENT for a malformed serial or set_alias, empty
-  // model_bytes or parent_version < 1 (parent_version is lineage only: it is
-  // not required to exist, e.g. for imported models). With set_alias the
-  // alias moves unconditionally and one history row is appended; a failure
-  // anywhere leaves nothing behind (no gyro, version, alias or history, and
-  // the version number is not consumed).
+  // or oversized (SQLite: > 1e9 bytes) model_bytes, or parent_version < 1
+  // (parent_version is lineage only: it is not required to exist, e.g. for
+  // imported models). With set_alias the alias moves unconditionally and one
+  // history row is appended; a failure anywhere leaves nothing behind (no gyro,
+  // version, alias or history, and the version number is not consumed).
   virtual absl::StatusOr<ModelVersionInfo> PutVersion(
       const NewModelVersion& version) = 0;
 

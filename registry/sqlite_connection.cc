@@ -110,7 +110,7 @@ ConnectionPool::ConnectionPool(std::string path, RegistryOptions options,
 
 absl::StatusOr<ConnectionPool::Lease> ConnectionPool::Acquire() {
   {
-    absl::MutexLock lock(&mu_);
+    std::lock_guard<std::mutex> lock(mu_);
     if (!idle_.empty()) {
       std::unique_ptr<Connection> connection = std::move(idle_.back());
       idle_.pop_back();
@@ -130,7 +130,7 @@ absl::StatusOr<ConnectionPool::Lease> ConnectionPool::Acquire() {
 void ConnectionPool::Release(std::unique_ptr<Connection> connection) {
   // A connection stuck in a transaction (a failed ROLLBACK) is not reused.
   if (connection->IsIdle()) {
-    absl::MutexLock lock(&mu_);
+    std::lock_guard<std::mutex> lock(mu_);
     if (static_cast<int>(idle_.size()) < options_.max_idle_connections) {
       idle_.push_back(std::move(connection));
       return;

@@ -5,14 +5,13 @@
 // and a small pool of them. Internal to the registry library.
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "SQLiteCpp/Database.h"
-#include "absl/base/thread_annotations.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "absl/synchronization/mutex.h"
 #include "registry/sqlite_registry.h"
 #include "registry/sqlite_statements.h"
 
@@ -87,8 +86,8 @@ class ConnectionPool {
 
   const std::string path_;
   const RegistryOptions options_;
-  absl::Mutex mu_;
-  std::vector<std::unique_ptr<Connection>> idle_ ABSL_GUARDED_BY(mu_);
+  std::mutex mu_;
+  std::vector<std::unique_ptr<Connection>> idle_;  // guarded by mu_
 };
 
 }  // namespace gyrocomp::registry_internal

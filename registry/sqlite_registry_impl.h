@@ -14,17 +14,16 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "SQLiteCpp/Transaction.h"
-#include "absl/base/thread_annotations.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
-#include "absl/synchronization/mutex.h"
 #include "registry/model_registry.h"
 #include "registry/sqlite_connection.h"
 #include "registry/sqlite_error.h"
@@ -72,7 +71,8 @@ class SqliteRegistry final : public ModelRegistry {
 
   const RegistryOptions options_;
   const std::unique_ptr<ConnectionPool> pool_;
-  absl::Mutex write_mu_;
+  // Serializes this instance's write transactions.
+  std::mutex write_mu_;
 };
 
 // Helpers shared by the reads and writes (sqlite_registry_reads.cc).
@@ -115,7 +115,7 @@ template <typename Fn>
 auto SqliteRegistry::Write(absl::string_view what, Fn&& fn)
     -> decltype(fn(std::declval<Connection&>())) {
   using Result = decltype(fn(std::declval<Connection&>()));
-  absl::MutexLock lock(&write_mu_);
+  std::lock_guard<std::mutex> lock(write_mu_);
   return Read(what, [&](Connection& c) -> Result {
     SQLite::Transaction tx(c.db(), SQLite::TransactionBehavior::IMMEDIATE);
     Result result = fn(c);

@@ -96,7 +96,7 @@ absl::Status ValidateNewVersion(const NewModelVersion& v) {
       static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     return absl::InvalidArgumentError(
         absl::StrCat("model_bytes is ", v.model_bytes.size(),
-                     " bytes; the registry stores at most 2 GiB"));
+                     " bytes; too large for the registry"));
   }
   if (v.parent_version.has_value() && *v.parent_version < 1) {
     return absl::InvalidArgumentError(absl::StrCat(
