@@ -38,10 +38,10 @@ namespace gyrocomp {
 //
 // Thread safety: pure function.
 inline double Tanh(double z) {
-  constexpr double kInvLn2 = 0x1.71547652b82fep0;    // 1 / ln 2
-  constexpr double kLn2Hi = 0x1.62e42feep-1;         // ln 2, leading 33 bits
-  constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;   // ln 2 - kLn2Hi
-  constexpr double kRoundShift = 0x1.8p52;           // 1.5 * 2^52
+  constexpr double kInvLn2 = 0x1.71547652b82fep0;   // 1 / ln 2
+  constexpr double kLn2Hi = 0x1.62e42feep-1;        // ln 2, leading 33 bits
+  constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;  // ln 2 - kLn2Hi
+  constexpr double kRoundShift = 0x1.8p52;          // 1.5 * 2^52
   constexpr double kClamp = 20.0;
 
   // |z| clamped to 20. The bound is written as kClamp + 0 * z, not as a
@@ -75,7 +75,8 @@ inline double Tanh(double z) {
   // Estrin's scheme (short dependency chains; the batched loop is latency
   // bound with Horner's 12-deep chain):
   //   q(r) = c2 + c3 r + ... + c13 r^11
-  //        = [(c2 + c3 r) + (c4 + c5 r) r^2] + [(c6 + c7 r) + (c8 + c9 r) r^2] r^4
+  //        = [(c2 + c3 r) + (c4 + c5 r) r^2] + [(c6 + c7 r) + (c8 + c9 r) r^2]
+  //        r^4
   //          + [(c10 + c11 r) + (c12 + c13 r) r^2] r^8
   const double r2 = r * r;
   const double r4 = r2 * r2;

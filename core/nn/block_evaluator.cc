@@ -10,12 +10,12 @@ constexpr int kB = BlockEvaluator::kBlockSize;
 
 // One dense layer on a block: out(j, s) = act(b_j + sum_k W(j,k) in(k, s)).
 struct LayerArgs {
-  const double* w;    // W, n_out x n_in column-major
-  const double* b;    // b, n_out
-  const double* in;   // n_in rows of kB lanes
-  double* out;        // n_out rows of kB lanes
+  const double* w;   // W, n_out x n_in column-major
+  const double* b;   // b, n_out
+  const double* in;  // n_in rows of kB lanes
+  double* out;       // n_out rows of kB lanes
   int n_out;
-  bool hidden;        // tanh if true, identity (output layer) if false
+  bool hidden;  // tanh if true, identity (output layer) if false
 };
 
 // Per lane, exactly the operations of Network::Forward:
@@ -74,7 +74,8 @@ BlockEvaluator::BlockEvaluator(const Network& net)
     row_offset_[l + 1] = row_offset_[l] + sizes[l];
   }
   for (int l = 1; l < num_layers_; ++l) {
-    param_offset_[l + 1] = param_offset_[l] + sizes[l] * sizes[l - 1] + sizes[l];
+    param_offset_[l + 1] =
+        param_offset_[l] + sizes[l] * sizes[l - 1] + sizes[l];
   }
   const std::size_t cells =
       static_cast<std::size_t>(row_offset_[num_layers_ + 1]) * kB;
@@ -101,18 +102,37 @@ void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
   for (int l = 1; l <= num_layers_; ++l) {
     const int n_in = sizes[l - 1];
     const double* w = params + param_offset_[l];
-    const LayerArgs args{w, w + sizes[l] * n_in, Activations(l - 1),
-                         Activations(l), sizes[l], l < num_layers_};
+    const LayerArgs args{
+        w,        w + sizes[l] * n_in, Activations(l - 1), Activations(l),
+        sizes[l], l < num_layers_};
     switch (n_in) {
-      case 1: DenseLayerFixed<1>(args); break;
-      case 2: DenseLayerFixed<2>(args); break;
-      case 3: DenseLayerFixed<3>(args); break;
-      case 4: DenseLayerFixed<4>(args); break;
-      case 5: DenseLayerFixed<5>(args); break;
-      case 6: DenseLayerFixed<6>(args); break;
-      case 7: DenseLayerFixed<7>(args); break;
-      case 8: DenseLayerFixed<8>(args); break;
-      default: DenseLayerAnyWidth(args, n_in); break;
+      case 1:
+        DenseLayerFixed<1>(args);
+        break;
+      case 2:
+        DenseLayerFixed<2>(args);
+        break;
+      case 3:
+        DenseLayerFixed<3>(args);
+        break;
+      case 4:
+        DenseLayerFixed<4>(args);
+        break;
+      case 5:
+        DenseLayerFixed<5>(args);
+        break;
+      case 6:
+        DenseLayerFixed<6>(args);
+        break;
+      case 7:
+        DenseLayerFixed<7>(args);
+        break;
+      case 8:
+        DenseLayerFixed<8>(args);
+        break;
+      default:
+        DenseLayerAnyWidth(args, n_in);
+        break;
     }
   }
 }
@@ -139,12 +159,14 @@ void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
     const double* in = Activations(l - 1);
     const double* d = Deltas(l);
 
-    // d yhat / d W_l(j,k) = delta_l(j) a_{l-1}(k);  d yhat / d b_l(j) = delta_l(j).
+    // d yhat / d W_l(j,k) = delta_l(j) a_{l-1}(k);  d yhat / d b_l(j) =
+    // delta_l(j).
     for (int k = 0; k < n_in; ++k) {
       const double* a = in + k * kB;
       for (int j = 0; j < n_out; ++j) {
         const double* dj = d + j * kB;
-        double* col = jac + static_cast<Eigen::Index>(w_offset + j + k * n_out) * kB;
+        double* col =
+            jac + static_cast<Eigen::Index>(w_offset + j + k * n_out) * kB;
         for (int s = 0; s < kB; ++s) col[s] = dj[s] * a[s];
       }
     }
@@ -155,8 +177,8 @@ void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
     }
 
     if (l == 1) break;
-    // Back through tanh: delta_{l-1}(k) = (sum_j W_l(j,k) delta_l(j)) (1 - a^2),
-    // since d tanh(z)/dz = 1 - a^2.
+    // Back through tanh: delta_{l-1}(k) = (sum_j W_l(j,k) delta_l(j)) (1 -
+    // a^2), since d tanh(z)/dz = 1 - a^2.
     const double* w = params + w_offset;
     double* d_prev = Deltas(l - 1);
     for (int k = 0; k < n_in; ++k) {

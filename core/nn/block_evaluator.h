@@ -53,9 +53,9 @@ class BlockEvaluator {
   }
 
   const Network& net_;
-  int num_layers_;                 // layers after the input, L
-  std::vector<int> row_offset_;    // first row of layer l; size L + 2
-  std::vector<int> param_offset_;  // first parameter of W_l; size L + 1
+  int num_layers_;                   // layers after the input, L
+  std::vector<int> row_offset_;      // first row of layer l; size L + 2
+  std::vector<int> param_offset_;    // first parameter of W_l; size L + 1
   std::vector<double> activations_;  // rows x kBlockSize, layers 0..L
   std::vector<double> deltas_;       // d yhat / d z, same shape
 };

@@ -1,0 +1,168 @@
+#include "core/train/trainlm.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Eigen/Cholesky"
+#include "absl/strings/str_cat.h"
+#include "core/nn/derivatives.h"
+#include "core/train/early_stopping.h"
+#include "core/train/objective.h"
+#include "core/train/trainer_checks.h"
+
+namespace gyrocomp {
+namespace {
+
+// MATLAB's floor for mu after a successful step.
+constexpr double kMinMu = 1e-20;
+
+// The Gauss-Newton system at the current parameters, for S(p) = N perf(p)
+// = sum e^2 + c |p|^2:  H = J'J + c I,  half_gradient = J'e + c p.
+struct LmSystem {
+  Eigen::MatrixXd hessian;
+  Eigen::VectorXd half_gradient;
+  double perf = 0.0;
+  double gradient_norm = 0.0;  // ||d perf / d p|| = (2/N) ||half_gradient||
+};
+
+LmSystem BuildSystem(const Network& net, const Dataset& data,
+                     double weight_decay) {
+  LmSystem sys;
+  const double n = static_cast<double>(data.num_samples());
+  const double sse =
+      NormalEquations(net, data.x, data.y, &sys.hessian, &sys.half_gradient);
+  sys.perf = sse / n;
+  if (weight_decay != 0.0) {
+    const double c = n * weight_decay / net.num_params();
+    sys.hessian.diagonal().array() += c;
+    sys.half_gradient += c * net.params();
+    sys.perf += weight_decay * net.params().squaredNorm() / net.num_params();
+  }
+  sys.gradient_norm = (2.0 / n) * sys.half_gradient.norm();
+  return sys;
+}
+
+}  // namespace
+
+absl::Status ValidateLmOptions(const LmOptions& o) {
+  if (o.epochs < 0) return OptionError("epochs", o.epochs, ">= 0");
+  if (o.max_fail < 1) return OptionError("max_fail", o.max_fail, ">= 1");
+  if (!(o.goal >= 0.0) || !std::isfinite(o.goal))
+    return OptionError("goal", o.goal, ">= 0");
+  if (!(o.min_grad >= 0.0) || !std::isfinite(o.min_grad))
+    return OptionError("min_grad", o.min_grad, ">= 0");
+  if (!(o.mu > 0.0) || !std::isfinite(o.mu))
+    return OptionError("mu", o.mu, "> 0");
+  if (!(o.mu_dec > 0.0 && o.mu_dec <= 1.0))
+    return OptionError("mu_dec", o.mu_dec, "in (0, 1]");
+  // mu_inc = 1 would retry the same failed step forever.
+  if (!(o.mu_inc > 1.0) || !std::isfinite(o.mu_inc))
+    return OptionError("mu_inc", o.mu_inc, "> 1");
+  if (!(o.mu_max > 0.0) || !std::isfinite(o.mu_max))
+    return OptionError("mu_max", o.mu_max, "> 0");
+  if (!(o.weight_decay >= 0.0) || !std::isfinite(o.weight_decay))
+    return OptionError("weight_decay", o.weight_decay, ">= 0");
+  return absl::OkStatus();
+}
+
+absl::StatusOr<TrainResult> TrainLm(const Network& initial,
+                                    const Dataset& train,
+                                    const Dataset* validation,
+                                    const LmOptions& options,
+                                    const TrainHooks& hooks) {
+  if (absl::Status s = ValidateLmOptions(options); !s.ok()) return s;
+  if (absl::Status s = CheckTrainerInputs(initial, train, validation);
+      !s.ok()) {
+    return s;
+  }
+
+  Network net = initial;
+  Network trial = initial;
+  LmSystem sys = BuildSystem(net, train, options.weight_decay);
+  if (!std::isfinite(sys.perf)) {
+    return absl::InvalidArgumentError(
+        "initial training perf is not finite; check the data and weights");
+  }
+  const int p = net.num_params();
+  Eigen::MatrixXd damped(p, p);
+  Eigen::LLT<Eigen::MatrixXd> cholesky(p);
+  double mu = options.mu;
+  bool accepted = true;
+  EarlyStopping early(validation, options.max_fail);
+  early.Observe(0, net, sys.perf, /*params_changed=*/true);
+
+  StopReason stop = StopReason::kMaxEpochs;
+  int epoch = 0;
+  for (;; ++epoch) {
+    if (hooks.cancelled && hooks.cancelled()) {
+      return absl::CancelledError(
+          absl::StrCat("trainlm cancelled at epoch ", epoch));
+    }
+    bool stopping = true;
+    if (sys.perf <= options.goal) {
+      stop = StopReason::kGoal;
+    } else if (epoch == options.epochs) {
+      stop = StopReason::kMaxEpochs;
+    } else if (sys.gradient_norm <= options.min_grad) {
+      stop = StopReason::kMinGrad;
+    } else if (mu >= options.mu_max) {
+      stop = StopReason::kMaxMu;
+    } else if (early.ShouldStop()) {
+      stop = StopReason::kValidation;
+    } else {
+      stopping = false;
+    }
+    if (hooks.on_epoch) {
+      hooks.on_epoch(EpochReport{
+          .epoch = epoch,
+          .train_perf = sys.perf,
+          .validation_perf = early.validation_perf(),
+          .gradient_norm = sys.gradient_norm,
+          .learning_rate = 0.0,
+          .mu = mu,
+          .validation_failures = early.failures(),
+          .step_accepted = accepted,
+          .params = &net.params(),
+      });
+    }
+    if (stopping) break;
+
+    // Raise mu until a step lowers perf (or mu passes mu_max).
+    accepted = false;
+    while (mu <= options.mu_max) {
+      damped = sys.hessian;
+      damped.diagonal().array() += mu;
+      cholesky.compute(damped);
+      if (cholesky.info() == Eigen::Success) {
+        const Eigen::VectorXd step = -cholesky.solve(sys.half_gradient);
+        if (step.allFinite()) {
+          trial.set_params(net.params() + step);
+          const double trial_perf = Perf(trial, train, options.weight_decay);
+          if (trial_perf < sys.perf) {
+            std::swap(net, trial);
+            mu = std::max(mu * options.mu_dec, kMinMu);
+            accepted = true;
+            break;
+          }
+        }
+      }
+      mu *= options.mu_inc;
+    }
+    if (accepted) sys = BuildSystem(net, train, options.weight_decay);
+    early.Observe(epoch + 1, net, sys.perf, accepted);
+  }
+
+  net.set_params(early.best_params());
+  return TrainResult{
+      .network = std::move(net),
+      .stop_reason = stop,
+      .epochs = epoch,
+      .best_epoch = early.best_epoch(),
+      .train_perf = early.best_train_perf(),
+      .validation_perf = early.best_validation_perf(),
+      .has_validation = early.has_validation(),
+      .gradient_norm = sys.gradient_norm,
+  };
+}
+
+}  // namespace gyrocomp
