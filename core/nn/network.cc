@@ -83,7 +83,12 @@ double Network::Forward(std::span<const double> x) const {
     for (int j = 0; j < n_out; ++j) {
       double z = b[j];
       for (int k = 0; k < n_in; ++k) z += w[j + k * n_out] * in[k];
-      out[j] = l < num_layers ? Tanh(z) : z;
+      out[j] = z;
+    }
+    // A separate pass so the independent tanh evaluations overlap (and
+    // vectorise) instead of running one long dependency chain per neuron.
+    if (l < num_layers) {
+      for (int j = 0; j < n_out; ++j) out[j] = Tanh(out[j]);
     }
     p = b + n_out;
     std::swap(in, out);
