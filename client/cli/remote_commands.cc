@@ -1,8 +1,16 @@
+// Registers the remote verbs; each lives in its own remote_*.cc.
+
 #include "client/cli/commands.h"
+#include "client/cli/remote_verbs.h"
 
 namespace gyrocomp::cli {
 
-// Remote verbs arrive with the client library.
-void AddRemoteCommands(CLI::App& /*app*/, int* /*exit_code*/) {}
+void AddRemoteCommands(CLI::App& app, int* exit_code) {
+  AddTrainCommand(app, exit_code);
+  AddCompensateCommand(app, exit_code);
+  AddEvaluateCommand(app, exit_code);
+  AddModelsCommands(app, exit_code);
+  AddGyrosCommands(app, exit_code);
+}
 
 }  // namespace gyrocomp::cli

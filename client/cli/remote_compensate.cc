@@ -1,0 +1,188 @@
+// gyrocomp compensate: compensate CSV records on gyrocomp-server, or follow
+// a CSV a bench is still writing (--follow).
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "client/cli/exit_codes.h"
+#include "client/cli/inputs.h"
+#include "client/cli/remote_connection.h"
+#include "client/cli/remote_csv_output.h"
+#include "client/cli/remote_follow.h"
+#include "client/cli/remote_interrupt.h"
+#include "client/cli/remote_json.h"
+#include "client/cli/remote_verbs.h"
+
+namespace gyrocomp::cli {
+namespace {
+
+struct CompensateArgs {
+  RemoteFlags remote;
+  SelectorFlags selector;
+  std::string serial;
+  std::string input;
+  std::string out;
+  bool follow = false;
+  double poll_s = 0.2;
+  double idle_timeout_s = 0.0;  // 0: follow until interrupted
+  int batch_samples = 8192;
+};
+
+struct Totals {
+  std::int64_t records = 0;
+  std::int64_t samples = 0;
+};
+
+// Sends `batch` (at most batch_samples at a time) and writes the answers.
+absl::Status Send(CompensateStream& stream, const SampleBatch& batch, int batch_samples,
+                  CompensatedCsvWriter& writer, Totals& totals) {
+  Record r;
+  r.name = batch.record_name;
+  r.t_s = batch.t_s;
+  r.bias_hz = batch.bias_hz;
+  r.intensity_v = batch.intensity_v;
+  r.temperature_c = batch.temperature_c;
+  r.current_ma = batch.current_ma;
+  for (const SampleBatch& part : SplitRecord(r, batch.record_index, batch_samples)) {
+    absl::StatusOr<CompensatedBatch> answer = stream.Process(part);
+    if (!answer.ok()) return answer.status();
+    writer.Write(part, *answer);
+    if (!writer.ok()) return absl::UnavailableError("cannot write the output");
+    totals.samples += static_cast<std::int64_t>(part.size());
+  }
+  totals.records = std::max<std::int64_t>(totals.records, batch.record_index + 1);
+  return absl::OkStatus();
+}
+
+absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
+                            Totals& totals) {
+  absl::StatusOr<std::vector<Record>> records = ReadRecords({a.input});
+  if (!records.ok()) return records.status();
+  CompensatedCsvWriter::Columns columns;
+  columns.temperature = !records->front().temperature_c.empty();
+  columns.current = !records->front().current_ma.empty();
+  columns.record = records->size() > 1;
+  CompensatedCsvWriter writer(&out, columns);
+  for (std::size_t k = 0; k < records->size(); ++k) {
+    SampleBatch whole;
+    const Record& r = (*records)[k];
+    whole.record_index = static_cast<std::uint32_t>(k);
+    whole.record_name = r.name;
+    whole.t_s = r.t_s;
+    whole.bias_hz = r.bias_hz;
+    whole.intensity_v = r.intensity_v;
+    whole.temperature_c = r.temperature_c;
+    whole.current_ma = r.current_ma;
+    absl::Status s = Send(stream, whole, a.batch_samples, writer, totals);
+    if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
+                        Totals& totals) {
+  absl::StatusOr<std::unique_ptr<CsvFollower>> follower = CsvFollower::Open(a.input);
+  if (!follower.ok()) return follower.status();
+  InterruptScope interrupt;
+  std::unique_ptr<CompensatedCsvWriter> writer;
+  absl::Time last_data = absl::Now();
+  while (!InterruptScope::Interrupted()) {
+    absl::StatusOr<std::vector<SampleBatch>> batches = (*follower)->Poll();
+    if (!batches.ok()) return batches.status();
+    if (batches->empty()) {
+      if (a.idle_timeout_s > 0.0 && absl::Now() - last_data > absl::Seconds(a.idle_timeout_s)) {
+        break;
+      }
+      absl::SleepFor(absl::Seconds(a.poll_s));
+      continue;
+    }
+    last_data = absl::Now();
+    if (writer == nullptr) {
+      CompensatedCsvWriter::Columns columns;
+      columns.temperature = (*follower)->has_temperature();
+      columns.current = (*follower)->has_current();
+      columns.record = (*follower)->has_record_column();
+      writer = std::make_unique<CompensatedCsvWriter>(&out, columns);
+    }
+    for (const SampleBatch& batch : *batches) {
+      absl::Status s = Send(stream, batch, a.batch_samples, *writer, totals);
+      if (!s.ok()) return s;
+    }
+  }
+  return absl::OkStatus();
+}
+
+int RunCompensate(const CompensateArgs& a) {
+  if (a.remote.json && a.out.empty()) {
+    return Fail(absl::InvalidArgumentError("--json prints a summary; give --out for the CSV"));
+  }
+  if (a.batch_samples < 1 || !(a.poll_s > 0.0) || a.idle_timeout_s < 0.0) {
+    return Fail(absl::InvalidArgumentError(
+        "--batch-samples, --poll-s must be positive and --idle-timeout-s not negative"));
+  }
+  absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
+  if (!selector.ok()) return Fail(selector.status());
+  absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
+  if (!client.ok()) return Fail(client.status());
+
+  std::ofstream file;
+  if (!a.out.empty()) {
+    file.open(a.out, std::ios::binary | std::ios::trunc);
+    if (!file) return Fail(absl::PermissionDeniedError("cannot create '" + a.out + "'"));
+  }
+  std::ostream& out = a.out.empty() ? std::cout : file;
+
+  absl::StatusOr<std::unique_ptr<CompensateStream>> stream =
+      (*client)->OpenCompensateStream(a.serial, *selector);
+  if (!stream.ok()) return Fail(stream.status());
+  if (!a.remote.json) {
+    std::cerr << "gyrocomp: " << a.serial << " version " << (*stream)->info().version << " ("
+              << (*stream)->info().resolved_from << ")" << (a.follow ? ", following " : ", ")
+              << a.input << '\n';
+  }
+  Totals totals;
+  absl::Status s = a.follow ? FollowFile(a, **stream, out, totals)
+                            : CompensateFile(a, **stream, out, totals);
+  const absl::Status finished = (*stream)->Finish();
+  if (s.ok()) s = finished;
+  if (!s.ok()) return Fail(s);
+  if (a.remote.json) {
+    nlohmann::json j = ToJson((*stream)->info());
+    j["records"] = totals.records;
+    j["samples"] = totals.samples;
+    j["out"] = a.out;
+    std::cout << j.dump(2) << '\n';
+  } else if (!a.out.empty()) {
+    std::cerr << "gyrocomp: compensated " << totals.samples << " samples in " << totals.records
+              << (totals.records == 1 ? " record" : " records") << " into " << a.out << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCompensateCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<CompensateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "compensate", "compensate a CSV on gyrocomp-server (adds compensated_bias_hz, predicted_drift_hz)");
+  AddRemoteFlags(cmd, &args->remote);
+  AddSelectorFlags(cmd, &args->selector);
+  cmd->add_option("--serial", args->serial, "gyro serial number")->required();
+  cmd->add_option("input", args->input, "input CSV")->required();
+  cmd->add_option("--out", args->out, "output CSV (default: stdout)");
+  cmd->add_flag("--follow", args->follow,
+                "keep reading rows the bench appends (like tail -f) until interrupted");
+  cmd->add_option("--poll-s", args->poll_s, "--follow: seconds between looks at the file")
+      ->capture_default_str();
+  cmd->add_option("--idle-timeout-s", args->idle_timeout_s,
+                  "--follow: stop after this many seconds without new rows (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--batch-samples", args->batch_samples, "samples per message")
+      ->capture_default_str();
+  cmd->callback([args, exit_code] { *exit_code = RunCompensate(*args); });
+}
+
+}  // namespace gyrocomp::cli

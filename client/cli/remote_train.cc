@@ -1,0 +1,109 @@
+// gyrocomp train: upload records to gyrocomp-server and train a new version.
+
+#include <iostream>
+#include <memory>
+
+#include "absl/strings/str_join.h"
+#include "client/cli/exit_codes.h"
+#include "client/cli/inputs.h"
+#include "client/cli/remote_connection.h"
+#include "client/cli/remote_interrupt.h"
+#include "client/cli/remote_json.h"
+#include "client/cli/remote_progress.h"
+#include "client/cli/remote_verbs.h"
+#include "client/cli/table.h"
+
+namespace gyrocomp::cli {
+namespace {
+
+struct TrainArgs {
+  RemoteFlags remote;
+  std::string serial;
+  std::string recipe;
+  std::vector<std::string> options;
+  std::string station;
+  std::string notes;
+  std::string alias;
+  long long parent = 0;
+  std::vector<std::string> inputs;
+};
+
+void PrintResult(const TrainResult& r) {
+  Table t({"serial", "version", "recipe", "architecture", "members", "epochs", "train_rmse_hz",
+           "test_rmse_hz", "heldout_ratio", "records", "samples", "alias"});
+  t.AddRow({r.serial, std::to_string(r.version), r.recipe, r.architecture,
+            std::to_string(r.ensemble_size), std::to_string(r.epochs), Sci(r.train_rmse_hz),
+            Sci(r.test_rmse_hz), Fixed(r.heldout_ratio, 4), std::to_string(r.num_records),
+            std::to_string(r.num_samples), r.alias_set.empty() ? "-" : r.alias_set});
+  t.Print(std::cout);
+  if (!r.sweep.empty()) {
+    std::cout << '\n';
+    Table s({"hidden", "train_rmse_hz", "test_rmse_hz", "heldout_ratio"});
+    for (const SweepRow& row : r.sweep) {
+      s.AddRow({absl::StrJoin(row.hidden, ","), Sci(row.train_rmse_hz), Sci(row.test_rmse_hz),
+                Fixed(row.heldout_ratio, 4)});
+    }
+    s.Print(std::cout);
+  }
+}
+
+int RunTrain(const TrainArgs& a) {
+  TrainSpec spec;
+  spec.serial = a.serial;
+  spec.recipe = a.recipe;
+  for (const std::string& kv : a.options) {
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return Fail(absl::InvalidArgumentError("--set expects key=value, got '" + kv + "'"));
+    }
+    spec.recipe_options[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  spec.station_id = a.station;
+  spec.notes = a.notes;
+  spec.set_alias = a.alias;
+  spec.parent_version = a.parent;
+
+  absl::StatusOr<std::vector<Record>> records = ReadRecords(a.inputs);
+  if (!records.ok()) return Fail(records.status());
+  absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
+  if (!client.ok()) return Fail(client.status());
+
+  InterruptScope interrupt;
+  TrainProgressDisplay display;
+  TrainCallbacks callbacks;
+  callbacks.on_upload = [&](const UploadProgress& p) {
+    display.Upload(p);
+    return !InterruptScope::Interrupted();
+  };
+  callbacks.on_progress = [&](const TrainProgress& p) {
+    display.Training(p);
+    return !InterruptScope::Interrupted();
+  };
+  absl::StatusOr<TrainResult> result = (*client)->Train(spec, *records, callbacks);
+  if (!result.ok()) return Fail(result.status());
+  if (a.remote.json) {
+    std::cout << ToJson(*result).dump(2) << '\n';
+  } else {
+    PrintResult(*result);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "train a new model version on gyrocomp-server");
+  AddRemoteFlags(cmd, &args->remote);
+  cmd->add_option("--serial", args->serial, "gyro serial number")->required();
+  cmd->add_option("--recipe", args->recipe, "recipe preset (default: the server's)");
+  cmd->add_option("--set", args->options, "recipe override key=value (repeatable)");
+  cmd->add_option("--station", args->station, "id of this test station")->envname("GYROCOMP_STATION");
+  cmd->add_option("--notes", args->notes, "free-text notes stored with the version");
+  cmd->add_option("--alias", args->alias, "alias to point at the new version, e.g. candidate");
+  cmd->add_option("--parent", args->parent, "version this one derives from (lineage)");
+  cmd->add_option("inputs", args->inputs, "training CSV files")->required();
+  cmd->callback([args, exit_code] { *exit_code = RunTrain(*args); });
+}
+
+}  // namespace gyrocomp::cli
