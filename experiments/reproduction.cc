@@ -49,11 +49,49 @@ std::vector<PaperResult> PaperResults() {
           {sim::Scenario::kCurrentStep, 0.2947, 0.0448, 0.152}};
 }
 
+// The best any intensity model could do on the simulator: subtract the
+// simulator's own ground-truth drift (what remains is the random walk and
+// white noise intensity cannot explain).
+absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
+                                          sim::Scenario scenario) {
+  std::vector<RecordScore> scores;
+  ReproductionRow row;
+  row.recipe = "oracle";
+  row.scenario = scenario;
+  for (const std::string& serial : options.serials) {
+    std::vector<RecordScore> serial_scores;
+    for (int k = 0; k < options.test_records_per_scenario; ++k) {
+      GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s,
+                            sim::Simulate(serial, scenario, 1001 + static_cast<std::uint64_t>(k)));
+      std::vector<double> compensated(s.record.size());
+      for (std::size_t t = 0; t < compensated.size(); ++t) {
+        compensated[t] = s.record.bias_hz[t] - s.truth.drift_hz[t];
+      }
+      serial_scores.push_back(ScoreCompensation(s.record.t_s, s.record.bias_hz, compensated, 0.0));
+      scores.push_back(serial_scores.back());
+    }
+    row.serial_ratios.push_back(AggregateScores(serial_scores).ratio);
+  }
+  const OverallScore all = AggregateScores(scores);
+  row.std_before_hz = all.std_before_hz;
+  row.std_after_hz = all.std_after_hz;
+  row.ratio = all.ratio;
+  row.step_rmse_hz = all.step_rmse_hz;
+  return row;
+}
+
 absl::StatusOr<ReproductionResult> RunReproduction(
     const ReproductionOptions& options, const std::function<void(const std::string&)>& on_status) {
   const auto start = std::chrono::steady_clock::now();
   ReproductionResult result;
   for (const std::string& recipe_name : options.recipes) {
+    if (recipe_name == "oracle") {
+      for (sim::Scenario s : kScenarios) {
+        GYRO_ASSIGN_OR_RETURN(ReproductionRow row, OracleRow(options, s));
+        result.rows.push_back(std::move(row));
+      }
+      continue;
+    }
     GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeByName(recipe_name));
     Pool pools[3];
     std::vector<double> serial_ratios[3];

@@ -18,7 +18,9 @@ struct ReproductionOptions {
   std::vector<std::string> serials = {"DILAG-1001", "DILAG-1002", "DILAG-1003"};
   int train_records_per_scenario = 2;  // seeds 1 .. n
   int test_records_per_scenario = 2;   // seeds 1001 .. 1000 + n
-  std::vector<std::string> recipes = {"paper", "linear", "lm", "ensemble"};
+  // Recipe names; "oracle" subtracts the simulator's ground-truth drift (the
+  // floor set by what intensity cannot explain).
+  std::vector<std::string> recipes = {"oracle", "paper", "linear", "lm", "ensemble", "drift"};
 };
 
 // The paper's results (SEED-METHOD.md): std before, after, after/before.

@@ -10,6 +10,7 @@
 #include "core/metrics/statistics.h"
 #include "core/model/compensator.h"
 #include "core/status_macros.h"
+#include "core/train/drift_refine.h"
 #include "core/train/record_split.h"
 #include "core/train/recipe_options.h"
 #include "core/train/train_member.h"
@@ -123,6 +124,13 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   const double span_hz = model.normaliser.bias_span_hz();
   const double goal_mse = std::pow(recipe.goal_rmse_hz / span_hz, 2.0);
 
+  std::vector<DriftRecord> drift_train;
+  std::vector<DriftRecord> drift_held_out;
+  if (recipe.drift_epochs > 0) {
+    drift_train = MakeDriftRecords(split.train, model.normaliser);
+    drift_held_out = MakeDriftRecords(split.held_out, model.normaliser);
+  }
+
   const int restarts = recipe.trainer == TrainerKind::kLinear ? 1 : recipe.restarts;
   std::vector<Candidate> candidates;
   for (int k = 0; k < restarts; ++k) {
@@ -132,6 +140,20 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
     GYRO_ASSIGN_OR_RETURN(TrainedMember member,
                           TrainMember(recipe, train, held_out, goal_mse,
                                       MemberSeed(recipe.seed, k), on_epoch, hooks.cancelled));
+    if (recipe.drift_epochs > 0) {
+      DriftRefineOptions o;
+      o.epochs = recipe.drift_epochs;
+      o.max_fail = recipe.max_fail;
+      o.weight_decay = recipe.weight_decay;
+      auto on_drift = [&](int epoch, double train_ratio, double held_ratio) {
+        progress({"refine", k, epoch, train_ratio, held_ratio});
+      };
+      GYRO_ASSIGN_OR_RETURN(
+          DriftRefineResult refined,
+          RefineOnDrift(member.network, drift_train, drift_held_out, o, on_drift, hooks.cancelled));
+      member.network = std::move(refined.network);
+      member.epochs += refined.epochs;
+    }
     Model single = model;
     single.ensemble = {member.network};
     Candidate c{std::move(member), CompensatedRatio(single, selection), k};

@@ -55,9 +55,20 @@ Recipe EnsembleRecipe() {
   return r;
 }
 
+// lm, then each restart refined in output-error mode: Levenberg-Marquardt on
+// the compensated residual of the training records (drift_refine.h), early
+// stopped on the held-out ratio.
+Recipe DriftRecipe() {
+  Recipe r = LmRecipe();
+  r.name = "drift";
+  r.restarts = 6;
+  r.drift_epochs = 60;
+  return r;
+}
+
 }  // namespace
 
-std::vector<std::string> RecipeNames() { return {"paper", "linear", "lm", "ensemble"}; }
+std::vector<std::string> RecipeNames() { return {"paper", "linear", "lm", "ensemble", "drift"}; }
 
 std::string DefaultRecipeName() { return "ensemble"; }
 
@@ -66,6 +77,7 @@ absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   if (name == "linear") return LinearRecipe();
   if (name == "lm") return LmRecipe();
   if (name == "ensemble") return EnsembleRecipe();
+  if (name == "drift") return DriftRecipe();
   return absl::NotFoundError(absl::StrCat("unknown recipe '", name, "' (known: ",
                                           absl::StrJoin(RecipeNames(), ", "), ")"));
 }

@@ -32,6 +32,9 @@ struct Recipe {
   int ensemble = 1;                  // best members averaged
   double weight_decay = 0.0;         // L2 penalty on weights (normalised units)
   double validation_fraction = 0.2;  // tail of each record held out
+  // Output-error refinement after the one-step trainer (drift_refine.h):
+  // Levenberg-Marquardt on the compensated residual itself. 0 = none.
+  int drift_epochs = 0;
   std::uint64_t seed = 1;
 };
 

@@ -85,6 +85,7 @@ absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key, absl::string_vi
   if (key == "max_fail") return ParseInt(key, value, 1, kMaxEpochs, r.max_fail);
   if (key == "restarts") return ParseInt(key, value, 1, kMaxRestarts, r.restarts);
   if (key == "ensemble") return ParseInt(key, value, 1, kMaxRestarts, r.ensemble);
+  if (key == "drift_epochs") return ParseInt(key, value, 0, kMaxEpochs, r.drift_epochs);
   if (key == "weight_decay") return ParseDouble(key, value, 0.0, 1.0, r.weight_decay);
   if (key == "validation_fraction") {
     return ParseDouble(key, value, 0.0, 0.5, r.validation_fraction);
@@ -130,6 +131,9 @@ absl::Status ValidateRecipe(const Recipe& r) {
   if (r.trainer != TrainerKind::kLinear && r.hidden.empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat("recipe: ", TrainerName(r.trainer), " needs at least one hidden layer"));
+  }
+  if (r.drift_epochs < 0 || r.drift_epochs > kMaxEpochs) {
+    return absl::InvalidArgumentError("recipe: drift_epochs out of range");
   }
   if (r.max_epochs < 1 || r.max_epochs > kMaxEpochs) {
     return absl::InvalidArgumentError("recipe: max_epochs out of range");
