@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "core/nn/block_evaluator.h"
+#include "core/nn/gram.h"
 
 namespace gyrocomp {
 namespace {
@@ -95,10 +96,11 @@ double NormalEquations(const Network& net, const Eigen::MatrixXd& x,
     BlockResiduals(evaluator, y, first, count, &e);
     evaluator.OutputJacobian(&jac);
     sse += e.head(count).squaredNorm();
-    // J'J += Jb' Jb (lower triangle only; mirrored below).
-    jtj->selfadjointView<Eigen::Lower>().rankUpdate(
-        jac.topRows(count).transpose());
     jte->noalias() += jac.topRows(count).transpose() * e.head(count);
+    // J'J += Jb' Jb over all kB rows (lower triangle; mirrored below). Stale
+    // lanes of a short last block are zeroed so they add exactly nothing.
+    if (count < kB) jac.bottomRows(kB - count).setZero();
+    AddLowerGram(jac.data(), kB, p, jtj->data());
   }
   jtj->triangularView<Eigen::StrictlyUpper>() = jtj->transpose();
   return sse;
