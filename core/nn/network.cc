@@ -1,7 +1,7 @@
 #include "core/nn/network.h"
 
+#include <algorithm>
 #include <cassert>
-#include <string>
 #include <utility>
 
 #include "absl/status/status.h"

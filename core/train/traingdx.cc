@@ -1,7 +1,7 @@
 #include "core/train/traingdx.h"
 
 #include <cmath>
-#include <string>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "core/train/early_stopping.h"
