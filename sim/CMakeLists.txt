@@ -1,1 +1,2 @@
-gyrocomp_library(gyrocomp_sim DEPS gyrocomp_data absl::status absl::statusor)
+gyrocomp_library(gyrocomp_sim DEPS gyrocomp_data absl::status absl::statusor
+                 PRIVATE_DEPS absl::strings)

@@ -1,1 +1,1 @@
-gyrocomp_test(sim_tests DEPS gyrocomp_sim gyrocomp_core)
+gyrocomp_test(sim_tests DEPS gyrocomp_sim Eigen3::Eigen)

@@ -1,0 +1,88 @@
+#ifndef GYROCOMP_SIM_GYRO_PARAMS_H_
+#define GYROCOMP_SIM_GYRO_PARAMS_H_
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace gyrocomp::sim {
+
+// One longitudinal mode the path-length control can lock to. Mode 0 is the
+// one the gyro starts in; modes 1 and 2 are the neighbours a hop lands on.
+struct LongitudinalMode {
+  double intensity_offset_rel = 0.0;  // δ_m: intensity offset, I0 units
+  double bias_offset_hz = 0.0;        // c_m: bias offset against mode 0, Hz
+  double lamb_hz = 0.0;               // k_m: bias per unit relative intensity
+};
+
+inline constexpr int kNumModes = 3;
+
+// The physical constants of one simulated four-frequency gyro. Every value is
+// drawn deterministically from the serial number by ParamsForSerial(); the
+// ranges in brackets are the draw ranges (docs/SIMULATOR.md says why).
+//
+// Model summary (x = I/I0 - 1 is relative intensity, ΔT = block temperature
+// minus its warm reference, r = dT_block/dt in K/min, u = x - δ_m):
+//   x     = δ_m - g e^{-t/τ_g} + a_i Δi + a_i2 Δi² + a_T ΔT + a_T2 ΔT²
+//   drift = b0 + c_m + k_m u + k2 u² + β_T ΔT + s1 r + s2 r²
+// where Δi is the lagged discharge current minus nominal and t is time since
+// ignition. The thermal state comes from a bore -> block -> mount network.
+struct GyroParams {
+  std::string serial;
+
+  // Light-intensity monitor.
+  double intensity_nominal_v = 0.0;     // I0 [2.0, 3.0] V, warm, mode 0
+  double intensity_read_noise_v = 0.0;  // per 1 s sample, [1, 2] ppm of I0
+
+  // Lamb-coefficient coupling of bias to intensity (mode 0).
+  double lamb_hz = 0.0;   // k1 = k_0: 20 Hz x [0.75, 1.25]
+  double lamb2_hz = 0.0;  // k2: ±k1 x [15, 25] (curvature of the coupling)
+
+  // Ignition transient of the discharge gain (intensity rises to steady).
+  double ignition_gain_rel = 0.0;  // g [0.008, 0.014]
+  double ignition_tau_s = 0.0;     // τ_g [25, 50] s
+
+  // Discharge. Intensity follows the current through a first-order lag.
+  double current_nominal_ma = 0.0;    // total of both arms [1.2, 1.8] mA
+  double discharge_voltage_v = 0.0;   // [700, 1000] V; heat = V * current
+  double current_lag_s = 0.0;         // τ_i [4, 12] s
+  double intensity_per_ma = 0.0;      // a_i [0.09, 0.13] per mA
+  double intensity_per_ma2 = 0.0;     // a_i2 [-0.15, -0.05] per mA² (saturation)
+
+  // Thermal network: discharge heat -> bore -> block -> mount <- ambient.
+  double block_rise_k = 0.0;       // warm block minus mount at nominal [8, 14] K
+  double bore_gradient_k = 0.0;    // warm bore minus block at nominal [1.5, 3] K
+  double block_tau_s = 0.0;        // [120, 200] s (about 10 min settling)
+  double bore_heat_fraction = 0.0; // C_b / (C_b + C_k) [0.05, 0.15]
+  double mount_tau_s = 0.0;        // ambient -> mount lag [200, 400] s
+  // a_T = -w / block_rise_k, w [0.012, 0.018] the warm-up intensity fall
+  // from cold to warm (diffraction loss as the cavity deforms).
+  double intensity_per_k = 0.0;
+  double intensity_per_k2 = 0.0;   // a_T2 [-3e-5, 3e-5] per K²
+
+  // Thermal bias terms. Their signs follow sign(k1) so that during warm-up
+  // (ΔT < 0, r > 0, x > 0) they reinforce the intensity-driven drift: a
+  // gyro whose terms cancelled would show no start-up drift at all.
+  double bias_per_k_hz = 0.0;       // β_T -sign(k1) [0.012, 0.02] Hz/K
+  double stress_hz_per_k_min = 0.0; // s1 sign(k1) [0.005, 0.01] Hz per (K/min)
+  double stress2_hz_per_k_min2 = 0.0;  // s2 sign(k1) [5e-4, 1.5e-3] Hz/(K/min)²
+  double null_bias_hz = 0.0;        // b0 [-0.5, 0.5] Hz
+
+  // Longitudinal modes; modes[0] has zero offsets and lamb_hz = k1, one of
+  // the neighbours has a flipped coupling sign.
+  std::array<LongitudinalMode, kNumModes> modes{};
+
+  // Noise the intensity does not explain.
+  double white_noise_hz = 0.0;              // per 1 s sample [0.0045, 0.0065] Hz
+  double random_walk_hz_per_sqrt_s = 0.0;   // [0.6e-4, 1.0e-4] Hz/sqrt(s)
+};
+
+// The gyro with this serial: FNV-1a-64 of the serial seeds a std::mt19937_64
+// from which every field is drawn in a fixed order. Any string is accepted
+// (Simulate() validates serials); the same serial always yields bit-identical
+// parameters, different serials almost surely differ.
+GyroParams ParamsForSerial(std::string_view serial);
+
+}  // namespace gyrocomp::sim
+
+#endif  // GYROCOMP_SIM_GYRO_PARAMS_H_

@@ -1,0 +1,52 @@
+#ifndef GYROCOMP_SIM_SCHEDULE_H_
+#define GYROCOMP_SIM_SCHEDULE_H_
+
+#include <cstddef>
+#include <vector>
+
+#include "sim/gyro_params.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+
+namespace gyrocomp::sim {
+
+// Events keep this far from the record ends and from each other (seconds), so
+// every hop or current step has settled context on both sides.
+inline constexpr double kEventMarginS = 120.0;
+
+// What the bench does to the gyro, one entry per sample interval
+// [t_n, t_n + dt): commanded current, chamber air temperature, locked mode.
+struct Schedule {
+  std::vector<double> current_ma;
+  std::vector<double> ambient_c;
+  std::vector<int> mode;
+  // First sample index at which each hop / current step is in effect.
+  std::vector<std::size_t> event_indices;
+};
+
+// Event times for `count` events in a record of duration_s: the span
+// [kEventMarginS, duration_s - kEventMarginS] is cut into `count` equal slots
+// and each event falls uniformly in the middle half of its slot, so events
+// are at least half a slot apart. Returned in seconds from the record start,
+// increasing. REQUIRES: duration_s >= 2 kEventMarginS + count kEventMarginS.
+std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng);
+
+// Builds the schedule of one record.
+//   ambient: 22 + U(-1, 1) deg C plus an Ornstein-Uhlenbeck wander (τ 1200 s,
+//     stationary std U(0.1, 0.4) K); kModeHop adds the chamber excursion that
+//     forces the hops, A sin(2π t/P + φ), A U(0.5, 1) K, P U(2400, 4800) s.
+//   kModeHop: `event_count` hops of one free spectral range each: from mode 0
+//     to neighbour 1 or 2 (equally likely), from a neighbour back to mode 0.
+//     The record starts in mode 0.
+//   kCurrentStep: `event_count` steps of the total current; each new level is
+//     nominal ± U(0.1, 0.25) mA, redrawn until it is at least 0.1 mA from
+//     the previous level (the record starts at nominal). The arm difference
+//     is held constant, so only the total is modelled.
+// `events` draws event times and levels, `ambient` the air temperature.
+Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
+                       std::size_t num_samples, double sample_period_s,
+                       int event_count, Rng& events, Rng& ambient);
+
+}  // namespace gyrocomp::sim
+
+#endif  // GYROCOMP_SIM_SCHEDULE_H_
