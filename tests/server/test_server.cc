@@ -95,6 +95,17 @@ v1::TrainSpec LinearSpec(const std::string& serial) {
   return spec;
 }
 
+v1::TrainSpec SlowSpec(const std::string& serial) {
+  v1::TrainSpec spec = LinearSpec(serial);
+  spec.set_recipe("paper");
+  auto& options = *spec.mutable_recipe_options();
+  options["max_epochs"] = "100000";
+  options["max_fail"] = "100000";
+  options["min_grad"] = "0";
+  options["restarts"] = "50";
+  return spec;
+}
+
 void AddToken(grpc::ClientContext& context, const std::string& token) {
   if (!token.empty()) context.AddMetadata("authorization", "Bearer " + token);
 }

@@ -68,6 +68,10 @@ std::vector<v1::SampleBatch> ToBatches(const std::vector<Record>& records, int b
 // A fast recipe for tests: "linear".
 v1::TrainSpec LinearSpec(const std::string& serial);
 
+// A recipe that trains for minutes (paper 3x5x1, many epochs and
+// restarts, no early stop): for cancellation, queue and crash tests.
+v1::TrainSpec SlowSpec(const std::string& serial);
+
 struct TrainCall {
   grpc::Status status;
   std::vector<v1::TrainProgress> progress;

@@ -1,0 +1,81 @@
+// The Train stream's progress and cancellation.
+
+#include <gtest/gtest.h>
+
+#include "tests/server/test_server.h"
+
+namespace gyrocomp::testing {
+namespace {
+
+TEST(TrainStreamTest, ProgressFlowsAndCancelStoresNothing) {
+  TempDir dir;
+  TestServer server(TestOptions(dir));
+  ASSERT_TRUE(server.ok()) << server.start_status();
+  auto compensation = v1::Compensation::NewStub(server.Channel());
+  auto registry = v1::Registry::NewStub(server.Channel());
+
+  grpc::ClientContext context;
+  auto stream = compensation->Train(&context);
+  v1::TrainRequest request;
+  *request.mutable_spec() = SlowSpec("GYRO-CANCEL");
+  ASSERT_TRUE(stream->Write(request));
+  for (const v1::SampleBatch& b : ToBatches(SimRecords("GYRO-CANCEL", 2, 1), 300)) {
+    *request.mutable_batch() = b;
+    ASSERT_TRUE(stream->Write(request));
+  }
+  ASSERT_TRUE(stream->WritesDone());
+
+  // Progress arrives while the network trains: epochs go up.
+  v1::TrainResponse response;
+  int last_epoch = -1;
+  int train_reports = 0;
+  double last_elapsed_s = -1.0;
+  while (train_reports < 3 && stream->Read(&response)) {
+    ASSERT_TRUE(response.has_progress());
+    EXPECT_GE(response.progress().elapsed_s(), last_elapsed_s);
+    last_elapsed_s = response.progress().elapsed_s();
+    if (response.progress().phase() == "train" && response.progress().epoch() > last_epoch) {
+      last_epoch = response.progress().epoch();
+      ++train_reports;
+    }
+  }
+  EXPECT_EQ(train_reports, 3);
+  EXPECT_GT(last_epoch, 0);
+
+  context.TryCancel();
+  while (stream->Read(&response)) {
+  }
+  EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+
+  // Nothing was written, and the server still trains other calls.
+  grpc::ClientContext list_context;
+  v1::ListModelsRequest list;
+  list.set_serial("GYRO-CANCEL");
+  v1::ListModelsResponse models;
+  EXPECT_EQ(registry->ListModels(&list_context, list, &models).error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  TrainCall next = Train(*compensation, LinearSpec("GYRO-NEXT"),
+                         ToBatches(SimRecords("GYRO-NEXT", 2, 2), 600));
+  EXPECT_TRUE(next.status.ok()) << next.status.error_message();
+  EXPECT_EQ(next.result.version(), 1);
+}
+
+TEST(TrainStreamTest, AliasSetOnSuccess) {
+  TempDir dir;
+  TestServer server(TestOptions(dir));
+  ASSERT_TRUE(server.ok()) << server.start_status();
+  auto compensation = v1::Compensation::NewStub(server.Channel());
+  v1::TrainSpec spec = LinearSpec("GYRO-ALIAS");
+  spec.set_set_alias("candidate");
+  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-ALIAS", 2, 2), 600));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  EXPECT_EQ(call.result.alias_set(), "candidate");
+  v1::StreamHeader header = Header("GYRO-ALIAS");
+  header.mutable_selector()->set_alias("candidate");
+  CompensateCall comp = Compensate(*compensation, CompensateRequests(header, {}));
+  ASSERT_TRUE(comp.status.ok()) << comp.status.error_message();
+  EXPECT_EQ(comp.opened.version(), 1);
+}
+
+}  // namespace
+}  // namespace gyrocomp::testing
