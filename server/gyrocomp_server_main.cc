@@ -12,18 +12,18 @@
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
-  gyrocomp::ParsedCommandLine parsed = gyrocomp::ParseCommandLine(argc, argv);
-  if (parsed.exit_now) return parsed.exit_code;
-  const gyrocomp::ServerOptions& options = parsed.options;
-  spdlog::set_level(spdlog::level::from_str(options.log_level));
-
-  // Every thread started from here on inherits the blocked signals; the
-  // main thread takes them with sigwait.
+  // Block SIGINT and SIGTERM before any thread exists, so every thread
+  // inherits the mask and only the main thread takes them (sigwait below).
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  gyrocomp::ParsedCommandLine parsed = gyrocomp::ParseCommandLine(argc, argv);
+  if (parsed.exit_now) return parsed.exit_code;
+  const gyrocomp::ServerOptions& options = parsed.options;
+  spdlog::set_level(spdlog::level::from_str(options.log_level));
 
   absl::StatusOr<std::unique_ptr<gyrocomp::GyrocompServer>> server =
       gyrocomp::GyrocompServer::Start(options);
