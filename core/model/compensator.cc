@@ -33,8 +33,19 @@ Compensation CompensateRecord(const Model& model, const Record& record) {
     prev_di = di;
   }
 
+  Eigen::MatrixXd still;
+  if (model.anchored) {
+    still = Eigen::MatrixXd::Zero(kNumFeatures, static_cast<Eigen::Index>(m));
+    still.row(0) = x.row(0);
+  }
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
-  for (const Network& net : model.ensemble) sum += net.ForwardBatch(x);
+  for (const Network& net : model.ensemble) {
+    if (model.anchored) {
+      sum += net.ForwardBatch(x) - net.ForwardBatch(still);
+    } else {
+      sum += net.ForwardBatch(x);
+    }
+  }
   const double members = static_cast<double>(model.ensemble.size());
   const double span_hz = norm.bias_span_hz();
 

@@ -84,6 +84,9 @@ absl::StatusOr<Model> DecodePayload(ByteReader& r) {
   if (half_window < 1 || !(threshold > 0) || factor < 1) {
     return absl::DataLossError("preprocessing options out of range");
   }
+  GYRO_ASSIGN_OR_RETURN(auto anchored, r.U8("anchored"));
+  if (anchored > 1) return absl::DataLossError("anchored flag is neither 0 nor 1");
+  m.anchored = anchored == 1;
   GYRO_ASSIGN_OR_RETURN(auto members, r.U32("ensemble size"));
   if (members < 1 || members > kMaxMembers) {
     return absl::DataLossError(absl::StrCat("ensemble size ", members, " is impossible"));
@@ -113,6 +116,7 @@ std::string EncodeModel(const Model& model) {
   payload.F64(model.normaliser.bias_max_hz);
   payload.F64(model.normaliser.intensity_min_v);
   payload.F64(model.normaliser.intensity_max_v);
+  payload.U8(model.anchored ? 1 : 0);
   payload.U32(static_cast<std::uint32_t>(model.ensemble.size()));
   for (const Network& net : model.ensemble) EncodeNetwork(net, payload);
 

@@ -12,11 +12,12 @@ namespace {
 
 // Centred compensated residual of one record for the current network:
 // ρ_t = b̄_t - D̄_t, returned minus its mean.
-Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r) {
+Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r, bool anchored) {
   const Eigen::Index n = r.bias.size();
   Eigen::VectorXd rho = r.bias;
   if (n > kFirstFeatureSample) {
-    const Eigen::VectorXd steps = net.ForwardBatch(r.x);
+    Eigen::VectorXd steps = net.ForwardBatch(r.x);
+    if (anchored) steps -= net.ForwardBatch(r.still);
     double drift = 0.0;
     for (Eigen::Index t = kFirstFeatureSample; t < n; ++t) {
       drift += steps[t - kFirstFeatureSample];
@@ -28,24 +29,25 @@ Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r) {
 
 double CentredEnergy(const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().sum(); }
 
-// Σ e^2 over records and the matching raw spread Σ (b̄ - mean)^2.
+// Σ_r w_r Σ e^2 over records and Σ_r w_r Σ (b̄ - mean)^2 (the record count
+// when no record is constant): their quotient is the mean squared ratio.
 struct Spread {
   double residual = 0.0;
   double raw = 0.0;
   double Ratio() const { return raw > 0 ? std::sqrt(residual / raw) : 1.0; }
 };
 
-Spread Evaluate(const Network& net, const std::vector<DriftRecord>& records) {
+Spread Evaluate(const Network& net, const std::vector<DriftRecord>& records, bool anchored) {
   Spread s;
   for (const DriftRecord& r : records) {
-    s.residual += CentredResidual(net, r).squaredNorm();
-    s.raw += CentredEnergy(r.bias);
+    s.residual += r.weight * CentredResidual(net, r, anchored).squaredNorm();
+    s.raw += r.weight * CentredEnergy(r.bias);
   }
   return s;
 }
 
 // Accumulates G'G and G'e over records, G = centred cumulative Jacobian.
-void NormalSystem(const Network& net, const std::vector<DriftRecord>& records,
+void NormalSystem(const Network& net, const std::vector<DriftRecord>& records, bool anchored,
                   Eigen::MatrixXd* gtg, Eigen::VectorXd* gte) {
   const int p = net.num_params();
   gtg->setZero(p, p);
@@ -53,7 +55,8 @@ void NormalSystem(const Network& net, const std::vector<DriftRecord>& records,
   for (const DriftRecord& r : records) {
     const Eigen::Index n = r.bias.size();
     if (n <= kFirstFeatureSample) continue;
-    const Eigen::MatrixXd j = ResidualJacobian(net, r.x);  // (n-2) x P
+    Eigen::MatrixXd j = ResidualJacobian(net, r.x);  // (n-2) x P
+    if (anchored) j -= ResidualJacobian(net, r.still);
     Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, p);
     Eigen::RowVectorXd acc = Eigen::RowVectorXd::Zero(p);
     for (Eigen::Index t = kFirstFeatureSample; t < n; ++t) {
@@ -61,9 +64,9 @@ void NormalSystem(const Network& net, const std::vector<DriftRecord>& records,
       g.row(t) = -acc;  // ∂ρ_t/∂p
     }
     g.rowwise() -= g.colwise().mean();
-    const Eigen::VectorXd e = CentredResidual(net, r);
-    gtg->selfadjointView<Eigen::Lower>().rankUpdate(g.transpose());
-    *gte += g.transpose() * e;
+    const Eigen::VectorXd e = CentredResidual(net, r, anchored);
+    gtg->selfadjointView<Eigen::Lower>().rankUpdate(g.transpose(), r.weight);
+    *gte += r.weight * (g.transpose() * e);
   }
   *gtg = gtg->selfadjointView<Eigen::Lower>();
 }
@@ -78,10 +81,14 @@ std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
     const FeatureSet f = MakeFeatures({rec}, normaliser);
     DriftRecord d;
     d.x = Eigen::Map<const Eigen::MatrixXd>(f.x.data(), kNumFeatures, f.num_samples());
+    d.still = Eigen::MatrixXd::Zero(kNumFeatures, f.num_samples());
+    d.still.row(0) = d.x.row(0);
     d.bias.resize(static_cast<Eigen::Index>(rec.size()));
     for (std::size_t t = 0; t < rec.size(); ++t) {
       d.bias[static_cast<Eigen::Index>(t)] = normaliser.NormaliseBias(rec.bias_hz[t]);
     }
+    const double energy = CentredEnergy(d.bias);
+    d.weight = energy > 0.0 ? 1.0 / energy : 1.0;
     out.push_back(std::move(d));
   }
   return out;
@@ -105,13 +112,13 @@ absl::StatusOr<DriftRefineResult> RefineOnDrift(const Network& initial,
   const std::vector<DriftRecord>& selection = held_out.empty() ? train : held_out;
   Network net = initial;
   auto objective = [&](const Network& n, double* ratio) {
-    const Spread s = Evaluate(n, train);
+    const Spread s = Evaluate(n, train, o.anchored);
     *ratio = s.Ratio();
     return s.residual + o.weight_decay * n.params().squaredNorm();
   };
   double train_ratio = 0.0;
   double f = objective(net, &train_ratio);
-  DriftRefineResult best{net, 0, train_ratio, Evaluate(net, selection).Ratio()};
+  DriftRefineResult best{net, 0, train_ratio, Evaluate(net, selection, o.anchored).Ratio()};
   if (on_epoch) on_epoch(0, train_ratio, best.held_out_ratio);
 
   double mu = o.mu;
@@ -120,8 +127,9 @@ absl::StatusOr<DriftRefineResult> RefineOnDrift(const Network& initial,
   Eigen::VectorXd gte;
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
     if (cancelled && cancelled()) return absl::CancelledError("training cancelled");
-    NormalSystem(net, train, &gtg, &gte);
-    const Eigen::VectorXd rhs = gte - o.weight_decay * net.params();
+    NormalSystem(net, train, o.anchored, &gtg, &gte);
+    // e(p + δ) ≈ e + G δ  =>  (G'G + (λ + μ) I) δ = -(G'e + λ p).
+    const Eigen::VectorXd rhs = -(gte + o.weight_decay * net.params());
     bool accepted = false;
     while (mu <= o.mu_max) {
       Eigen::MatrixXd a = gtg;
@@ -142,7 +150,7 @@ absl::StatusOr<DriftRefineResult> RefineOnDrift(const Network& initial,
       mu *= o.mu_inc;
     }
     if (!accepted) break;  // no damping lowers F: converged
-    const double held = Evaluate(net, selection).Ratio();
+    const double held = Evaluate(net, selection, o.anchored).Ratio();
     if (on_epoch) on_epoch(epoch, train_ratio, held);
     if (held < best.held_out_ratio) {
       best = {net, epoch, train_ratio, held};

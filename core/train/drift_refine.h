@@ -21,20 +21,26 @@ namespace gyrocomp {
 // spread of the compensated bias of each record about its own mean:
 //
 //   e_t = ρ_t - mean_r(ρ),  ρ_t = b̄_t - D̄_t          (t = 0..n_r-1, per record r)
-//   F(p) = Σ_r Σ_t e_t^2 + weight_decay * Σ_j p_j^2
+//   F(p) = Σ_r w_r Σ_t e_t^2 + weight_decay * Σ_j p_j^2,  w_r = 1 / Σ_t (b̄_t - mean_r b̄)^2
+//
+// The weight makes F the sum of the records' squared compensated ratios, so
+// a short start-up record counts as much as an hour of current steps whose
+// raw spread is ten times larger (unweighted, those would drown it).
 //
 // by Levenberg-Marquardt. The Jacobian of e is the time-cumulated, per-record
 // centred Jacobian of the network outputs:
 //   ∂e_t/∂p = -(C_t - mean_r(C)),  C_t = Σ_{k=2..t} ∂ŷ_k/∂p,
-// and each step solves (G'G + (weight_decay + μ) I) δ = G'e - weight_decay p.
+// and each step solves (G'G + (weight_decay + μ) I) δ = -(G'e + weight_decay p).
 //
-// Early stopping: after every accepted step the held-out compensated ratio
-// (pooled sqrt(Σ e^2 / Σ (b̄ - mean b̄)^2)) is computed; the network with the
+// Early stopping: after every accepted step the held-out ratio (the RMS of
+// the records' compensated ratios) is computed; the network with the
 // lowest one is returned and training stops after max_fail epochs without a
 // new best. Without held-out records the training ratio plays that role.
 struct DriftRecord {
-  Eigen::MatrixXd x;     // kNumFeatures x (n - 2): features of samples 2..n-1
-  Eigen::VectorXd bias;  // n normalised bias values b̄_t
+  Eigen::MatrixXd x;      // kNumFeatures x (n - 2): features of samples 2..n-1
+  Eigen::MatrixXd still;  // x with the difference rows zeroed (anchoring)
+  Eigen::VectorXd bias;   // n normalised bias values b̄_t
+  double weight = 1.0;    // w_r above (1 for a constant record)
 };
 
 // Builds the normalised per-record data. Records shorter than 3 samples are
@@ -50,6 +56,8 @@ struct DriftRefineOptions {
   double mu_max = 1e10;        // stop when no damping lowers F
   double weight_decay = 0.0;   // on Σ p_j^2 (normalised units)
   int max_fail = 6;            // epochs without a better held-out ratio
+  // Train the anchored step f(x) - f(Ī, 0, 0) (core/model/model.h).
+  bool anchored = false;
 };
 
 struct DriftRefineResult {

@@ -100,6 +100,7 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   model.serial = serial;
   model.recipe = recipe.name;
   model.preprocess = recipe.preprocess;
+  model.anchored = recipe.anchored;
   model.sample_period_s = 1.0;
   if (!clean.empty() && clean.front().size() > 1) {
     const Record& r = clean.front();
@@ -145,6 +146,7 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
       o.epochs = recipe.drift_epochs;
       o.max_fail = recipe.max_fail;
       o.weight_decay = recipe.weight_decay;
+      o.anchored = recipe.anchored;
       auto on_drift = [&](int epoch, double train_ratio, double held_ratio) {
         progress({"refine", k, epoch, train_ratio, held_ratio});
       };

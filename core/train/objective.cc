@@ -4,8 +4,10 @@
 
 namespace gyrocomp {
 
-double Perf(const Network& net, const Dataset& data, double weight_decay) {
-  const double mse = MeanSquaredError(net, data.x, data.y);
+double Perf(const Network& net, const Dataset& data, double weight_decay,
+            double stop_above) {
+  // perf >= mse, so stopping the mse at stop_above is safe for perf too.
+  const double mse = MeanSquaredError(net, data.x, data.y, stop_above);
   if (weight_decay == 0.0) return mse;
   return mse + weight_decay * net.params().squaredNorm() / net.num_params();
 }

@@ -1,6 +1,8 @@
 #ifndef GYROCOMP_CORE_TRAIN_OBJECTIVE_H_
 #define GYROCOMP_CORE_TRAIN_OBJECTIVE_H_
 
+#include <limits>
+
 #include "Eigen/Core"
 #include "core/nn/network.h"
 #include "core/train/dataset.h"
@@ -20,7 +22,11 @@ namespace gyrocomp {
 // REQUIRES (all functions): shapes checked by ValidateDatasetShape, N >= 1,
 // weight_decay >= 0. Deterministic; reentrant.
 
-double Perf(const Network& net, const Dataset& data, double weight_decay);
+// With stop_above finite, evaluation may stop early once perf certainly
+// exceeds it (see MeanSquaredError): a result <= stop_above is the exact
+// perf; a result > stop_above only means perf > stop_above.
+double Perf(const Network& net, const Dataset& data, double weight_decay,
+            double stop_above = std::numeric_limits<double>::infinity());
 
 // Returns perf and sets *gradient to d perf / d p
 //   = (2/N) J'e + 2 weight_decay p / P.

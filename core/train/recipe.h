@@ -35,6 +35,9 @@ struct Recipe {
   // Output-error refinement after the one-step trainer (drift_refine.h):
   // Levenberg-Marquardt on the compensated residual itself. 0 = none.
   int drift_epochs = 0;
+  // Anchored steps f(x) - f(Ī, 0, 0): no drift while intensity holds still
+  // (core/model/model.h).
+  bool anchored = false;
   std::uint64_t seed = 1;
 };
 

@@ -38,6 +38,17 @@ absl::Status ParseDouble(absl::string_view key, absl::string_view value, double 
   return absl::OkStatus();
 }
 
+absl::Status ParseBool(absl::string_view key, absl::string_view value, bool& out) {
+  if (value == "true" || value == "1") {
+    out = true;
+  } else if (value == "false" || value == "0") {
+    out = false;
+  } else {
+    return Bad(key, value, "expected true or false");
+  }
+  return absl::OkStatus();
+}
+
 absl::Status ParseHidden(absl::string_view value, std::vector<int>& out) {
   std::vector<int> sizes;
   if (!value.empty()) {
@@ -96,16 +107,8 @@ absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key, absl::string_vi
     r.seed = v;
     return absl::OkStatus();
   }
-  if (key == "deglitch") {
-    if (value == "true" || value == "1") {
-      r.preprocess.deglitch = true;
-    } else if (value == "false" || value == "0") {
-      r.preprocess.deglitch = false;
-    } else {
-      return Bad(key, value, "expected true or false");
-    }
-    return absl::OkStatus();
-  }
+  if (key == "deglitch") return ParseBool(key, value, r.preprocess.deglitch);
+  if (key == "anchored") return ParseBool(key, value, r.anchored);
   if (key == "hampel_half_window") {
     return ParseInt(key, value, 1, 1000, r.preprocess.hampel_half_window);
   }

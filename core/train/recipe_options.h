@@ -12,7 +12,7 @@ namespace gyrocomp {
 // Overrides one recipe field from text, as a bench operator or a TrainSpec
 // gives it. Keys: hidden ("5", "2,3", "" for none), trainer
 // (linear|traingdx|trainlm), max_epochs, goal_rmse_hz, min_grad, max_fail,
-// restarts, ensemble, drift_epochs, weight_decay, validation_fraction, seed, deglitch
+// restarts, ensemble, drift_epochs, weight_decay, validation_fraction, seed, anchored and deglitch
 // (true|false), hampel_half_window, hampel_threshold, average_factor.
 // INVALID_ARGUMENT naming the key for an unknown key, unparsable value or a
 // value outside its bounds (documented in the implementation's table).

@@ -138,7 +138,10 @@ absl::StatusOr<TrainResult> TrainLm(const Network& initial,
         const Eigen::VectorXd step = -cholesky.solve(sys.half_gradient);
         if (step.allFinite()) {
           trial.set_params(net.params() + step);
-          const double trial_perf = Perf(trial, train, options.weight_decay);
+          // Only "trial_perf < perf?" matters: stop evaluating once the
+          // answer is no (the same decision as a full evaluation).
+          const double trial_perf =
+              Perf(trial, train, options.weight_decay, sys.perf);
           if (trial_perf < sys.perf) {
             std::swap(net, trial);
             mu = std::max(mu * options.mu_dec, kMinMu);
