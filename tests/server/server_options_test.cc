@@ -1,0 +1,79 @@
+#include "server/rpc/server_options.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/test_server.h"
+#include "tests/testutil/status_matchers.h"
+
+namespace gyrocomp {
+namespace {
+
+using ::gyrocomp::testing::IsOk;
+using ::gyrocomp::testing::StatusIs;
+
+TEST(ServerOptionsTest, Defaults) {
+  const char* argv[] = {"gyrocomp-server"};
+  ParsedCommandLine parsed = ParseCommandLine(1, argv);
+  ASSERT_FALSE(parsed.exit_now);
+  EXPECT_EQ(parsed.options.listen, "127.0.0.1:50051");
+  EXPECT_EQ(parsed.options.registry_path, "./var/registry.db");
+  EXPECT_THAT(ValidateServerOptions(parsed.options), IsOk());
+}
+
+TEST(ServerOptionsTest, ConfigFileWithFlagsWinning) {
+  testing::TempDir dir;
+  const std::string config = dir.File("server.conf");
+  std::ofstream(config) << "# gyrocomp-server settings\n"
+                        << "listen = 0.0.0.0:6000\n"
+                        << "registry = \"/srv/gyro/registry.db\"\n"
+                        << "tokens = /etc/gyro/tokens\n"
+                        << "training-threads = 3\n"
+                        << "max-batch-samples = 5000\n";
+  const std::string config_flag = "--config=" + config;
+  const char* argv[] = {"gyrocomp-server", config_flag.c_str(), "--listen", "127.0.0.1:7000"};
+  ParsedCommandLine parsed = ParseCommandLine(4, argv);
+  ASSERT_FALSE(parsed.exit_now);
+  EXPECT_EQ(parsed.options.listen, "127.0.0.1:7000");
+  EXPECT_EQ(parsed.options.registry_path, "/srv/gyro/registry.db");
+  EXPECT_EQ(parsed.options.tokens_path, "/etc/gyro/tokens");
+  EXPECT_EQ(parsed.options.engine.training_threads, 3);
+  EXPECT_EQ(parsed.options.engine.limits.max_batch_samples, 5000);
+}
+
+TEST(ServerOptionsTest, UnknownFlagExits) {
+  const char* argv[] = {"gyrocomp-server", "--no-such-flag"};
+  ParsedCommandLine parsed = ParseCommandLine(2, argv);
+  EXPECT_TRUE(parsed.exit_now);
+  EXPECT_NE(parsed.exit_code, 0);
+}
+
+TEST(ServerOptionsTest, Loopback) {
+  EXPECT_TRUE(IsLoopbackAddress("127.0.0.1:50051"));
+  EXPECT_TRUE(IsLoopbackAddress("127.3.4.5:1"));
+  EXPECT_TRUE(IsLoopbackAddress("localhost:50051"));
+  EXPECT_TRUE(IsLoopbackAddress("[::1]:50051"));
+  EXPECT_TRUE(IsLoopbackAddress("unix:/run/gyro.sock"));
+  EXPECT_FALSE(IsLoopbackAddress("0.0.0.0:50051"));
+  EXPECT_FALSE(IsLoopbackAddress("[::]:50051"));
+  EXPECT_FALSE(IsLoopbackAddress("10.1.2.3:50051"));
+  EXPECT_FALSE(IsLoopbackAddress("127example.com:1"));
+}
+
+TEST(ServerOptionsTest, CrossFieldChecks) {
+  ServerOptions o;
+  o.tls_cert_path = "cert.pem";
+  EXPECT_THAT(ValidateServerOptions(o), StatusIs(absl::StatusCode::kInvalidArgument));
+  o.tls_key_path = "key.pem";
+  EXPECT_THAT(ValidateServerOptions(o), IsOk());
+  ServerOptions ca;
+  ca.tls_client_ca_path = "ca.pem";
+  EXPECT_THAT(ValidateServerOptions(ca), StatusIs(absl::StatusCode::kInvalidArgument));
+  ServerOptions limits;
+  limits.engine.limits.max_batch_samples = 0;
+  EXPECT_THAT(ValidateServerOptions(limits), StatusIs(absl::StatusCode::kInvalidArgument));
+}
+
+}  // namespace
+}  // namespace gyrocomp
