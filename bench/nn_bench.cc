@@ -4,6 +4,7 @@
 //
 //   build/bench/nn_bench --benchmark_min_time=0.5
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -15,6 +16,12 @@
 
 namespace gyrocomp {
 namespace {
+
+// With --benchmark_repetitions=N, also report the fastest repetition: on a
+// shared machine the minimum is the least disturbed measurement.
+double Fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
 
 constexpr Eigen::Index kBatch = 10000;
 
@@ -48,7 +55,11 @@ void BM_Forward(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Forward)->ArgName("shape")->Arg(0)->Arg(1);
+BENCHMARK(BM_Forward)
+    ->ArgName("shape")
+    ->Arg(0)
+    ->Arg(1)
+    ->ComputeStatistics("min", Fastest);
 
 void BM_ForwardBatch(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -58,7 +69,11 @@ void BM_ForwardBatch(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_ForwardBatch)->ArgName("shape")->Arg(0)->Arg(1);
+BENCHMARK(BM_ForwardBatch)
+    ->ArgName("shape")
+    ->Arg(0)
+    ->Arg(1)
+    ->ComputeStatistics("min", Fastest);
 
 void BM_MseGradient(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -70,7 +85,11 @@ void BM_MseGradient(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_MseGradient)->ArgName("shape")->Arg(0)->Arg(1);
+BENCHMARK(BM_MseGradient)
+    ->ArgName("shape")
+    ->Arg(0)
+    ->Arg(1)
+    ->ComputeStatistics("min", Fastest);
 
 void BM_NormalEquations(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -83,7 +102,11 @@ void BM_NormalEquations(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_NormalEquations)->ArgName("shape")->Arg(0)->Arg(1);
+BENCHMARK(BM_NormalEquations)
+    ->ArgName("shape")
+    ->Arg(0)
+    ->Arg(1)
+    ->ComputeStatistics("min", Fastest);
 
 }  // namespace
 }  // namespace gyrocomp

@@ -6,8 +6,10 @@
 //
 //   build/bench/train_bench --benchmark_min_time=2
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "core/nn/network.h"
@@ -18,6 +20,12 @@
 
 namespace gyrocomp {
 namespace {
+
+// With --benchmark_repetitions=N, also report the fastest repetition: on a
+// shared machine the minimum is the least disturbed measurement.
+double Fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
 
 constexpr Eigen::Index kSamples = 10000;
 // Uniform noise of half-width 0.03: variance 0.03^2 / 3.
@@ -59,7 +67,9 @@ void BM_TrainGdx1000Epochs(benchmark::State& state) {
     Report(state, *r);
   }
 }
-BENCHMARK(BM_TrainGdx1000Epochs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainGdx1000Epochs)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
 
 // Seeds 1..4 reach the floor in 178, 186, 222 and 143 epochs on this data.
 void BM_TrainLmToNoiseFloor(benchmark::State& state) {
@@ -80,7 +90,8 @@ void BM_TrainLmToNoiseFloor(benchmark::State& state) {
 BENCHMARK(BM_TrainLmToNoiseFloor)
     ->ArgName("seed")
     ->DenseRange(1, 4)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
 
 void BM_TrainLm100Epochs(benchmark::State& state) {
   const Dataset& train = TrainingSet();
@@ -96,7 +107,9 @@ void BM_TrainLm100Epochs(benchmark::State& state) {
     Report(state, *r);
   }
 }
-BENCHMARK(BM_TrainLm100Epochs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainLm100Epochs)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
 
 }  // namespace
 }  // namespace gyrocomp

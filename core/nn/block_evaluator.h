@@ -1,6 +1,8 @@
 #ifndef GYROCOMP_CORE_NN_BLOCK_EVALUATOR_H_
 #define GYROCOMP_CORE_NN_BLOCK_EVALUATOR_H_
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 #include "Eigen/Core"
@@ -35,6 +37,16 @@ class BlockEvaluator {
 
   // First network output per lane, after Forward(): kBlockSize values.
   const double* outputs() const { return Activations(num_layers_); }
+
+  // The complete forward state of the current block (every layer's lanes),
+  // to save after Forward() and restore later instead of recomputing it.
+  std::size_t state_size() const { return activations_.size(); }
+  void SaveState(double* out) const {
+    std::copy(activations_.begin(), activations_.end(), out);
+  }
+  void RestoreState(const double* in) {
+    std::copy(in, in + activations_.size(), activations_.begin());
+  }
 
   // Derivative of the first output with respect to every parameter, per lane:
   // jacobian(s, p) = d yhat_s / d p for the block of the last Forward().

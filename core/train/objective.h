@@ -28,6 +28,10 @@ namespace gyrocomp {
 double Perf(const Network& net, const Dataset& data, double weight_decay,
             double stop_above = std::numeric_limits<double>::infinity());
 
+// The penalty term alone: weight_decay * |p|^2 / P (exactly 0 when
+// weight_decay is 0). Perf() = mse + WeightPenalty().
+double WeightPenalty(const Network& net, double weight_decay);
+
 // Returns perf and sets *gradient to d perf / d p
 //   = (2/N) J'e + 2 weight_decay p / P.
 double PerfGradient(const Network& net, const Dataset& data,

@@ -26,18 +26,19 @@ struct LmSystem {
   double gradient_norm = 0.0;  // ||d perf / d p|| = (2/N) ||half_gradient||
 };
 
-LmSystem BuildSystem(const Network& net, const Dataset& data,
-                     double weight_decay) {
+// `passes` reuses the forward pass of an accepted trial at `net`.
+LmSystem BuildSystem(const Network& net, Eigen::Index num_samples,
+                     double weight_decay, CachedPasses* passes) {
   LmSystem sys;
-  const double n = static_cast<double>(data.num_samples());
+  const double n = static_cast<double>(num_samples);
   const double sse =
-      NormalEquations(net, data.x, data.y, &sys.hessian, &sys.half_gradient);
-  sys.perf = sse / n;
+      passes->NormalEquations(net, &sys.hessian, &sys.half_gradient);
+  // The same expression as Perf(): mse + penalty, mse = sse / N.
+  sys.perf = sse / n + WeightPenalty(net, weight_decay);
   if (weight_decay != 0.0) {
     const double c = n * weight_decay / net.num_params();
     sys.hessian.diagonal().array() += c;
     sys.half_gradient += c * net.params();
-    sys.perf += weight_decay * net.params().squaredNorm() / net.num_params();
   }
   sys.gradient_norm = (2.0 / n) * sys.half_gradient.norm();
   return sys;
@@ -79,7 +80,9 @@ absl::StatusOr<TrainResult> TrainLm(const Network& initial,
 
   Network net = initial;
   Network trial = initial;
-  LmSystem sys = BuildSystem(net, train, options.weight_decay);
+  CachedPasses passes(train.x, train.y);
+  const Eigen::Index n = train.num_samples();
+  LmSystem sys = BuildSystem(net, n, options.weight_decay, &passes);
   if (!std::isfinite(sys.perf)) {
     return absl::InvalidArgumentError(
         "initial training perf is not finite; check the data and weights");
@@ -140,8 +143,8 @@ absl::StatusOr<TrainResult> TrainLm(const Network& initial,
           trial.set_params(net.params() + step);
           // Only "trial_perf < perf?" matters: stop evaluating once the
           // answer is no (the same decision as a full evaluation).
-          const double trial_perf =
-              Perf(trial, train, options.weight_decay, sys.perf);
+          const double trial_perf = passes.MeanSquaredError(trial, sys.perf) +
+                                    WeightPenalty(trial, options.weight_decay);
           if (trial_perf < sys.perf) {
             std::swap(net, trial);
             mu = std::max(mu * options.mu_dec, kMinMu);
@@ -152,7 +155,7 @@ absl::StatusOr<TrainResult> TrainLm(const Network& initial,
       }
       mu *= options.mu_inc;
     }
-    if (accepted) sys = BuildSystem(net, train, options.weight_decay);
+    if (accepted) sys = BuildSystem(net, n, options.weight_decay, &passes);
     early.Observe(epoch + 1, net, sys.perf, accepted);
   }
 

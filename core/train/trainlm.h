@@ -33,7 +33,10 @@ struct LmOptions {
 // c = N weight_decay / P makes this the Gauss-Newton step for N * perf
 // (objective.h); with weight_decay = 0 it is MATLAB's (J'J + mu I) dX = -J'e
 // with mu on MATLAB's scale (sum of squares). A trial whose system is not
-// positive definite or whose step is not finite counts as failed.
+// positive definite or whose step is not finite counts as failed. A trial's
+// evaluation stops as soon as its perf is known to be no lower, and the
+// forward pass of an accepted trial is reused for the next J'J (both
+// without changing any result).
 // Stopping is checked at the top of every epoch, in MATLAB's order: goal,
 // epoch limit, min_grad, mu >= mu_max, validation (EarlyStopping). The
 // gradient norm compared with min_grad is ||d perf / d p|| = (2/N)||J'e + cX||

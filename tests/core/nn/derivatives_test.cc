@@ -133,6 +133,59 @@ TEST(DerivativesSingleTest, MseIsMeanOfSquaredForwardResiduals) {
               1e-14 * sum / 129.0);
 }
 
+TEST(DerivativesSingleTest, BoundedMseIsExactBelowBoundAndALowerBoundAbove) {
+  GYRO_ASSERT_OK_AND_ASSIGN(Network net, Network::CreateRandom({3, 5, 1}, 43));
+  const Problem data = MakeProblem(3, 1000, 44);
+  const double mse = MeanSquaredError(net, data.x, data.y);
+  EXPECT_EQ(MeanSquaredError(net, data.x, data.y, mse), mse);
+  EXPECT_EQ(MeanSquaredError(net, data.x, data.y, 2.0 * mse), mse);
+  for (double fraction : {0.999, 0.5, 0.01}) {
+    const double bound = fraction * mse;
+    const double partial = MeanSquaredError(net, data.x, data.y, bound);
+    EXPECT_GT(partial, bound);
+    EXPECT_LE(partial, mse);
+  }
+  // A small bound is crossed after the first block or so.
+  EXPECT_LT(MeanSquaredError(net, data.x, data.y, 0.01 * mse), 0.5 * mse);
+}
+
+TEST(DerivativesSingleTest, CachedPassesAreBitIdenticalToFreeFunctions) {
+  GYRO_ASSERT_OK_AND_ASSIGN(Network a, Network::CreateRandom({3, 5, 1}, 45));
+  GYRO_ASSERT_OK_AND_ASSIGN(Network b, Network::CreateRandom({3, 5, 1}, 46));
+  GYRO_ASSERT_OK_AND_ASSIGN(Network deep,
+                            Network::CreateRandom({3, 2, 3, 1}, 47));
+  const Problem data = MakeProblem(3, 333, 48);
+  CachedPasses passes(data.x, data.y);
+  Eigen::MatrixXd jtj_free;
+  Eigen::VectorXd jte_free;
+  Eigen::MatrixXd jtj;
+  Eigen::VectorXd jte;
+  for (const Network* net : {&a, &b, &deep}) {
+    const double sse_free =
+        NormalEquations(*net, data.x, data.y, &jtj_free, &jte_free);
+    // Miss (nothing cached for this network yet), then hit after an mse pass.
+    EXPECT_EQ(passes.NormalEquations(*net, &jtj, &jte), sse_free);
+    EXPECT_EQ(jtj, jtj_free);
+    EXPECT_EQ(jte, jte_free);
+    EXPECT_EQ(passes.MeanSquaredError(*net),
+              MeanSquaredError(*net, data.x, data.y));
+    EXPECT_EQ(passes.NormalEquations(*net, &jtj, &jte), sse_free);
+    EXPECT_EQ(jtj, jtj_free);
+    EXPECT_EQ(jte, jte_free);
+  }
+  // The cache belongs to the last complete pass: after an mse pass for `a`,
+  // normal equations for `b` must not reuse it, nor after an early stop.
+  passes.MeanSquaredError(a);
+  const double sse_b = NormalEquations(b, data.x, data.y, &jtj_free, &jte_free);
+  EXPECT_EQ(passes.NormalEquations(b, &jtj, &jte), sse_b);
+  EXPECT_EQ(jtj, jtj_free);
+  const double mse_b = MeanSquaredError(b, data.x, data.y);
+  passes.MeanSquaredError(a);
+  EXPECT_GT(passes.MeanSquaredError(b, 0.01 * mse_b), 0.01 * mse_b);
+  EXPECT_EQ(passes.NormalEquations(b, &jtj, &jte), sse_b);
+  EXPECT_EQ(jte, jte_free);
+}
+
 TEST(DerivativesSingleTest, JacobianOfSecondOutputsIgnored) {
   // Only the first output is modelled: its Jacobian has zeros for the
   // weights and bias feeding the second output.

@@ -34,6 +34,14 @@ TEST(ObjectiveTest, DecayAddsMeanSquaredParameterTimesFactor) {
   EXPECT_NEAR(Perf(net, data, 0.2), mse + 0.2 * msw, 1e-15);
 }
 
+TEST(ObjectiveTest, BoundedPerfDecidesLikeTheFullPerf) {
+  const Network net = Network::CreateRandom({3, 5, 1}, 7).value();
+  const Dataset data = RandomDataset(500, 8);
+  const double perf = Perf(net, data, 0.1);
+  EXPECT_EQ(Perf(net, data, 0.1, perf), perf);
+  EXPECT_GT(Perf(net, data, 0.1, 0.5 * perf), 0.5 * perf);
+}
+
 TEST(ObjectiveTest, GradientWithDecayMatchesCentralDifferences) {
   Network net = Network::CreateRandom({3, 2, 3, 1}, 5).value();
   const Dataset data = RandomDataset(80, 6);
