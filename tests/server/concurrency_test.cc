@@ -87,7 +87,10 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
     const Compensation expected = CompensateRecord(served_models[g], served_data[g][0]);
     std::size_t i = 0;
     for (const v1::CompensatedBatch& b : call.batches) {
-      for (double c : b.compensated_bias_hz()) ASSERT_EQ(c, expected.compensated_bias_hz[i++]);
+      for (double c : b.compensated_bias_hz()) {
+        ASSERT_EQ(c, expected.compensated_bias_hz[i]) << "stream " << s << ", sample " << i;
+        ++i;
+      }
     }
     EXPECT_EQ(i, served_data[g][0].size());
   }

@@ -170,7 +170,8 @@ TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
     ASSERT_TRUE(stream->Write(request));
     ASSERT_TRUE(stream->Read(&response));
     for (double c : response.batch().compensated_bias_hz()) {
-      ASSERT_EQ(c, expected.compensated_bias_hz[static_cast<std::size_t>(i++)]);
+      ASSERT_EQ(c, expected.compensated_bias_hz[static_cast<std::size_t>(i)]) << "sample " << i << " batch " << b;
+      ++i;
     }
   }
   stream->WritesDone();
