@@ -46,7 +46,7 @@ absl::Status CallRunner::Idempotent(absl::Time deadline, const CallAttempt& atte
     const absl::Duration pause = RetryPause(policy, attempts, rng);
     if (absl::Now() + pause >= deadline) break;
     if (policy.on_retry) policy.on_retry(attempts, status, pause);
-    absl::SleepFor(pause);
+    channels_->PauseWatchingPreferred(pause);
   }
   return absl::UnavailableError(absl::StrCat("gyrocomp-server unavailable at ", channels_->Describe(),
                                              " (", attempts, attempts == 1 ? " attempt" : " attempts",

@@ -89,20 +89,34 @@ absl::StatusOr<Endpoint*> ChannelSet::WaitForReady(absl::Time deadline) {
   const absl::Duration slice = endpoints_.size() == 1 ? absl::InfiniteDuration()
                                                       : absl::Milliseconds(50);
   while (true) {
+    grpc_connectivity_state preferred_state = GRPC_CHANNEL_IDLE;
     for (std::size_t k = 0; k < endpoints_.size(); ++k) {
       Endpoint& e = FromPreferred(k);
-      if (e.channel->GetState(/*try_to_connect=*/true) == GRPC_CHANNEL_READY) {
+      const grpc_connectivity_state state = e.channel->GetState(/*try_to_connect=*/true);
+      if (state == GRPC_CHANNEL_READY) {
         Prefer(e);
         return &e;
       }
+      if (k == 0) preferred_state = state;
     }
     const absl::Time now = absl::Now();
     if (now >= deadline) break;
-    Endpoint& first = FromPreferred(0);
+    // Wait for a change from the state just seen (asking again could see
+    // READY already and then wait for READY to end).
     const absl::Time until = std::min(deadline, now + slice);
-    first.channel->WaitForStateChange(first.channel->GetState(false), absl::ToChronoTime(until));
+    FromPreferred(0).channel->WaitForStateChange(preferred_state, absl::ToChronoTime(until));
   }
   return absl::UnavailableError(absl::StrCat("cannot reach gyrocomp-server at ", Describe()));
+}
+
+void ChannelSet::PauseWatchingPreferred(absl::Duration pause) {
+  const absl::Time until = absl::Now() + pause;
+  grpc::Channel& channel = *FromPreferred(0).channel;
+  while (true) {
+    const grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
+    if (state == GRPC_CHANNEL_READY) return;
+    if (!channel.WaitForStateChange(state, absl::ToChronoTime(until))) return;
+  }
 }
 
 std::string ChannelSet::Describe() const {

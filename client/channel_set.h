@@ -47,6 +47,12 @@ class ChannelSet {
   // UNAVAILABLE naming the addresses when none is by `deadline`.
   absl::StatusOr<Endpoint*> WaitForReady(absl::Time deadline);
 
+  // Spends `pause` watching the preferred endpoint's channel, asking it to
+  // connect, and returns early once it is READY. Better than sleeping: a
+  // sync gRPC client only drives connection attempts while some thread
+  // waits on the channel (otherwise only a 5 s backup poller does).
+  void PauseWatchingPreferred(absl::Duration pause);
+
   // "127.0.0.1:50051" or "a:1, b:2" for messages.
   std::string Describe() const;
 

@@ -15,8 +15,9 @@ namespace gyrocomp {
 // when the server is UNAVAILABLE (not started yet, restarting, network
 // down). Attempt k (k = 1, 2, ...) that fails with UNAVAILABLE is followed,
 // after a pause of
-//   min(max_backoff, initial_backoff * multiplier^(k-1)) * (1 ± jitter),
-// by attempt k + 1 on the next server address, until max_attempts attempts
+//   min(max_backoff, initial_backoff * multiplier^(k-1)) * (1 ± jitter)
+// (cut short when the next address becomes reachable meanwhile), by
+// attempt k + 1 on the next server address, until max_attempts attempts
 // were made or the call's deadline has passed. Any other code is returned at
 // once. Calls that change the registry (SetAlias, DeleteModel, ImportModel)
 // and Train are never repeated; they only wait up to connect_timeout for a

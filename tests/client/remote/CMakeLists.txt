@@ -1,0 +1,16 @@
+# End-to-end tests of the client library and the CLI's remote verbs against a
+# real gyrocomp-server subprocess on 127.0.0.1 (tests/client/remote).
+if(NOT TARGET gyrocomp_client OR NOT TARGET gyrocomp-server)
+  return()
+endif()
+
+add_library(client_remote_testutil STATIC server_process.cc cli_runner.cc)
+target_link_libraries(client_remote_testutil PUBLIC gyrocomp_testutil absl::status absl::statusor
+                      absl::strings absl::time)
+target_compile_options(client_remote_testutil PRIVATE ${GYROCOMP_WARNINGS})
+target_compile_definitions(client_remote_testutil PRIVATE
+  GYROCOMP_SERVER_PATH="$<TARGET_FILE:gyrocomp-server>"
+  GYROCOMP_CLI_PATH="$<TARGET_FILE:gyrocomp>")
+
+gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_sim client_remote_testutil)
+add_dependencies(client_remote_tests gyrocomp-server gyrocomp)
