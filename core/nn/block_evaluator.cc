@@ -1,12 +1,14 @@
 #include "core/nn/block_evaluator.h"
 
 #include <cassert>
+#include <cstddef>
 
 #include "core/nn/activation.h"
 
 namespace gyrocomp {
 namespace {
-constexpr int kB = BlockEvaluator::kBlockSize;
+// Signed and pointer-sized, so lane offsets like k * kB never overflow int.
+constexpr std::ptrdiff_t kB = BlockEvaluator::kBlockSize;
 
 // One dense layer on a block: out(j, s) = act(b_j + sum_k W(j,k) in(k, s)).
 struct LayerArgs {
@@ -102,9 +104,12 @@ void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
   for (int l = 1; l <= num_layers_; ++l) {
     const int n_in = sizes[l - 1];
     const double* w = params + param_offset_[l];
-    const LayerArgs args{
-        w,        w + sizes[l] * n_in, Activations(l - 1), Activations(l),
-        sizes[l], l < num_layers_};
+    const LayerArgs args{.w = w,
+                         .b = w + static_cast<std::ptrdiff_t>(sizes[l]) * n_in,
+                         .in = Activations(l - 1),
+                         .out = Activations(l),
+                         .n_out = sizes[l],
+                         .hidden = l < num_layers_};
     switch (n_in) {
       case 1:
         DenseLayerFixed<1>(args);
@@ -159,8 +164,8 @@ void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
     const double* in = Activations(l - 1);
     const double* d = Deltas(l);
 
-    // d yhat / d W_l(j,k) = delta_l(j) a_{l-1}(k);  d yhat / d b_l(j) =
-    // delta_l(j).
+    // d yhat / d W_l(j,k) = delta_l(j) a_{l-1}(k),
+    // d yhat / d b_l(j)   = delta_l(j).
     for (int k = 0; k < n_in; ++k) {
       const double* a = in + k * kB;
       for (int j = 0; j < n_out; ++j) {
@@ -177,14 +182,14 @@ void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
     }
 
     if (l == 1) break;
-    // Back through tanh: delta_{l-1}(k) = (sum_j W_l(j,k) delta_l(j)) (1 -
-    // a^2), since d tanh(z)/dz = 1 - a^2.
+    // Back through tanh, since d tanh(z)/dz = 1 - a^2:
+    //   delta_{l-1}(k) = (sum_j W_l(j,k) delta_l(j)) (1 - a_{l-1}(k)^2).
     const double* w = params + w_offset;
     double* d_prev = Deltas(l - 1);
     for (int k = 0; k < n_in; ++k) {
       double* dk = d_prev + k * kB;
       const double* a = in + k * kB;
-      const double w0k = w[k * n_out];
+      const double w0k = w[static_cast<std::ptrdiff_t>(k) * n_out];
       for (int s = 0; s < kB; ++s) dk[s] = w0k * d[s];
       for (int j = 1; j < n_out; ++j) {
         const double wjk = w[j + k * n_out];

@@ -55,13 +55,16 @@ class BlockEvaluator {
 
  private:
   const double* Activations(int layer) const {
-    return activations_.data() + row_offset_[layer] * kBlockSize;
+    return activations_.data() +
+           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
   double* Activations(int layer) {
-    return activations_.data() + row_offset_[layer] * kBlockSize;
+    return activations_.data() +
+           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
   double* Deltas(int layer) {
-    return deltas_.data() + row_offset_[layer] * kBlockSize;
+    return deltas_.data() +
+           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
 
   const Network& net_;

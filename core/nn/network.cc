@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstddef>
 #include <utility>
 
 #include "absl/status/status.h"
@@ -79,7 +80,7 @@ double Network::Forward(std::span<const double> x) const {
     const int n_in = layer_sizes_[l - 1];
     const int n_out = layer_sizes_[l];
     const double* w = p;
-    const double* b = p + n_out * n_in;
+    const double* b = p + static_cast<std::ptrdiff_t>(n_out) * n_in;
     for (int j = 0; j < n_out; ++j) {
       double z = b[j];
       for (int k = 0; k < n_in; ++k) z += w[j + k * n_out] * in[k];
