@@ -34,15 +34,19 @@ Engine::Engine(std::unique_ptr<ModelRegistry> registry, const EngineOptions& opt
     : options_(options),
       registry_(std::move(registry)),
       cache_(registry_.get(), options.model_cache_capacity),
-      pool_(std::make_unique<WorkerPool>(options.training_threads, options.training_queue)) {}
+      pool_(std::make_unique<WorkerPool>(options.training_threads, options.training_queue)),
+      evaluation_pool_(
+          std::make_unique<WorkerPool>(options.evaluation_threads, options.evaluation_queue)) {}
 
 Engine::~Engine() {
   Shutdown();
-  pool_.reset();  // joins the workers before the registry goes
+  evaluation_pool_.reset();  // joins the workers before the registry goes
+  pool_.reset();
 }
 
 void Engine::Shutdown() {
   pool_->Shutdown();
+  evaluation_pool_->Shutdown();
   std::lock_guard<std::mutex> lock(jobs_mu_);
   for (const std::weak_ptr<TrainingJob>& weak : jobs_) {
     if (std::shared_ptr<TrainingJob> job = weak.lock()) job->Cancel();
@@ -141,6 +145,14 @@ absl::StatusOr<Evaluation> Engine::Evaluate(const std::string& serial,
   absl::StatusOr<ResolvedModel> resolved = LoadModel(serial, selection);
   if (!resolved.ok()) return resolved.status();
   return EvaluateModel(*resolved->model, records);
+}
+
+absl::Status Engine::RunEvaluation(std::function<void()> work) {
+  absl::Status s = evaluation_pool_->Submit(std::move(work));
+  if (absl::IsResourceExhausted(s)) {
+    return absl::ResourceExhaustedError("evaluation queue is full; try again later");
+  }
+  return s;
 }
 
 absl::StatusOr<ExportedModel> Engine::Export(const std::string& serial,

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -31,6 +32,9 @@ struct EngineOptions {
   int training_threads = 2;
   // Trainings allowed to wait; one more is RESOURCE_EXHAUSTED.
   std::size_t training_queue = 16;
+  // Threads that score Evaluate calls, and how many may wait.
+  int evaluation_threads = 2;
+  std::size_t evaluation_queue = 64;
   // Per-call data limits.
   StreamLimits limits;
   // Longest notes and station id accepted, bytes.
@@ -91,6 +95,11 @@ class Engine {
                                       const VersionSelection& selection,
                                       const std::vector<Record>& records);
 
+  // Runs `work` (an evaluation) on the evaluation pool, off the RPC
+  // threads. RESOURCE_EXHAUSTED when its queue is full, UNAVAILABLE while
+  // shutting down.
+  absl::Status RunEvaluation(std::function<void()> work);
+
   // The selected version as an export file.
   absl::StatusOr<ExportedModel> Export(const std::string& serial,
                                        const VersionSelection& selection);
@@ -124,6 +133,7 @@ class Engine {
   // Declared last: destroyed first, so its threads are joined while the
   // registry and cache still exist.
   std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<WorkerPool> evaluation_pool_;
 };
 
 }  // namespace gyrocomp

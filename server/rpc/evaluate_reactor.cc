@@ -52,17 +52,23 @@ absl::Status EvaluateReactor::HandleRequest() {
   return absl::InvalidArgumentError("EvaluateRequest carries neither header nor batch");
 }
 
-absl::Status EvaluateReactor::Score() {
+// Scores on the engine's evaluation pool (an Evaluate of many long
+// records takes a while); the worker finishes the call.
+absl::Status EvaluateReactor::StartScoring() {
   if (!have_header_) return absl::InvalidArgumentError("Evaluate stream ended without a header");
   absl::StatusOr<std::vector<Record>> records =
       std::move(assembler_).Finish(kMinScoredSamplesPerRecord);
   if (!records.ok()) return records.status();
-  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model_.model, *records);
-  if (!evaluation.ok()) return evaluation.status();
-  response_->set_serial(serial_);
-  response_->set_version(model_.version);
-  ToProto(*evaluation, response_);
-  return absl::OkStatus();
+  auto shared = std::make_shared<std::vector<Record>>(*std::move(records));
+  return services_.engine->RunEvaluation([this, shared] {
+    absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model_.model, *shared);
+    if (evaluation.ok()) {
+      response_->set_serial(serial_);
+      response_->set_version(model_.version);
+      ToProto(*evaluation, response_);
+    }
+    Finish(ToGrpcStatus(evaluation.status()));  // this may be deleted from here on
+  });
 }
 
 void EvaluateReactor::OnReadDone(bool ok) {
@@ -71,7 +77,7 @@ void EvaluateReactor::OnReadDone(bool ok) {
       Finish(ToGrpcStatus(absl::CancelledError("Evaluate cancelled by the client")));
       return;
     }
-    Finish(ToGrpcStatus(Score()));
+    if (absl::Status s = StartScoring(); !s.ok()) Finish(ToGrpcStatus(s));
     return;
   }
   if (absl::Status s = HandleRequest(); !s.ok()) {

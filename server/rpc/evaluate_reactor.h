@@ -12,7 +12,8 @@ namespace gyrocomp {
 
 // One Evaluate call: the header picks the model (resolved at once, so an
 // unknown serial fails before any data is sent), the batches become
-// records, and the half-close scores them. Deletes itself in OnDone.
+// records, and the half-close has them scored on the engine's evaluation
+// pool, whose worker finishes the call. Deletes itself in OnDone.
 class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
  public:
   EvaluateReactor(grpc::CallbackServerContext* context, const ServiceContext& services,
@@ -23,7 +24,7 @@ class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
 
  private:
   absl::Status HandleRequest();
-  absl::Status Score();
+  absl::Status StartScoring();
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
