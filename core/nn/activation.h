@@ -14,23 +14,28 @@ namespace gyrocomp {
 //     every lane performs the same IEEE-754 operations in the same order),
 //   * the result does not depend on the C library (std::tanh differs between
 //     libm implementations and does not vectorise),
-//   * it is accurate to a few ulp (max relative error 3.5e-16 against long
-//     double tanhl over 2e7 points in [-25, 25] and down to 1e-18).
+//   * it is accurate to a few ulp (max relative error 3.7e-16 against long
+//     double tanhl over 2.4e7 points in [0, 22] and down to 1e-18). It is
+//     monotone except for 1-ulp steps back where the range reduction below
+//     switches k (about 2 % of consecutive doubles next to those points).
 //
-// Math. For a = |z| clamped to 20 (tanh(20) rounds to 1.0 in double, as does
-// tanh of anything larger):
-//   tanh(a) = (e^{2a} - 1) / (e^{2a} + 1) = m / (m + 2) = 1 - 2 / (m + 2),
-//   m = expm1(2a).
+// Math. For a = |z| clamped to 18.3:
+//   tanh(a) = (e^{2a} - 1) / (e^{2a} + 1) = m / (m + 2),  m = expm1(2a).
 // Writing it through expm1 avoids the cancellation of 1 - 2/(e^{2a}+1) near 0.
-// expm1(y), y = 2a in [0, 40]:
-//   y = k ln2 + r, k = round(y / ln2) in [0, 58], |r| <= ~ln2/2;
+// expm1(y), y = 2a in [0, 36.6]:
+//   y = k ln2 + r, k = round(y / ln2) in [0, 53], |r| <= ~ln2/2;
 //   k ln2 is subtracted in two parts (Cody-Waite: ln2_hi has 33 significant
-//   bits, so k * ln2_hi is exact for k < 2^20);
+//   bits, so k * ln2_hi is exact);
 //   expm1(r) = r + r^2 (1/2! + r/3! + ... + r^11/13!)   (Taylor, degree 13;
 //   the truncation error r^14/14! is < 1.2e-17 relative for |r| <= 0.35);
 //   expm1(y) = 2^k expm1(r) + (2^k - 1), where 2^k is built from k's bits
-//   (exact) and 2^k - 1 is exact for k <= 53 (for larger k its rounding is
-//   far below one ulp of the sum). For k = 0 this is expm1(r) itself.
+//   and 2^k - 1 is exact (k <= 53). For k = 0 this is expm1(r) itself.
+// Why 18.3: with k <= 53, m < 2^54 is a multiple of its ulp <= 2, so m + 2
+// is exact and the quotient is correctly rounded; for larger k the rounding
+// of m + 2 would make the result flicker between 1 and 1 - 2^-53.
+// tanh(18.3) = 1 - 2.6e-16, which rounds to 1 - 2^-52; that is the value
+// returned for every |z| >= 18.3 (true tanh rounds to 1 from 19.06 on, so
+// the error there is at most 2^-52 = 2.2e-16).
 // Sign: tanh is odd, tanh(z) = copysign(tanh(|z|), z).
 //
 // Derivative, used by backpropagation: d tanh(z)/dz = 1 - tanh(z)^2 = 1 - a^2
@@ -42,9 +47,9 @@ inline double Tanh(double z) {
   constexpr double kLn2Hi = 0x1.62e42feep-1;        // ln 2, leading 33 bits
   constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;  // ln 2 - kLn2Hi
   constexpr double kRoundShift = 0x1.8p52;          // 1.5 * 2^52
-  constexpr double kClamp = 20.0;
+  constexpr double kClamp = 18.3;
 
-  // |z| clamped to 20. The bound is written as kClamp + 0 * z, not as a
+  // |z| clamped to 18.3. The bound is written as kClamp + 0 * z, not as a
   // constant: with a constant bound the compiler splits the loop into a
   // saturated branch and cannot vectorise it. The extra term is 0 for finite
   // z and NaN for NaN or +-inf, so non-finite input gives NaN (the data layer
@@ -93,16 +98,7 @@ inline double Tanh(double z) {
   const double two_k = std::bit_cast<double>((t_bits + 1023u) << 52);
 
   const double m = two_k * expm1_r + (two_k - 1.0);  // expm1(y)
-  // tanh(a) = m / (m + 2) = 1 - d with d = 2 / (m + 2). Below a = 0.625 the
-  // first form (as m d / 2, one division for both) avoids the cancellation
-  // in 1 - d; above it 1 - d is accurate and, unlike the quotient, rounds
-  // monotonically into 1.0 where tanh saturates.
-  const double d = 2.0 / (m + 2.0);
-  // The choice is a 0/1 weight, not a branch or select: either would let the
-  // compiler split the loop and stop vectorising it. Both products are exact.
-  const double use_quotient = static_cast<double>(a < 0.625);
-  const double tanh_a =
-      use_quotient * ((m * d) * 0.5) + (1.0 - use_quotient) * (1.0 - d);
+  const double tanh_a = m / (m + 2.0);
   return std::copysign(tanh_a, z);
 }
 
