@@ -4,8 +4,9 @@
 
 namespace gyrocomp {
 
-std::string FitReportToJson(const FitReport& report) {
-  const nlohmann::json j = {
+std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep,
+                            int sweep_picked) {
+  nlohmann::json j = {
       {"recipe", report.recipe},
       {"layer_sizes", report.layer_sizes},
       {"ensemble_size", report.ensemble_size},
@@ -18,6 +19,17 @@ std::string FitReportToJson(const FitReport& report) {
       {"num_samples", report.num_samples},
       {"data_fingerprint", report.data_fingerprint},
   };
+  if (!sweep.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const SweepRow& r : sweep) {
+      rows.push_back({{"hidden", r.hidden},
+                      {"train_rmse_hz", r.train_rmse_hz},
+                      {"test_rmse_hz", r.test_rmse_hz},
+                      {"heldout_ratio", r.heldout_ratio}});
+    }
+    j["sweep"] = std::move(rows);
+    j["sweep_picked"] = sweep_picked;
+  }
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

@@ -2,14 +2,18 @@
 #define GYROCOMP_SERVER_ENGINE_REPORT_JSON_H_
 
 #include <string>
+#include <vector>
 
 #include "core/train/fit.h"
 
 namespace gyrocomp {
 
 // The training report as stored in the registry: a JSON object with the
-// FitReport's fields under the same names (units in the names, Hz).
-std::string FitReportToJson(const FitReport& report);
+// FitReport's fields under the same names (units in the names, Hz), plus
+// "sweep" (rows with hidden, train_rmse_hz, test_rmse_hz, heldout_ratio)
+// and "sweep_picked" when a sweep ran.
+std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep = {},
+                            int sweep_picked = 0);
 
 }  // namespace gyrocomp
 

@@ -4,6 +4,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/model/model_codec.h"
+#include "core/train/record_split.h"
+#include "core/train/sweep.h"
 #include "server/engine/report_json.h"
 
 namespace gyrocomp {
@@ -64,7 +66,12 @@ absl::StatusOr<TrainingOutcome> TrainingJob::RunFitAndStore() {
     if (!p.phase.empty()) phase_ = p.phase;
   };
   hooks.cancelled = [this] { return cancelled(); };
-  absl::StatusOr<FitResult> fit = Fit(spec_.serial, records_, recipe_, hooks);
+  TrainingOutcome outcome;
+  Recipe recipe = recipe_;
+  if (spec_.sweep) {
+    if (absl::Status s = RunSweep(&recipe, &outcome, hooks); !s.ok()) return s;
+  }
+  absl::StatusOr<FitResult> fit = Fit(spec_.serial, records_, recipe, hooks);
   if (!fit.ok()) return fit.status();
   if (cancelled()) return absl::CancelledError("training cancelled; nothing was stored");
 
@@ -73,7 +80,7 @@ absl::StatusOr<TrainingOutcome> TrainingJob::RunFitAndStore() {
   version.serial = spec_.serial;
   version.model_bytes = EncodeModel(fit->model);
   version.recipe = fit->report.recipe.empty() ? recipe_.name : fit->report.recipe;
-  version.report_json = FitReportToJson(fit->report);
+  version.report_json = FitReportToJson(fit->report, outcome.sweep, outcome.sweep_picked);
   version.data_fingerprint = fit->report.data_fingerprint;
   version.station = spec_.station_id;
   version.notes = spec_.notes;
@@ -83,13 +90,36 @@ absl::StatusOr<TrainingOutcome> TrainingJob::RunFitAndStore() {
   absl::StatusOr<ModelVersionInfo> info = registry_->PutVersion(version);
   if (!info.ok()) return info.status();
 
-  TrainingOutcome outcome;
   outcome.info = *std::move(info);
   outcome.report = std::move(fit->report);
   outcome.alias_set = spec_.set_alias;
   outcome.elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
   return outcome;
+}
+
+absl::Status TrainingJob::RunSweep(Recipe* recipe, TrainingOutcome* outcome,
+                                   const FitHooks& hooks) {
+  SetPhase("sweep");
+  const RecordSplit split = SplitRecords(records_, recipe->validation_fraction);
+  if (split.held_out.empty()) {
+    return absl::InvalidArgumentError(
+        "the records are too short to hold out a test tail for the sweep (raise "
+        "validation_fraction or send longer records)");
+  }
+  FitHooks sweep_hooks = hooks;
+  sweep_hooks.on_progress = [this](const FitProgress& p) {
+    std::lock_guard<std::mutex> lock(mu_);
+    progress_ = p;
+    phase_ = "sweep";
+  };
+  absl::StatusOr<SweepResult> sweep = Sweep(spec_.serial, split.train, split.held_out, *recipe,
+                                            PaperSweepArchitectures(), sweep_hooks);
+  if (!sweep.ok()) return sweep.status();
+  outcome->sweep = sweep->rows;
+  outcome->sweep_picked = sweep->picked;
+  recipe->hidden = sweep->rows[static_cast<std::size_t>(sweep->picked)].hidden;
+  return absl::OkStatus();
 }
 
 }  // namespace gyrocomp

@@ -28,6 +28,7 @@ struct TrainingSpec {
   std::string set_alias;                            // empty: none
   std::optional<std::int64_t> parent_version;
   std::string actor;                                // token name, for history
+  bool sweep = false;  // architecture sweep first (TrainSpec.sweep)
 };
 
 // A successful training: the stored version and how it was trained.
@@ -36,6 +37,8 @@ struct TrainingOutcome {
   FitReport report;
   std::string alias_set;  // empty when none
   double elapsed_s = 0.0;
+  std::vector<SweepRow> sweep;  // empty unless a sweep ran
+  int sweep_picked = 0;         // row whose architecture was stored
 };
 
 // One training run: fit, encode, store. Run() executes it on a worker
@@ -78,6 +81,8 @@ class TrainingJob {
 
  private:
   absl::StatusOr<TrainingOutcome> RunFitAndStore();
+  // The sweep (spec_.sweep): rows, picked row, and the recipe to store.
+  absl::Status RunSweep(Recipe* recipe, TrainingOutcome* outcome, const FitHooks& hooks);
   void SetPhase(const std::string& phase);
 
   const TrainingSpec spec_;

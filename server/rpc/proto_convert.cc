@@ -106,6 +106,7 @@ TrainingSpec FromProto(const v1::TrainSpec& spec, const std::string& actor) {
   out.set_alias = spec.set_alias();
   if (spec.parent_version() != 0) out.parent_version = spec.parent_version();
   out.actor = actor;
+  out.sweep = spec.sweep();
   return out;
 }
 
@@ -136,6 +137,14 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
   out->set_glitches_replaced(r.glitches_replaced);
   out->set_alias_set(outcome.alias_set);
   out->set_elapsed_s(outcome.elapsed_s);
+  for (const SweepRow& row : outcome.sweep) {
+    v1::SweepRow* r = out->add_sweep();
+    for (int h : row.hidden) r->add_hidden(h);
+    r->set_train_rmse_hz(row.train_rmse_hz);
+    r->set_test_rmse_hz(row.test_rmse_hz);
+    r->set_heldout_ratio(row.heldout_ratio);
+  }
+  out->set_sweep_picked(outcome.sweep_picked);
 }
 
 void ToProto(const Evaluation& evaluation, v1::EvaluateResponse* out) {

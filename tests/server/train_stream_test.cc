@@ -79,3 +79,39 @@ TEST(TrainStreamTest, AliasSetOnSuccess) {
 
 }  // namespace
 }  // namespace gyrocomp::testing
+
+namespace gyrocomp::testing {
+namespace {
+
+TEST(TrainStreamTest, SweepReportsTheTableAndStoresThePickedArchitecture) {
+  TempDir dir;
+  TestServer server(TestOptions(dir));
+  ASSERT_TRUE(server.ok()) << server.start_status();
+  auto compensation = v1::Compensation::NewStub(server.Channel());
+  v1::TrainSpec spec = LinearSpec("GYRO-SWEEP");
+  spec.set_recipe("lm");
+  spec.set_sweep(true);
+  (*spec.mutable_recipe_options())["max_epochs"] = "15";
+  (*spec.mutable_recipe_options())["restarts"] = "1";
+  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-SWEEP", 2, 6), 600));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  ASSERT_EQ(call.result.sweep_size(), 9);  // the paper's Table 1 rows
+  EXPECT_EQ(call.result.sweep(0).hidden_size(), 1);
+  EXPECT_EQ(call.result.sweep(0).hidden(0), 2);
+  EXPECT_EQ(call.result.sweep(4).hidden_size(), 2);  // {2, 3}
+  const int picked = call.result.sweep_picked();
+  ASSERT_GE(picked, 0);
+  ASSERT_LT(picked, 9);
+  for (const v1::SweepRow& row : call.result.sweep()) {
+    EXPECT_GE(row.heldout_ratio(), call.result.sweep(picked).heldout_ratio());
+  }
+  // The stored network has the picked hidden layers: 3 x hidden... x 1.
+  const v1::SweepRow& best = call.result.sweep(picked);
+  ASSERT_EQ(call.result.layer_sizes_size(), best.hidden_size() + 2);
+  for (int k = 0; k < best.hidden_size(); ++k) {
+    EXPECT_EQ(call.result.layer_sizes(k + 1), best.hidden(k));
+  }
+}
+
+}  // namespace
+}  // namespace gyrocomp::testing
