@@ -126,7 +126,7 @@ int RunCompensate(const CompensateArgs& a) {
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
   if (!selector.ok()) return Fail(selector.status());
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
-  if (!client.ok()) return Fail(client.status());
+  if (!client.ok()) return FailConnect(client.status());
 
   std::ofstream file;
   if (!a.out.empty()) {

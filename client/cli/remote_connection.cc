@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "client/cli/exit_codes.h"
 
 namespace gyrocomp::cli {
 
@@ -54,6 +55,12 @@ absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(const RemoteFlags& f) {
     };
   }
   return Client::Create(std::move(options));
+}
+
+int FailConnect(const absl::Status& status) {
+  if (status.code() != absl::StatusCode::kInvalidArgument) return Fail(status);
+  std::cerr << "gyrocomp: error: " << status.message() << '\n';
+  return kExitUsage;
 }
 
 void AddSelectorFlags(CLI::App* cmd, SelectorFlags* f) {

@@ -37,6 +37,10 @@ void AddRemoteFlags(CLI::App* cmd, RemoteFlags* flags);
 // for a missing certificate file.
 absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(const RemoteFlags& flags);
 
+// Reports a ConnectFromFlags failure: a flag problem (INVALID_ARGUMENT) is
+// a usage error (exit 1), anything else maps as Fail() does.
+int FailConnect(const absl::Status& status);
+
 // --version N | --alias NAME | --latest (at most one; default: alias
 // production).
 struct SelectorFlags {

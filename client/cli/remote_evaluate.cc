@@ -35,7 +35,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   absl::StatusOr<std::vector<Record>> records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
-  if (!client.ok()) return Fail(client.status());
+  if (!client.ok()) return FailConnect(client.status());
   absl::StatusOr<EvaluateResult> result = (*client)->Evaluate(a.serial, *selector, *records);
   if (!result.ok()) return Fail(result.status());
   if (a.remote.json) {

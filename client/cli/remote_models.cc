@@ -40,7 +40,7 @@ CLI::App* AddVerb(CLI::App* group, const std::string& name, const std::string& h
   AddRemoteFlags(cmd, &args->remote);
   cmd->callback([args, exit_code, run] {
     absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(args->remote);
-    *exit_code = client.ok() ? run(**client, *args) : Fail(client.status());
+    *exit_code = client.ok() ? run(**client, *args) : FailConnect(client.status());
   });
   return cmd;
 }

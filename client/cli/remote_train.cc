@@ -66,7 +66,7 @@ int RunTrain(const TrainArgs& a) {
   absl::StatusOr<std::vector<Record>> records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
-  if (!client.ok()) return Fail(client.status());
+  if (!client.ok()) return FailConnect(client.status());
 
   InterruptScope interrupt;
   TrainProgressDisplay display;

@@ -14,3 +14,11 @@ target_compile_definitions(client_remote_testutil PRIVATE
 
 gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_sim client_remote_testutil)
 add_dependencies(client_remote_tests gyrocomp-server gyrocomp)
+
+# The installed package: cmake --install into a temp prefix, build
+# client/examples against it, run them (client/examples/README.md).
+add_test(NAME client_installed_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_test.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:gyrocomp-server> $<TARGET_FILE:gyrocomp>)
+set_tests_properties(client_installed_package PROPERTIES TIMEOUT 900)
