@@ -23,7 +23,7 @@ GyroParams ParamsForSerial(std::string_view serial) {
   p.lamb_hz = 20.0 * rng.Uniform(0.75, 1.25);
   p.lamb2_hz = rng.Sign() * p.lamb_hz * rng.Uniform(15.0, 25.0);
 
-  p.ignition_gain_rel = rng.Uniform(0.008, 0.014);
+  p.ignition_gain_rel = rng.Uniform(0.005, 0.009);
   p.ignition_tau_s = rng.Uniform(25.0, 50.0);
 
   p.current_nominal_ma = rng.Uniform(1.2, 1.8);
@@ -32,30 +32,36 @@ GyroParams ParamsForSerial(std::string_view serial) {
   p.intensity_per_ma = rng.Uniform(0.09, 0.13);
   p.intensity_per_ma2 = rng.Uniform(-0.15, -0.05);
 
-  p.block_rise_k = rng.Uniform(8.0, 14.0);
+  p.block_rise_k = rng.Uniform(10.0, 13.0);
   p.bore_gradient_k = rng.Uniform(1.5, 3.0);
   p.block_tau_s = rng.Uniform(120.0, 200.0);
   p.bore_heat_fraction = rng.Uniform(0.05, 0.15);
   p.mount_tau_s = rng.Uniform(200.0, 400.0);
-  p.intensity_per_k = -rng.Uniform(0.012, 0.018) / p.block_rise_k;
-  p.intensity_per_k2 = rng.Uniform(-3e-5, 3e-5);
+  p.intensity_per_k = -rng.Uniform(0.018, 0.024) / p.block_rise_k;
+  p.intensity_per_k2 = rng.Uniform(-5e-6, 5e-6);
 
-  const double lamb_sign = p.lamb_hz >= 0.0 ? 1.0 : -1.0;
-  p.bias_per_k_hz = -lamb_sign * rng.Uniform(0.012, 0.02);
-  p.stress_hz_per_k_min = lamb_sign * rng.Uniform(0.002, 0.005);
-  p.stress2_hz_per_k_min2 = lamb_sign * rng.Uniform(2e-3, 4e-3);
+  // Signs fixed against k1 > 0 (see the header).
+  p.bias_per_k_hz = -rng.Uniform(0.002, 0.005);
+  p.stress_hz_per_k_min = rng.Uniform(0.002, 0.005);
+  p.stress2_hz_per_k_min2 = rng.Uniform(0.002, 0.004);
   p.null_bias_hz = rng.Uniform(-0.5, 0.5);
 
-  // Neighbour modes sit clearly above and below mode 0 in intensity (so the
-  // level identifies the mode), with their own bias offset and coupling.
+  // A hop lands on a neighbouring longitudinal mode whose losses differ a
+  // little: the intensity steps by δ_m and the bias steps as the Lamb curve
+  // predicts for that intensity change, F(δ) = k1 δ + k2 δ², plus a small
+  // mode-specific part ε_m. Within the new mode the bias/intensity trend has
+  // its own slope k_m; one neighbour's has the opposite sign.
   p.modes[0] = {0.0, 0.0, p.lamb_hz};
   const double flip = rng.Sign();  // which neighbour has the flipped slope
-  p.modes[1].intensity_offset_rel = -rng.Uniform(0.06, 0.09);
-  p.modes[1].bias_offset_hz = rng.Sign() * rng.Uniform(0.05, 0.1);
-  p.modes[1].lamb_hz = flip * p.lamb_hz * rng.Uniform(0.6, 1.2);
-  p.modes[2].intensity_offset_rel = rng.Uniform(0.06, 0.09);
-  p.modes[2].bias_offset_hz = rng.Sign() * rng.Uniform(0.05, 0.1);
-  p.modes[2].lamb_hz = -flip * p.lamb_hz * rng.Uniform(0.6, 1.2);
+  for (int m = 1; m < kNumModes; ++m) {
+    LongitudinalMode& mode = p.modes[m];
+    const double side = m == 1 ? -1.0 : 1.0;
+    const double d = side * rng.Uniform(0.003, 0.004);
+    mode.intensity_offset_rel = d;
+    mode.bias_offset_hz =
+        p.lamb_hz * d + p.lamb2_hz * d * d + rng.Uniform(-0.02, 0.02);
+    mode.lamb_hz = (m == 1 ? flip : -flip) * p.lamb_hz * rng.Uniform(0.8, 1.5);
+  }
 
   p.white_noise_hz = rng.Uniform(0.0045, 0.0065);
   p.random_walk_hz_per_sqrt_s = rng.Uniform(0.6e-4, 1.0e-4);

@@ -39,7 +39,7 @@ struct GyroParams {
   double lamb2_hz = 0.0;  // k2: ±k1 x [15, 25] (curvature of the coupling)
 
   // Ignition transient of the discharge gain (intensity rises to steady).
-  double ignition_gain_rel = 0.0;  // g [0.008, 0.014]
+  double ignition_gain_rel = 0.0;  // g [0.005, 0.009]
   double ignition_tau_s = 0.0;     // τ_g [25, 50] s
 
   // Discharge. Intensity follows the current through a first-order lag.
@@ -50,26 +50,31 @@ struct GyroParams {
   double intensity_per_ma2 = 0.0;     // a_i2 [-0.15, -0.05] per mA² (saturation)
 
   // Thermal network: discharge heat -> bore -> block -> mount <- ambient.
-  double block_rise_k = 0.0;       // warm block minus mount at nominal [8, 14] K
+  double block_rise_k = 0.0;       // warm block minus mount at nominal [10, 13] K
   double bore_gradient_k = 0.0;    // warm bore minus block at nominal [1.5, 3] K
   double block_tau_s = 0.0;        // [120, 200] s (about 10 min settling)
   double bore_heat_fraction = 0.0; // C_b / (C_b + C_k) [0.05, 0.15]
   double mount_tau_s = 0.0;        // ambient -> mount lag [200, 400] s
-  // a_T = -w / block_rise_k, w [0.012, 0.018] the warm-up intensity fall
+  // a_T = -w / block_rise_k, w [0.018, 0.024] the warm-up intensity fall
   // from cold to warm (diffraction loss as the cavity deforms).
   double intensity_per_k = 0.0;
-  double intensity_per_k2 = 0.0;   // a_T2 [-3e-5, 3e-5] per K²
+  double intensity_per_k2 = 0.0;   // a_T2 [-5e-6, 5e-6] per K²
 
-  // Thermal bias terms. Their signs follow sign(k1) so that during warm-up
-  // (ΔT < 0, r > 0, x > 0) they reinforce the intensity-driven drift: a
-  // gyro whose terms cancelled would show no start-up drift at all.
-  double bias_per_k_hz = 0.0;       // β_T -sign(k1) [0.012, 0.02] Hz/K
-  double stress_hz_per_k_min = 0.0; // s1 sign(k1) [0.005, 0.01] Hz per (K/min)
-  double stress2_hz_per_k_min2 = 0.0;  // s2 sign(k1) [5e-4, 1.5e-3] Hz/(K/min)²
+  // Thermal bias terms. Their signs are fixed against k1 (> 0) so that
+  // during warm-up (ΔT < 0, r > 0, x > 0) they reinforce the intensity-driven
+  // drift instead of cancelling it: a gyro whose terms cancelled would show
+  // no start-up drift, unlike the paper's.
+  double bias_per_k_hz = 0.0;       // β_T -[0.002, 0.005] Hz/K
+  double stress_hz_per_k_min = 0.0; // s1 [0.002, 0.005] Hz per (K/min)
+  double stress2_hz_per_k_min2 = 0.0;  // s2 [0.002, 0.004] Hz per (K/min)²
   double null_bias_hz = 0.0;        // b0 [-0.5, 0.5] Hz
 
-  // Longitudinal modes; modes[0] has zero offsets and lamb_hz = k1, one of
-  // the neighbours has a flipped coupling sign.
+  // Longitudinal modes. modes[0]: δ = 0, c = 0, k = k1. Neighbours:
+  // δ_1 -[0.002, 0.004], δ_2 +[0.002, 0.004]; the bias step at a hop follows
+  // the Lamb curve, c_m = k1 δ_m + k2 δ_m² + ε_m, ε_m [-0.02, 0.02] Hz (so a
+  // hop and a fast current step of the same size look alike);
+  // |k_m| = k1 x [0.8, 1.5] with exactly one neighbour coupling with the
+  // opposite sign to mode 0 (the trend flip after a hop).
   std::array<LongitudinalMode, kNumModes> modes{};
 
   // Noise the intensity does not explain.
@@ -77,8 +82,9 @@ struct GyroParams {
   double random_walk_hz_per_sqrt_s = 0.0;   // [0.6e-4, 1.0e-4] Hz/sqrt(s)
 };
 
-// The gyro with this serial: FNV-1a-64 of the serial seeds a std::mt19937_64
-// from which every field is drawn in a fixed order. Any string is accepted
+// The gyro with this serial: FNV-1a-64 of the serial (mixed with a constant
+// that keeps it apart from the noise seeds) seeds a std::mt19937_64 from which
+// every field is drawn in a fixed order. Any string is accepted
 // (Simulate() validates serials); the same serial always yields bit-identical
 // parameters, different serials almost surely differ.
 GyroParams ParamsForSerial(std::string_view serial);

@@ -46,7 +46,7 @@ Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
   const double innovation_k = wander_std_k * std::sqrt(1.0 - a * a);
   double excursion_k = 0.0, period_s = 1.0, phase = 0.0;
   if (scenario == Scenario::kModeHop) {
-    excursion_k = ambient.Uniform(0.5, 1.0);
+    excursion_k = ambient.Uniform(0.8, 1.2);
     period_s = ambient.Uniform(2400.0, 4800.0);
     phase = ambient.Uniform(0.0, 2.0 * std::numbers::pi);
   }

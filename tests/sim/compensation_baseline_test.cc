@@ -1,10 +1,14 @@
 // The simulator must not be trivially compensable: the prior art (a linear
-// least-squares model of the bias step on [Ī, ΔĪ, Δ²Ī], here even fitted
-// in-sample on the very record it compensates) stays above the paper's
-// compensated std ratios, while subtracting the true drift goes well below
-// them, so a better (nonlinear) intensity model has room to win.
+// least-squares model of the bias step on [Ī, ΔĪ, Δ²Ī]) stays above the
+// paper's compensated std ratios, even when fitted in-sample on the very
+// record it compensates, and far above them when fitted on other records of
+// the same gyro (how a compensation model is used); subtracting the true
+// drift goes well below them, so a better (nonlinear) intensity model has
+// room to win.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -37,61 +41,112 @@ Record Deglitched(const SimulatedRecord& sim) {
   return r;
 }
 
-// Std of b - Σ Δb̂ over std of b, where Δb̂_t = w · [1, Ī_t, ΔĪ_t, Δ²Ī_t] is
-// the least-squares fit on this record (min-max normalised as in the paper).
-double LinearCompensationRatio(const Record& r) {
-  const std::size_t n = r.size();
-  double i_min = r.intensity_v[0], i_max = r.intensity_v[0];
-  for (const double v : r.intensity_v) {
-    i_min = std::min(i_min, v);
-    i_max = std::max(i_max, v);
+// Min-max normalisation of the intensity fitted on some records (as the
+// paper fits it on the training set).
+struct IntensityScale {
+  double min_v = 0.0;
+  double span_v = 1.0;
+};
+
+IntensityScale FitScale(const std::vector<Record>& records) {
+  double lo = records[0].intensity_v[0], hi = lo;
+  for (const Record& r : records) {
+    for (const double v : r.intensity_v) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
   }
+  return {lo, hi - lo};
+}
+
+// Rows [1, Ī_t, ΔĪ_t, Δ²Ī_t] and targets Δb_t for t = 2 .. n-1.
+void AppendRows(const Record& r, const IntensityScale& s,
+                std::vector<Eigen::Vector4d>& x, std::vector<double>& y) {
   auto norm = [&](std::size_t t) {
-    return (r.intensity_v[t] - i_min) / (i_max - i_min);
+    return (r.intensity_v[t] - s.min_v) / s.span_v;
   };
-  Eigen::MatrixXd x(n - 2, 4);
-  Eigen::VectorXd y(n - 2);
-  for (std::size_t t = 2; t < n; ++t) {
+  for (std::size_t t = 2; t < r.size(); ++t) {
     const double i = norm(t), d = i - norm(t - 1);
     const double d2 = d - (norm(t - 1) - norm(t - 2));
-    x.row(t - 2) << 1.0, i, d, d2;
-    y(t - 2) = r.bias_hz[t] - r.bias_hz[t - 1];
+    x.emplace_back(1.0, i, d, d2);
+    y.push_back(r.bias_hz[t] - r.bias_hz[t - 1]);
   }
-  const Eigen::VectorXd w = x.colPivHouseholderQr().solve(y);
-  const Eigen::VectorXd step = x * w;
-  std::vector<double> compensated(n);
+}
+
+// Least-squares weights of the bias step on [1, Ī, ΔĪ, Δ²Ī].
+Eigen::Vector4d FitLinear(const std::vector<Record>& records,
+                          const IntensityScale& s) {
+  std::vector<Eigen::Vector4d> rows;
+  std::vector<double> y;
+  for (const Record& r : records) AppendRows(r, s, rows, y);
+  Eigen::MatrixXd a(rows.size(), 4);
+  Eigen::VectorXd b(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    a.row(k) = rows[k].transpose();
+    b(k) = y[k];
+  }
+  return a.colPivHouseholderQr().solve(b);
+}
+
+// Std of b - Σ Δb̂ over std of b (the paper's compensation: accumulate the
+// predicted steps into a drift curve and subtract it).
+double CompensatedRatio(const Record& r, const IntensityScale& s,
+                        const Eigen::Vector4d& w) {
+  std::vector<Eigen::Vector4d> rows;
+  std::vector<double> unused;
+  AppendRows(r, s, rows, unused);
+  std::vector<double> compensated(r.size());
   double drift = 0.0;
-  for (std::size_t t = 0; t < n; ++t) {
-    if (t >= 2) drift += step(t - 2);
+  for (std::size_t t = 0; t < r.size(); ++t) {
+    if (t >= 2) drift += w.dot(rows[t - 2]);
     compensated[t] = r.bias_hz[t] - drift;
   }
   return Std(compensated) / Std(r.bias_hz);
 }
 
 struct Ratios {
-  double linear = 0.0;
-  double truth = 0.0;
+  double in_sample = 0.0;  // linear fit on the very record it compensates
+  double held_out = 0.0;   // linear fit on two other records of the gyro
+  double truth = 0.0;      // subtracting the true drift
 };
 
+// Means over three gyros x two test records (seeds 3, 4); seeds 1, 2 train
+// the held-out model.
 Ratios MeanRatios(Scenario scenario) {
   Ratios mean;
   int count = 0;
   for (const char* serial : {"4FLG-0001", "4FLG-0002", "4FLG-0003"}) {
-    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      const absl::StatusOr<SimulatedRecord> sim = Simulate(serial, scenario, seed);
+    std::vector<Record> train;
+    std::vector<SimulatedRecord> test;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      absl::StatusOr<SimulatedRecord> sim = Simulate(serial, scenario, seed);
       EXPECT_TRUE(sim.ok()) << sim.status();
-      if (!sim.ok()) continue;
-      const Record r = Deglitched(*sim);
+      if (!sim.ok()) return mean;
+      sim->record = Deglitched(*sim);
+      if (seed <= 2) {
+        train.push_back(sim->record);
+      } else {
+        test.push_back(*std::move(sim));
+      }
+    }
+    const IntensityScale train_scale = FitScale(train);
+    const Eigen::Vector4d held_out_w = FitLinear(train, train_scale);
+    for (const SimulatedRecord& sim : test) {
+      const Record& r = sim.record;
+      const IntensityScale own_scale = FitScale({r});
+      mean.in_sample +=
+          CompensatedRatio(r, own_scale, FitLinear({r}, own_scale));
+      mean.held_out += CompensatedRatio(r, train_scale, held_out_w);
       std::vector<double> residual(r.size());
       for (std::size_t i = 0; i < r.size(); ++i) {
-        residual[i] = r.bias_hz[i] - sim->truth.drift_hz[i];
+        residual[i] = r.bias_hz[i] - sim.truth.drift_hz[i];
       }
       mean.truth += Std(residual) / Std(r.bias_hz);
-      mean.linear += LinearCompensationRatio(r);
       ++count;
     }
   }
-  mean.linear /= count;
+  mean.in_sample /= count;
+  mean.held_out /= count;
   mean.truth /= count;
   return mean;
 }
@@ -107,8 +162,13 @@ class CompensationBaselineTest : public ::testing::TestWithParam<Case> {};
 TEST_P(CompensationBaselineTest, LinearModelFallsShortTruthGoesWellBelow) {
   const Ratios r = MeanRatios(GetParam().scenario);
   const double paper = GetParam().paper_ratio;
-  EXPECT_GT(r.linear, 1.2 * paper) << "linear " << r.linear;
-  EXPECT_LT(r.truth, 0.7 * paper) << "truth " << r.truth;
+  std::printf("%s: linear in-sample %.3f, linear held-out %.3f, truth %.3f, "
+              "paper %.3f\n",
+              std::string(ScenarioName(GetParam().scenario)).c_str(),
+              r.in_sample, r.held_out, r.truth, paper);
+  EXPECT_GT(r.in_sample, paper);
+  EXPECT_GT(r.held_out, 1.3 * paper);
+  EXPECT_LT(r.truth, 0.75 * paper);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -55,16 +55,16 @@ TEST(ParamsForSerialTest, DrawsStayInDocumentedRanges) {
     EXPECT_LT(p.lamb_hz, 25.0);
     EXPECT_GE(std::fabs(p.lamb2_hz) / p.lamb_hz, 15.0);
     EXPECT_LT(std::fabs(p.lamb2_hz) / p.lamb_hz, 25.0);
-    EXPECT_GE(p.ignition_gain_rel, 0.008);
-    EXPECT_LT(p.ignition_gain_rel, 0.014);
+    EXPECT_GE(p.ignition_gain_rel, 0.005);
+    EXPECT_LT(p.ignition_gain_rel, 0.009);
     EXPECT_GE(p.current_nominal_ma, 1.2);
     EXPECT_LT(p.current_nominal_ma, 1.8);
     EXPECT_GE(p.block_tau_s, 120.0);
     EXPECT_LT(p.block_tau_s, 200.0);
     // The warm-up intensity fall w = -a_T * block_rise_k.
     const double warmup_fall = -p.intensity_per_k * p.block_rise_k;
-    EXPECT_GE(warmup_fall, 0.012 - 1e-12);
-    EXPECT_LT(warmup_fall, 0.018 + 1e-12);
+    EXPECT_GE(warmup_fall, 0.018 - 1e-12);
+    EXPECT_LT(warmup_fall, 0.024 + 1e-12);
     // Thermal terms reinforce the warm-up drift: signs tied to k1 > 0.
     EXPECT_LT(p.bias_per_k_hz, 0.0);
     EXPECT_GT(p.stress_hz_per_k_min, 0.0);
@@ -84,13 +84,18 @@ TEST(ParamsForSerialTest, ModesAreSeparatedAndOneNeighbourFlips) {
     EXPECT_EQ(p.modes[0].intensity_offset_rel, 0.0);
     EXPECT_EQ(p.modes[0].bias_offset_hz, 0.0);
     EXPECT_EQ(p.modes[0].lamb_hz, p.lamb_hz);
-    // Neighbours sit at least 6 % of I0 away on either side, farther than a
-    // current step moves the intensity (<= 0.13 * 0.25 mA ~ 3.3 %).
-    EXPECT_LE(p.modes[1].intensity_offset_rel, -0.06);
-    EXPECT_GE(p.modes[2].intensity_offset_rel, 0.06);
+    // Neighbours sit 0.2 % to 0.4 % of I0 below and above mode 0; the bias
+    // step follows the Lamb curve to within 0.02 Hz.
+    EXPECT_LE(p.modes[1].intensity_offset_rel, -0.002);
+    EXPECT_GE(p.modes[1].intensity_offset_rel, -0.004);
+    EXPECT_GE(p.modes[2].intensity_offset_rel, 0.002);
+    EXPECT_LE(p.modes[2].intensity_offset_rel, 0.004);
     for (int m = 1; m < kNumModes; ++m) {
-      EXPECT_GE(std::fabs(p.modes[m].bias_offset_hz), 0.05);
-      EXPECT_LT(std::fabs(p.modes[m].bias_offset_hz), 0.1);
+      const double d = p.modes[m].intensity_offset_rel;
+      EXPECT_NEAR(p.modes[m].bias_offset_hz,
+                  p.lamb_hz * d + p.lamb2_hz * d * d, 0.02);
+      EXPECT_GE(std::fabs(p.modes[m].lamb_hz), 0.8 * p.lamb_hz);
+      EXPECT_LT(std::fabs(p.modes[m].lamb_hz), 1.5 * p.lamb_hz);
     }
     // Exactly one neighbour couples with the opposite sign to mode 0.
     EXPECT_LT(p.modes[1].lamb_hz * p.modes[2].lamb_hz, 0.0);

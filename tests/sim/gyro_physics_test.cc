@@ -1,5 +1,6 @@
 #include "sim/gyro_physics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gtest/gtest.h"
@@ -68,25 +69,30 @@ TEST_F(GyroPhysicsTest, ColdStartWarmsUpWithinAboutTenMinutes) {
   EXPECT_NEAR(s.block_c, kReferenceAmbientC + rise_k, 1e-3 * rise_k);
 }
 
-// Start-up intensity: the ignition gain transient makes it rise first, then
-// the warm-up loss makes it fall back towards I0 (non-monotonic).
-TEST_F(GyroPhysicsTest, StartupIntensityRisesThenFalls) {
+// Start-up intensity: the ignition gain transient is an exact
+// -g e^{-t/τ_g} on top of the thermal response, and the warm-up loss makes
+// the intensity fall by more than 1 % of I0 over the first ten minutes.
+TEST_F(GyroPhysicsTest, StartupIntensityHasIgnitionTransientAndWarmupFall) {
+  GyroParams no_ignition = params_;
+  no_ignition.ignition_gain_rel = 0.0;
+  const GyroPhysics thermal_only(no_ignition);
   PhysicsState s = physics_.ColdStart(kReferenceAmbientC);
-  double x_max = -1.0, t_max = 0.0;
-  const double x0 = physics_.Observe(s, Nominal()).intensity_rel;
-  for (int t = 1; t <= 600; ++t) {
-    physics_.Advance(Nominal(), 1.0, s);
+  PhysicsState s_thermal = thermal_only.ColdStart(kReferenceAmbientC);
+  double x_max = -1.0;
+  for (int t = 0; t <= 600; ++t) {
     const double x = physics_.Observe(s, Nominal()).intensity_rel;
-    if (x > x_max) {
-      x_max = x;
-      t_max = t;
-    }
+    const double x_thermal =
+        thermal_only.Observe(s_thermal, Nominal()).intensity_rel;
+    ASSERT_NEAR(x - x_thermal,
+                -params_.ignition_gain_rel *
+                    std::exp(-t / params_.ignition_tau_s),
+                1e-12)
+        << "t = " << t;
+    x_max = std::max(x_max, x);
+    physics_.Advance(Nominal(), 1.0, s);
+    thermal_only.Advance(Nominal(), 1.0, s_thermal);
   }
-  const double x600 = physics_.Observe(s, Nominal()).intensity_rel;
-  EXPECT_GT(x_max, x0 + 0.002);
-  EXPECT_GT(x_max, x600 + 0.004);
-  EXPECT_GT(t_max, 20.0);
-  EXPECT_LT(t_max, 300.0);
+  EXPECT_GT(x_max - physics_.Observe(s, Nominal()).intensity_rel, 0.01);
 }
 
 // RK4 with 0.1 s substeps: one 10 s call equals a hundred 0.1 s calls.

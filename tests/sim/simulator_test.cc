@@ -256,7 +256,7 @@ TEST(SimulateTest, IntensityExplainedDriftDominatesTheUnexplainedPart) {
   }
 }
 
-// Hops are visible as steps of several percent of I0 in the measured
+// Hops are visible as steps of at least 0.2 % of I0 in the measured
 // intensity (after a 5-point median removes isolated glitches), exactly at
 // the truth's event indices.
 TEST(SimulateTest, ModeHopsAreVisibleInIntensity) {
@@ -276,7 +276,7 @@ TEST(SimulateTest, ModeHopsAreVisibleInIntensity) {
     const double i0 = ParamsForSerial("4FLG-0002").intensity_nominal_v;
     std::vector<std::size_t> steps;
     for (std::size_t i = 1; i < med.size(); ++i) {
-      if (std::fabs(med[i] - med[i - 1]) > 0.03 * i0) steps.push_back(i);
+      if (std::fabs(med[i] - med[i - 1]) > 0.001 * i0) steps.push_back(i);
     }
     EXPECT_EQ(steps, s.truth.event_indices) << hops << " hops";
     ASSERT_EQ(s.truth.event_indices.size(), static_cast<std::size_t>(hops));
