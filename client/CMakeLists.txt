@@ -11,6 +11,8 @@ if(TARGET gyrocomp_proto)
     gyrocomp_library(gyrocomp_client
       DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor absl::time
       PRIVATE_DEPS gyrocomp_export absl::strings)
+    add_library(gyrocomp::client ALIAS gyrocomp_client)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/InstallClient.cmake)
   endif()
 endif()
 
