@@ -1,0 +1,46 @@
+// Compensator speed: the per-sample streaming step (what a Compensate stream
+// or a navigation computer pays per sample) and whole-record compensation.
+//
+//   build/bench/compensator_bench
+
+#include <memory>
+
+#include "benchmark/benchmark.h"
+#include "core/model/compensator.h"
+#include "tests/testutil/models.h"
+
+namespace gyrocomp {
+namespace {
+
+std::shared_ptr<const Model> BenchModel(bool anchored, int members) {
+  Model m = testing::RandomModel({5}, members, 3);
+  m.anchored = anchored;
+  return std::make_shared<const Model>(std::move(m));
+}
+
+void BM_StreamingStep(benchmark::State& state) {
+  auto model = BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
+  const Record rec = testing::SmoothRecord(4096);
+  StreamingCompensator stream(model);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(stream.Step(rec.bias_hz[t], rec.intensity_v[t]));
+    if (++t == rec.size()) {
+      t = 0;
+      stream.StartRecord();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StreamingStep)->ArgNames({"anchored", "members"})->Args({0, 1})->Args({1, 1})->Args({0, 3});
+
+void BM_CompensateRecord(benchmark::State& state) {
+  auto model = BenchModel(state.range(0) != 0, 1);
+  const Record rec = testing::SmoothRecord(10000);
+  for (auto _ : state) benchmark::DoNotOptimize(CompensateRecord(*model, rec));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rec.size()));
+}
+BENCHMARK(BM_CompensateRecord)->ArgNames({"anchored"})->Arg(0)->Arg(1);
+
+}  // namespace
+}  // namespace gyrocomp
