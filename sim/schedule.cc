@@ -40,7 +40,7 @@ Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
 
   // Air temperature: mean + OU wander (+ forcing excursion for mode hops).
   // OU exact step: w' = a w + σ sqrt(1 - a²) ξ with a = e^{-dt/τ}.
-  const double mean_c = kReferenceAmbientC + ambient.Uniform(-1.0, 1.0);
+  const double mean_c = kReferenceAmbientC + ambient.Uniform(-0.3, 0.3);
   const double wander_std_k = ambient.Uniform(0.1, 0.4);
   const double a = std::exp(-sample_period_s / kAmbientTauS);
   const double innovation_k = wander_std_k * std::sqrt(1.0 - a * a);

@@ -32,9 +32,10 @@ struct Schedule {
 std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng);
 
 // Builds the schedule of one record.
-//   ambient: 22 + U(-1, 1) deg C plus an Ornstein-Uhlenbeck wander (τ 1200 s,
-//     stationary std U(0.1, 0.4) K); kModeHop adds the chamber excursion that
-//     forces the hops, A sin(2π t/P + φ), A U(0.8, 1.2) K, P U(2400, 4800) s.
+//   ambient: 22 + U(-0.3, 0.3) deg C (a temperature-controlled lab) plus an
+//     Ornstein-Uhlenbeck wander (τ 1200 s, stationary std U(0.1, 0.4) K);
+//     kModeHop adds the chamber excursion that forces the hops,
+//     A sin(2π t/P + φ), A U(0.8, 1.2) K, P U(2400, 4800) s.
 //   kModeHop: `event_count` hops of one free spectral range each: from mode 0
 //     to neighbour 1 or 2 (equally likely), from a neighbour back to mode 0.
 //     The record starts in mode 0.

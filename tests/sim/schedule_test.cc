@@ -78,8 +78,8 @@ TEST(BuildScheduleTest, AmbientIsNearReferenceAndSmoothlyWandering) {
       BuildSchedule(p, Scenario::kStartup, 3600, 1.0, 0, events, ambient);
   EXPECT_TRUE(s.event_indices.empty());
   for (std::size_t n = 0; n < s.ambient_c.size(); ++n) {
-    // Mean within ±1 K of the reference, wander std <= 0.4 K.
-    EXPECT_NEAR(s.ambient_c[n], 22.0, 3.0);
+    // Mean within ±0.3 K of the reference, wander std <= 0.4 K.
+    EXPECT_NEAR(s.ambient_c[n], 22.0, 2.0);
     if (n > 0) {
       EXPECT_LT(std::fabs(s.ambient_c[n] - s.ambient_c[n - 1]), 0.1);
     }
