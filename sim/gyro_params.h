@@ -43,34 +43,34 @@ struct GyroParams {
   double ignition_tau_s = 0.0;     // τ_g [25, 50] s
 
   // Discharge. Intensity follows the current through a first-order lag.
-  double current_nominal_ma = 0.0;    // total of both arms [1.2, 1.8] mA
-  double discharge_voltage_v = 0.0;   // [700, 1000] V; heat = V * current
-  double current_lag_s = 0.0;         // τ_i [4, 12] s
-  double intensity_per_ma = 0.0;      // a_i [0.09, 0.13] per mA
-  double intensity_per_ma2 = 0.0;     // a_i2 [-0.15, -0.05] per mA² (saturation)
+  double current_nominal_ma = 0.0;   // total of both arms [1.2, 1.8] mA
+  double discharge_voltage_v = 0.0;  // [700, 1000] V; heat = V * current
+  double current_lag_s = 0.0;        // τ_i [4, 12] s
+  double intensity_per_ma = 0.0;     // a_i [0.09, 0.13] per mA
+  double intensity_per_ma2 = 0.0;  // a_i2 [-0.15, -0.05] per mA² (saturation)
 
   // Thermal network: discharge heat -> bore -> block -> mount <- ambient.
-  double block_rise_k = 0.0;       // warm block minus mount at nominal [10, 13] K
-  double bore_gradient_k = 0.0;    // warm bore minus block at nominal [1.5, 3] K
-  double block_tau_s = 0.0;        // [120, 200] s (about 10 min settling)
-  double bore_heat_fraction = 0.0; // C_b / (C_b + C_k) [0.05, 0.15]
-  double mount_tau_s = 0.0;        // ambient -> mount lag [200, 400] s
+  double block_rise_k = 0.0;     // warm block minus mount at nominal [10, 13] K
+  double bore_gradient_k = 0.0;  // warm bore minus block at nominal [1.5, 3] K
+  double block_tau_s = 0.0;      // [120, 200] s (about 10 min settling)
+  double bore_heat_fraction = 0.0;  // C_b / (C_b + C_k) [0.05, 0.15]
+  double mount_tau_s = 0.0;         // ambient -> mount lag [200, 400] s
   // a_T = -w / block_rise_k, w [0.018, 0.024] the warm-up intensity fall
   // from cold to warm (diffraction loss as the cavity deforms).
   double intensity_per_k = 0.0;
-  double intensity_per_k2 = 0.0;   // a_T2 [-5e-6, 5e-6] per K²
+  double intensity_per_k2 = 0.0;  // a_T2 [-5e-6, 5e-6] per K²
 
   // Thermal bias terms. Their signs are fixed against k1 (> 0) so that
   // during warm-up (ΔT < 0, r > 0, x > 0) they reinforce the intensity-driven
   // drift instead of cancelling it: a gyro whose terms cancelled would show
   // no start-up drift, unlike the paper's.
-  double bias_per_k_hz = 0.0;       // β_T -[0.002, 0.005] Hz/K
-  double stress_hz_per_k_min = 0.0; // s1 [0.002, 0.005] Hz per (K/min)
+  double bias_per_k_hz = 0.0;          // β_T -[0.002, 0.005] Hz/K
+  double stress_hz_per_k_min = 0.0;    // s1 [0.002, 0.005] Hz per (K/min)
   double stress2_hz_per_k_min2 = 0.0;  // s2 [0.002, 0.004] Hz per (K/min)²
-  double null_bias_hz = 0.0;        // b0 [-0.5, 0.5] Hz
+  double null_bias_hz = 0.0;           // b0 [-0.5, 0.5] Hz
 
   // Longitudinal modes. modes[0]: δ = 0, c = 0, k = k1. Neighbours:
-  // δ_1 -[0.002, 0.004], δ_2 +[0.002, 0.004]; the bias step at a hop follows
+  // δ_1 -[0.003, 0.004], δ_2 +[0.003, 0.004]; the bias step at a hop follows
   // the Lamb curve, c_m = k1 δ_m + k2 δ_m² + ε_m, ε_m [-0.02, 0.02] Hz (so a
   // hop and a fast current step of the same size look alike);
   // |k_m| = k1 x [0.8, 1.5] with exactly one neighbour coupling with the
@@ -78,8 +78,8 @@ struct GyroParams {
   std::array<LongitudinalMode, kNumModes> modes{};
 
   // Noise the intensity does not explain.
-  double white_noise_hz = 0.0;              // per 1 s sample [0.0045, 0.0065] Hz
-  double random_walk_hz_per_sqrt_s = 0.0;   // [0.6e-4, 1.0e-4] Hz/sqrt(s)
+  double white_noise_hz = 0.0;             // per 1 s sample [0.0045, 0.0065] Hz
+  double random_walk_hz_per_sqrt_s = 0.0;  // [0.6e-4, 1.0e-4] Hz/sqrt(s)
 };
 
 // The gyro with this serial: FNV-1a-64 of the serial (mixed with a constant

@@ -27,10 +27,10 @@ struct PhysicsState {
 
 // What the bench would see with perfect instruments at one instant.
 struct Observables {
-  double intensity_rel = 0.0;      // x = I/I0 - 1
-  double intensity_v = 0.0;        // I0 (1 + x)
+  double intensity_rel = 0.0;         // x = I/I0 - 1
+  double intensity_v = 0.0;           // I0 (1 + x)
   double block_rate_k_per_min = 0.0;  // r = dT_block/dt
-  double drift_hz = 0.0;           // deterministic bias response
+  double drift_hz = 0.0;              // deterministic bias response
 };
 
 // The deterministic physics of one gyro (see GyroParams for the equations).

@@ -30,9 +30,9 @@ class Rng {
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
   std::uint64_t NextU64() { return engine_(); }
-  double Uniform();                     // [0, 1)
-  double Uniform(double lo, double hi); // [lo, hi)
-  double Normal();                      // mean 0, std 1
+  double Uniform();                      // [0, 1)
+  double Uniform(double lo, double hi);  // [lo, hi)
+  double Normal();                       // mean 0, std 1
   // Uniform integer in [0, n). REQUIRES: n >= 1. Uses rejection so that every
   // value is exactly equally likely.
   std::uint64_t Index(std::uint64_t n);

@@ -48,8 +48,9 @@ double Quantise(double value, double quantum) {
 absl::Status ValidateSerial(const std::string& serial) {
   if (serial.empty()) return absl::InvalidArgumentError("serial is empty");
   if (serial.size() > kMaxSerialLength) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "serial is ", serial.size(), " characters; at most ", kMaxSerialLength));
+    return absl::InvalidArgumentError(absl::StrCat("serial is ", serial.size(),
+                                                   " characters; at most ",
+                                                   kMaxSerialLength));
   }
   for (const char c : serial) {
     if (c < 0x20 || c > 0x7e) {
@@ -65,9 +66,8 @@ bool InRange(double v, double lo, double hi) {
 }
 
 // Checks the options and resolves the record length and event count.
-absl::Status ResolveOptions(Scenario scenario, const SimOptions& o,
-                            Rng& events, std::size_t* num_samples,
-                            int* event_count) {
+absl::Status ResolveOptions(Scenario scenario, const SimOptions& o, Rng& events,
+                            std::size_t* num_samples, int* event_count) {
   if (!InRange(o.sample_period_s, 0.01, 10.0)) {
     return absl::InvalidArgumentError(absl::StrCat(
         "sample_period_s is ", o.sample_period_s, "; expected [0.01, 10]"));
@@ -86,25 +86,27 @@ absl::Status ResolveOptions(Scenario scenario, const SimOptions& o,
         kMaxSamples, "]"));
   }
   if (!InRange(o.glitch_rate_per_sample, 0.0, 0.01)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("glitch_rate_per_sample is ", o.glitch_rate_per_sample,
-                     "; expected [0, 0.01]"));
+    return absl::InvalidArgumentError(absl::StrCat("glitch_rate_per_sample is ",
+                                                   o.glitch_rate_per_sample,
+                                                   "; expected [0, 0.01]"));
   }
   if (!InRange(o.noise_scale, 0.0, 100.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "noise_scale is ", o.noise_scale, "; expected [0, 100]"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("noise_scale is ", o.noise_scale, "; expected [0, 100]"));
   }
   if (!InRange(o.bias_resolution_hz, 0.0, 0.1)) {
     return absl::InvalidArgumentError(absl::StrCat(
         "bias_resolution_hz is ", o.bias_resolution_hz, "; expected [0, 0.1]"));
   }
   if (o.mode_hops.has_value() && scenario != Scenario::kModeHop) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "mode_hops is set but the scenario is ", std::string(ScenarioName(scenario))));
+    return absl::InvalidArgumentError(
+        absl::StrCat("mode_hops is set but the scenario is ",
+                     std::string(ScenarioName(scenario))));
   }
   if (o.current_steps.has_value() && scenario != Scenario::kCurrentStep) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "current_steps is set but the scenario is ", std::string(ScenarioName(scenario))));
+    return absl::InvalidArgumentError(
+        absl::StrCat("current_steps is set but the scenario is ",
+                     std::string(ScenarioName(scenario))));
   }
 
   int count = 0;
@@ -121,15 +123,15 @@ absl::Status ResolveOptions(Scenario scenario, const SimOptions& o,
     what = "current_steps";
   }
   if (count < 0 || count > kMaxEvents) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        what, " is ", count, "; expected [0, ", kMaxEvents, "]"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(what, " is ", count, "; expected [0, ", kMaxEvents, "]"));
   }
   const double record_s = samples * o.sample_period_s;
   const double needed_s = (2.0 + count) * kEventMarginS;
   if (count > 0 && record_s < needed_s) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        what, " = ", count, " needs a record of at least ", needed_s,
-        " s; this one is ", record_s, " s"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(what, " = ", count, " needs a record of at least ",
+                     needed_s, " s; this one is ", record_s, " s"));
   }
   *num_samples = static_cast<std::size_t>(samples);
   *event_count = count;
@@ -196,16 +198,16 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params,
 
   const GyroPhysics physics(params);
   const double start_s = ScenarioStartS(scenario);
-  PhysicsState state = scenario == Scenario::kStartup
-                           ? physics.ColdStart(schedule.ambient_c[0])
-                           : physics.WarmSteadyState(schedule.ambient_c[0],
-                                                     start_s);
+  PhysicsState state =
+      scenario == Scenario::kStartup
+          ? physics.ColdStart(schedule.ambient_c[0])
+          : physics.WarmSteadyState(schedule.ambient_c[0], start_s);
 
   SimulatedRecord out;
   Record& rec = out.record;
   GroundTruth& truth = out.truth;
-  rec.name = absl::StrCat("sim ", params.serial, " ", std::string(ScenarioName(scenario)),
-                          " seed ", seed);
+  rec.name = absl::StrCat("sim ", params.serial, " ",
+                          std::string(ScenarioName(scenario)), " seed ", seed);
   for (auto* v : {&rec.t_s, &rec.bias_hz, &rec.intensity_v, &rec.temperature_c,
                   &rec.current_ma, &truth.drift_hz, &truth.random_walk_hz,
                   &truth.white_noise_hz, &truth.intensity_true_v,

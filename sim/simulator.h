@@ -65,11 +65,11 @@ struct GroundTruth {
   // sees [I, ΔI, Δ²I] can recover most of it, not all (the thermal terms
   // depend on history the intensity reflects only partly).
   std::vector<double> drift_hz;
-  std::vector<double> random_walk_hz;   // bias random walk, unexplained
-  std::vector<double> white_noise_hz;   // white bias noise
-  std::vector<double> intensity_true_v; // intensity before read noise/glitch
+  std::vector<double> random_walk_hz;    // bias random walk, unexplained
+  std::vector<double> white_noise_hz;    // white bias noise
+  std::vector<double> intensity_true_v;  // intensity before read noise/glitch
   std::vector<double> block_temperature_c;  // true block temperature
-  std::vector<int> mode;                // locked longitudinal mode
+  std::vector<int> mode;                    // locked longitudinal mode
   // First sample of each mode hop (kModeHop) or current step (kCurrentStep);
   // empty for kStartup.
   std::vector<std::size_t> event_indices;

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -162,23 +162,24 @@ class CompensationBaselineTest : public ::testing::TestWithParam<Case> {};
 TEST_P(CompensationBaselineTest, LinearModelFallsShortTruthGoesWellBelow) {
   const Ratios r = MeanRatios(GetParam().scenario);
   const double paper = GetParam().paper_ratio;
-  std::printf("%s: linear in-sample %.3f, linear held-out %.3f, truth %.3f, "
-              "paper %.3f\n",
-              std::string(ScenarioName(GetParam().scenario)).c_str(),
-              r.in_sample, r.held_out, r.truth, paper);
+  std::printf(
+      "%s: linear in-sample %.3f, linear held-out %.3f, truth %.3f, "
+      "paper %.3f\n",
+      std::string(ScenarioName(GetParam().scenario)).c_str(), r.in_sample,
+      r.held_out, r.truth, paper);
   EXPECT_GT(r.in_sample, paper);
   EXPECT_GT(r.held_out, 1.3 * paper);
   EXPECT_LT(r.truth, 0.75 * paper);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenarios, CompensationBaselineTest,
-    ::testing::Values(Case{Scenario::kStartup, 0.116},
-                      Case{Scenario::kModeHop, 0.313},
-                      Case{Scenario::kCurrentStep, 0.152}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      return std::string(ScenarioName(info.param.scenario));
-    });
+INSTANTIATE_TEST_SUITE_P(Scenarios, CompensationBaselineTest,
+                         ::testing::Values(Case{Scenario::kStartup, 0.116},
+                                           Case{Scenario::kModeHop, 0.313},
+                                           Case{Scenario::kCurrentStep, 0.152}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(
+                               ScenarioName(info.param.scenario));
+                         });
 
 }  // namespace
 }  // namespace gyrocomp::sim

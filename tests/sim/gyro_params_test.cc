@@ -84,16 +84,16 @@ TEST(ParamsForSerialTest, ModesAreSeparatedAndOneNeighbourFlips) {
     EXPECT_EQ(p.modes[0].intensity_offset_rel, 0.0);
     EXPECT_EQ(p.modes[0].bias_offset_hz, 0.0);
     EXPECT_EQ(p.modes[0].lamb_hz, p.lamb_hz);
-    // Neighbours sit 0.2 % to 0.4 % of I0 below and above mode 0; the bias
+    // Neighbours sit 0.3 % to 0.4 % of I0 below and above mode 0; the bias
     // step follows the Lamb curve to within 0.02 Hz.
-    EXPECT_LE(p.modes[1].intensity_offset_rel, -0.002);
+    EXPECT_LE(p.modes[1].intensity_offset_rel, -0.003);
     EXPECT_GE(p.modes[1].intensity_offset_rel, -0.004);
-    EXPECT_GE(p.modes[2].intensity_offset_rel, 0.002);
+    EXPECT_GE(p.modes[2].intensity_offset_rel, 0.003);
     EXPECT_LE(p.modes[2].intensity_offset_rel, 0.004);
     for (int m = 1; m < kNumModes; ++m) {
       const double d = p.modes[m].intensity_offset_rel;
-      EXPECT_NEAR(p.modes[m].bias_offset_hz,
-                  p.lamb_hz * d + p.lamb2_hz * d * d, 0.02);
+      EXPECT_NEAR(p.modes[m].bias_offset_hz, p.lamb_hz * d + p.lamb2_hz * d * d,
+                  0.02);
       EXPECT_GE(std::fabs(p.modes[m].lamb_hz), 0.8 * p.lamb_hz);
       EXPECT_LT(std::fabs(p.modes[m].lamb_hz), 1.5 * p.lamb_hz);
     }

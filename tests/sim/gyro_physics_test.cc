@@ -11,7 +11,8 @@ namespace {
 
 class GyroPhysicsTest : public ::testing::Test {
  protected:
-  GyroPhysicsTest() : params_(ParamsForSerial("4FLG-0001")), physics_(params_) {}
+  GyroPhysicsTest()
+      : params_(ParamsForSerial("4FLG-0001")), physics_(params_) {}
 
   PhysicsInputs Nominal(int mode = 0) const {
     return PhysicsInputs{params_.current_nominal_ma, kReferenceAmbientC, mode};
@@ -83,10 +84,10 @@ TEST_F(GyroPhysicsTest, StartupIntensityHasIgnitionTransientAndWarmupFall) {
     const double x = physics_.Observe(s, Nominal()).intensity_rel;
     const double x_thermal =
         thermal_only.Observe(s_thermal, Nominal()).intensity_rel;
-    ASSERT_NEAR(x - x_thermal,
-                -params_.ignition_gain_rel *
-                    std::exp(-t / params_.ignition_tau_s),
-                1e-12)
+    ASSERT_NEAR(
+        x - x_thermal,
+        -params_.ignition_gain_rel * std::exp(-t / params_.ignition_tau_s),
+        1e-12)
         << "t = " << t;
     x_max = std::max(x_max, x);
     physics_.Advance(Nominal(), 1.0, s);
@@ -120,15 +121,14 @@ TEST_F(GyroPhysicsTest, CurrentStepMovesIntensityThenBlock) {
               0.2 * (1.0 - std::exp(-1.0)), 1e-9);
   physics_.Advance(in, 1800.0, s);
   const Observables o = physics_.Observe(s, in);
-  const double heat_ratio = (params_.current_nominal_ma + 0.2) /
-                            params_.current_nominal_ma;
+  const double heat_ratio =
+      (params_.current_nominal_ma + 0.2) / params_.current_nominal_ma;
   EXPECT_NEAR(s.block_c - kReferenceAmbientC, params_.block_rise_k * heat_ratio,
               0.01);
   const double dt_k = s.block_c - kReferenceAmbientC - params_.block_rise_k;
-  const double expected_x = params_.intensity_per_ma * 0.2 +
-                            params_.intensity_per_ma2 * 0.04 +
-                            params_.intensity_per_k * dt_k +
-                            params_.intensity_per_k2 * dt_k * dt_k;
+  const double expected_x =
+      params_.intensity_per_ma * 0.2 + params_.intensity_per_ma2 * 0.04 +
+      params_.intensity_per_k * dt_k + params_.intensity_per_k2 * dt_k * dt_k;
   EXPECT_NEAR(o.intensity_rel, expected_x, 1e-6);
 }
 

@@ -27,11 +27,10 @@ TEST(ScenarioTest, RejectsUnknownNames) {
   EXPECT_THAT(ParseScenario("Startup"),
               StatusIs(absl::StatusCode::kInvalidArgument,
                        HasSubstr("startup, modehop, current")));
-  EXPECT_THAT(ParseScenario(""),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(ParseScenario("mode hop"),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("'mode hop'")));
+  EXPECT_THAT(ParseScenario(""), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(
+      ParseScenario("mode hop"),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'mode hop'")));
 }
 
 TEST(ScenarioTest, StartTimesAndDefaultDurations) {
