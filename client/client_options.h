@@ -36,15 +36,23 @@ struct RetryPolicy {
       on_retry;
 };
 
-// HTTP/2 keepalive of the channel. The defaults suit hours-long bench
-// streams that may sit idle between records: a ping every 30 s while a call
-// is open detects a dead peer (cable pulled, server host gone) within about
-// 40 s instead of the kernel's TCP timeout of many minutes, and keeps NAT
-// and firewall state alive. The server permits pings this frequent (it
-// allows one every 10 s without data); a shorter keepalive_time than the
-// server permits makes it close the connection ("too_many_pings").
+// HTTP/2 keepalive of the channel, for hours-long bench streams that may sit
+// idle between records. While a call is open the client pings every `time`
+// and drops the connection when a ping stays unanswered for `timeout`, so a
+// dead peer (cable pulled, host powered off) is noticed within time +
+// timeout instead of the kernel's TCP timeout, and NAT/firewall state is
+// kept alive. Pings go on while the call sends no data (a training the
+// client waits for, a quiet bench).
+//
+// A server refuses pings more frequent than its policy allows on a call
+// without data: gRPC's default is one per 5 minutes, and after a few
+// early pings it closes the connection ("too_many_pings" / keepalive
+// watchdog), which would end an idle stream. The default here, 5.5 min,
+// stays inside that policy; against a server that allows pings every 10 s
+// (GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS) 30 s notices a
+// dead peer much sooner.
 struct KeepaliveOptions {
-  absl::Duration time = absl::Seconds(30);     // GRPC_ARG_KEEPALIVE_TIME_MS
+  absl::Duration time = absl::Seconds(330);    // GRPC_ARG_KEEPALIVE_TIME_MS
   absl::Duration timeout = absl::Seconds(10);  // GRPC_ARG_KEEPALIVE_TIMEOUT_MS
   // Ping also while no call is open (GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS).
   bool permit_without_calls = false;
