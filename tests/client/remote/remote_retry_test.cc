@@ -39,7 +39,9 @@ ClientOptions FastRetries(std::vector<std::string> addresses, std::atomic<int>* 
 TEST(RemoteRetryTest, ReadsWaitForAServerThatStartsLate) {
   const int port = UnusedLoopbackPort();
   std::atomic<int> retries{0};
-  GYRO_ASSERT_OK_AND_ASSIGN(auto client, Client::Create(FastRetries({Loopback(port)}, &retries)));
+  ClientOptions options = FastRetries({Loopback(port)}, &retries);
+  options.retry.max_attempts = 1000;  // bounded by the 60 s deadline: a loaded machine starts slowly
+  GYRO_ASSERT_OK_AND_ASSIGN(auto client, Client::Create(options));
   std::unique_ptr<ServerProcess> server;
   std::thread starter([&] {
     absl::SleepFor(absl::Milliseconds(800));
