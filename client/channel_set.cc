@@ -20,7 +20,8 @@ grpc::ChannelArguments MakeArguments(const ClientOptions& options) {
   grpc::ChannelArguments args;
   args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, Millis(options.keepalive.time));
   args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, Millis(options.keepalive.timeout));
-  args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, options.keepalive.permit_without_calls ? 1 : 0);
+  args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS,
+              options.keepalive.permit_without_calls ? 1 : 0);
   // Keep pinging on a call that sends no data for a long time (a training
   // the client waits for, a bench paused between records): by default gRPC
   // stops after two pings without data.
@@ -28,9 +29,11 @@ grpc::ChannelArguments MakeArguments(const ClientOptions& options) {
   // Reconnect attempts on the same schedule as call retries, so a server
   // that starts late is found by the next retry rather than after gRPC's own
   // default backoff (1 s growing to 120 s).
-  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, Millis(options.retry.initial_backoff));
+  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS,
+              Millis(options.retry.initial_backoff));
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS,
-              Millis(std::max(options.retry.max_backoff, options.retry.initial_backoff)));
+              Millis(std::max(options.retry.max_backoff,
+                              options.retry.initial_backoff)));
   args.SetMaxReceiveMessageSize(options.max_receive_message_bytes);
   if (options.use_tls && !options.tls_server_name.empty()) {
     args.SetSslTargetNameOverride(options.tls_server_name);
@@ -38,7 +41,8 @@ grpc::ChannelArguments MakeArguments(const ClientOptions& options) {
   return args;
 }
 
-std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(const ClientOptions& options) {
+std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(
+    const ClientOptions& options) {
   if (!options.use_tls) return grpc::InsecureChannelCredentials();
   grpc::SslCredentialsOptions ssl;
   ssl.pem_root_certs = options.tls_root_certs_pem;
@@ -49,18 +53,21 @@ std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(const ClientOptions& o
 
 }  // namespace
 
-absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(const ClientOptions& options) {
+absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(
+    const ClientOptions& options) {
   absl::Status valid = ValidateClientOptions(options);
   if (!valid.ok()) return valid;
   std::unique_ptr<ChannelSet> set(new ChannelSet());
   const grpc::ChannelArguments args = MakeArguments(options);
-  const std::shared_ptr<grpc::ChannelCredentials> creds = MakeCredentials(options);
+  const std::shared_ptr<grpc::ChannelCredentials> creds =
+      MakeCredentials(options);
   for (const std::string& address : options.addresses) {
     auto e = std::make_unique<Endpoint>();
     e->address = address;
     e->channel = grpc::CreateCustomChannel(address, creds, args);
     if (e->channel == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat("cannot create a channel to '", address, "'"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("cannot create a channel to '", address, "'"));
     }
     e->compensation = v1::Compensation::NewStub(e->channel);
     e->registry = v1::Registry::NewStub(e->channel);
@@ -70,7 +77,8 @@ absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(const ClientOptio
 }
 
 Endpoint& ChannelSet::FromPreferred(std::size_t k) {
-  const std::size_t i = (preferred_.load(std::memory_order_relaxed) + k) % endpoints_.size();
+  const std::size_t i =
+      (preferred_.load(std::memory_order_relaxed) + k) % endpoints_.size();
   return *endpoints_[i];
 }
 
@@ -92,7 +100,8 @@ absl::StatusOr<Endpoint*> ChannelSet::WaitForReady(absl::Time deadline) {
     grpc_connectivity_state preferred_state = GRPC_CHANNEL_IDLE;
     for (std::size_t k = 0; k < endpoints_.size(); ++k) {
       Endpoint& e = FromPreferred(k);
-      const grpc_connectivity_state state = e.channel->GetState(/*try_to_connect=*/true);
+      const grpc_connectivity_state state =
+          e.channel->GetState(/*try_to_connect=*/true);
       if (state == GRPC_CHANNEL_READY) {
         Prefer(e);
         return &e;
@@ -104,16 +113,19 @@ absl::StatusOr<Endpoint*> ChannelSet::WaitForReady(absl::Time deadline) {
     // Wait for a change from the state just seen (asking again could see
     // READY already and then wait for READY to end).
     const absl::Time until = std::min(deadline, now + slice);
-    FromPreferred(0).channel->WaitForStateChange(preferred_state, absl::ToChronoTime(until));
+    FromPreferred(0).channel->WaitForStateChange(preferred_state,
+                                                 absl::ToChronoTime(until));
   }
-  return absl::UnavailableError(absl::StrCat("cannot reach gyrocomp-server at ", Describe()));
+  return absl::UnavailableError(
+      absl::StrCat("cannot reach gyrocomp-server at ", Describe()));
 }
 
 void ChannelSet::PauseWatchingPreferred(absl::Duration pause) {
   const absl::Time until = absl::Now() + pause;
   grpc::Channel& channel = *FromPreferred(0).channel;
   while (true) {
-    const grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
+    const grpc_connectivity_state state =
+        channel.GetState(/*try_to_connect=*/true);
     if (state == GRPC_CHANNEL_READY) return;
     if (!channel.WaitForStateChange(state, absl::ToChronoTime(until))) return;
   }

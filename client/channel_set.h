@@ -11,9 +11,9 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "client/client_options.h"
+#include "grpcpp/channel.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"
 #include "gyrocomp/v1/registry.grpc.pb.h"
-#include "grpcpp/channel.h"
 
 namespace gyrocomp {
 
@@ -34,7 +34,8 @@ struct Endpoint {
 class ChannelSet {
  public:
   // INVALID_ARGUMENT for options ValidateClientOptions rejects.
-  static absl::StatusOr<std::unique_ptr<ChannelSet>> Create(const ClientOptions& options);
+  static absl::StatusOr<std::unique_ptr<ChannelSet>> Create(
+      const ClientOptions& options);
 
   std::size_t size() const { return endpoints_.size(); }
   // The k-th endpoint counted from the preferred one (k = 0 is preferred).

@@ -23,11 +23,11 @@ namespace gyrocomp {
 // and Train are never repeated; they only wait up to connect_timeout for a
 // server to become reachable before their single attempt.
 struct RetryPolicy {
-  int max_attempts = 6;                                // 1 disables retries
+  int max_attempts = 6;  // 1 disables retries
   absl::Duration initial_backoff = absl::Milliseconds(250);
   absl::Duration max_backoff = absl::Seconds(5);
   double multiplier = 2.0;
-  double jitter = 0.2;                                 // fraction, [0, 1)
+  double jitter = 0.2;  // fraction, [0, 1)
   // Called before each pause with the attempt that failed (1-based), its
   // status and the pause; e.g. to print "server unavailable, retrying".
   // May be empty. Called on the calling thread.

@@ -16,9 +16,10 @@ namespace gyrocomp {
 struct CompensateStreamInfo {
   std::string serial;
   std::int64_t version = 0;
-  std::string resolved_from;     // e.g. "alias production", "version 3"
+  std::string resolved_from;  // e.g. "alias production", "version 3"
   std::string recipe;
-  double sample_period_s = 0.0;  // the model's sample period after preprocessing
+  double sample_period_s =
+      0.0;  // the model's sample period after preprocessing
 };
 
 // An open Compensate stream to gyrocomp-server (Client::OpenCompensateStream):

@@ -17,14 +17,16 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
-    const std::string what = absl::StrCat("cannot open '", path, "': ", std::strerror(err));
+    const std::string what =
+        absl::StrCat("cannot open '", path, "': ", std::strerror(err));
     if (err == ENOENT) return absl::NotFoundError(what);
     if (err == EACCES) return absl::PermissionDeniedError(what);
     return absl::UnavailableError(what);
   }
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  if (in.bad()) return absl::DataLossError(absl::StrCat("error reading '", path, "'"));
+  if (in.bad())
+    return absl::DataLossError(absl::StrCat("error reading '", path, "'"));
   return bytes.str();
 }
 
@@ -35,18 +37,21 @@ std::string Label(std::int64_t index, const std::string& name) {
 
 }  // namespace
 
-absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(const std::string& path) {
+absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(
+    const std::string& path) {
   absl::StatusOr<std::string> bytes = ReadFile(path);
   if (!bytes.ok()) return bytes.status();
   absl::StatusOr<LocalCompensator> loaded = FromExportFile(*bytes);
   if (!loaded.ok()) {
-    return absl::Status(loaded.status().code(),
-                        absl::StrCat("'", path, "': ", loaded.status().message()));
+    return absl::Status(
+        loaded.status().code(),
+        absl::StrCat("'", path, "': ", loaded.status().message()));
   }
   return loaded;
 }
 
-absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_view file_bytes) {
+absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(
+    std::string_view file_bytes) {
   absl::StatusOr<ExportedModel> exported = DecodeExportFile(file_bytes);
   if (!exported.ok()) return exported.status();
   ModelInfo info;
@@ -59,21 +64,24 @@ absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_vi
   info.notes = exported->notes;
   info.parent_version = exported->parent_version.value_or(0);
   info.created_at = exported->created_at;
-  info.model_size_bytes = static_cast<std::int64_t>(exported->model_bytes.size());
+  info.model_size_bytes =
+      static_cast<std::int64_t>(exported->model_bytes.size());
   return FromModelBytes(exported->model_bytes, std::move(info));
 }
 
-absl::StatusOr<LocalCompensator> LocalCompensator::FromModelBytes(std::string_view model_bytes,
-                                                                  ModelInfo info) {
+absl::StatusOr<LocalCompensator> LocalCompensator::FromModelBytes(
+    std::string_view model_bytes, ModelInfo info) {
   absl::StatusOr<Model> model = DecodeModel(model_bytes);
   if (!model.ok()) return model.status();
   if (info.serial.empty()) info.serial = model->serial;
   if (info.recipe.empty()) info.recipe = model->recipe;
   info.model_size_bytes = static_cast<std::int64_t>(model_bytes.size());
-  return LocalCompensator(std::make_shared<const Model>(*std::move(model)), std::move(info));
+  return LocalCompensator(std::make_shared<const Model>(*std::move(model)),
+                          std::move(info));
 }
 
-absl::StatusOr<Compensation> LocalCompensator::CompensateRecord(const Record& record) const {
+absl::StatusOr<Compensation> LocalCompensator::CompensateRecord(
+    const Record& record) const {
   absl::Status valid = ValidateRecord(record);
   if (!valid.ok()) return valid;
   return gyrocomp::CompensateRecord(*model_, record);
@@ -87,18 +95,22 @@ absl::Status LocalCompensator::Stream::Check(const SampleBatch& batch) const {
   if (!starts && index != record_index_) {
     return absl::InvalidArgumentError(absl::StrCat(
         "batch has record_index ", index, " but the stream is at record ",
-        record_index_ < 0 ? 0 : record_index_, record_index_ < 0 ? "" : " (or the next one)"));
+        record_index_ < 0 ? 0 : record_index_,
+        record_index_ < 0 ? "" : " (or the next one)"));
   }
-  const std::string label = Label(index, starts ? batch.record_name : record_name_);
+  const std::string label =
+      Label(index, starts ? batch.record_name : record_name_);
   const std::int64_t first = starts ? 0 : record_samples_;
   const std::size_t n = batch.t_s.size();
-  if (n == 0) return absl::InvalidArgumentError(absl::StrCat(label, ": empty batch"));
+  if (n == 0)
+    return absl::InvalidArgumentError(absl::StrCat(label, ": empty batch"));
   if (batch.bias_hz.size() != n || batch.intensity_v.size() != n ||
       (!batch.temperature_c.empty() && batch.temperature_c.size() != n) ||
       (!batch.current_ma.empty() && batch.current_ma.size() != n)) {
     return absl::InvalidArgumentError(absl::StrCat(
-        label, ", sample ", first, ": batch columns differ in length (t_s ", n, ", bias_hz ",
-        batch.bias_hz.size(), ", intensity_v ", batch.intensity_v.size(), ")"));
+        label, ", sample ", first, ": batch columns differ in length (t_s ", n,
+        ", bias_hz ", batch.bias_hz.size(), ", intensity_v ",
+        batch.intensity_v.size(), ")"));
   }
   double last_t = starts ? -INFINITY : last_t_s_;
   for (std::size_t i = 0; i < n; ++i) {
@@ -107,28 +119,31 @@ absl::Status LocalCompensator::Stream::Check(const SampleBatch& batch) const {
       const char* name;
       const std::vector<double>* values;
     };
-    for (const Channel& c : {Channel{"t_s", &batch.t_s}, Channel{"bias_hz", &batch.bias_hz},
-                             Channel{"intensity_v", &batch.intensity_v},
-                             Channel{"temperature_c", &batch.temperature_c},
-                             Channel{"current_ma", &batch.current_ma}}) {
+    for (const Channel& c :
+         {Channel{"t_s", &batch.t_s}, Channel{"bias_hz", &batch.bias_hz},
+          Channel{"intensity_v", &batch.intensity_v},
+          Channel{"temperature_c", &batch.temperature_c},
+          Channel{"current_ma", &batch.current_ma}}) {
       if (c.values->empty()) continue;
       const double v = (*c.values)[i];
       if (!std::isfinite(v)) {
-        return absl::InvalidArgumentError(absl::StrCat(label, ", sample ", sample, ": ", c.name,
-                                                       " is ", std::isnan(v) ? "NaN" : "infinite"));
+        return absl::InvalidArgumentError(
+            absl::StrCat(label, ", sample ", sample, ": ", c.name, " is ",
+                         std::isnan(v) ? "NaN" : "infinite"));
       }
     }
     if (!(batch.t_s[i] > last_t)) {
-      return absl::InvalidArgumentError(absl::StrCat(label, ", sample ", sample, ": t_s ",
-                                                     batch.t_s[i], " does not increase (previous ",
-                                                     last_t, ")"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(label, ", sample ", sample, ": t_s ", batch.t_s[i],
+                       " does not increase (previous ", last_t, ")"));
     }
     last_t = batch.t_s[i];
   }
   return absl::OkStatus();
 }
 
-absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, CompensatedBatch* out) {
+absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch,
+                                               CompensatedBatch* out) {
   absl::Status valid = Check(batch);
   if (!valid.ok()) return valid;
   if (static_cast<std::int64_t>(batch.record_index) != record_index_) {
@@ -143,7 +158,8 @@ absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, Compens
   out->compensated_bias_hz.resize(n);
   out->predicted_drift_hz.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const StreamingCompensator::Output o = compensator_.Step(batch.bias_hz[i], batch.intensity_v[i]);
+    const StreamingCompensator::Output o =
+        compensator_.Step(batch.bias_hz[i], batch.intensity_v[i]);
     out->compensated_bias_hz[i] = o.compensated_bias_hz;
     out->predicted_drift_hz[i] = o.predicted_drift_hz;
   }
@@ -152,7 +168,8 @@ absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, Compens
   return absl::OkStatus();
 }
 
-absl::StatusOr<CompensatedBatch> LocalCompensator::Stream::Process(const SampleBatch& batch) {
+absl::StatusOr<CompensatedBatch> LocalCompensator::Stream::Process(
+    const SampleBatch& batch) {
   CompensatedBatch out;
   absl::Status s = Process(batch, &out);
   if (!s.ok()) return s;

@@ -23,14 +23,15 @@ class ModelSelector {
   static ModelSelector Production() { return ModelSelector(); }
 
   Kind kind() const { return kind_; }
-  std::int64_t version() const { return version_; }  // kVersion only
-  const std::string& alias() const { return alias_; } // kAlias only
+  std::int64_t version() const { return version_; }    // kVersion only
+  const std::string& alias() const { return alias_; }  // kAlias only
 
   // "version 3", "alias production", "latest".
   std::string ToString() const;
 
   friend bool operator==(const ModelSelector& a, const ModelSelector& b) {
-    return a.kind_ == b.kind_ && a.version_ == b.version_ && a.alias_ == b.alias_;
+    return a.kind_ == b.kind_ && a.version_ == b.version_ &&
+           a.alias_ == b.alias_;
   }
 
  private:

@@ -16,11 +16,11 @@ namespace gyrocomp {
 struct ModelInfo {
   std::string serial;
   std::int64_t version = 0;
-  std::string recipe;            // recipe that trained it
-  std::string report_json;       // training report, JSON text
-  std::string data_fingerprint;  // hex SHA-256 of the raw training samples
-  std::string station;           // station that trained or imported it
-  std::string notes;             // free text, verbatim
+  std::string recipe;               // recipe that trained it
+  std::string report_json;          // training report, JSON text
+  std::string data_fingerprint;     // hex SHA-256 of the raw training samples
+  std::string station;              // station that trained or imported it
+  std::string notes;                // free text, verbatim
   std::int64_t parent_version = 0;  // lineage; 0 when none
   absl::Time created_at = absl::UnixEpoch();
   std::int64_t model_size_bytes = 0;
@@ -35,7 +35,8 @@ struct GyroSummary {
 };
 
 // One version with its aliases and, when asked for, the encoded model
-// (core/model/model_codec.h bytes; LocalCompensator::FromModelBytes loads them).
+// (core/model/model_codec.h bytes; LocalCompensator::FromModelBytes loads
+// them).
 struct ModelDetails {
   ModelInfo info;
   std::string model_bytes;           // empty unless include_model

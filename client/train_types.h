@@ -29,43 +29,45 @@ struct TrainSpec {
 
 // Client-side upload progress, reported as batches are handed to gRPC.
 struct UploadProgress {
-  int records_sent = 0;            // records begun so far
+  int records_sent = 0;  // records begun so far
   int total_records = 0;
   std::int64_t samples_sent = 0;
   std::int64_t total_samples = 0;
-  bool done = false;               // every batch sent and the stream half-closed
+  bool done = false;  // every batch sent and the stream half-closed
 };
 
 // Server-side progress (gyrocomp.v1.TrainProgress), at least once a second
 // while the server trains.
 struct TrainProgress {
-  std::string phase;  // "queued", "preprocess", "train", "select", "sweep", "store"
-  int restart = 0;    // restart or ensemble member training (0-based)
-  int epoch = 0;      // epoch of the current member
-  double train_rmse_hz = 0.0;       // per-step RMSE on training samples, Hz
-  double validation_rmse_hz = 0.0;  // the same on held-out samples (0: none yet)
-  double elapsed_s = 0.0;           // since the server received the last record
+  std::string
+      phase;  // "queued", "preprocess", "train", "select", "sweep", "store"
+  int restart = 0;             // restart or ensemble member training (0-based)
+  int epoch = 0;               // epoch of the current member
+  double train_rmse_hz = 0.0;  // per-step RMSE on training samples, Hz
+  double validation_rmse_hz =
+      0.0;                 // the same on held-out samples (0: none yet)
+  double elapsed_s = 0.0;  // since the server received the last record
 };
 
 // The outcome of a successful training (gyrocomp.v1.TrainResult).
 struct TrainResult {
   std::string serial;
-  std::int64_t version = 0;          // the new version
-  std::vector<int> layer_sizes;      // e.g. {3, 5, 1}
-  std::string architecture;          // e.g. "3x5x1"
+  std::int64_t version = 0;      // the new version
+  std::vector<int> layer_sizes;  // e.g. {3, 5, 1}
+  std::string architecture;      // e.g. "3x5x1"
   std::string recipe;
   int ensemble_size = 1;
   int epochs = 0;
-  double train_rmse_hz = 0.0;        // per-step, training samples, Hz
-  double test_rmse_hz = 0.0;         // per-step, held-out samples, Hz
-  double heldout_ratio = 0.0;        // compensated / raw std on held-out data
-  std::vector<SweepRow> sweep;       // empty when no sweep ran
-  std::string data_fingerprint;      // hex SHA-256 of the raw samples
+  double train_rmse_hz = 0.0;    // per-step, training samples, Hz
+  double test_rmse_hz = 0.0;     // per-step, held-out samples, Hz
+  double heldout_ratio = 0.0;    // compensated / raw std on held-out data
+  std::vector<SweepRow> sweep;   // empty when no sweep ran
+  std::string data_fingerprint;  // hex SHA-256 of the raw samples
   int num_records = 0;
   std::int64_t num_samples = 0;
   int glitches_replaced = 0;
-  std::string alias_set;             // empty when none
-  double elapsed_s = 0.0;            // server-side training time, s
+  std::string alias_set;   // empty when none
+  double elapsed_s = 0.0;  // server-side training time, s
 };
 
 // Progress callbacks of Client::Train. Either may be empty. They are never

@@ -14,7 +14,8 @@ namespace gyrocomp::cli {
 // Flags every remote verb takes (docs/CLI_REMOTE.md):
 //   --server ADDR[,ADDR...]   env GYROCOMP_SERVER
 //   --token TOKEN             env GYROCOMP_TOKEN
-//   --tls, --tls-ca FILE, --tls-cert FILE, --tls-key FILE, --tls-server-name NAME
+//   --tls, --tls-ca FILE, --tls-cert FILE, --tls-key FILE, --tls-server-name
+//   NAME
 //   --timeout S               deadline of each registry call
 //   --json                    machine-readable output on stdout
 struct RemoteFlags {
@@ -35,7 +36,8 @@ void AddRemoteFlags(CLI::App* cmd, RemoteFlags* flags);
 // retries are announced on stderr unless --json), then Client::Create.
 // INVALID_ARGUMENT for a missing --server and bad flag values, NOT_FOUND
 // for a missing certificate file.
-absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(const RemoteFlags& flags);
+absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(
+    const RemoteFlags& flags);
 
 // Reports a ConnectFromFlags failure: a flag problem (INVALID_ARGUMENT) is
 // a usage error (exit 1), anything else maps as Fail() does.

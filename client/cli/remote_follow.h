@@ -27,7 +27,8 @@ namespace gyrocomp::cli {
 class CsvFollower {
  public:
   // NOT_FOUND when the file does not exist.
-  static absl::StatusOr<std::unique_ptr<CsvFollower>> Open(const std::string& path);
+  static absl::StatusOr<std::unique_ptr<CsvFollower>> Open(
+      const std::string& path);
 
   // New rows as batches in file order (one per record run; empty when
   // nothing new). Batch record names are the record ids, or the file name
@@ -48,9 +49,9 @@ class CsvFollower {
 
   std::string path_;
   std::ifstream in_;
-  std::uint64_t offset_ = 0;   // bytes consumed (complete lines)
-  std::string pending_;        // a line whose newline has not arrived
-  std::int64_t line_ = 0;      // 1-based number of the last complete line
+  std::uint64_t offset_ = 0;  // bytes consumed (complete lines)
+  std::string pending_;       // a line whose newline has not arrived
+  std::int64_t line_ = 0;     // 1-based number of the last complete line
   std::vector<std::string> columns_;
   int col_t_ = -1, col_bias_ = -1, col_intensity_ = -1;
   int col_temperature_ = -1, col_current_ = -1, col_record_ = -1;

@@ -68,7 +68,9 @@ nlohmann::json ToJson(const EvaluatedRecord& r) {
 nlohmann::json ToJson(const EvaluateResult& r) {
   nlohmann::json records = nlohmann::json::array();
   for (const EvaluatedRecord& rec : r.records) records.push_back(ToJson(rec));
-  return {{"serial", r.serial}, {"version", r.version}, {"records", records},
+  return {{"serial", r.serial},
+          {"version", r.version},
+          {"records", records},
           {"overall", ToJson(r.overall)}};
 }
 
@@ -79,8 +81,9 @@ nlohmann::json ToJson(const ModelInfo& m) {
           {"data_fingerprint", m.data_fingerprint},
           {"station", m.station},
           {"notes", m.notes},
-          {"parent_version", m.parent_version == 0 ? nlohmann::json(nullptr)
-                                                   : nlohmann::json(m.parent_version)},
+          {"parent_version", m.parent_version == 0
+                                 ? nlohmann::json(nullptr)
+                                 : nlohmann::json(m.parent_version)},
           {"created_at", TimeText(m.created_at)},
           {"model_size_bytes", m.model_size_bytes}};
 }
@@ -93,7 +96,9 @@ nlohmann::json ToJson(const GyroSummary& g) {
 }
 
 nlohmann::json ToJson(const AliasBinding& a) {
-  return {{"alias", a.alias}, {"version", a.version}, {"updated_at", TimeText(a.updated_at)}};
+  return {{"alias", a.alias},
+          {"version", a.version},
+          {"updated_at", TimeText(a.updated_at)}};
 }
 
 nlohmann::json ToJson(const AliasMove& e) {

@@ -25,9 +25,9 @@ std::string Slurp(const std::string& path) {
 }
 
 std::string TempPath(const char* tag) {
-  std::string pattern =
-      (std::filesystem::temp_directory_path() / (std::string("gyrocomp-cli-") + tag + "-XXXXXX"))
-          .string();
+  std::string pattern = (std::filesystem::temp_directory_path() /
+                         (std::string("gyrocomp-cli-") + tag + "-XXXXXX"))
+                            .string();
   const int fd = mkstemp(pattern.data());
   if (fd >= 0) close(fd);
   return pattern;
@@ -42,7 +42,9 @@ CliProcess::CliProcess(const std::vector<std::string>& args, const Env& env)
   std::vector<std::string> env_s;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string kv = *e;
-    if (kv.rfind("GYROCOMP_SERVER=", 0) == 0 || kv.rfind("GYROCOMP_TOKEN=", 0) == 0) continue;
+    if (kv.rfind("GYROCOMP_SERVER=", 0) == 0 ||
+        kv.rfind("GYROCOMP_TOKEN=", 0) == 0)
+      continue;
     env_s.push_back(kv);
   }
   for (const auto& [k, v] : env) env_s.push_back(k + "=" + v);
@@ -77,7 +79,8 @@ CliResult CliProcess::Wait() {
   CliResult r;
   int status = 0;
   if (pid_ > 0 && waitpid(pid_, &status, 0) == pid_) {
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.exit_code =
+        WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   pid_ = -1;
   r.out = Slurp(out_path_);

@@ -29,8 +29,11 @@ std::string ReadAll(const std::string& path) {
 }  // namespace
 
 TempDir::TempDir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "gyrocomp-client-XXXXXX").string();
-  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "gyrocomp-client-XXXXXX")
+          .string();
+  if (mkdtemp(pattern.data()) == nullptr)
+    throw std::runtime_error("mkdtemp failed");
   path_ = pattern;
 }
 
@@ -46,7 +49,8 @@ int UnusedLoopbackPort() {
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   addr.sin_port = 0;
   socklen_t len = sizeof(addr);
-  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+  if (fd < 0 ||
+      bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
       getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
     if (fd >= 0) close(fd);
     throw std::runtime_error("cannot pick a loopback port");
@@ -74,19 +78,25 @@ std::string CliBinary() {
 #endif
 }
 
-absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(const Options& options) {
+absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
+    const Options& options) {
   std::unique_ptr<ServerProcess> p(new ServerProcess());
-  p->registry_path_ =
-      options.registry_path.empty() ? p->dir_.File("registry.db") : options.registry_path;
+  p->registry_path_ = options.registry_path.empty()
+                          ? p->dir_.File("registry.db")
+                          : options.registry_path;
   const std::string port_file = p->dir_.File("port");
   const std::string log_file = p->dir_.File("server.log");
-  std::vector<std::string> args = {
-      ServerBinary(),
-      "--listen", absl::StrCat("127.0.0.1:", options.port),
-      "--registry", p->registry_path_,
-      "--port-file", port_file,
-      "--log-level", "error",
-      "--shutdown-grace-s", "1"};
+  std::vector<std::string> args = {ServerBinary(),
+                                   "--listen",
+                                   absl::StrCat("127.0.0.1:", options.port),
+                                   "--registry",
+                                   p->registry_path_,
+                                   "--port-file",
+                                   port_file,
+                                   "--log-level",
+                                   "error",
+                                   "--shutdown-grace-s",
+                                   "1"};
   if (!options.tokens_text.empty()) {
     const std::string tokens = p->dir_.File("tokens");
     std::ofstream(tokens) << options.tokens_text;
@@ -111,8 +121,8 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(const Option
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid) {
       p->pid_ = -1;
-      return absl::UnavailableError(
-          absl::StrCat("gyrocomp-server exited during start-up: ", ReadAll(log_file)));
+      return absl::UnavailableError(absl::StrCat(
+          "gyrocomp-server exited during start-up: ", ReadAll(log_file)));
     }
     const std::string port = ReadAll(port_file);
     if (!port.empty()) {
@@ -121,7 +131,8 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(const Option
     }
     absl::SleepFor(absl::Milliseconds(20));
   }
-  return absl::UnavailableError(absl::StrCat("gyrocomp-server did not come up: ", ReadAll(log_file)));
+  return absl::UnavailableError(
+      absl::StrCat("gyrocomp-server did not come up: ", ReadAll(log_file)));
 }
 
 void ServerProcess::Stop(bool hard) {
