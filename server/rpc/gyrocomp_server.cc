@@ -87,6 +87,11 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   builder.AddListeningPort(options.listen, *credentials, &server->port_);
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
   builder.SetMaxSendMessageSize(options.max_message_bytes);
+  // Hours-long bench and navigation streams sit idle between batches; let
+  // clients keep them alive with pings every 10 s or more (gRPC's default
+  // policy allows one per 5 minutes and closes the connection otherwise).
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
   builder.RegisterService(server->compensation_.get());
   builder.RegisterService(server->registry_service_.get());
   server->server_ = builder.BuildAndStart();
