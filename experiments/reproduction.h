@@ -20,7 +20,7 @@ struct ReproductionOptions {
   int test_records_per_scenario = 2;   // seeds 1001 .. 1000 + n
   // Recipe names; "oracle" subtracts the simulator's ground-truth drift (the
   // floor set by what intensity cannot explain).
-  std::vector<std::string> recipes = {"oracle", "paper", "linear", "lm", "ensemble", "drift"};
+  std::vector<std::string> recipes = {"oracle", "paper", "linear", "lm", "ensemble", "drift", "oe"};
 };
 
 // The paper's results (SEED-METHOD.md): std before, after, after/before.

@@ -29,8 +29,9 @@ Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r, bool a
 
 double CentredEnergy(const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().sum(); }
 
-// Σ_r w_r Σ e^2 over records and Σ_r w_r Σ (b̄ - mean)^2 (the record count
-// when no record is constant): their quotient is the mean squared ratio.
+// Σ_r w_r Σ e^2 over records and Σ_r w_r Σ (b̄ - mean)^2: their quotient is
+// the weighted mean of the records' squared compensated ratios, with weights
+// w_r Σ (b̄ - mean)^2 = var_r^(1-α) (all equal for α = 1).
 struct Spread {
   double residual = 0.0;
   double raw = 0.0;
@@ -74,7 +75,7 @@ void NormalSystem(const Network& net, const std::vector<DriftRecord>& records, b
 }  // namespace
 
 std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
-                                          const Normaliser& normaliser) {
+                                          const Normaliser& normaliser, double spread_exponent) {
   std::vector<DriftRecord> out;
   for (const Record& rec : records) {
     if (rec.size() <= static_cast<std::size_t>(kFirstFeatureSample)) continue;
@@ -87,8 +88,9 @@ std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
     for (std::size_t t = 0; t < rec.size(); ++t) {
       d.bias[static_cast<Eigen::Index>(t)] = normaliser.NormaliseBias(rec.bias_hz[t]);
     }
-    const double energy = CentredEnergy(d.bias);
-    d.weight = energy > 0.0 ? 1.0 / energy : 1.0;
+    const double n = static_cast<double>(d.bias.size());
+    const double variance = CentredEnergy(d.bias) / n;
+    d.weight = (variance > 0.0 ? std::pow(variance, -spread_exponent) : 1.0) / n;
     out.push_back(std::move(d));
   }
   return out;

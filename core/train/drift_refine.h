@@ -21,11 +21,16 @@ namespace gyrocomp {
 // spread of the compensated bias of each record about its own mean:
 //
 //   e_t = ρ_t - mean_r(ρ),  ρ_t = b̄_t - D̄_t          (t = 0..n_r-1, per record r)
-//   F(p) = Σ_r w_r Σ_t e_t^2 + weight_decay * Σ_j p_j^2,  w_r = 1 / Σ_t (b̄_t - mean_r b̄)^2
+//   F(p) = Σ_r w_r Σ_t e_t^2 + weight_decay * Σ_j p_j^2,
+//   w_r = 1 / (n_r * var_r^α),  var_r = (1/n_r) Σ_t (b̄_t - mean_r b̄)^2.
 //
-// The weight makes F the sum of the records' squared compensated ratios, so
-// a short start-up record counts as much as an hour of current steps whose
-// raw spread is ten times larger (unweighted, those would drown it).
+// The record weight sets what the fit trades against what. α = 1 makes F
+// the sum of the records' squared compensated ratios: a short start-up
+// record counts as much as an hour of current steps whose raw spread is ten
+// times larger. α = 0 makes it the sum of their mean squared residuals in
+// normalised units, so records with a large raw spread (current steps) weigh
+// more and records whose drift is small and hard to explain (mode hops) less.
+// Measured on simulated benches, α = 1/4 generalises best (docs/METHOD.md).
 //
 // by Levenberg-Marquardt. The Jacobian of e is the time-cumulated, per-record
 // centred Jacobian of the network outputs:
@@ -40,13 +45,14 @@ struct DriftRecord {
   Eigen::MatrixXd x;      // kNumFeatures x (n - 2): features of samples 2..n-1
   Eigen::MatrixXd still;  // x with the difference rows zeroed (anchoring)
   Eigen::VectorXd bias;   // n normalised bias values b̄_t
-  double weight = 1.0;    // w_r above (1 for a constant record)
+  double weight = 1.0;    // w_r above (1 / n_r for a constant record)
 };
 
-// Builds the normalised per-record data. Records shorter than 3 samples are
-// skipped.
+// Builds the normalised per-record data with weights for `spread_exponent`
+// α (above, >= 0). Records shorter than 3 samples are skipped.
 std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
-                                          const Normaliser& normaliser);
+                                          const Normaliser& normaliser,
+                                          double spread_exponent = 1.0);
 
 struct DriftRefineOptions {
   int epochs = 100;            // LM steps at most

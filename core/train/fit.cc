@@ -21,12 +21,45 @@ namespace {
 // Fewest feature samples a fit accepts: a 3x5x1 network has 26 parameters.
 constexpr int kMinTrainingSamples = 50;
 
-// A restart's network and how it did on the held-out records.
+// A restart's network and how it did on the held-out data.
 struct Candidate {
   TrainedMember member;
+  std::vector<Eigen::VectorXd> held_out_drift;  // records left out whole, if any
   double ratio = 0.0;  // compensated std / raw std, pooled over held-out records
   int index = 0;
 };
+
+// Held-out figures from leave-one-record-out drift curves (normalised
+// units): the pooled compensated std ratio and the per-step mean squared
+// error of the steps D̄_t - D̄_{t-1}, t >= 2. `drift[r]` belongs to
+// records[r]; several members' curves are averaged first.
+struct HeldOutFigures {
+  double ratio = 0.0;
+  double step_mse = 0.0;
+};
+
+HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
+                                  const std::vector<const Candidate*>& members) {
+  double before = 0.0, after = 0.0, step_sq = 0.0;
+  long steps = 0;
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    Eigen::VectorXd drift = Eigen::VectorXd::Zero(records[r].bias.size());
+    for (const Candidate* c : members) drift += c->held_out_drift[r];
+    drift /= static_cast<double>(members.size());
+    const Eigen::VectorXd raw = records[r].bias.array() - records[r].bias.mean();
+    before += raw.squaredNorm();
+    after += (raw - drift).squaredNorm();
+    for (Eigen::Index t = kFirstFeatureSample; t < raw.size(); ++t) {
+      const double e = (raw[t] - raw[t - 1]) - (drift[t] - drift[t - 1]);
+      step_sq += e * e;
+      ++steps;
+    }
+  }
+  HeldOutFigures f;
+  f.ratio = before > 0.0 ? std::sqrt(after / before) : 1.0;
+  f.step_mse = steps > 0 ? step_sq / static_cast<double>(steps) : 0.0;
+  return f;
+}
 
 // Pooled (degrees-of-freedom weighted) std ratio of a model over records,
 // each compensated on its own: the figure that selects models.
@@ -125,40 +158,33 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   const double span_hz = model.normaliser.bias_span_hz();
   const double goal_mse = std::pow(recipe.goal_rmse_hz / span_hz, 2.0);
 
-  std::vector<DriftRecord> drift_train;
-  std::vector<DriftRecord> drift_held_out;
-  if (recipe.drift_epochs > 0) {
-    drift_train = MakeDriftRecords(split.train, model.normaliser);
-    drift_held_out = MakeDriftRecords(split.held_out, model.normaliser);
+  MemberData data{train, held_out, {}, {}, goal_mse};
+  if (recipe.drift_epochs > 0 || recipe.start == MemberStart::kOutputError) {
+    data.drift_train =
+        MakeDriftRecords(split.train, model.normaliser, recipe.drift_weight_exponent);
+    data.drift_held_out =
+        MakeDriftRecords(split.held_out, model.normaliser, recipe.drift_weight_exponent);
   }
 
   const int restarts = recipe.trainer == TrainerKind::kLinear ? 1 : recipe.restarts;
   std::vector<Candidate> candidates;
   for (int k = 0; k < restarts; ++k) {
-    auto on_epoch = [&](int epoch, double mse, double val_mse) {
-      progress({"train", k, epoch, std::sqrt(mse) * span_hz, std::sqrt(val_mse) * span_hz});
+    auto on_member = [&](const char* phase, int epoch, double train_figure, double held_figure) {
+      // One-step phases report MSE (normalised), refinement reports ratios.
+      const bool mse = std::string(phase) == "train";
+      progress({phase, k, epoch, mse ? std::sqrt(train_figure) * span_hz : train_figure,
+                mse ? std::sqrt(held_figure) * span_hz : held_figure});
     };
-    GYRO_ASSIGN_OR_RETURN(TrainedMember member,
-                          TrainMember(recipe, train, held_out, goal_mse,
-                                      MemberSeed(recipe.seed, k), on_epoch, hooks.cancelled));
-    if (recipe.drift_epochs > 0) {
-      DriftRefineOptions o;
-      o.epochs = recipe.drift_epochs;
-      o.max_fail = recipe.max_fail;
-      o.weight_decay = recipe.weight_decay;
-      o.anchored = recipe.anchored;
-      auto on_drift = [&](int epoch, double train_ratio, double held_ratio) {
-        progress({"refine", k, epoch, train_ratio, held_ratio});
-      };
-      GYRO_ASSIGN_OR_RETURN(
-          DriftRefineResult refined,
-          RefineOnDrift(member.network, drift_train, drift_held_out, o, on_drift, hooks.cancelled));
-      member.network = std::move(refined.network);
-      member.epochs += refined.epochs;
+    GYRO_ASSIGN_OR_RETURN(BuiltMember built, BuildMember(recipe, data, MemberSeed(recipe.seed, k),
+                                                         on_member, hooks.cancelled));
+    Candidate c{std::move(built.member), std::move(built.held_out_drift), 0.0, k};
+    if (!c.held_out_drift.empty()) {
+      c.ratio = LeaveOneOutFigures(data.drift_train, {&c}).ratio;
+    } else {
+      Model single = model;
+      single.ensemble = {c.member.network};
+      c.ratio = CompensatedRatio(single, selection);
     }
-    Model single = model;
-    single.ensemble = {member.network};
-    Candidate c{std::move(member), CompensatedRatio(single, selection), k};
     candidates.push_back(std::move(c));
   }
 
@@ -174,8 +200,18 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   report.ensemble_size = members;
   report.epochs = candidates.front().member.epochs;
   report.train_rmse_hz = std::sqrt(FeatureMse(model, train)) * span_hz;
-  report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
-  report.validation_ratio = CompensatedRatio(model, selection);
+  if (!candidates.front().held_out_drift.empty()) {
+    // Records held out whole: the ensemble of the chosen members, each
+    // solved without the record it is scored on.
+    std::vector<const Candidate*> chosen;
+    for (int k = 0; k < members; ++k) chosen.push_back(&candidates[k]);
+    const HeldOutFigures f = LeaveOneOutFigures(data.drift_train, chosen);
+    report.validation_ratio = f.ratio;
+    report.validation_rmse_hz = std::sqrt(f.step_mse) * span_hz;
+  } else {
+    report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
+    report.validation_ratio = CompensatedRatio(model, selection);
+  }
   return FitResult{std::move(model), std::move(report)};
 }
 

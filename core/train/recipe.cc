@@ -66,11 +66,38 @@ Recipe DriftRecipe() {
   return r;
 }
 
+// Output-error ensemble (docs/METHOD.md): every member is trained for the
+// compensated residual itself, not for the one-step targets. 30 members of
+// 3x20x1 with anchored steps; each member's hidden layer is spread over the
+// scales of the intensity rate and its output layer solved in closed form on
+// the drift objective (output_error_start.h), records weighted by their raw
+// variance^-1/4 (drift_refine.h). All members are averaged: on simulated
+// benches, averaging all 30 beat keeping the best by the leave-one-record-out
+// ratio. Records are held out whole for the reported held-out figures, so no
+// tail is split off.
+Recipe OutputErrorRecipe() {
+  Recipe r;
+  r.name = "oe";
+  r.hidden = {20};
+  r.trainer = TrainerKind::kTrainlm;  // not run: the start trains the member
+  r.start = MemberStart::kOutputError;
+  r.anchored = true;
+  r.drift_weight_exponent = 0.25;
+  r.validation_fraction = 0.0;
+  r.restarts = 30;
+  r.ensemble = 30;
+  return r;
+}
+
 }  // namespace
 
-std::vector<std::string> RecipeNames() { return {"paper", "linear", "lm", "ensemble", "drift"}; }
+std::vector<std::string> RecipeNames() {
+  return {"paper", "linear", "lm", "ensemble", "drift", "oe"};
+}
 
-std::string DefaultRecipeName() { return "ensemble"; }
+// The recipe that measured best on held-out simulated records
+// (docs/REPRODUCTION.md).
+std::string DefaultRecipeName() { return "oe"; }
 
 absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   if (name == "paper") return PaperRecipe();
@@ -78,6 +105,7 @@ absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   if (name == "lm") return LmRecipe();
   if (name == "ensemble") return EnsembleRecipe();
   if (name == "drift") return DriftRecipe();
+  if (name == "oe") return OutputErrorRecipe();
   return absl::NotFoundError(absl::StrCat("unknown recipe '", name, "' (known: ",
                                           absl::StrJoin(RecipeNames(), ", "), ")"));
 }

@@ -17,6 +17,17 @@ enum class TrainerKind {
   kTrainlm,   // Levenberg-Marquardt (MATLAB trainlm)
 };
 
+// How each network of a fit starts, before any drift refinement.
+enum class MemberStart {
+  // MATLAB's U(-1, 1) initialisation trained by `trainer` on the one-step
+  // targets Δb̄ (the paper's way).
+  kOneStep,
+  // output_error_init.h: a hidden layer spread over the scales of the
+  // intensity rate, output layer solved on the drift objective itself;
+  // `trainer` is not run. Needs a hidden layer.
+  kOutputError,
+};
+
 // A named, fully specified way of training a model. Every field has a
 // documented default; RecipeByName() returns the named presets.
 struct Recipe {
@@ -35,9 +46,14 @@ struct Recipe {
   // Output-error refinement after the one-step trainer (drift_refine.h):
   // Levenberg-Marquardt on the compensated residual itself. 0 = none.
   int drift_epochs = 0;
+  // Record weight exponent α of the drift objective (drift_refine.h):
+  // 1 weighs every record's squared compensated ratio equally, 0 every
+  // record's mean squared residual.
+  double drift_weight_exponent = 1.0;
   // Anchored steps f(x) - f(Ī, 0, 0): no drift while intensity holds still
   // (core/model/model.h).
   bool anchored = false;
+  MemberStart start = MemberStart::kOneStep;
   std::uint64_t seed = 1;
 };
 

@@ -97,6 +97,9 @@ absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key, absl::string_vi
   if (key == "restarts") return ParseInt(key, value, 1, kMaxRestarts, r.restarts);
   if (key == "ensemble") return ParseInt(key, value, 1, kMaxRestarts, r.ensemble);
   if (key == "drift_epochs") return ParseInt(key, value, 0, kMaxEpochs, r.drift_epochs);
+  if (key == "drift_weight_exponent") {
+    return ParseDouble(key, value, 0.0, 2.0, r.drift_weight_exponent);
+  }
   if (key == "weight_decay") return ParseDouble(key, value, 0.0, 1.0, r.weight_decay);
   if (key == "validation_fraction") {
     return ParseDouble(key, value, 0.0, 0.5, r.validation_fraction);
@@ -109,6 +112,16 @@ absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key, absl::string_vi
   }
   if (key == "deglitch") return ParseBool(key, value, r.preprocess.deglitch);
   if (key == "anchored") return ParseBool(key, value, r.anchored);
+  if (key == "start") {
+    if (value == "one_step") {
+      r.start = MemberStart::kOneStep;
+    } else if (value == "output_error") {
+      r.start = MemberStart::kOutputError;
+    } else {
+      return Bad(key, value, "expected one_step or output_error");
+    }
+    return absl::OkStatus();
+  }
   if (key == "hampel_half_window") {
     return ParseInt(key, value, 1, 1000, r.preprocess.hampel_half_window);
   }
@@ -134,6 +147,12 @@ absl::Status ValidateRecipe(const Recipe& r) {
   if (r.trainer != TrainerKind::kLinear && r.hidden.empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat("recipe: ", TrainerName(r.trainer), " needs at least one hidden layer"));
+  }
+  if (r.start == MemberStart::kOutputError && r.hidden.empty()) {
+    return absl::InvalidArgumentError("recipe: start=output_error needs a hidden layer");
+  }
+  if (!(r.drift_weight_exponent >= 0.0 && r.drift_weight_exponent <= 2.0)) {
+    return absl::InvalidArgumentError("recipe: drift_weight_exponent must be in [0, 2]");
   }
   if (r.drift_epochs < 0 || r.drift_epochs > kMaxEpochs) {
     return absl::InvalidArgumentError("recipe: drift_epochs out of range");

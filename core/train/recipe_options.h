@@ -12,8 +12,8 @@ namespace gyrocomp {
 // Overrides one recipe field from text, as a bench operator or a TrainSpec
 // gives it. Keys: hidden ("5", "2,3", "" for none), trainer
 // (linear|traingdx|trainlm), max_epochs, goal_rmse_hz, min_grad, max_fail,
-// restarts, ensemble, drift_epochs, weight_decay, validation_fraction, seed, anchored and deglitch
-// (true|false), hampel_half_window, hampel_threshold, average_factor.
+// restarts, ensemble, drift_epochs, drift_weight_exponent, weight_decay, validation_fraction, seed, start
+// (one_step|output_error), anchored and deglitch (true|false), hampel_half_window, hampel_threshold, average_factor.
 // INVALID_ARGUMENT naming the key for an unknown key, unparsable value or a
 // value outside its bounds (documented in the implementation's table).
 absl::Status ApplyRecipeOption(Recipe& recipe, absl::string_view key, absl::string_view value);

@@ -6,6 +6,7 @@
 #include "core/status_macros.h"
 #include "core/train/dataset.h"
 #include "core/train/linear_fit.h"
+#include "core/train/output_error_start.h"
 #include "core/train/traingdx.h"
 #include "core/train/trainlm.h"
 
@@ -57,6 +58,58 @@ absl::StatusOr<TrainedMember> TrainMember(const Recipe& recipe, const FeatureSet
   };
   GYRO_ASSIGN_OR_RETURN(TrainResult result, train_one());
   return TrainedMember{std::move(result.network), result.epochs, result.train_perf};
+}
+
+namespace {
+
+absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& data,
+                                        std::uint64_t seed, const MemberProgressFn& progress,
+                                        const std::function<bool()>& cancelled) {
+  if (recipe.start == MemberStart::kOutputError) {
+    std::vector<int> sizes = {kNumFeatures};
+    sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
+    sizes.push_back(1);
+    OutputErrorOptions o;
+    o.anchored = recipe.anchored;
+    GYRO_ASSIGN_OR_RETURN(OutputErrorMember start,
+                          StartOutputError(sizes, data.drift_train, o, seed));
+    if (progress) progress("train", 0, 0.0, 0.0);
+    return BuiltMember{TrainedMember{std::move(start.network), 0, 0.0},
+                       std::move(start.held_out_drift)};
+  }
+  auto on_epoch = [&](int epoch, double mse, double val_mse) {
+    if (progress) progress("train", epoch, mse, val_mse);
+  };
+  GYRO_ASSIGN_OR_RETURN(TrainedMember member, TrainMember(recipe, data.train, data.held_out,
+                                                          data.goal_mse, seed, on_epoch,
+                                                          cancelled));
+  return BuiltMember{std::move(member), {}};
+}
+
+}  // namespace
+
+absl::StatusOr<BuiltMember> BuildMember(const Recipe& recipe, const MemberData& data,
+                                        std::uint64_t seed, const MemberProgressFn& progress,
+                                        const std::function<bool()>& cancelled) {
+  if (cancelled && cancelled()) return absl::CancelledError("training cancelled");
+  GYRO_ASSIGN_OR_RETURN(BuiltMember built, StartMember(recipe, data, seed, progress, cancelled));
+  if (recipe.drift_epochs > 0) {
+    DriftRefineOptions o;
+    o.epochs = recipe.drift_epochs;
+    o.max_fail = recipe.max_fail;
+    o.weight_decay = recipe.weight_decay;
+    o.anchored = recipe.anchored;
+    auto on_drift = [&](int epoch, double train_ratio, double held_ratio) {
+      if (progress) progress("refine", epoch, train_ratio, held_ratio);
+    };
+    GYRO_ASSIGN_OR_RETURN(DriftRefineResult refined,
+                          RefineOnDrift(built.member.network, data.drift_train,
+                                        data.drift_held_out, o, on_drift, cancelled));
+    built.member.network = std::move(refined.network);
+    built.member.epochs += refined.epochs;
+    built.held_out_drift.clear();  // they described the network before refinement
+  }
+  return built;
 }
 
 }  // namespace gyrocomp
