@@ -6,10 +6,31 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/server_options.h"
 #include "spdlog/spdlog.h"
+
+namespace {
+
+// Writes `port` to `path` (no-op for an empty path); renames a temporary
+// file into place so a reader never sees a half-written one.
+bool WritePortFile(const std::string& path, int port) {
+  if (path.empty()) return true;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << port << "\n";
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    spdlog::critical("cannot write port file {}", path);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Block SIGINT and SIGTERM before any thread exists, so every thread
@@ -31,24 +52,16 @@ int main(int argc, char** argv) {
     spdlog::critical("cannot start: {}", server.status().ToString());
     return 1;
   }
-  if (!options.port_file.empty()) {
-    const std::string tmp = options.port_file + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << (*server)->port() << "\n";
-    }
-    // Rename so a reader never sees a half-written file.
-    if (std::rename(tmp.c_str(), options.port_file.c_str()) != 0) {
-      spdlog::critical("cannot write port file {}", options.port_file);
-      return 1;
-    }
+  if (!WritePortFile(options.port_file, (*server)->port()) ||
+      !WritePortFile(options.metrics_port_file, (*server)->metrics_port())) {
+    return 1;
   }
 
   int signal_number = 0;
   sigwait(&signals, &signal_number);
   spdlog::info("signal {} received", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
-  (*server)->Shutdown(std::chrono::milliseconds(
-      static_cast<long long>(options.shutdown_grace_s * 1000.0)));
+  (*server)->Shutdown(
+      std::chrono::milliseconds(static_cast<long long>(options.shutdown_grace_s * 1000.0)));
   server->reset();
   return 0;
 }

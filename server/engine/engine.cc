@@ -13,16 +13,15 @@ namespace {
 absl::Status CheckPrintable(const std::string& value, absl::string_view field,
                             std::size_t max_bytes) {
   if (value.size() > max_bytes) {
-    return absl::InvalidArgumentError(absl::StrCat(field, " is ", value.size(),
-                                                   " bytes long; at most ", max_bytes,
-                                                   " allowed"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(field, " is ", value.size(), " bytes long; at most ", max_bytes, " allowed"));
   }
   for (std::size_t i = 0; i < value.size(); ++i) {
     const auto byte = static_cast<unsigned char>(value[i]);
     if (byte < 0x20 || byte == 0x7F) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          field, " \"", absl::CHexEscape(value.substr(0, 64)), "\": byte ", i,
-          " is a control character"));
+      return absl::InvalidArgumentError(absl::StrCat(field, " \"",
+                                                     absl::CHexEscape(value.substr(0, 64)),
+                                                     "\": byte ", i, " is a control character"));
     }
   }
   return absl::OkStatus();
@@ -130,9 +129,14 @@ absl::StatusOr<std::shared_ptr<TrainingJob>> Engine::StartTraining(TrainingSpec 
   if (absl::Status s = CheckTrainingSpec(spec); !s.ok()) return s;
   absl::StatusOr<Recipe> recipe = BuildRecipe(spec.recipe_name, spec.recipe_options);
   if (!recipe.ok()) return recipe.status();
-  auto job = std::make_shared<TrainingJob>(std::move(spec), *std::move(recipe),
-                                           std::move(records), registry_.get());
-  if (absl::Status s = pool_->Submit([job] { job->Run(); }); !s.ok()) return s;
+  auto job = std::make_shared<TrainingJob>(std::move(spec), *std::move(recipe), std::move(records),
+                                           registry_.get());
+  TrainingStats* stats = &training_stats_;
+  absl::Status submitted = pool_->Submit([job, stats] {
+    job->Run();
+    stats->Record(job->outcome().status(), job->snapshot().elapsed_s);
+  });
+  if (!submitted.ok()) return submitted;
   std::lock_guard<std::mutex> lock(jobs_mu_);
   jobs_.remove_if([](const std::weak_ptr<TrainingJob>& w) { return w.expired(); });
   jobs_.push_back(job);
@@ -186,9 +190,9 @@ absl::StatusOr<Engine::Imported> Engine::Import(const std::string& serial, std::
   absl::StatusOr<ExportedModel> exported = DecodeExportFile(file);
   if (!exported.ok()) return exported.status();
   if (exported->serial != serial) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "the export file holds a model of serial \"", absl::CHexEscape(exported->serial),
-        "\", not \"", absl::CHexEscape(serial), "\""));
+    return absl::InvalidArgumentError(absl::StrCat("the export file holds a model of serial \"",
+                                                   absl::CHexEscape(exported->serial), "\", not \"",
+                                                   absl::CHexEscape(serial), "\""));
   }
   absl::StatusOr<Model> model = DecodeModel(exported->model_bytes);
   if (!model.ok()) {
@@ -196,9 +200,9 @@ absl::StatusOr<Engine::Imported> Engine::Import(const std::string& serial, std::
         absl::StrCat("the export file's model does not decode: ", model.status().message()));
   }
   if (model->serial != serial) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "the export file's model belongs to serial \"", absl::CHexEscape(model->serial),
-        "\", not \"", absl::CHexEscape(serial), "\""));
+    return absl::InvalidArgumentError(absl::StrCat("the export file's model belongs to serial \"",
+                                                   absl::CHexEscape(model->serial), "\", not \"",
+                                                   absl::CHexEscape(serial), "\""));
   }
   NewModelVersion version;
   version.serial = serial;

@@ -19,6 +19,7 @@
 #include "server/engine/model_cache.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"
+#include "server/engine/training_stats.h"
 #include "server/engine/version_selection.h"
 #include "server/engine/worker_pool.h"
 #include "server/export/export_file.h"
@@ -91,8 +92,7 @@ class Engine {
   // a stream can be refused before its samples are sent.
   absl::Status CheckTrainingSpec(const TrainingSpec& spec);
 
-  absl::StatusOr<Evaluation> Evaluate(const std::string& serial,
-                                      const VersionSelection& selection,
+  absl::StatusOr<Evaluation> Evaluate(const std::string& serial, const VersionSelection& selection,
                                       const std::vector<Record>& records);
 
   // Runs `work` (an evaluation) on the evaluation pool, off the RPC
@@ -124,12 +124,19 @@ class Engine {
 
   ModelCache::Stats cache_stats() const { return cache_.stats(); }
 
+  // Trainings waiting in the queue and running now, and what finished ones
+  // did (durations, outcomes).
+  std::size_t trainings_queued() const { return pool_->queued(); }
+  std::size_t trainings_running() const { return pool_->running(); }
+  const TrainingStats& training_stats() const { return training_stats_; }
+
  private:
   EngineOptions options_;
   std::unique_ptr<ModelRegistry> registry_;
   ModelCache cache_;
   std::mutex jobs_mu_;
   std::list<std::weak_ptr<TrainingJob>> jobs_;  // for cancellation on shutdown
+  TrainingStats training_stats_;
   // Declared last: destroyed first, so its threads are joined while the
   // registry and cache still exist.
   std::unique_ptr<WorkerPool> pool_;

@@ -1,5 +1,7 @@
 #include "server/rpc/compensate_reactor.h"
 
+#include "core/status_macros.h"
+#include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
 #include "spdlog/spdlog.h"
@@ -8,7 +10,9 @@ namespace gyrocomp {
 
 CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
                                      const ServiceContext& services)
-    : context_(context), services_(services) {
+    : context_(context),
+      services_(services),
+      open_stream_(services.metrics, ServerMetrics::Stream::kCompensate) {
   absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kCompensate);
   if (!caller.ok()) {
     Finish(ToGrpcStatus(caller.status()));
@@ -31,8 +35,12 @@ absl::Status CompensateReactor::HandleRequest() {
           services_.engine->OpenCompensation(header.serial(), *selection);
       if (!session.ok()) return session.status();
       session_ = *std::move(session);
-      spdlog::debug("compensate {}: version {} ({})", session_->serial(), session_->version(),
-                    session_->resolved_from());
+      spdlog::info("{}", LogEvent("compensate.open")
+                             .With("serial", session_->serial())
+                             .With("version", session_->version())
+                             .With("resolved_from", session_->resolved_from())
+                             .With("peer", context_->peer())
+                             .line());
       v1::StreamOpened* opened = response_.mutable_opened();
       opened->set_serial(session_->serial());
       opened->set_version(session_->version());
@@ -43,8 +51,7 @@ absl::Status CompensateReactor::HandleRequest() {
     }
     case v1::CompensateRequest::kBatch: {
       if (session_ == nullptr) {
-        return absl::InvalidArgumentError(
-            "sample batch before the header (send the header first)");
+        return absl::InvalidArgumentError("sample batch before the header (send the header first)");
       }
       const v1::SampleBatch& in = request_.batch();
       const SampleBatchView view = ViewBatch(in);
@@ -55,8 +62,11 @@ absl::Status CompensateReactor::HandleRequest() {
       out->mutable_compensated_bias_hz()->Resize(n, 0.0);
       out->mutable_predicted_drift_hz()->Resize(n, 0.0);
       const auto size = static_cast<std::size_t>(n);
-      return session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
-                               {out->mutable_predicted_drift_hz()->mutable_data(), size});
+      GYRO_RETURN_IF_ERROR(
+          session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
+                            {out->mutable_predicted_drift_hz()->mutable_data(), size}));
+      services_.metrics->AddSamplesCompensated(n);
+      return absl::OkStatus();
     }
     case v1::CompensateRequest::KIND_NOT_SET:
       break;

@@ -1,9 +1,9 @@
 #ifndef GYROCOMP_SERVER_RPC_COMPENSATE_REACTOR_H_
 #define GYROCOMP_SERVER_RPC_COMPENSATE_REACTOR_H_
 
-#include <memory>
-
 #include <grpcpp/grpcpp.h>
+
+#include <memory>
 
 #include "gyrocomp/v1/compensation.pb.h"
 #include "server/engine/compensation_session.h"
@@ -30,6 +30,7 @@ class CompensateReactor
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
+  const ServerMetrics::OpenStream open_stream_;
   v1::CompensateRequest request_;
   v1::CompensateResponse response_;
   std::unique_ptr<CompensationSession> session_;

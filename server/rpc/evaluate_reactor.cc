@@ -15,6 +15,7 @@ EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
                                  const ServiceContext& services, v1::EvaluateResponse* response)
     : context_(context),
       services_(services),
+      open_stream_(services.metrics, ServerMetrics::Stream::kEvaluate),
       response_(response),
       assembler_(services.engine->options().limits) {
   absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kEvaluate);

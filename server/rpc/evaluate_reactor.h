@@ -28,6 +28,7 @@ class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
+  const ServerMetrics::OpenStream open_stream_;
   v1::EvaluateResponse* const response_;
   v1::EvaluateRequest request_;
   bool have_header_ = false;

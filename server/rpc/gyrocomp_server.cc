@@ -1,13 +1,15 @@
 #include "server/rpc/gyrocomp_server.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "absl/strings/str_cat.h"
 #include "registry/sqlite_registry.h"
+#include "server/rpc/event_log.h"
+#include "server/rpc/metrics_interceptor.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -52,10 +54,11 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
 
   if (options.tokens_path.empty()) {
     if (!IsLoopbackAddress(options.listen)) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "refusing to listen on ", options.listen,
-          " without a tokens file: without one every call is allowed, which is only done "
-          "on a loopback address (give --tokens)"));
+      return absl::FailedPreconditionError(
+          absl::StrCat("refusing to listen on ", options.listen,
+                       " without a tokens file: without one every call is "
+                       "allowed, which is only done "
+                       "on a loopback address (give --tokens)"));
     }
     spdlog::warn("no tokens file: every call is allowed (listening on loopback {} only)",
                  options.listen);
@@ -78,6 +81,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   ServiceContext services;
   services.engine = server->engine_.get();
   services.authorizer = server->authorizer_.get();
+  services.metrics = &server->metrics_;
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
 
@@ -92,12 +96,28 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   // policy allows one per 5 minutes and closes the connection otherwise).
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(std::make_unique<MetricsInterceptorFactory>(&server->metrics_));
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.RegisterService(server->compensation_.get());
   builder.RegisterService(server->registry_service_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
     server->engine_.reset();
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen));
+  }
+  if (!options.metrics_listen.empty()) {
+    GyrocompServer* self = server.get();
+    const std::string registry_path = options.registry_path;
+    absl::StatusOr<std::unique_ptr<MetricsHttpServer>> http = MetricsHttpServer::Start(
+        options.metrics_listen,
+        [self, registry_path] { return self->metrics_.Render(*self->engine_, registry_path); });
+    if (!http.ok()) return http.status();
+    server->metrics_http_ = *std::move(http);
+    spdlog::info("{}", LogEvent("metrics.listening")
+                           .With("address", options.metrics_listen)
+                           .With("port", static_cast<std::int64_t>(server->metrics_http_->port()))
+                           .line());
   }
   grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService();
   if (health != nullptr) {
@@ -106,9 +126,9 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   }
   spdlog::info("gyrocomp-server listening on {} (port {}, {}), registry {}", options.listen,
                server->port_,
-               options.tls_cert_path.empty()          ? "plaintext"
+               options.tls_cert_path.empty()        ? "plaintext"
                : options.tls_client_ca_path.empty() ? "TLS"
-                                                      : "mutual TLS",
+                                                    : "mutual TLS",
                options.registry_path);
   return server;
 }
@@ -119,6 +139,8 @@ void GyrocompServer::Shutdown(std::chrono::milliseconds grace) {
   std::lock_guard<std::mutex> lock(shutdown_mu_);
   if (shut_down_) return;
   shut_down_ = true;
+  // The endpoint reads the engine: it goes before the engine does.
+  if (metrics_http_ != nullptr) metrics_http_->Stop();
   if (server_ != nullptr) {
     if (grpc::HealthCheckServiceInterface* health = server_->GetHealthCheckService()) {
       health->SetServingStatus(false);

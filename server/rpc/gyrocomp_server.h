@@ -1,17 +1,19 @@
 #ifndef GYROCOMP_SERVER_RPC_GYROCOMP_SERVER_H_
 #define GYROCOMP_SERVER_RPC_GYROCOMP_SERVER_H_
 
+#include <grpcpp/grpcpp.h>
+
 #include <chrono>
 #include <memory>
 #include <mutex>
 
-#include <grpcpp/grpcpp.h>
-
 #include "absl/status/statusor.h"
 #include "server/engine/engine.h"
+#include "server/metrics/metrics_http_server.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/compensation_service.h"
 #include "server/rpc/registry_service.h"
+#include "server/rpc/server_metrics.h"
 #include "server/rpc/server_options.h"
 
 namespace gyrocomp {
@@ -35,6 +37,9 @@ class GyrocompServer {
 
   // The port actually listened on (useful with port 0).
   int port() const { return port_; }
+  // The metrics endpoint's port; 0 without --metrics-listen.
+  int metrics_port() const { return metrics_http_ == nullptr ? 0 : metrics_http_->port(); }
+  const ServerMetrics& metrics() const { return metrics_; }
   Engine& engine() { return *engine_; }
 
   // Stops accepting calls, lets in-flight calls run up to `grace`, cancels
@@ -48,11 +53,13 @@ class GyrocompServer {
   std::mutex shutdown_mu_;
   bool shut_down_ = false;
   int port_ = 0;
+  ServerMetrics metrics_;
   std::unique_ptr<Authorizer> authorizer_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<MetricsHttpServer> metrics_http_;
 };
 
 }  // namespace gyrocomp

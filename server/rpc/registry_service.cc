@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/export/export_file.h"
+#include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
 #include "spdlog/spdlog.h"
@@ -13,8 +14,7 @@ namespace {
 // its status.
 template <typename Body>
 grpc::ServerUnaryReactor* Handle(grpc::CallbackServerContext* context,
-                                 const ServiceContext& services, Permission permission,
-                                 Body body) {
+                                 const ServiceContext& services, Permission permission, Body body) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   absl::StatusOr<Caller> caller = services.authorizer->Check(*context, permission);
   absl::Status status = caller.ok() ? body(*caller) : caller.status();
@@ -44,8 +44,8 @@ grpc::ServerUnaryReactor* RegistryService::ListModels(grpc::CallbackServerContex
                                                       v1::ListModelsResponse* response) {
   return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
     if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
-    absl::StatusOr<Page<ModelVersionInfo>> page = services_.engine->registry().ListModels(
-        request->serial(), FromProto(request->page()));
+    absl::StatusOr<Page<ModelVersionInfo>> page =
+        services_.engine->registry().ListModels(request->serial(), FromProto(request->page()));
     if (!page.ok()) return page.status();
     for (const ModelVersionInfo& m : page->items) ToProto(m, response->add_models());
     response->set_next_page_token(page->next_page_token);
@@ -91,8 +91,13 @@ grpc::ServerUnaryReactor* RegistryService::SetAlias(grpc::CallbackServerContext*
     absl::StatusOr<AliasEvent> event = services_.engine->registry().SetAlias(
         request->serial(), request->alias(), request->version(), expected, caller.name);
     if (!event.ok()) return event.status();
-    spdlog::info("alias {} {} -> version {} by {}", request->serial(), request->alias(),
-                 request->version(), caller.name);
+    spdlog::info("{}", LogEvent("alias.set")
+                           .With("serial", request->serial())
+                           .With("alias", request->alias())
+                           .With("version", request->version())
+                           .With("caller", caller.name)
+                           .With("peer", context->peer())
+                           .line());
     ToProto(*event, response->mutable_event());
     return absl::OkStatus();
   });
@@ -133,8 +138,12 @@ grpc::ServerUnaryReactor* RegistryService::DeleteModel(grpc::CallbackServerConte
   return Handle(context, services_, Permission::kDelete, [&](const Caller& caller) {
     absl::Status s = services_.engine->DeleteVersion(request->serial(), request->version());
     if (s.ok()) {
-      spdlog::info("deleted {} version {} by {}", request->serial(), request->version(),
-                   caller.name);
+      spdlog::info("{}", LogEvent("model.deleted")
+                             .With("serial", request->serial())
+                             .With("version", request->version())
+                             .With("caller", caller.name)
+                             .With("peer", context->peer())
+                             .line());
     }
     return s;
   });
@@ -167,8 +176,13 @@ grpc::ServerUnaryReactor* RegistryService::ImportModel(grpc::CallbackServerConte
     absl::StatusOr<Engine::Imported> imported = services_.engine->Import(
         request->serial(), request->file(), request->set_alias(), caller.name);
     if (!imported.ok()) return imported.status();
-    spdlog::info("imported {} version {} as version {} by {}", imported->info.serial,
-                 imported->source_version, imported->info.version, caller.name);
+    spdlog::info("{}", LogEvent("model.imported")
+                           .With("serial", imported->info.serial)
+                           .With("version", imported->info.version)
+                           .With("source_version", imported->source_version)
+                           .With("caller", caller.name)
+                           .With("peer", context->peer())
+                           .line());
     ToProto(imported->info, response->mutable_info());
     response->set_source_version(imported->source_version);
     return absl::OkStatus();

@@ -12,7 +12,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   ParsedCommandLine out;
   ServerOptions& o = out.options;
   StreamLimits& limits = o.engine.limits;
-  CLI::App app{"gyrocomp-server: trains, serves and stores per-gyro bias compensation models"};
+  CLI::App app{
+      "gyrocomp-server: trains, serves and stores per-gyro bias compensation "
+      "models"};
   app.set_config("--config", "", "read settings from a file of 'key = value' lines");
   app.add_option("--listen", o.listen, "host:port to listen on (port 0: any free port)")
       ->capture_default_str();
@@ -28,8 +30,7 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
       ->capture_default_str();
   app.add_option("--max-records-per-call", limits.max_records, "records per call")
       ->capture_default_str();
-  app.add_option("--max-samples-per-call", limits.max_samples,
-                 "samples per Train or Evaluate call")
+  app.add_option("--max-samples-per-call", limits.max_samples, "samples per Train or Evaluate call")
       ->capture_default_str();
   app.add_option("--training-threads", o.engine.training_threads, "threads that train")
       ->capture_default_str();
@@ -44,6 +45,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--log-level", o.log_level, "trace|debug|info|warn|error|critical|off")
       ->capture_default_str();
   app.add_option("--port-file", o.port_file, "write the selected port to this file");
+  app.add_option("--metrics-listen", o.metrics_listen,
+                 "host:port of the Prometheus endpoint (HTTP GET /metrics); empty: none");
+  app.add_option("--metrics-port-file", o.metrics_port_file, "write the metrics port to this file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

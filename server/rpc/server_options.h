@@ -35,6 +35,11 @@ struct ServerOptions {
   double shutdown_grace_s = 10.0;
   // trace, debug, info, warn, error, critical, off.
   std::string log_level = "info";
+  // host:port of the Prometheus metrics endpoint (GET /metrics over HTTP);
+  // empty: none. Port 0 picks a free one (see metrics_port_file).
+  std::string metrics_listen;
+  // When set, the metrics port is written there once it listens.
+  std::string metrics_port_file;
   // When set, the selected port is written there (decimal, newline) once
   // the server listens.
   std::string port_file;

@@ -5,6 +5,7 @@
 
 #include "server/engine/engine.h"
 #include "server/rpc/auth.h"
+#include "server/rpc/server_metrics.h"
 
 namespace gyrocomp {
 
@@ -14,6 +15,7 @@ namespace gyrocomp {
 struct ServiceContext {
   Engine* engine = nullptr;
   const Authorizer* authorizer = nullptr;
+  ServerMetrics* metrics = nullptr;
   // How often a Train stream looks at its job (progress goes out at least
   // every progress_interval).
   std::chrono::milliseconds poll_interval{100};

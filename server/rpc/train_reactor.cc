@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
 #include "spdlog/spdlog.h"
@@ -17,7 +18,10 @@ constexpr char kProductionAlias[] = "production";
 }  // namespace
 
 TrainReactor::TrainReactor(grpc::CallbackServerContext* context, const ServiceContext& services)
-    : context_(context), services_(services), assembler_(services.engine->options().limits) {
+    : context_(context),
+      services_(services),
+      open_stream_(services.metrics, ServerMetrics::Stream::kTrain),
+      assembler_(services.engine->options().limits) {
   absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kTrain);
   if (!caller.ok()) {
     std::lock_guard<std::mutex> lock(mu_);
@@ -33,11 +37,10 @@ absl::Status TrainReactor::HandleRequest() {
     case v1::TrainRequest::kSpec: {
       if (have_spec_) return absl::InvalidArgumentError("a second spec in one Train stream");
       spec_ = FromProto(request_.spec(), caller_.name);
-      if (spec_.set_alias == kProductionAlias &&
-          !RoleAllows(caller_.role, Permission::kSetAlias)) {
-        return absl::PermissionDeniedError(absl::StrCat(
-            "token \"", caller_.name, "\" has role ", RoleName(caller_.role),
-            ", which may not set the alias production"));
+      if (spec_.set_alias == kProductionAlias && !RoleAllows(caller_.role, Permission::kSetAlias)) {
+        return absl::PermissionDeniedError(
+            absl::StrCat("token \"", caller_.name, "\" has role ", RoleName(caller_.role),
+                         ", which may not set the alias production"));
       }
       if (absl::Status s = services_.engine->CheckTrainingSpec(spec_); !s.ok()) return s;
       have_spec_ = true;
@@ -83,8 +86,15 @@ absl::Status TrainReactor::StartJob() {
   absl::StatusOr<std::vector<Record>> records =
       std::move(assembler_).Finish(kMinTrainingSamplesPerRecord);
   if (!records.ok()) return records.status();
-  spdlog::info("train {}: {} records, {} samples, recipe '{}', by {}", spec_.serial,
-               records->size(), assembler_.total_samples(), spec_.recipe_name, caller_.name);
+  spdlog::info("{}", LogEvent("train.start")
+                         .With("serial", spec_.serial)
+                         .With("records", static_cast<std::int64_t>(records->size()))
+                         .With("samples", static_cast<std::int64_t>(assembler_.total_samples()))
+                         .With("recipe", spec_.recipe_name)
+                         .With("station", spec_.station_id)
+                         .With("caller", caller_.name)
+                         .With("peer", context_->peer())
+                         .line());
   absl::StatusOr<std::shared_ptr<TrainingJob>> job =
       services_.engine->StartTraining(spec_, *std::move(records));
   if (!job.ok()) return job.status();
@@ -121,12 +131,22 @@ void TrainReactor::PumpLocked() {
   if (job_->done()) {
     const absl::StatusOr<TrainingOutcome>& outcome = job_->outcome();
     if (!outcome.ok()) {
-      spdlog::warn("train {}: {}", spec_.serial, outcome.status().ToString());
+      spdlog::warn("{}", LogEvent("train.failed")
+                             .With("serial", spec_.serial)
+                             .With("station", spec_.station_id)
+                             .With("code", absl::StatusCodeToString(outcome.status().code()))
+                             .With("message", std::string(outcome.status().message()))
+                             .line());
       FinishLocked(outcome.status());
       return;
     }
-    spdlog::info("train {}: stored version {} ({:.1f} s)", outcome->info.serial,
-                 outcome->info.version, outcome->elapsed_s);
+    spdlog::info("{}", LogEvent("train.stored")
+                           .With("serial", outcome->info.serial)
+                           .With("version", outcome->info.version)
+                           .With("alias", outcome->alias_set)
+                           .With("station", spec_.station_id)
+                           .With("elapsed_s", outcome->elapsed_s)
+                           .line());
     response_.Clear();
     ToProto(*outcome, response_.mutable_result());
     write_in_flight_ = true;
@@ -163,7 +183,7 @@ void TrainReactor::OnCancel() {
   std::lock_guard<std::mutex> lock(mu_);
   cancelled_ = true;
   if (job_ != nullptr) {
-    spdlog::info("train {}: cancelled by the client", spec_.serial);
+    spdlog::info("{}", LogEvent("train.cancelled").With("serial", spec_.serial).line());
     job_->Cancel();
   }
 }

@@ -1,12 +1,12 @@
 #ifndef GYROCOMP_SERVER_RPC_TRAIN_REACTOR_H_
 #define GYROCOMP_SERVER_RPC_TRAIN_REACTOR_H_
 
+#include <grpcpp/alarm.h>
+#include <grpcpp/grpcpp.h>
+
 #include <chrono>
 #include <memory>
 #include <mutex>
-
-#include <grpcpp/alarm.h>
-#include <grpcpp/grpcpp.h>
 
 #include "gyrocomp/v1/compensation.pb.h"
 #include "server/engine/record_assembler.h"
@@ -41,6 +41,7 @@ class TrainReactor : public grpc::ServerBidiReactor<v1::TrainRequest, v1::TrainR
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
+  const ServerMetrics::OpenStream open_stream_;
   Caller caller_;
 
   // Read phase: touched only from OnReadDone (one read at a time).

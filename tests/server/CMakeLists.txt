@@ -1,6 +1,6 @@
 # Server tests: engine units, services over TCP loopback, the real binary,
 # and a Python station script.
-add_library(gyrocomp_server_testutil STATIC test_server.cc)
+add_library(gyrocomp_server_testutil STATIC test_server.cc server_process.cc)
 target_link_libraries(gyrocomp_server_testutil PUBLIC gyrocomp_rpc gyrocomp_sim gyrocomp_testutil
                       GTest::gtest spdlog::spdlog)
 target_include_directories(gyrocomp_server_testutil PUBLIC ${PROJECT_SOURCE_DIR})
@@ -39,4 +39,8 @@ else()
            COMMAND ${GYROCOMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/station.py
                    --server $<TARGET_FILE:gyrocomp-server> --stubs ${py_out})
   set_tests_properties(server.station_py PROPERTIES TIMEOUT 300)
+endif()
+# The metrics test scrapes the endpoint with cpp-httplib's client.
+if(TARGET server_tests)
+  target_link_libraries(server_tests PRIVATE gyrocomp_server_metrics PkgConfig::HTTPLIB)
 endif()

@@ -1,6 +1,7 @@
 // The real gyrocomp-server binary as a subprocess: kill -9 while it trains,
 // start it again on the same registry; and a graceful SIGTERM.
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,76 +10,14 @@
 #include <fstream>
 #include <thread>
 
-#include <gtest/gtest.h>
-
 #include "core/model/model_codec.h"
 #include "registry/sqlite_registry.h"
+#include "tests/server/server_process.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {
 namespace {
-
-std::string ServerBinary() {
-  const char* build = std::getenv("GYROCOMP_BUILD_DIR");
-  return std::string(build != nullptr ? build : ".") + "/server/gyrocomp-server";
-}
-
-// A gyrocomp-server child process on a free loopback port.
-class ServerProcess {
- public:
-  ServerProcess(const TempDir& dir, const std::string& tag) {
-    port_file_ = dir.File("port-" + tag);
-    const std::string log = dir.File("server-" + tag + ".log");
-    std::vector<std::string> args = {ServerBinary(), "--listen", "127.0.0.1:0",
-                                     "--registry", dir.File("registry.db"),
-                                     "--port-file", port_file_,
-                                     "--log-level", "warn",
-                                     "--shutdown-grace-s", "2"};
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::freopen(log.c_str(), "w", stderr);
-      std::freopen(log.c_str(), "a", stdout);
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    // Wait (bounded) for the port file.
-    for (int i = 0; i < 300 && port_ == 0; ++i) {
-      std::ifstream in(port_file_);
-      if (!(in >> port_)) port_ = 0;
-      if (port_ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        break;
-      }
-    }
-  }
-  ~ServerProcess() {
-    if (pid_ > 0) Kill(SIGKILL);
-  }
-  bool running() const { return pid_ > 0 && port_ > 0; }
-  // Sends `sig` and waits for the process; returns its wait status.
-  int Kill(int sig) {
-    kill(pid_, sig);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return status;
-  }
-  std::shared_ptr<grpc::Channel> Channel() const {
-    return grpc::CreateChannel("127.0.0.1:" + std::to_string(port_),
-                               grpc::InsecureChannelCredentials());
-  }
-
- private:
-  std::string port_file_;
-  pid_t pid_ = -1;
-  int port_ = 0;
-};
 
 TEST(RestartTest, KillNineWhileTrainingLeavesAConsistentRegistry) {
   TempDir dir;
@@ -160,9 +99,9 @@ TEST(RestartTest, SigtermShutsDownCleanly) {
   ServerProcess server(dir, "t");
   ASSERT_TRUE(server.running());
   auto compensation = v1::Compensation::NewStub(server.Channel());
-  ASSERT_TRUE(Train(*compensation, LinearSpec("GYRO-TERM"),
-                    ToBatches(SimRecords("GYRO-TERM", 2, 1), 600))
-                  .status.ok());
+  ASSERT_TRUE(
+      Train(*compensation, LinearSpec("GYRO-TERM"), ToBatches(SimRecords("GYRO-TERM", 2, 1), 600))
+          .status.ok());
   const int status = server.Kill(SIGTERM);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
