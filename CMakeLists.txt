@@ -16,6 +16,8 @@ endif()
 
 option(GYROCOMP_BUILD_TESTS "Build the test suite" ON)
 option(GYROCOMP_BUILD_BENCH "Build the benchmarks" ON)
+option(GYROCOMP_FUZZ "Build the libFuzzer targets (clang; scripts/sanitize)" OFF)
+option(GYROCOMP_WERROR "Warnings are errors in project code" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GyrocompHelpers)

@@ -6,3 +6,4 @@ foreach(src ${bench_srcs})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
 endforeach()
+add_subdirectory(loadgen)  # gyrocomp-loadgen

@@ -1,7 +1,10 @@
 # Helpers that keep each folder's CMakeLists.txt a few lines.
 
 # Project code is warning-clean.
-set(GYROCOMP_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+set(GYROCOMP_WARNINGS -Wall -Wextra -Wpedantic)
+if(GYROCOMP_WERROR)
+  list(APPEND GYROCOMP_WARNINGS -Werror)
+endif()
 
 # gyrocomp_library(NAME [DEPS public...] [PRIVATE_DEPS private...])
 # One static library from every *.cc in the calling folder. Includes are

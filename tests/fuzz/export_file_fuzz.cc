@@ -1,0 +1,23 @@
+// libFuzzer target: the import path. An export file (server/export) is
+// decoded and, when its framing and checksum pass, its model bytes go
+// through the model decoder, as Engine::Import does.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "core/model/model_codec.h"
+#include "server/export/export_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  absl::StatusOr<gyrocomp::ExportedModel> file = gyrocomp::DecodeExportFile(bytes);
+  if (!file.ok()) return 0;
+  // A file that decodes re-encodes to one that decodes again.
+  absl::StatusOr<gyrocomp::ExportedModel> again =
+      gyrocomp::DecodeExportFile(gyrocomp::EncodeExportFile(*file));
+  if (!again.ok() || again->model_bytes != file->model_bytes) std::abort();
+  (void)gyrocomp::DecodeModel(file->model_bytes);
+  return 0;
+}
