@@ -8,21 +8,27 @@
 #include "core/status_macros.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
+#include "core/train/recipe_options.h"
 #include "sim/simulator.h"
 
 namespace gyrocomp {
 namespace {
 
-constexpr sim::Scenario kScenarios[] = {sim::Scenario::kStartup, sim::Scenario::kModeHop,
+constexpr sim::Scenario kScenarios[] = {sim::Scenario::kStartup,
+                                        sim::Scenario::kModeHop,
                                         sim::Scenario::kCurrentStep};
 
-absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial, sim::Scenario scenario,
-                                              std::uint64_t first_seed, int count) {
+absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial,
+                                              sim::Scenario scenario,
+                                              std::uint64_t first_seed,
+                                              int count) {
   std::vector<Record> out;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
-    GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s, sim::Simulate(serial, scenario, seed));
-    s.record.name = absl::StrCat(serial, "/", std::string(sim::ScenarioName(scenario)), "/seed", seed);
+    GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s,
+                          sim::Simulate(serial, scenario, seed));
+    s.record.name = absl::StrCat(
+        serial, "/", std::string(sim::ScenarioName(scenario)), "/seed", seed);
     out.push_back(std::move(s.record));
   }
   return out;
@@ -37,7 +43,8 @@ struct Pool {
     before += d * s.std_before_hz * s.std_before_hz;
     after += d * s.std_after_hz * s.std_after_hz;
     steps += static_cast<double>(s.num_steps);
-    step_sq += static_cast<double>(s.num_steps) * s.step_rmse_hz * s.step_rmse_hz;
+    step_sq +=
+        static_cast<double>(s.num_steps) * s.step_rmse_hz * s.step_rmse_hz;
   }
 };
 
@@ -62,12 +69,15 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
     std::vector<RecordScore> serial_scores;
     for (int k = 0; k < options.test_records_per_scenario; ++k) {
       GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s,
-                            sim::Simulate(serial, scenario, 1001 + static_cast<std::uint64_t>(k)));
+                            sim::Simulate(serial, scenario,
+                                          options.first_test_seed +
+                                              static_cast<std::uint64_t>(k)));
       std::vector<double> compensated(s.record.size());
       for (std::size_t t = 0; t < compensated.size(); ++t) {
         compensated[t] = s.record.bias_hz[t] - s.truth.drift_hz[t];
       }
-      serial_scores.push_back(ScoreCompensation(s.record.t_s, s.record.bias_hz, compensated, 0.0));
+      serial_scores.push_back(
+          ScoreCompensation(s.record.t_s, s.record.bias_hz, compensated, 0.0));
       scores.push_back(serial_scores.back());
     }
     row.serial_ratios.push_back(AggregateScores(serial_scores).ratio);
@@ -81,7 +91,8 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
 }
 
 absl::StatusOr<ReproductionResult> RunReproduction(
-    const ReproductionOptions& options, const std::function<void(const std::string&)>& on_status) {
+    const ReproductionOptions& options,
+    const std::function<void(const std::string&)>& on_status) {
   const auto start = std::chrono::steady_clock::now();
   ReproductionResult result;
   for (const std::string& recipe_name : options.recipes) {
@@ -92,7 +103,7 @@ absl::StatusOr<ReproductionResult> RunReproduction(
       }
       continue;
     }
-    GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeByName(recipe_name));
+    GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeFromSpec(recipe_name));
     Pool pools[3];
     std::vector<double> serial_ratios[3];
     for (const std::string& serial : options.serials) {
@@ -103,8 +114,9 @@ absl::StatusOr<ReproductionResult> RunReproduction(
                               Simulated(serial, kScenarios[s], 1,
                                         options.train_records_per_scenario));
         for (Record& r : tr) train.push_back(std::move(r));
-        GYRO_ASSIGN_OR_RETURN(tests[s], Simulated(serial, kScenarios[s], 1001,
-                                                  options.test_records_per_scenario));
+        GYRO_ASSIGN_OR_RETURN(
+            tests[s], Simulated(serial, kScenarios[s], options.first_test_seed,
+                                options.test_records_per_scenario));
       }
       GYRO_ASSIGN_OR_RETURN(FitResult fit, Fit(serial, train, recipe));
       if (on_status) {
@@ -112,7 +124,8 @@ absl::StatusOr<ReproductionResult> RunReproduction(
                                fit.report.validation_ratio));
       }
       for (int s = 0; s < 3; ++s) {
-        GYRO_ASSIGN_OR_RETURN(Evaluation eval, EvaluateModel(fit.model, tests[s]));
+        GYRO_ASSIGN_OR_RETURN(Evaluation eval,
+                              EvaluateModel(fit.model, tests[s]));
         pools[s].Add(eval.overall);
         serial_ratios[s].push_back(eval.overall.ratio);
       }
@@ -130,7 +143,8 @@ absl::StatusOr<ReproductionResult> RunReproduction(
     }
   }
   result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return result;
 }
 

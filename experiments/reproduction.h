@@ -1,6 +1,7 @@
 #ifndef GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
 #define GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,10 +18,15 @@ namespace gyrocomp {
 struct ReproductionOptions {
   std::vector<std::string> serials = {"DILAG-1001", "DILAG-1002", "DILAG-1003"};
   int train_records_per_scenario = 2;  // seeds 1 .. n
-  int test_records_per_scenario = 2;   // seeds 1001 .. 1000 + n
-  // Recipe names; "oracle" subtracts the simulator's ground-truth drift (the
-  // floor set by what intensity cannot explain).
-  std::vector<std::string> recipes = {"oracle", "paper", "linear", "lm", "ensemble", "drift", "oe"};
+  int test_records_per_scenario = 2;   // seeds first_test_seed ..
+  // 1001 for the reported tables; recipes are tuned on another range (501)
+  // so that the reported records never steered a choice.
+  std::uint64_t first_test_seed = 1001;
+  // Recipe specs (RecipeFromSpec: "oe" or "oe:average_factor=10"); "oracle"
+  // subtracts the simulator's ground-truth drift (the floor set by what
+  // intensity cannot explain).
+  std::vector<std::string> recipes = {"oracle",   "paper", "linear", "lm",
+                                      "ensemble", "drift", "oe"};
 };
 
 // The paper's results (SEED-METHOD.md): std before, after, after/before.
@@ -38,7 +44,7 @@ struct ReproductionRow {
   sim::Scenario scenario;
   double std_before_hz = 0.0;
   double std_after_hz = 0.0;
-  double ratio = 0.0;               // pooled over serials
+  double ratio = 0.0;                 // pooled over serials
   std::vector<double> serial_ratios;  // one per serial, in options order
   double step_rmse_hz = 0.0;
 };

@@ -15,10 +15,12 @@ struct ReproduceArgs {
   std::vector<std::string> serials;
   int train_records = 2;
   int test_records = 2;
+  std::uint64_t first_test_seed = 1001;
   bool json = false;
 };
 
-const PaperResult* PaperFor(const std::vector<PaperResult>& paper, sim::Scenario s) {
+const PaperResult* PaperFor(const std::vector<PaperResult>& paper,
+                            sim::Scenario s) {
   for (const PaperResult& p : paper) {
     if (p.scenario == s) return &p;
   }
@@ -31,9 +33,9 @@ int RunReproduce(const ReproduceArgs& a) {
   if (!a.serials.empty()) options.serials = a.serials;
   options.train_records_per_scenario = a.train_records;
   options.test_records_per_scenario = a.test_records;
-  auto result = RunReproduction(options, [](const std::string& line) {
-    std::cerr << line << '\n';
-  });
+  options.first_test_seed = a.first_test_seed;
+  auto result = RunReproduction(
+      options, [](const std::string& line) { std::cerr << line << '\n'; });
   if (!result.ok()) return Fail(result.status());
   const std::vector<PaperResult> paper = PaperResults();
   if (a.json) {
@@ -48,18 +50,20 @@ int RunReproduce(const ReproduceArgs& a) {
                       {"step_rmse_hz", r.step_rmse_hz},
                       {"paper_ratio", PaperFor(paper, r.scenario)->ratio}});
     }
-    std::cout << nlohmann::json{{"rows", rows}, {"seconds", result->seconds}}.dump(2) << '\n';
+    std::cout
+        << nlohmann::json{{"rows", rows}, {"seconds", result->seconds}}.dump(2)
+        << '\n';
     return kExitOk;
   }
-  Table t({"scenario", "recipe", "std_before_hz", "std_after_hz", "ratio", "per serial",
-           "paper ratio"});
+  Table t({"scenario", "recipe", "std_before_hz", "std_after_hz", "ratio",
+           "per serial", "paper ratio"});
   for (const ReproductionRow& r : result->rows) {
     std::vector<std::string> per;
     for (double x : r.serial_ratios) per.push_back(Percent(x));
     const PaperResult* p = PaperFor(paper, r.scenario);
-    t.AddRow({std::string(sim::ScenarioName(r.scenario)), r.recipe, Sci(r.std_before_hz, 4),
-              Sci(r.std_after_hz, 4), Percent(r.ratio), absl::StrJoin(per, " "),
-              Percent(p->ratio)});
+    t.AddRow({std::string(sim::ScenarioName(r.scenario)), r.recipe,
+              Sci(r.std_before_hz, 4), Sci(r.std_after_hz, 4), Percent(r.ratio),
+              absl::StrJoin(per, " "), Percent(p->ratio)});
   }
   t.Print(std::cout);
   std::cout << "(" << Fixed(result->seconds, 1) << " s)\n";
@@ -70,12 +74,18 @@ int RunReproduce(const ReproduceArgs& a) {
 
 void AddReproduceCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<ReproduceArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "reproduce", "the paper's experiments on simulated benches, beside the paper's numbers");
+  CLI::App* cmd = app.add_subcommand("reproduce",
+                                     "the paper's experiments on simulated "
+                                     "benches, beside the paper's numbers");
   cmd->add_option("--recipe", args->recipes, "recipes to compare (repeatable)");
   cmd->add_option("--serial", args->serials, "simulated serials (repeatable)");
-  cmd->add_option("--train-records", args->train_records, "training records per scenario");
-  cmd->add_option("--test-records", args->test_records, "test records per scenario");
+  cmd->add_option("--train-records", args->train_records,
+                  "training records per scenario");
+  cmd->add_option("--test-records", args->test_records,
+                  "test records per scenario");
+  cmd->add_option(
+      "--first-test-seed", args->first_test_seed,
+      "seed of the first test record (default 1001; tune on another range)");
   cmd->add_flag("--json", args->json, "JSON output");
   cmd->callback([args, exit_code] { *exit_code = RunReproduce(*args); });
 }

@@ -3,10 +3,10 @@
 
 #include <cstdint>
 #include <string>
-#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "core/data/preprocess.h"
 
 namespace gyrocomp {
@@ -33,10 +33,10 @@ enum class MemberStart {
 struct Recipe {
   std::string name = "custom";
   PreprocessOptions preprocess;
-  std::vector<int> hidden = {5};     // hidden layer sizes; empty = linear
+  std::vector<int> hidden = {5};  // hidden layer sizes; empty = linear
   TrainerKind trainer = TrainerKind::kTraingdx;
   int max_epochs = 1000;
-  double goal_rmse_hz = 0.0;         // stop when training RMSE reaches it
+  double goal_rmse_hz = 0.0;  // stop when training RMSE reaches it
   double min_grad = 1e-5;
   int max_fail = 6;                  // early-stopping patience (validation)
   int restarts = 1;                  // independent initialisations tried
@@ -54,6 +54,13 @@ struct Recipe {
   // (core/model/model.h).
   bool anchored = false;
   MemberStart start = MemberStart::kOneStep;
+  // kOutputError only: how the fixed hidden layer is drawn
+  // (output_error_start.h explains each).
+  double oe_level_scale = 4.0;
+  double oe_rate_min = 3.0;
+  double oe_rate_max = 30000.0;
+  double oe_second_difference_gain = 0.0;
+  double oe_ridge = 1e-7;
   std::uint64_t seed = 1;
 };
 
