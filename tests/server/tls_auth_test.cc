@@ -36,17 +36,30 @@ bool MakeCertificates(const TempDir& dir) {
       " && openssl req" + key + " -keyout client.key -out client.csr -subj /CN=station-7" +
       " && printf 'extendedKeyUsage=clientAuth\\n' > client.ext" +
       " && openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out client.pem -days 2 -extfile client.ext" +
+      // Expired ones (valid until yesterday) from the same keys, and a
+      // second CA that signs a client certificate of its own.
+      " && openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out server-expired.pem -days -1 -extfile server.ext" +
+      " && cp server.key server-expired.key" +
+      " && openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out client-expired.pem -days -1 -extfile client.ext" +
+      " && cp client.key client-expired.key" +
+      " && openssl req -x509" + key + " -keyout other-ca.key -out other-ca.pem -days 2 -subj /CN=stranger-ca" +
+      " && openssl x509 -req -in client.csr -CA other-ca.pem -CAkey other-ca.key -CAcreateserial -out client-other.pem -days 2 -extfile client.ext" +
+      " && cp client.key client-other.key" +
       " ) > openssl.log 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 
+// A TLS channel trusting `ca` (a file in certs), presenting the client
+// certificate `client` (client.pem / client.key, or another prefix) when
+// with_client_cert.
 std::shared_ptr<grpc::Channel> TlsChannel(const TestServer& server, const TempDir& certs,
-                                          bool with_client_cert) {
+                                          bool with_client_cert, const std::string& ca = "ca.pem",
+                                          const std::string& client = "client") {
   grpc::SslCredentialsOptions ssl;
-  ssl.pem_root_certs = Slurp(certs.File("ca.pem"));
+  ssl.pem_root_certs = Slurp(certs.File(ca));
   if (with_client_cert) {
-    ssl.pem_private_key = Slurp(certs.File("client.key"));
-    ssl.pem_cert_chain = Slurp(certs.File("client.pem"));
+    ssl.pem_private_key = Slurp(certs.File(client + ".key"));
+    ssl.pem_cert_chain = Slurp(certs.File(client + ".pem"));
   }
   grpc::ChannelArguments args;
   args.SetSslTargetNameOverride("localhost");
@@ -85,6 +98,43 @@ TEST(TlsTest, MutualTlsRefusesClientsWithoutCertificate) {
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   EXPECT_EQ(ListGyros(TlsChannel(server, dir, false)).error_code(), grpc::StatusCode::UNAVAILABLE);
+  EXPECT_TRUE(ListGyros(TlsChannel(server, dir, true)).ok());
+}
+
+TEST(TlsTest, ClientsRefuseAServerOfAnotherCaOrWithAnExpiredCertificate) {
+  TempDir dir;
+  ASSERT_TRUE(MakeCertificates(dir)) << Slurp(dir.File("openssl.log"));
+  ServerOptions options = TestOptions(dir);
+  options.tls_cert_path = dir.File("server.pem");
+  options.tls_key_path = dir.File("server.key");
+  {
+    TestServer server(options);
+    ASSERT_TRUE(server.ok()) << server.start_status();
+    // A client that trusts another CA does not accept this server.
+    EXPECT_EQ(ListGyros(TlsChannel(server, dir, false, "other-ca.pem")).error_code(),
+              grpc::StatusCode::UNAVAILABLE);
+  }
+  options.tls_cert_path = dir.File("server-expired.pem");
+  options.tls_key_path = dir.File("server-expired.key");
+  TestServer expired(options);
+  ASSERT_TRUE(expired.ok()) << expired.start_status();
+  EXPECT_EQ(ListGyros(TlsChannel(expired, dir, false)).error_code(),
+            grpc::StatusCode::UNAVAILABLE);
+}
+
+TEST(TlsTest, MutualTlsRefusesExpiredAndStrangerClientCertificates) {
+  TempDir dir;
+  ASSERT_TRUE(MakeCertificates(dir)) << Slurp(dir.File("openssl.log"));
+  ServerOptions options = TestOptions(dir);
+  options.tls_cert_path = dir.File("server.pem");
+  options.tls_key_path = dir.File("server.key");
+  options.tls_client_ca_path = dir.File("ca.pem");
+  TestServer server(options);
+  ASSERT_TRUE(server.ok()) << server.start_status();
+  EXPECT_EQ(ListGyros(TlsChannel(server, dir, true, "ca.pem", "client-expired")).error_code(),
+            grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(ListGyros(TlsChannel(server, dir, true, "ca.pem", "client-other")).error_code(),
+            grpc::StatusCode::UNAVAILABLE);
   EXPECT_TRUE(ListGyros(TlsChannel(server, dir, true)).ok());
 }
 
