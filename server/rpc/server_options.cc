@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "CLI/CLI.hpp"
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 
@@ -44,6 +45,10 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--log-level", o.log_level, "trace|debug|info|warn|error|critical|off")
       ->capture_default_str();
   app.add_option("--port-file", o.port_file, "write the selected port to this file");
+  for (CLI::Option* option : app.get_options()) {
+    const std::string env = ServerEnvName(option->get_single_name());
+    if (!env.empty()) option->envname(env);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +56,14 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
     out.exit_code = app.exit(e);
   }
   return out;
+}
+
+std::string ServerEnvName(const std::string& flag) {
+  if (flag.empty() || flag == "help" || flag == "config") return "";
+  std::string env = "GYROCOMP_";
+  for (char c : flag)
+    env += c == '-' ? '_' : absl::ascii_toupper(static_cast<unsigned char>(c));
+  return env;
 }
 
 bool IsLoopbackAddress(const std::string& listen) {

@@ -51,8 +51,17 @@ struct ParsedCommandLine {
 // Parses gyrocomp-server's flags. --config FILE reads the same settings
 // from a file of "key = value" lines (keys are the long flag names without
 // dashes, e.g. `listen = 0.0.0.0:50051`, `tls-cert = /etc/gyro/cert.pem`;
-// '#' starts a comment); flags given on the command line win over the file.
+// '#' starts a comment). Every setting but --config can also come from an
+// environment variable (ServerEnvName: GYROCOMP_LISTEN, GYROCOMP_TLS_CERT,
+// ...; an empty value counts as unset). Precedence: command line, then the
+// config file, then the environment, then the default.
 ParsedCommandLine ParseCommandLine(int argc, const char* const* argv);
+
+// The environment variable of the long flag `flag` (without dashes):
+// "GYROCOMP_" + upper case with '-' as '_', e.g. "max-batch-samples" ->
+// "GYROCOMP_MAX_BATCH_SAMPLES". Empty for "help" and "config", which have
+// none.
+std::string ServerEnvName(const std::string& flag);
 
 // True when `listen` names a loopback address (127.0.0.0/8, ::1,
 // localhost) or a unix socket.

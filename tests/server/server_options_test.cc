@@ -1,6 +1,10 @@
 #include "server/rpc/server_options.h"
 
+#include <stdlib.h>
+
 #include <fstream>
+#include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -40,6 +44,85 @@ TEST(ServerOptionsTest, ConfigFileWithFlagsWinning) {
   EXPECT_EQ(parsed.options.tokens_path, "/etc/gyro/tokens");
   EXPECT_EQ(parsed.options.engine.training_threads, 3);
   EXPECT_EQ(parsed.options.engine.limits.max_batch_samples, 5000);
+}
+
+// Sets an environment variable for one test and restores it after.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = getenv(name)) old_ = old;
+    setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (old_.has_value()) {
+      setenv(name_, old_->c_str(), 1);
+    } else {
+      unsetenv(name_);
+    }
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(ServerOptionsTest, EnvNames) {
+  EXPECT_EQ(ServerEnvName("listen"), "GYROCOMP_LISTEN");
+  EXPECT_EQ(ServerEnvName("tls-client-ca"), "GYROCOMP_TLS_CLIENT_CA");
+  EXPECT_EQ(ServerEnvName("max-batch-samples"), "GYROCOMP_MAX_BATCH_SAMPLES");
+  EXPECT_EQ(ServerEnvName("config"), "");
+  EXPECT_EQ(ServerEnvName("help"), "");
+}
+
+TEST(ServerOptionsTest, EnvironmentSetsEverySetting) {
+  ScopedEnv listen("GYROCOMP_LISTEN", "0.0.0.0:6100");
+  ScopedEnv registry("GYROCOMP_REGISTRY", "/var/lib/gyrocomp/registry.db");
+  ScopedEnv tokens("GYROCOMP_TOKENS", "/run/secrets/tokens");
+  ScopedEnv cert("GYROCOMP_TLS_CERT", "/etc/gyrocomp/server.pem");
+  ScopedEnv ca("GYROCOMP_TLS_CLIENT_CA", "/etc/gyrocomp/ca.pem");
+  ScopedEnv batch("GYROCOMP_MAX_BATCH_SAMPLES", "4000");
+  ScopedEnv threads("GYROCOMP_TRAINING_THREADS", "5");
+  ScopedEnv grace("GYROCOMP_SHUTDOWN_GRACE_S", "2.5");
+  ScopedEnv level("GYROCOMP_LOG_LEVEL", "warn");
+  ScopedEnv empty("GYROCOMP_PORT_FILE", "");
+  const char* argv[] = {"gyrocomp-server"};
+  ParsedCommandLine parsed = ParseCommandLine(1, argv);
+  ASSERT_FALSE(parsed.exit_now);
+  EXPECT_EQ(parsed.options.listen, "0.0.0.0:6100");
+  EXPECT_EQ(parsed.options.registry_path, "/var/lib/gyrocomp/registry.db");
+  EXPECT_EQ(parsed.options.tokens_path, "/run/secrets/tokens");
+  EXPECT_EQ(parsed.options.tls_cert_path, "/etc/gyrocomp/server.pem");
+  EXPECT_EQ(parsed.options.tls_client_ca_path, "/etc/gyrocomp/ca.pem");
+  EXPECT_EQ(parsed.options.engine.limits.max_batch_samples, 4000);
+  EXPECT_EQ(parsed.options.engine.training_threads, 5);
+  EXPECT_DOUBLE_EQ(parsed.options.shutdown_grace_s, 2.5);
+  EXPECT_EQ(parsed.options.log_level, "warn");
+  EXPECT_EQ(parsed.options.port_file, "");
+}
+
+TEST(ServerOptionsTest, FlagsAndConfigFileWinOverEnvironment) {
+  testing::TempDir dir;
+  const std::string config = dir.File("server.conf");
+  std::ofstream(config) << "registry = /srv/gyro/registry.db\n";
+  ScopedEnv listen("GYROCOMP_LISTEN", "0.0.0.0:6100");
+  ScopedEnv registry("GYROCOMP_REGISTRY", "/var/lib/gyrocomp/registry.db");
+  ScopedEnv threads("GYROCOMP_TRAINING_THREADS", "5");
+  const std::string config_flag = "--config=" + config;
+  const char* argv[] = {"gyrocomp-server", config_flag.c_str(), "--listen",
+                        "127.0.0.1:7000"};
+  ParsedCommandLine parsed = ParseCommandLine(4, argv);
+  ASSERT_FALSE(parsed.exit_now);
+  EXPECT_EQ(parsed.options.listen, "127.0.0.1:7000");
+  EXPECT_EQ(parsed.options.registry_path, "/srv/gyro/registry.db");
+  EXPECT_EQ(parsed.options.engine.training_threads, 5);
+}
+
+TEST(ServerOptionsTest, BadEnvironmentValueExits) {
+  ScopedEnv threads("GYROCOMP_TRAINING_THREADS", "many");
+  const char* argv[] = {"gyrocomp-server"};
+  ParsedCommandLine parsed = ParseCommandLine(1, argv);
+  EXPECT_TRUE(parsed.exit_now);
+  EXPECT_NE(parsed.exit_code, 0);
 }
 
 TEST(ServerOptionsTest, UnknownFlagExits) {
