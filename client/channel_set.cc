@@ -71,6 +71,7 @@ absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(
     }
     e->compensation = v1::Compensation::NewStub(e->channel);
     e->registry = v1::Registry::NewStub(e->channel);
+    e->health = grpc::health::v1::Health::NewStub(e->channel);
     set->endpoints_.push_back(std::move(e));
   }
   return set;

@@ -11,6 +11,7 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "client/client_options.h"
+#include "grpc/health/v1/health.grpc.pb.h"
 #include "grpcpp/channel.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"
 #include "gyrocomp/v1/registry.grpc.pb.h"
@@ -23,6 +24,7 @@ struct Endpoint {
   std::shared_ptr<grpc::Channel> channel;
   std::unique_ptr<v1::Compensation::Stub> compensation;
   std::unique_ptr<v1::Registry::Stub> registry;
+  std::unique_ptr<grpc::health::v1::Health::Stub> health;
 };
 
 // The channels of every configured address (one each, created lazily

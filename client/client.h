@@ -15,6 +15,7 @@
 #include "client/local_compensator.h"
 #include "client/model_selector.h"
 #include "client/registry_types.h"
+#include "client/serving_status.h"
 #include "client/train_types.h"
 #include "core/data/record.h"
 #include "core/model/compensator.h"
@@ -118,6 +119,15 @@ class Client {
   absl::StatusOr<ImportResult> ImportModel(const std::string& serial,
                                            const std::string& file_bytes,
                                            const std::string& set_alias = "");
+
+  // -------------------------------------------------------------- Health
+
+  // The standard health service's Check of `service` (a full service name
+  // such as "gyrocomp.v1.Compensation"; empty: the server as a whole),
+  // retried on UNAVAILABLE like the read-only calls. Needs no token.
+  // NOT_FOUND for a service the server does not know, UNAVAILABLE when no
+  // server answers, DEADLINE_EXCEEDED after call_deadline.
+  absl::StatusOr<ServingStatus> CheckHealth(const std::string& service = "");
 
   // GetModel(include_model) then LocalCompensator::FromModelBytes: fetch a
   // model once, compensate offline from then on.

@@ -5,9 +5,11 @@ set(proto_names samples compensation registry)
 set(proto_root ${CMAKE_CURRENT_SOURCE_DIR})
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR})
 set(gen_srcs)
-foreach(name ${proto_names})
-  set(src ${proto_root}/gyrocomp/v1/${name}.proto)
-  set(out ${gen_dir}/gyrocomp/v1/${name})
+# protoc (C++ and gRPC) for one .proto under proto_root, named without
+# ".proto"; the generated sources are appended to gen_srcs.
+function(gyrocomp_protoc name)
+  set(src ${proto_root}/${name}.proto)
+  set(out ${gen_dir}/${name})
   add_custom_command(
     OUTPUT ${out}.pb.cc ${out}.pb.h ${out}.grpc.pb.cc ${out}.grpc.pb.h
     COMMAND protobuf::protoc
@@ -16,11 +18,17 @@ foreach(name ${proto_names})
       --grpc_out=${gen_dir}
       --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
       ${src}
-    DEPENDS ${src} ${proto_root}/gyrocomp/v1/samples.proto
-    COMMENT "protoc gyrocomp/v1/${name}.proto"
+    DEPENDS ${src} ${ARGN}
+    COMMENT "protoc ${name}.proto"
     VERBATIM)
-  list(APPEND gen_srcs ${out}.pb.cc ${out}.grpc.pb.cc)
+  set(gen_srcs ${gen_srcs} ${out}.pb.cc ${out}.grpc.pb.cc PARENT_SCOPE)
+endfunction()
+
+foreach(name ${proto_names})
+  gyrocomp_protoc(gyrocomp/v1/${name} ${proto_root}/gyrocomp/v1/samples.proto)
 endforeach()
+# The standard health protocol, for the client side of health checks.
+gyrocomp_protoc(grpc/health/v1/health)
 
 add_library(gyrocomp_proto STATIC ${gen_srcs})
 target_include_directories(gyrocomp_proto PUBLIC ${gen_dir})

@@ -11,6 +11,7 @@ void AddRemoteCommands(CLI::App& app, int* exit_code) {
   AddEvaluateCommand(app, exit_code);
   AddModelsCommands(app, exit_code);
   AddGyrosCommands(app, exit_code);
+  AddHealthCommand(app, exit_code);
 }
 
 }  // namespace gyrocomp::cli

@@ -47,6 +47,7 @@ install(FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/model_selector.h
   ${CMAKE_CURRENT_SOURCE_DIR}/registry_types.h
   ${CMAKE_CURRENT_SOURCE_DIR}/sample_batch.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/serving_status.h
   ${CMAKE_CURRENT_SOURCE_DIR}/train_types.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/client COMPONENT gyrocomp_sdk)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/
