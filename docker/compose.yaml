@@ -1,0 +1,50 @@
+# gyrocomp-server with its registry on a named volume, and the demo bench
+# as a second service (docs/DOCKER.md). From the repository root:
+#   docker compose -f docker/compose.yaml up -d server
+#   GYROCOMP_TOKEN=<admin token> docker compose -f docker/compose.yaml \
+#     --profile demo run --rm demo-bench
+# With TLS add -f docker/compose.tls.yaml. podman-compose reads the same
+# files.
+#
+# Needs docker/tokens (lines "TOKEN ROLE NAME", readable by uid 10001; or
+# GYROCOMP_TOKENS_FILE=FILE): the server refuses to listen beyond loopback
+# without one.
+name: gyrocomp
+
+services:
+  server:
+    image: ${GYROCOMP_IMAGE:-localhost/gyrocomp-server:latest}
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+    environment:
+      GYROCOMP_TOKENS: /etc/gyrocomp/tokens
+      GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
+      GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
+    volumes:
+      - registry:/var/lib/gyrocomp
+      - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
+    ports:
+      # Host side: loopback only unless told otherwise (e.g. 0.0.0.0:50051).
+      - "${GYROCOMP_PUBLISH:-127.0.0.1:50051}:50051"
+    restart: unless-stopped
+    # In-flight calls get the server's 10 s shutdown grace before SIGKILL.
+    stop_grace_period: 15s
+
+  # The demo bench (scripts/demo-bench): two simulated gyros trained,
+  # evaluated and compensated through the server, over the compose network
+  # in plaintext. GYROCOMP_TOKEN comes from the shell and needs the admin
+  # role (the demo moves the alias production).
+  demo-bench:
+    image: ${GYROCOMP_IMAGE:-localhost/gyrocomp-server:latest}
+    profiles: ["demo"]
+    depends_on:
+      server:
+        condition: service_healthy
+    entrypoint: ["gyrocomp-demo-bench", "gyrocomp", "server:50051"]
+    environment:
+      - GYROCOMP_TOKEN
+    restart: "no"
+
+volumes:
+  registry:
