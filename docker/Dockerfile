@@ -36,6 +36,9 @@ RUN --mount=type=cache,target=/ccache \
  && install -D -m 0755 docker/healthcheck /out/usr/local/bin/gyrocomp-healthcheck \
  && install -D -m 0755 scripts/demo-bench /out/usr/local/bin/gyrocomp-demo-bench \
  && strip /out/usr/local/bin/gyrocomp-server /out/usr/local/bin/gyrocomp
+# Last in each stage, so only the stages' own images carry it (docker/test
+# prunes the ones a newer build replaced).
+LABEL org.gyrocomp.image=build
 
 # -------------------------------------------------------------- runtime
 FROM debian:bookworm
@@ -65,3 +68,4 @@ HEALTHCHECK --interval=10s --timeout=5s --start-period=5s --retries=3 \
   CMD ["gyrocomp-healthcheck"]
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["gyrocomp-server"]
+LABEL org.gyrocomp.image=gyrocomp-server
