@@ -17,7 +17,7 @@ absl::StatusOr<std::vector<Record>> ReadRecords(const std::vector<std::string>& 
 
 absl::StatusOr<Recipe> ResolveRecipe(const std::string& name,
                                      const std::vector<std::string>& overrides) {
-  GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeByName(name.empty() ? DefaultRecipeName() : name));
+  GYRO_ASSIGN_OR_RETURN(Recipe recipe, RecipeFromSpec(name.empty() ? DefaultRecipeName() : name));
   for (const std::string& kv : overrides) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) {
