@@ -13,7 +13,8 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
-# Only the two programs the image ships; no tests, no benchmarks. The
+# Only the two programs the image ships; no tests, no benchmarks; the
+# build tree is dropped so the layer holds only /out. The
 # compiler cache lives in a build cache mount, or with --build-arg
 # CCACHE_DIR=DIR in a directory the builder mounts there, e.g. the host's
 # cache: paths are relative to /src, so a checkout built in ./build by
@@ -35,7 +36,8 @@ RUN --mount=type=cache,target=/ccache \
  && install -D -m 0755 build/client/gyrocomp /out/usr/local/bin/gyrocomp \
  && install -D -m 0755 docker/healthcheck /out/usr/local/bin/gyrocomp-healthcheck \
  && install -D -m 0755 scripts/demo-bench /out/usr/local/bin/gyrocomp-demo-bench \
- && strip /out/usr/local/bin/gyrocomp-server /out/usr/local/bin/gyrocomp
+ && strip /out/usr/local/bin/gyrocomp-server /out/usr/local/bin/gyrocomp \
+ && rm -rf build
 # Last in each stage, so only the stages' own images carry it (docker/test
 # prunes the ones a newer build replaced).
 LABEL org.gyrocomp.image=build
