@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "CLI/CLI.hpp"
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 
@@ -48,6 +49,10 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--metrics-listen", o.metrics_listen,
                  "host:port of the Prometheus endpoint (HTTP GET /metrics); empty: none");
   app.add_option("--metrics-port-file", o.metrics_port_file, "write the metrics port to this file");
+  for (CLI::Option* option : app.get_options()) {
+    const std::string env = ServerEnvName(option->get_single_name());
+    if (!env.empty()) option->envname(env);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,6 +60,14 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
     out.exit_code = app.exit(e);
   }
   return out;
+}
+
+std::string ServerEnvName(const std::string& flag) {
+  if (flag.empty() || flag == "help" || flag == "config") return "";
+  std::string env = "GYROCOMP_";
+  for (char c : flag)
+    env += c == '-' ? '_' : absl::ascii_toupper(static_cast<unsigned char>(c));
+  return env;
 }
 
 bool IsLoopbackAddress(const std::string& listen) {
