@@ -6,3 +6,10 @@ foreach(src ${bench_srcs})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
 endforeach()
+
+# Server-level benchmarks (need the generated gRPC code).
+if(TARGET gyrocomp_proto)
+  add_subdirectory(echo)   # gyrocomp-echo
+  add_subdirectory(rpc)    # gyrocomp-compensate-driver
+  add_subdirectory(fleet)  # gyrocomp-seed-registry
+endif()
