@@ -13,3 +13,4 @@ if(TARGET gyrocomp_proto)
   add_subdirectory(rpc)    # gyrocomp-compensate-driver
   add_subdirectory(fleet)  # gyrocomp-seed-registry
 endif()
+add_subdirectory(peers)  # gyrocomp-peer-data, gyrocomp-peer-train

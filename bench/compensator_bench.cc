@@ -4,6 +4,7 @@
 //   build/bench/compensator_bench
 
 #include <memory>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "core/model/compensator.h"
@@ -19,7 +20,8 @@ std::shared_ptr<const Model> BenchModel(bool anchored, int members) {
 }
 
 void BM_StreamingStep(benchmark::State& state) {
-  auto model = BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
+  auto model =
+      BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
   const Record rec = testing::SmoothRecord(4096);
   StreamingCompensator stream(model);
   std::size_t t = 0;
@@ -32,7 +34,41 @@ void BM_StreamingStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_StreamingStep)->ArgNames({"anchored", "members"})->Args({0, 1})->Args({1, 1})->Args({0, 3});
+BENCHMARK(BM_StreamingStep)
+    ->ArgNames({"anchored", "members"})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 3});
+
+// What a Compensate stream does per batch: 1,000 samples per call, sample by
+// sample through Step() (arg 0) or blockwise through StepBatch() (arg 1).
+void BM_StreamingBatch1000(benchmark::State& state) {
+  auto model = BenchModel(state.range(1) != 0, 1);
+  const bool blockwise = state.range(0) != 0;
+  const Record rec = testing::SmoothRecord(1000);
+  std::vector<double> comp(rec.size()), drift(rec.size());
+  StreamingCompensator stream(model);
+  for (auto _ : state) {
+    if (blockwise) {
+      stream.StepBatch(rec.bias_hz, rec.intensity_v, comp, drift);
+    } else {
+      for (std::size_t t = 0; t < rec.size(); ++t) {
+        const auto out = stream.Step(rec.bias_hz[t], rec.intensity_v[t]);
+        comp[t] = out.compensated_bias_hz;
+        drift[t] = out.predicted_drift_hz;
+      }
+    }
+    benchmark::DoNotOptimize(comp.data());
+    benchmark::DoNotOptimize(drift.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rec.size()));
+}
+BENCHMARK(BM_StreamingBatch1000)
+    ->ArgNames({"blockwise", "anchored"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1});
 
 void BM_CompensateRecord(benchmark::State& state) {
   auto model = BenchModel(state.range(0) != 0, 1);

@@ -7,13 +7,12 @@
 //   build/bench/train_bench --benchmark_min_time=2
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "bench/synthetic_dataset.h"
 #include "benchmark/benchmark.h"
 #include "core/nn/network.h"
-#include "core/nn/uniform_random.h"
 #include "core/train/dataset.h"
 #include "core/train/traingdx.h"
 #include "core/train/trainlm.h"
@@ -27,24 +26,10 @@ double Fastest(const std::vector<double>& v) {
   return *std::min_element(v.begin(), v.end());
 }
 
-constexpr Eigen::Index kSamples = 10000;
-// Uniform noise of half-width 0.03: variance 0.03^2 / 3.
-constexpr double kNoise = 0.03;
-constexpr double kNoiseVariance = kNoise * kNoise / 3.0;
+constexpr double kNoiseVariance = bench::kSyntheticNoiseVariance;
 
 const Dataset& TrainingSet() {
-  static const Dataset* const data = [] {
-    SplitMix64 random(1);
-    auto* d =
-        new Dataset{Eigen::MatrixXd(3, kSamples), Eigen::VectorXd(kSamples)};
-    for (Eigen::Index i = 0; i < kSamples; ++i) {
-      for (int k = 0; k < 3; ++k) d->x(k, i) = random.NextSymmetricUnit();
-      d->y[i] = 0.5 * std::sin(2.0 * d->x(0, i)) +
-                0.3 * d->x(1, i) * d->x(2, i) +
-                kNoise * random.NextSymmetricUnit();
-    }
-    return d;
-  }();
+  static const Dataset* const data = new Dataset(bench::SyntheticDataset());
   return *data;
 }
 

@@ -1,5 +1,6 @@
 #include "core/model/compensator.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "core/data/features.h"
@@ -7,62 +8,25 @@
 namespace gyrocomp {
 
 Compensation CompensateRecord(const Model& model, const Record& record) {
-  // Same arithmetic, in the same order, as StreamingCompensator::Step, so the
-  // two agree bit for bit; the batch path only hoists the network calls.
   const std::size_t n = record.size();
   Compensation out;
   out.compensated_bias_hz.resize(n);
-  out.predicted_drift_hz.resize(n, 0.0);
-  if (n == 0) return out;
-
-  const Normaliser& norm = model.normaliser;
-  const std::size_t m = n > kFirstFeatureSample ? n - kFirstFeatureSample : 0;
-  Eigen::MatrixXd x(kNumFeatures, static_cast<Eigen::Index>(m));
-  double prev_i = norm.NormaliseIntensity(record.intensity_v[0]);
-  double prev_di = 0.0;
-  for (std::size_t t = 1; t < n; ++t) {
-    const double i = norm.NormaliseIntensity(record.intensity_v[t]);
-    const double di = i - prev_i;
-    if (t >= kFirstFeatureSample) {
-      const auto c = static_cast<Eigen::Index>(t - kFirstFeatureSample);
-      x(0, c) = i;
-      x(1, c) = di;
-      x(2, c) = di - prev_di;
-    }
-    prev_i = i;
-    prev_di = di;
-  }
-
-  Eigen::MatrixXd still;
-  if (model.anchored) {
-    still = Eigen::MatrixXd::Zero(kNumFeatures, static_cast<Eigen::Index>(m));
-    still.row(0) = x.row(0);
-  }
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
-  for (const Network& net : model.ensemble) {
-    if (model.anchored) {
-      sum += net.ForwardBatch(x) - net.ForwardBatch(still);
-    } else {
-      sum += net.ForwardBatch(x);
-    }
-  }
-  const double members = static_cast<double>(model.ensemble.size());
-  const double span_hz = norm.bias_span_hz();
-
-  double drift_hz = 0.0;
-  for (std::size_t t = 0; t < n; ++t) {
-    if (t >= kFirstFeatureSample) {
-      const double step = sum[static_cast<Eigen::Index>(t - kFirstFeatureSample)] / members;
-      drift_hz += span_hz * step;
-    }
-    out.predicted_drift_hz[t] = drift_hz;
-    out.compensated_bias_hz[t] = record.bias_hz[t] - drift_hz;
-  }
+  out.predicted_drift_hz.resize(n);
+  // Non-owning pointer: the caller's model outlives this call.
+  StreamingCompensator compensator(
+      std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model));
+  compensator.StepBatch(record.bias_hz, record.intensity_v,
+                        out.compensated_bias_hz, out.predicted_drift_hz);
   return out;
 }
 
 StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
-    : model_(std::move(model)) {}
+    : model_(std::move(model)),
+      block_x_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
+      block_still_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)) {
+  evaluators_.reserve(model_->ensemble.size());
+  for (const Network& net : model_->ensemble) evaluators_.emplace_back(net);
+}
 
 void StreamingCompensator::StartRecord() {
   index_ = 0;
@@ -91,6 +55,69 @@ StreamingCompensator::Output StreamingCompensator::Step(double bias_hz,
   }
   ++index_;
   return {bias_hz - drift_hz_, drift_hz_};
+}
+
+void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
+                                     std::span<const double> intensity_v,
+                                     std::span<double> compensated_bias_hz,
+                                     std::span<double> predicted_drift_hz) {
+  // A block costs about as much as kBlock / 3 single Forward() calls
+  // (nn_bench), so short runs go through Step(); the numbers are the same.
+  constexpr std::size_t kMinBlock = kBlock / 4;
+  const std::size_t n = bias_hz.size();
+  std::size_t t = 0;
+  const auto step_scalar = [&](std::size_t end) {
+    for (; t < end; ++t) {
+      const Output o = Step(bias_hz[t], intensity_v[t]);
+      compensated_bias_hz[t] = o.compensated_bias_hz;
+      predicted_drift_hz[t] = o.predicted_drift_hz;
+    }
+  };
+  // The first samples of a record carry no features, so no network runs.
+  while (t < n && index_ < kFirstFeatureSample) step_scalar(t + 1);
+
+  const Normaliser& norm = model_->normaliser;
+  const bool anchored = model_->anchored;
+  const double members = static_cast<double>(model_->ensemble.size());
+  double step_sum[kBlock];
+  double y_x[kBlock];
+  while (n - t >= kMinBlock) {
+    const int count = static_cast<int>(std::min<std::size_t>(kBlock, n - t));
+    // The features Step() would build, one column per sample.
+    for (int j = 0; j < count; ++j) {
+      const double i = norm.NormaliseIntensity(intensity_v[t + j]);
+      const double di = i - prev_i_;
+      block_x_(0, j) = i;
+      block_x_(1, j) = di;
+      block_x_(2, j) = di - prev_di_;
+      prev_i_ = i;
+      prev_di_ = di;
+    }
+    if (anchored) block_still_.row(0) = block_x_.row(0);
+    // Members summed in order, each as (f(x) - f(still)) when anchored:
+    // the operations of Model::PredictStep, lane by lane.
+    std::fill(step_sum, step_sum + count, 0.0);
+    for (BlockEvaluator& evaluator : evaluators_) {
+      evaluator.Forward(block_x_, 0, count);
+      if (!anchored) {
+        const double* y = evaluator.outputs();
+        for (int j = 0; j < count; ++j) step_sum[j] += y[j];
+        continue;
+      }
+      std::copy(evaluator.outputs(), evaluator.outputs() + count, y_x);
+      evaluator.Forward(block_still_, 0, count);
+      const double* y_still = evaluator.outputs();
+      for (int j = 0; j < count; ++j) step_sum[j] += y_x[j] - y_still[j];
+    }
+    // D_t = D_{t-1} + (b_max - b_min) * mean step.
+    for (int j = 0; j < count; ++j, ++t) {
+      drift_hz_ += norm.bias_span_hz() * (step_sum[j] / members);
+      compensated_bias_hz[t] = bias_hz[t] - drift_hz_;
+      predicted_drift_hz[t] = drift_hz_;
+    }
+    index_ += count;
+  }
+  step_scalar(n);
 }
 
 }  // namespace gyrocomp

@@ -2,10 +2,13 @@
 #define GYROCOMP_CORE_MODEL_COMPENSATOR_H_
 
 #include <memory>
+#include <span>
 #include <vector>
 
+#include "Eigen/Core"
 #include "core/data/record.h"
 #include "core/model/model.h"
+#include "core/nn/block_evaluator.h"
 
 namespace gyrocomp {
 
@@ -20,11 +23,14 @@ struct Compensation {
 };
 
 // Whole record at once. The record is used as given (no preprocessing).
+// StreamingCompensator::StepBatch over the whole record.
 Compensation CompensateRecord(const Model& model, const Record& record);
 
 // Sample-by-sample compensation with O(1) state per record: the last two
-// normalised intensities and the accumulated drift. Step() does not allocate
-// and gives bit-identical numbers to CompensateRecord() on the same record.
+// normalised intensities and the accumulated drift. Step() and StepBatch()
+// do not allocate (the block workspace is sized in the constructor) and give
+// bit-identical numbers to CompensateRecord() on the same record, however a
+// record is split into Step and StepBatch calls.
 //
 // Thread safety: one instance per stream; the Model may be shared.
 class StreamingCompensator {
@@ -40,15 +46,31 @@ class StreamingCompensator {
   };
   Output Step(double bias_hz, double intensity_v);
 
+  // The next bias_hz.size() samples of the current record at once: the
+  // outputs Step() would give sample by sample, bit for bit, about 2.5x
+  // faster because the networks run over blocks of
+  // BlockEvaluator::kBlockSize samples (core/nn/block_evaluator.h) in one
+  // pass that also builds the features.
+  // REQUIRES: all four spans have the same size.
+  void StepBatch(std::span<const double> bias_hz,
+                 std::span<const double> intensity_v,
+                 std::span<double> compensated_bias_hz,
+                 std::span<double> predicted_drift_hz);
+
   const Model& model() const { return *model_; }
   long samples_in_record() const { return index_; }
 
  private:
+  static constexpr int kBlock = BlockEvaluator::kBlockSize;
+
   std::shared_ptr<const Model> model_;
+  std::vector<BlockEvaluator> evaluators_;  // one per ensemble member
+  Eigen::MatrixXd block_x_;                 // kNumFeatures x kBlock features
+  Eigen::MatrixXd block_still_;             // [Ī, 0, 0] columns (anchored)
   long index_ = 0;
-  double prev_i_ = 0.0;       // Ī_{t-1}
-  double prev_di_ = 0.0;      // ΔĪ_{t-1}
-  double drift_hz_ = 0.0;     // D_{t-1}
+  double prev_i_ = 0.0;    // Ī_{t-1}
+  double prev_di_ = 0.0;   // ΔĪ_{t-1}
+  double drift_hz_ = 0.0;  // D_{t-1}
 };
 
 }  // namespace gyrocomp

@@ -4,7 +4,8 @@
 
 namespace gyrocomp {
 
-CompensationSession::CompensationSession(std::string serial, std::int64_t version,
+CompensationSession::CompensationSession(std::string serial,
+                                         std::int64_t version,
                                          std::string resolved_from,
                                          std::shared_ptr<const Model> model,
                                          const StreamLimits& limits)
@@ -14,18 +15,14 @@ CompensationSession::CompensationSession(std::string serial, std::int64_t versio
       compensator_(std::move(model)),
       cursor_(limits, /*limit_total_samples=*/false) {}
 
-absl::Status CompensationSession::Process(const SampleBatchView& batch,
-                                          std::span<double> compensated_bias_hz,
-                                          std::span<double> predicted_drift_hz) {
+absl::Status CompensationSession::Process(
+    const SampleBatchView& batch, std::span<double> compensated_bias_hz,
+    std::span<double> predicted_drift_hz) {
   StreamCursor::Step step;
   if (absl::Status s = cursor_.Accept(batch, &step); !s.ok()) return s;
   if (step.starts_record) compensator_.StartRecord();
-  for (std::size_t i = 0; i < batch.size(); ++i) {
-    const StreamingCompensator::Output out =
-        compensator_.Step(batch.bias_hz[i], batch.intensity_v[i]);
-    compensated_bias_hz[i] = out.compensated_bias_hz;
-    predicted_drift_hz[i] = out.predicted_drift_hz;
-  }
+  compensator_.StepBatch(batch.bias_hz, batch.intensity_v, compensated_bias_hz,
+                         predicted_drift_hz);
   return absl::OkStatus();
 }
 

@@ -1,7 +1,10 @@
 #include "core/model/compensator.h"
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "tests/testutil/models.h"
@@ -15,15 +18,56 @@ using testing::SmoothRecord;
 bool BitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(CompensatorTest, StreamingIsBitIdenticalToBatch) {
-  for (auto hidden : {std::vector<int>{5}, std::vector<int>{2, 3}, std::vector<int>{}}) {
+  for (auto hidden :
+       {std::vector<int>{5}, std::vector<int>{2, 3}, std::vector<int>{}}) {
     auto model = std::make_shared<const Model>(RandomModel(hidden, 3, 7));
     const Record rec = SmoothRecord(5000);
     const Compensation batch = CompensateRecord(*model, rec);
     StreamingCompensator stream(model);
     for (std::size_t t = 0; t < rec.size(); ++t) {
       const auto out = stream.Step(rec.bias_hz[t], rec.intensity_v[t]);
-      ASSERT_TRUE(BitEqual(out.compensated_bias_hz, batch.compensated_bias_hz[t])) << t;
-      ASSERT_TRUE(BitEqual(out.predicted_drift_hz, batch.predicted_drift_hz[t])) << t;
+      ASSERT_TRUE(
+          BitEqual(out.compensated_bias_hz, batch.compensated_bias_hz[t]))
+          << t;
+      ASSERT_TRUE(BitEqual(out.predicted_drift_hz, batch.predicted_drift_hz[t]))
+          << t;
+    }
+  }
+}
+
+// StepBatch in pieces of every awkward size (shorter than the scalar
+// threshold, one short of / exactly / one past a block, across the record
+// start) gives Step()'s numbers bit for bit, plain, anchored and ensembles.
+TEST(CompensatorTest, StepBatchInAnyPiecesIsBitIdenticalToStep) {
+  const Record rec = SmoothRecord(3000);
+  const std::vector<std::size_t> pieces = {1,  2,  3,  15,  16,  17,
+                                           63, 64, 65, 128, 200, 1000};
+  for (bool anchored : {false, true}) {
+    for (int members : {1, 3}) {
+      Model m = RandomModel({5}, members, 21);
+      m.anchored = anchored;
+      auto model = std::make_shared<const Model>(std::move(m));
+      StreamingCompensator scalar(model);
+      StreamingCompensator batched(model);
+      std::vector<double> comp(rec.size()), drift(rec.size());
+      std::size_t t = 0;
+      for (std::size_t k = 0; t < rec.size(); ++k) {
+        const std::size_t len =
+            std::min(pieces[k % pieces.size()], rec.size() - t);
+        batched.StepBatch(std::span(rec.bias_hz).subspan(t, len),
+                          std::span(rec.intensity_v).subspan(t, len),
+                          std::span(comp).subspan(t, len),
+                          std::span(drift).subspan(t, len));
+        t += len;
+      }
+      EXPECT_EQ(batched.samples_in_record(), static_cast<long>(rec.size()));
+      for (std::size_t i = 0; i < rec.size(); ++i) {
+        const auto out = scalar.Step(rec.bias_hz[i], rec.intensity_v[i]);
+        ASSERT_TRUE(BitEqual(out.compensated_bias_hz, comp[i]))
+            << "anchored " << anchored << " members " << members << " sample "
+            << i;
+        ASSERT_TRUE(BitEqual(out.predicted_drift_hz, drift[i])) << i;
+      }
     }
   }
 }
@@ -40,9 +84,11 @@ TEST(CompensatorTest, DriftIsZeroForTheFirstTwoSamplesAndAccumulatesAfter) {
   const double i1 = n.NormaliseIntensity(rec.intensity_v[1]);
   const double i2 = n.NormaliseIntensity(rec.intensity_v[2]);
   const double x[3] = {i2, i2 - i1, (i2 - i1) - (i1 - i0)};
-  EXPECT_DOUBLE_EQ(c.predicted_drift_hz[2], n.bias_span_hz() * model.PredictStep(x));
+  EXPECT_DOUBLE_EQ(c.predicted_drift_hz[2],
+                   n.bias_span_hz() * model.PredictStep(x));
   for (std::size_t t = 0; t < rec.size(); ++t) {
-    EXPECT_DOUBLE_EQ(c.compensated_bias_hz[t], rec.bias_hz[t] - c.predicted_drift_hz[t]);
+    EXPECT_DOUBLE_EQ(c.compensated_bias_hz[t],
+                     rec.bias_hz[t] - c.predicted_drift_hz[t]);
   }
 }
 
@@ -51,13 +97,16 @@ TEST(CompensatorTest, StartRecordResetsState) {
   const Record a = SmoothRecord(300, 0.0);
   const Record b = SmoothRecord(200, 1.0);
   StreamingCompensator stream(model);
-  for (std::size_t t = 0; t < a.size(); ++t) stream.Step(a.bias_hz[t], a.intensity_v[t]);
+  for (std::size_t t = 0; t < a.size(); ++t)
+    stream.Step(a.bias_hz[t], a.intensity_v[t]);
   stream.StartRecord();
   EXPECT_EQ(stream.samples_in_record(), 0);
   const Compensation expected = CompensateRecord(*model, b);
   for (std::size_t t = 0; t < b.size(); ++t) {
     const auto out = stream.Step(b.bias_hz[t], b.intensity_v[t]);
-    ASSERT_TRUE(BitEqual(out.compensated_bias_hz, expected.compensated_bias_hz[t])) << t;
+    ASSERT_TRUE(
+        BitEqual(out.compensated_bias_hz, expected.compensated_bias_hz[t]))
+        << t;
   }
 }
 
