@@ -7,6 +7,8 @@
 # and per open stream).
 #
 #   bench/fleet/run_fleet.sh [BUILD_DIR] [WORK_DIR] [GYROS] [VERSIONS]
+#
+# GYROCOMP_SERVER=path runs another gyrocomp-server binary (before/after).
 set -euo pipefail
 build=${1:-build}
 work=${2:-/tmp/gyrocomp-fleet}
@@ -20,24 +22,28 @@ fi
 ls -l "$db" | awk '{printf "registry file: %.1f MiB\n", $5 / 1048576}'
 
 server_pid=
-stop_server() { [ -n "$server_pid" ] && kill "$server_pid" 2>/dev/null && wait "$server_pid" 2>/dev/null; server_pid=; }
+stop_server() {
+  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
+  server_pid=
+}
 trap stop_server EXIT
-start_server() {  # prints seconds from exec to the port file
+start_server() {  # sets server_pid and start_s (exec to port file written)
   rm -f "$work/port"
   local t0 t1
   t0=$(date +%s.%N)
-  "$build/server/gyrocomp-server" --listen 127.0.0.1:0 --registry "$db" --port-file "$work/port" \
-    --model-cache 2000 --log-level warn &
+  "${GYROCOMP_SERVER:-$build/server/gyrocomp-server}" --listen 127.0.0.1:0 --registry "$db" --port-file "$work/port" \
+    --model-cache 2000 --log-level error >"$work/server.log" 2>&1 &
   server_pid=$!
   until [ -f "$work/port" ]; do sleep 0.002; done
   t1=$(date +%s.%N)
-  echo "$t1 - $t0" | bc -l
+  start_s=$(echo "$t1 - $t0" | bc -l)
 }
 for run in 1 2 3; do
-  printf "server start %d: %.3f s\n" "$run" "$(start_server)"
+  start_server
+  printf "server start %d: %.3f s\n" "$run" "$start_s"
   stop_server
 done
-start_server >/dev/null
+start_server
 "$build/bench/fleet/gyrocomp-registry-fleet" --target "127.0.0.1:$(cat "$work/port")" \
   --gyros "$gyros" --versions "$versions" --server-pid "$server_pid" \
   --cached-models 1000 --open-streams 1000

@@ -24,8 +24,17 @@ StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
     : model_(std::move(model)),
       block_x_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
       block_still_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)) {
-  evaluators_.reserve(model_->ensemble.size());
-  for (const Network& net : model_->ensemble) evaluators_.emplace_back(net);
+  std::vector<const Network*> shapes;  // the first member of each shape
+  for (const Network& net : model_->ensemble) {
+    std::size_t e = 0;
+    while (e < shapes.size() && shapes[e]->layer_sizes() != net.layer_sizes())
+      ++e;
+    if (e == shapes.size()) {
+      shapes.push_back(&net);
+      evaluators_.emplace_back(net);
+    }
+    member_evaluator_.push_back(e);
+  }
 }
 
 void StreamingCompensator::StartRecord() {
@@ -61,9 +70,10 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
                                      std::span<const double> intensity_v,
                                      std::span<double> compensated_bias_hz,
                                      std::span<double> predicted_drift_hz) {
-  // A block costs about as much as kBlock / 3 single Forward() calls
-  // (nn_bench), so short runs go through Step(); the numbers are the same.
-  constexpr std::size_t kMinBlock = kBlock / 4;
+  // A block costs about as much as kBlock / 2.5 single Forward() calls
+  // (nn_bench: 39 M samples/s batched, 16 M/s one by one), so runs shorter
+  // than half a block go through Step(); the numbers are the same.
+  constexpr std::size_t kMinBlock = kBlock / 2;
   const std::size_t n = bias_hz.size();
   std::size_t t = 0;
   const auto step_scalar = [&](std::size_t end) {
@@ -97,7 +107,9 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
     // Members summed in order, each as (f(x) - f(still)) when anchored:
     // the operations of Model::PredictStep, lane by lane.
     std::fill(step_sum, step_sum + count, 0.0);
-    for (BlockEvaluator& evaluator : evaluators_) {
+    for (std::size_t k = 0; k < model_->ensemble.size(); ++k) {
+      BlockEvaluator& evaluator = evaluators_[member_evaluator_[k]];
+      evaluator.Bind(model_->ensemble[k]);
       evaluator.Forward(block_x_, 0, count);
       if (!anchored) {
         const double* y = evaluator.outputs();

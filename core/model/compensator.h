@@ -64,9 +64,12 @@ class StreamingCompensator {
   static constexpr int kBlock = BlockEvaluator::kBlockSize;
 
   std::shared_ptr<const Model> model_;
-  std::vector<BlockEvaluator> evaluators_;  // one per ensemble member
-  Eigen::MatrixXd block_x_;                 // kNumFeatures x kBlock features
-  Eigen::MatrixXd block_still_;             // [Ī, 0, 0] columns (anchored)
+  // One forward-only evaluator per distinct member shape (one for every
+  // recipe's models), shared by the members of that shape.
+  std::vector<BlockEvaluator> evaluators_;
+  std::vector<std::size_t> member_evaluator_;  // member -> its evaluator
+  Eigen::MatrixXd block_x_;                    // kNumFeatures x kBlock features
+  Eigen::MatrixXd block_still_;                // [Ī, 0, 0] columns (anchored)
   long index_ = 0;
   double prev_i_ = 0.0;    // Ī_{t-1}
   double prev_di_ = 0.0;   // ΔĪ_{t-1}

@@ -68,7 +68,7 @@ void DenseLayerAnyWidth(const LayerArgs& args, int n_in) {
 }  // namespace
 
 BlockEvaluator::BlockEvaluator(const Network& net)
-    : net_(net), num_layers_(static_cast<int>(net.layer_sizes().size()) - 1) {
+    : net_(&net), num_layers_(static_cast<int>(net.layer_sizes().size()) - 1) {
   const std::vector<int>& sizes = net.layer_sizes();
   row_offset_.assign(num_layers_ + 2, 0);
   param_offset_.assign(num_layers_ + 1, 0);
@@ -82,14 +82,18 @@ BlockEvaluator::BlockEvaluator(const Network& net)
   const std::size_t cells =
       static_cast<std::size_t>(row_offset_[num_layers_ + 1]) * kB;
   activations_.assign(cells, 0.0);
-  deltas_.assign(cells, 0.0);
+}
+
+void BlockEvaluator::Bind(const Network& net) {
+  assert(net.layer_sizes() == net_->layer_sizes());
+  net_ = &net;
 }
 
 void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
                              int count) {
-  assert(x.rows() == net_.num_inputs());
+  assert(x.rows() == net_->num_inputs());
   assert(count > 0 && count <= kB && first + count <= x.cols());
-  const std::vector<int>& sizes = net_.layer_sizes();
+  const std::vector<int>& sizes = net_->layer_sizes();
   const int num_inputs = sizes[0];
 
   // Transpose the block into lanes: input k of sample s -> row k, lane s.
@@ -100,7 +104,7 @@ void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
     src += num_inputs;
   }
 
-  const double* params = net_.params().data();
+  const double* params = net_->params().data();
   for (int l = 1; l <= num_layers_; ++l) {
     const int n_in = sizes[l - 1];
     const double* w = params + param_offset_[l];
@@ -143,10 +147,11 @@ void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
 }
 
 void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
-  assert(jacobian->rows() == kB && jacobian->cols() == net_.num_params());
-  const std::vector<int>& sizes = net_.layer_sizes();
-  const double* params = net_.params().data();
+  assert(jacobian->rows() == kB && jacobian->cols() == net_->num_params());
+  const std::vector<int>& sizes = net_->layer_sizes();
+  const double* params = net_->params().data();
   double* jac = jacobian->data();  // column p holds d yhat / d p per lane
+  if (deltas_.empty()) deltas_.assign(activations_.size(), 0.0);
 
   // Seed: d yhat_0 / d z_L = e_0 (the output layer is linear).
   {

@@ -22,12 +22,22 @@ namespace gyrocomp {
 //
 // Thread safety: an instance owns mutable workspace; use one per thread. The
 // Network must outlive it and must not change while it is in use.
+//
+// Memory: the activations (kBlockSize doubles per neuron, inputs included)
+// are sized in the constructor; the same again for the derivatives is
+// allocated by the first OutputJacobian() call, so a forward-only evaluator
+// (a Compensate stream's) holds half.
 class BlockEvaluator {
  public:
   static constexpr int kBlockSize = 64;
 
-  // Sizes the workspace for `net`'s shape (the only allocation).
+  // Sizes the forward workspace for `net`'s shape.
   explicit BlockEvaluator(const Network& net);
+
+  // Evaluates `net` from now on, in the same workspace: the members of an
+  // ensemble can share one evaluator. Does not allocate.
+  // REQUIRES: net.layer_sizes() equals the current network's.
+  void Bind(const Network& net);
 
   // Loads samples [first, first + count) (columns of x) and runs the forward
   // pass, keeping every layer's activations.
@@ -67,12 +77,12 @@ class BlockEvaluator {
            static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
 
-  const Network& net_;
+  const Network* net_;
   int num_layers_;                   // layers after the input, L
   std::vector<int> row_offset_;      // first row of layer l; size L + 2
   std::vector<int> param_offset_;    // first parameter of W_l; size L + 1
   std::vector<double> activations_;  // rows x kBlockSize, layers 0..L
-  std::vector<double> deltas_;       // d yhat / d z, same shape
+  std::vector<double> deltas_;       // d yhat / d z, same shape; lazily
 };
 
 }  // namespace gyrocomp

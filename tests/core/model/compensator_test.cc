@@ -43,8 +43,13 @@ TEST(CompensatorTest, StepBatchInAnyPiecesIsBitIdenticalToStep) {
   const std::vector<std::size_t> pieces = {1,  2,  3,  15,  16,  17,
                                            63, 64, 65, 128, 200, 1000};
   for (bool anchored : {false, true}) {
-    for (int members : {1, 3}) {
-      Model m = RandomModel({5}, members, 21);
+    for (int members : {1, 3, -1}) {
+      // -1: members of different shapes (3x5x1, 3x2x3x1, 3x5x1).
+      Model m = RandomModel({5}, members < 0 ? 2 : members, 21);
+      if (members < 0) {
+        m.ensemble.insert(m.ensemble.begin() + 1,
+                          *Network::CreateRandom({3, 2, 3, 1}, 5));
+      }
       m.anchored = anchored;
       auto model = std::make_shared<const Model>(std::move(m));
       StreamingCompensator scalar(model);
