@@ -25,7 +25,7 @@ struct LayerArgs {
 // With the input width a compile-time constant the k loop unrolls, z stays in
 // a register and the s loop vectorises.
 template <int kNumIn>
-void DenseLayerFixed(const LayerArgs& args) {
+[[gnu::always_inline]] inline void DenseLayerFixed(const LayerArgs& args) {
   for (int j = 0; j < args.n_out; ++j) {
     double wj[kNumIn];
     for (int k = 0; k < kNumIn; ++k) wj[k] = args.w[j + k * args.n_out];
@@ -49,7 +49,8 @@ void DenseLayerFixed(const LayerArgs& args) {
 
 // Same operations for any width: one pass over the lanes per input, the
 // partial sums kept in the output row.
-void DenseLayerAnyWidth(const LayerArgs& args, int n_in) {
+[[gnu::always_inline]] inline void DenseLayerAnyWidth(const LayerArgs& args,
+                                                      int n_in) {
   for (int j = 0; j < args.n_out; ++j) {
     double* o = args.out + j * kB;
     const double bj = args.b[j];
@@ -89,8 +90,12 @@ void BlockEvaluator::Bind(const Network& net) {
   net_ = &net;
 }
 
-void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first,
-                             int count) {
+// Also built for AVX2 (4 lanes instead of SSE2's 2) and picked at load time
+// on CPUs that have it. AVX2 does not imply FMA, and the library is built
+// with -ffp-contract=off, so every lane still performs the same IEEE-754
+// operations as Network::Forward: the results stay bit-identical.
+__attribute__((target_clones("avx2", "default"))) void BlockEvaluator::Forward(
+    const Eigen::MatrixXd& x, Eigen::Index first, int count) {
   assert(x.rows() == net_->num_inputs());
   assert(count > 0 && count <= kB && first + count <= x.cols());
   const std::vector<int>& sizes = net_->layer_sizes();
