@@ -47,8 +47,8 @@ class StreamingCompensator {
   Output Step(double bias_hz, double intensity_v);
 
   // The next bias_hz.size() samples of the current record at once: the
-  // outputs Step() would give sample by sample, bit for bit, about 2x
-  // faster because the networks run over blocks of
+  // outputs Step() would give sample by sample, bit for bit, about 4x
+  // faster (compensator_bench) because the networks run over blocks of
   // BlockEvaluator::kBlockSize samples (core/nn/block_evaluator.h) in one
   // pass that also builds the features.
   // REQUIRES: all four spans have the same size.
