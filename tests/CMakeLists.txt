@@ -10,3 +10,6 @@ if(TARGET gyrocomp_rpc)
   add_subdirectory(server)
 endif()
 add_subdirectory(client)
+if(GYROCOMP_BUILD_BENCH AND TARGET gyrocomp_rpc)
+  add_subdirectory(bench)  # smoke runs of the benchmark scripts
+endif()

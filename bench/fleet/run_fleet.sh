@@ -8,7 +8,8 @@
 #
 #   bench/fleet/run_fleet.sh [BUILD_DIR] [WORK_DIR] [GYROS] [VERSIONS]
 #
-# GYROCOMP_SERVER=path runs another gyrocomp-server binary (before/after).
+# GYROCOMP_SERVER=path runs another gyrocomp-server binary (before/after);
+# CALLS, CACHED_MODELS and OPEN_STREAMS size the phases (2000, 1000, 1000).
 set -euo pipefail
 build=${1:-build}
 work=${2:-/tmp/gyrocomp-fleet}
@@ -36,7 +37,7 @@ start_server() {  # sets server_pid and start_s (exec to port file written)
   server_pid=$!
   until [ -f "$work/port" ]; do sleep 0.002; done
   t1=$(date +%s.%N)
-  start_s=$(echo "$t1 - $t0" | bc -l)
+  start_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')
 }
 for run in 1 2 3; do
   start_server
@@ -46,5 +47,6 @@ done
 start_server
 "$build/bench/fleet/gyrocomp-registry-fleet" --target "127.0.0.1:$(cat "$work/port")" \
   --gyros "$gyros" --versions "$versions" --server-pid "$server_pid" \
-  --cached-models 1000 --open-streams 1000
+  --cached-models "${CACHED_MODELS:-1000}" --open-streams "${OPEN_STREAMS:-1000}" \
+  --calls "${CALLS:-2000}"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -10,7 +10,8 @@
 #
 # SHAPE is the model: paper (3x5x1, default) or oe (30 anchored 3x20x1).
 # GYROCOMP_SERVER=path runs another gyrocomp-server binary (e.g. an older
-# build, for before/after comparisons); BATCHES overrides the batch sizes.
+# build, for before/after comparisons); BATCHES overrides the batch sizes;
+# WARMUP_S the unmeasured seconds before each run (default 1).
 set -euo pipefail
 build=${1:-build}
 seconds=${2:-3}
@@ -41,7 +42,7 @@ echo_target="127.0.0.1:$(cat "$work/echo.port")"
 
 drive() {  # target pid label args...
   "$build/bench/rpc/gyrocomp-compensate-driver" --target "$1" --server-pid "$2" --label "$3" \
-    --seconds "$seconds" "${@:4}"
+    --seconds "$seconds" --warmup-s "${WARMUP_S:-1}" "${@:4}"
 }
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
 median() { sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
@@ -60,7 +61,7 @@ for batch in ${BATCHES:-1 10 100 1000 10000}; do
   gc=$(field server_cpu_ns_per_sample <"$work/g" | median)
   ec=$(field server_cpu_ns_per_sample <"$work/e" | median)
   printf "| %d | %.0f | %.0f | %.0f %% | %s | %s |\n" "$batch" "$g" "$e" \
-    "$(echo "100 * $g / $e" | bc -l)" "$gc" "$ec"
+    "$(awk -v g="$g" -v e="$e" 'BEGIN {print 100 * g / e}')" "$gc" "$ec"
 done
 echo
 echo "lock-step round trip, 1-sample batches (window 1):"

@@ -1,0 +1,6 @@
+# Smoke runs of the benchmark scripts (bench/rpc, bench/fleet, bench/peers).
+foreach(what floor fleet peers)
+  add_test(NAME bench_smoke_${what}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh ${what} ${PROJECT_BINARY_DIR})
+  set_tests_properties(bench_smoke_${what} PROPERTIES TIMEOUT 300)
+endforeach()
