@@ -7,3 +7,11 @@ foreach(src ${bench_srcs})
   target_compile_options(${name} PRIVATE ${GYROCOMP_WARNINGS})
 endforeach()
 add_subdirectory(loadgen)  # gyrocomp-loadgen
+
+# Server-level benchmarks (need the generated gRPC code).
+if(TARGET gyrocomp_proto)
+  add_subdirectory(echo)   # gyrocomp-echo
+  add_subdirectory(rpc)    # gyrocomp-compensate-driver
+  add_subdirectory(fleet)  # gyrocomp-seed-registry
+endif()
+add_subdirectory(peers)  # gyrocomp-peer-data, gyrocomp-peer-train

@@ -14,3 +14,6 @@ add_subdirectory(client)
 if(GYROCOMP_FUZZ)
   add_subdirectory(fuzz)
 endif()
+if(GYROCOMP_BUILD_BENCH AND TARGET gyrocomp_rpc)
+  add_subdirectory(bench)  # smoke runs of the benchmark scripts
+endif()
