@@ -25,6 +25,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "registry/model_registry.h"
+#include "registry/request_checks.h"
 #include "registry/sqlite_connection.h"
 #include "registry/sqlite_error.h"
 #include "registry/sqlite_registry.h"
@@ -86,8 +87,6 @@ absl::Status GyroExists(Connection& c, const std::string& serial);
 // True when (serial, version) exists.
 bool VersionExists(Connection& c, const std::string& serial,
                    std::int64_t version);
-// INVALID_ARGUMENT unless version >= 1.
-absl::Status ValidateVersionNumber(std::int64_t version);
 
 inline const absl::Status& StatusOf(const absl::Status& s) { return s; }
 template <typename T>

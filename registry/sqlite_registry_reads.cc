@@ -6,39 +6,21 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "absl/strings/ascii.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/time/time.h"
 #include "registry/page_token.h"
+#include "registry/request_checks.h"
 #include "registry/sqlite_registry_impl.h"
 #include "registry/sqlite_statements.h"
 
 namespace gyrocomp::registry_internal {
-namespace {
-
-bool AllDigits(const std::string& s) {
-  for (char ch : s) {
-    if (!absl::ascii_isdigit(static_cast<unsigned char>(ch))) return false;
-  }
-  return !s.empty();
-}
-
-}  // namespace
-
-absl::Status ValidateVersionNumber(std::int64_t version) {
-  if (version >= 1) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("version is ", version, "; versions start at 1"));
-}
 
 absl::Status GyroExists(Connection& c, const std::string& serial) {
   ScopedStatement q(c.statements().select_gyro);
   q->bind(1, serial);
   if (q->executeStep()) return absl::OkStatus();
-  return absl::NotFoundError(
-      absl::StrCat("no gyro with serial \"", serial, "\""));
+  return NoSuchGyro(serial);
 }
 
 bool VersionExists(Connection& c, const std::string& serial,
@@ -52,8 +34,7 @@ bool VersionExists(Connection& c, const std::string& serial,
 absl::Status VersionNotFound(Connection& c, const std::string& serial,
                              std::int64_t version) {
   if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
-  return absl::NotFoundError(
-      absl::StrCat("gyro \"", serial, "\" has no version ", version));
+  return NoSuchVersion(serial, version);
 }
 
 absl::StatusOr<StoredModel> SqliteRegistry::GetVersion(
@@ -81,28 +62,17 @@ absl::StatusOr<StoredModel> SqliteRegistry::GetVersion(
 absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(
     const std::string& serial, const std::string& selector) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  if (selector.empty()) {
-    return absl::InvalidArgumentError(
-        "selector is empty; use a version number, \"latest\" or an alias");
-  }
-  std::int64_t number = 0;
-  const bool is_number = AllDigits(selector);
-  if (is_number) {
-    if (!absl::SimpleAtoi(selector, &number)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("version \"", selector, "\" is out of range"));
-    }
-    if (absl::Status s = ValidateVersionNumber(number); !s.ok()) return s;
-  } else if (selector != "latest") {
-    if (absl::Status s = ValidateAlias(selector); !s.ok()) return s;
-  }
+  absl::StatusOr<Selector> parsed = ParseSelector(selector);
+  if (!parsed.ok()) return parsed.status();
+  const bool is_number = parsed->kind == Selector::Kind::kNumber;
+  const std::int64_t number = parsed->number;
   return Read("resolve", [&](Connection& c) -> absl::StatusOr<std::int64_t> {
     Statements& s = c.statements();
     if (is_number) {
       if (VersionExists(c, serial, number)) return number;
       return VersionNotFound(c, serial, number);
     }
-    if (selector == "latest") {
+    if (parsed->kind == Selector::Kind::kLatest) {
       {
         ScopedStatement q(s.select_latest_version);
         q->bind(1, serial);
@@ -111,8 +81,7 @@ absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(
         }
       }
       if (absl::Status st = GyroExists(c, serial); !st.ok()) return st;
-      return absl::NotFoundError(
-          absl::StrCat("gyro \"", serial, "\" has no versions"));
+      return NoVersions(serial);
     }
     {
       ScopedStatement q(s.select_alias);
@@ -121,8 +90,7 @@ absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(
       if (q->executeStep()) return q->getColumn(0).getInt64();
     }
     if (absl::Status st = GyroExists(c, serial); !st.ok()) return st;
-    return absl::NotFoundError(
-        absl::StrCat("gyro \"", serial, "\" has no alias \"", selector, "\""));
+    return NoSuchAlias(serial, selector);
   });
 }
 

@@ -1,7 +1,6 @@
 // SqliteRegistry's writes: PutVersion, SetAlias, DeleteVersion.
 
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
+#include "registry/request_checks.h"
 #include "registry/sqlite_registry_impl.h"
 #include "registry/sqlite_statements.h"
 
@@ -25,11 +25,6 @@ void BindOptional(SQLite::Statement& s, int index,
   } else {
     s.bind(index);  // NULL
   }
-}
-
-std::string Describe(std::optional<std::int64_t> version) {
-  return version.has_value() ? absl::StrCat("version ", *version)
-                             : std::string("nothing (it does not exist)");
 }
 
 // Inside a write transaction: points (serial, alias) at `version`, which
@@ -48,15 +43,9 @@ absl::StatusOr<AliasEvent> MoveAlias(Connection& c, const std::string& serial,
     q->bind(2, alias);
     if (q->executeStep()) current = q->getColumn(0).getInt64();
   }
-  if (expected.has_value()) {
-    const std::optional<std::int64_t> wanted =
-        *expected == 0 ? std::nullopt : expected;
-    if (current != wanted) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "alias \"", alias, "\" of gyro \"", serial, "\" points at ",
-          Describe(current), ", expected ", Describe(wanted),
-          "; it was moved meanwhile, re-read and retry"));
-    }
+  if (absl::Status st = CheckExpectedAlias(serial, alias, current, expected);
+      !st.ok()) {
+    return st;
   }
   {
     ScopedStatement q(s.upsert_alias);
@@ -76,34 +65,8 @@ absl::StatusOr<AliasEvent> MoveAlias(Connection& c, const std::string& serial,
     q->bind(6, now_us);
     q->exec();
   }
-  AliasEvent event;
-  event.id = c.db().getLastInsertRowid();
-  event.serial = serial;
-  event.alias = alias;
-  event.from_version = current;
-  event.to_version = version;
-  event.actor = actor;
-  event.at = absl::FromUnixMicros(now_us);
-  return event;
-}
-
-absl::Status ValidateNewVersion(const NewModelVersion& v) {
-  if (absl::Status s = ValidateSerial(v.serial); !s.ok()) return s;
-  if (v.model_bytes.empty()) {
-    return absl::InvalidArgumentError("model_bytes is empty");
-  }
-  if (v.model_bytes.size() >
-      static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("model_bytes is ", v.model_bytes.size(),
-                     " bytes; too large for the registry"));
-  }
-  if (v.parent_version.has_value() && *v.parent_version < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "parent_version is ", *v.parent_version, "; versions start at 1"));
-  }
-  if (v.set_alias.has_value()) return ValidateAlias(*v.set_alias);
-  return absl::OkStatus();
+  return MoveEvent(c.db().getLastInsertRowid(), serial, alias, current, version,
+                   actor, now_us);
 }
 
 }  // namespace
@@ -136,15 +99,7 @@ absl::StatusOr<ModelVersionInfo> SqliteRegistry::PutVersion(
           q->bind(1, v.serial);
           q->exec();
         }
-        info.serial = v.serial;
-        info.recipe = v.recipe;
-        info.report_json = v.report_json;
-        info.data_fingerprint = v.data_fingerprint;
-        info.station = v.station;
-        info.notes = v.notes;
-        info.parent_version = v.parent_version;
-        info.created_at = absl::FromUnixMicros(now_us);
-        info.model_size_bytes = static_cast<std::int64_t>(v.model_bytes.size());
+        info = InfoOfNewVersion(v, info.version, now_us);
         {
           ScopedStatement q(s.insert_version);
           q->bind(1, info.serial);
@@ -175,13 +130,10 @@ absl::StatusOr<ModelVersionInfo> SqliteRegistry::PutVersion(
 absl::StatusOr<AliasEvent> SqliteRegistry::SetAlias(
     const std::string& serial, const std::string& alias, std::int64_t version,
     std::optional<std::int64_t> expected_version, const std::string& actor) {
-  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
-  if (absl::Status s = ValidateVersionNumber(version); !s.ok()) return s;
-  if (expected_version.has_value() && *expected_version < 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("expected_version is ", *expected_version,
-                     "; use 0 for \"alias must not exist yet\""));
+  if (absl::Status s =
+          ValidateSetAlias(serial, alias, version, expected_version);
+      !s.ok()) {
+    return s;
   }
   return Write("set alias", [&](Connection& c) -> absl::StatusOr<AliasEvent> {
     if (!VersionExists(c, serial, version)) {
@@ -209,10 +161,7 @@ absl::Status SqliteRegistry::DeleteVersion(const std::string& serial,
       while (q->executeStep()) aliases.push_back(q->getColumn(0).getString());
     }
     if (!aliases.empty()) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "version ", version, " of gyro \"", serial,
-          "\" is the target of alias ", absl::StrJoin(aliases, ", "),
-          "; move the alias to another version first"));
+      return VersionIsAliased(serial, version, absl::StrJoin(aliases, ", "));
     }
     ScopedStatement q(s.delete_version);
     q->bind(1, serial);
