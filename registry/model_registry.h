@@ -10,6 +10,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
+#include "registry/registry_change.h"
 
 namespace gyrocomp {
 
@@ -169,6 +170,18 @@ class ModelRegistry {
   // Runs the store's own consistency check (SQLite: PRAGMA integrity_check
   // and foreign_key_check). DATA_LOSS listing the problems when it fails.
   virtual absl::Status CheckIntegrity() = 0;
+
+  // Starts delivering the committed changes of every instance sharing the
+  // store (this one included) to `watcher`, first calling
+  // watcher->OnFeedState(true) once listening. At most one watcher per
+  // instance. UNIMPLEMENTED when the backend has no change feed (SQLite:
+  // callers then read the store every time); FAILED_PRECONDITION when a
+  // watcher is already set.
+  // REQUIRES: watcher outlives this registry.
+  virtual absl::Status Watch(RegistryWatcher* watcher) {
+    (void)watcher;
+    return absl::UnimplementedError("this registry backend has no change feed");
+  }
 };
 
 // Serial numbers: 1..64 bytes of printable ASCII (0x21..0x7E, no spaces or

@@ -1,0 +1,114 @@
+#include "registry/postgres_statements.h"
+
+#include "absl/time/time.h"
+
+namespace gyrocomp::registry_internal::pg {
+namespace {
+
+#define GYRO_INFO_COLUMNS                                                    \
+  "serial, version, recipe, report_json, data_fingerprint, station, notes, " \
+  "parent_version, created_at, size"
+#define GYRO_HISTORY_COLUMNS \
+  "id, serial, alias, from_version, to_version, actor, at"
+
+}  // namespace
+
+const std::vector<PgStatement>& RegistryStatements() {
+  static const auto* const statements = new std::vector<PgStatement>{
+      {kInsertGyro,
+       "INSERT INTO gyros (serial, created_at, next_version) "
+       "VALUES ($1::text, $2::bigint, 1) ON CONFLICT (serial) DO NOTHING"},
+      // Locks the gyro's row until commit: concurrent puts of one serial
+      // (from any replica) queue here and each draws the next number.
+      {kTakeNextVersion,
+       "UPDATE gyros SET next_version = next_version + 1 "
+       "WHERE serial = $1::text RETURNING next_version - 1"},
+      // Serializes alias moves and deletes of one serial with its puts.
+      {kLockGyro,
+       "SELECT created_at FROM gyros WHERE serial = $1::text "
+       "FOR UPDATE"},
+      {kSelectGyro, "SELECT created_at FROM gyros WHERE serial = $1::text"},
+      {kInsertVersion,
+       "INSERT INTO model_versions (" GYRO_INFO_COLUMNS
+       ", model) VALUES ($1::text, $2::bigint, $3::bytea, $4::bytea, "
+       "$5::bytea, $6::bytea, $7::bytea, $8::bigint, $9::bigint, $10::bigint, "
+       "$11::bytea)"},
+      {kSelectVersionInfo, "SELECT " GYRO_INFO_COLUMNS " FROM model_versions "
+                           "WHERE serial = $1::text AND version = $2::bigint"},
+      {kSelectVersionWithModel,
+       "SELECT " GYRO_INFO_COLUMNS ", model FROM model_versions "
+       "WHERE serial = $1::text AND version = $2::bigint"},
+      {kSelectLatestVersion,
+       "SELECT MAX(version) FROM model_versions WHERE serial = $1::text"},
+      {kDeleteVersion,
+       "DELETE FROM model_versions "
+       "WHERE serial = $1::text AND version = $2::bigint"},
+      {kListGyros,
+       "SELECT g.serial, g.created_at, COUNT(v.version), "
+       "COALESCE(MAX(v.version), 0)::bigint "
+       "FROM gyros AS g LEFT JOIN model_versions AS v "
+       "ON v.serial = g.serial "
+       "WHERE g.serial > $1::text GROUP BY g.serial ORDER BY g.serial "
+       "LIMIT $2::bigint"},
+      {kListModels, "SELECT " GYRO_INFO_COLUMNS " FROM model_versions "
+                    "WHERE serial = $1::text AND version < $2::bigint "
+                    "ORDER BY version DESC LIMIT $3::bigint"},
+      {kSelectAlias,
+       "SELECT version FROM aliases "
+       "WHERE serial = $1::text AND alias = $2::text"},
+      {kUpsertAlias,
+       "INSERT INTO aliases (serial, alias, version, updated_at) "
+       "VALUES ($1::text, $2::text, $3::bigint, $4::bigint) "
+       "ON CONFLICT (serial, alias) DO UPDATE SET "
+       "version = excluded.version, updated_at = excluded.updated_at"},
+      {kListAliases,
+       "SELECT alias, version, updated_at FROM aliases "
+       "WHERE serial = $1::text ORDER BY alias"},
+      {kAliasesOfVersion,
+       "SELECT alias FROM aliases "
+       "WHERE serial = $1::text AND version = $2::bigint ORDER BY alias"},
+      {kInsertHistory,
+       "INSERT INTO alias_history "
+       "(serial, alias, from_version, to_version, actor, at) "
+       "VALUES ($1::text, $2::text, $3::bigint, $4::bigint, $5::bytea, "
+       "$6::bigint) RETURNING id"},
+      {kHistoryOfSerial, "SELECT " GYRO_HISTORY_COLUMNS " FROM alias_history "
+                         "WHERE serial = $1::text ORDER BY id"},
+      {kHistoryOfAlias,
+       "SELECT " GYRO_HISTORY_COLUMNS " FROM alias_history "
+       "WHERE serial = $1::text AND alias = $2::text ORDER BY id"},
+      // Delivered to every listener when (and only if) the transaction
+      // commits.
+      {kNotify, "SELECT pg_notify('gyrocomp_registry', $1::text)"},
+  };
+  return *statements;
+}
+
+ModelVersionInfo VersionInfoFromRow(const PgResult& r, int row) {
+  ModelVersionInfo info;
+  info.serial = r.Bytes(row, 0);
+  info.version = r.Int64(row, 1);
+  info.recipe = r.Bytes(row, 2);
+  info.report_json = r.Bytes(row, 3);
+  info.data_fingerprint = r.Bytes(row, 4);
+  info.station = r.Bytes(row, 5);
+  info.notes = r.Bytes(row, 6);
+  info.parent_version = r.OptionalInt64(row, 7);
+  info.created_at = absl::FromUnixMicros(r.Int64(row, 8));
+  info.model_size_bytes = r.Int64(row, 9);
+  return info;
+}
+
+AliasEvent AliasEventFromRow(const PgResult& r, int row) {
+  AliasEvent event;
+  event.id = r.Int64(row, 0);
+  event.serial = r.Bytes(row, 1);
+  event.alias = r.Bytes(row, 2);
+  event.from_version = r.OptionalInt64(row, 3);
+  event.to_version = r.OptionalInt64(row, 4);
+  event.actor = r.Bytes(row, 5);
+  event.at = absl::FromUnixMicros(r.Int64(row, 6));
+  return event;
+}
+
+}  // namespace gyrocomp::registry_internal::pg
