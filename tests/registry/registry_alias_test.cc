@@ -35,7 +35,7 @@ class AliasTest : public RegistryTest {
   }
 };
 
-TEST_F(AliasTest, ResolvesNumbersLatestAndAliases) {
+TEST_P(AliasTest, ResolvesNumbersLatestAndAliases) {
   EXPECT_EQ(MustResolve("2"), 2);
   EXPECT_EQ(MustResolve("0003"), 3);
   EXPECT_EQ(MustResolve("latest"), 3);
@@ -43,7 +43,7 @@ TEST_F(AliasTest, ResolvesNumbersLatestAndAliases) {
   EXPECT_EQ(MustResolve("production"), 1);
 }
 
-TEST_F(AliasTest, ResolveNotFoundNamesWhatIsMissing) {
+TEST_P(AliasTest, ResolveNotFoundNamesWhatIsMissing) {
   EXPECT_THAT(registry_->Resolve("G1", "4"),
               StatusIs(kNotFound, HasSubstr("\"G1\" has no version 4")));
   EXPECT_THAT(registry_->Resolve("G1", "production"),
@@ -56,7 +56,7 @@ TEST_F(AliasTest, ResolveNotFoundNamesWhatIsMissing) {
               StatusIs(kNotFound, HasSubstr("\"G2\"")));
 }
 
-TEST_F(AliasTest, ResolveRejectsMalformedSelectors) {
+TEST_P(AliasTest, ResolveRejectsMalformedSelectors) {
   EXPECT_THAT(registry_->Resolve("G1", ""), StatusIs(kInvalid));
   EXPECT_THAT(registry_->Resolve("G1", "0"), StatusIs(kInvalid));
   EXPECT_THAT(registry_->Resolve("G1", "99999999999999999999"),
@@ -65,7 +65,7 @@ TEST_F(AliasTest, ResolveRejectsMalformedSelectors) {
   EXPECT_THAT(registry_->Resolve("G1", "prod'; --"), StatusIs(kInvalid));
 }
 
-TEST_F(AliasTest, LatestSkipsDeletedVersionsAndEmptyGyroIsNotFound) {
+TEST_P(AliasTest, LatestSkipsDeletedVersionsAndEmptyGyroIsNotFound) {
   ASSERT_THAT(registry_->DeleteVersion("G1", 3), IsOk());
   EXPECT_EQ(MustResolve("latest"), 2);
   ASSERT_THAT(registry_->DeleteVersion("G1", 2), IsOk());
@@ -74,7 +74,7 @@ TEST_F(AliasTest, LatestSkipsDeletedVersionsAndEmptyGyroIsNotFound) {
               StatusIs(kNotFound, HasSubstr("has no versions")));
 }
 
-TEST_F(AliasTest, CompareAndSetCreateMoveAndMismatch) {
+TEST_P(AliasTest, CompareAndSetCreateMoveAndMismatch) {
   // expected 0: create only if absent.
   GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent created,
                             registry_->SetAlias("G1", "prod", 1, 0, "alice"));
@@ -111,7 +111,7 @@ TEST_F(AliasTest, CompareAndSetCreateMoveAndMismatch) {
   EXPECT_EQ(MustResolve("prod"), 3);
 }
 
-TEST_F(AliasTest, SetAliasValidatesTargetAndArguments) {
+TEST_P(AliasTest, SetAliasValidatesTargetAndArguments) {
   EXPECT_THAT(registry_->SetAlias("G1", "prod", 9, std::nullopt, "me"),
               StatusIs(kNotFound, HasSubstr("has no version 9")));
   EXPECT_THAT(registry_->SetAlias("G9", "prod", 1, std::nullopt, "me"),
@@ -128,7 +128,7 @@ TEST_F(AliasTest, SetAliasValidatesTargetAndArguments) {
   EXPECT_THAT(history, IsEmpty());  // failed calls record nothing
 }
 
-TEST_F(AliasTest, HistoryIsOldestFirstAndFiltersByAlias) {
+TEST_P(AliasTest, HistoryIsOldestFirstAndFiltersByAlias) {
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "a"), IsOk());
   ASSERT_THAT(registry_->SetAlias("G1", "cand", 2, 0, "b"), IsOk());
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 2, 1, "c"), IsOk());
@@ -174,7 +174,7 @@ TEST_F(AliasTest, HistoryIsOldestFirstAndFiltersByAlias) {
   EXPECT_THAT(registry_->ListAliases("G9"), StatusIs(kNotFound));
 }
 
-TEST_F(AliasTest, DeleteRefusedWhileAliasedAllowedAfterwards) {
+TEST_P(AliasTest, DeleteRefusedWhileAliasedAllowedAfterwards) {
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 2, 0, "me"), IsOk());
   ASSERT_THAT(registry_->SetAlias("G1", "cand", 2, 0, "me"), IsOk());
   EXPECT_THAT(registry_->DeleteVersion("G1", 2),
@@ -200,7 +200,7 @@ TEST_F(AliasTest, DeleteRefusedWhileAliasedAllowedAfterwards) {
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
 }
 
-TEST_F(AliasTest, DeletedNumbersAreNeverReused) {
+TEST_P(AliasTest, DeletedNumbersAreNeverReused) {
   ASSERT_THAT(registry_->DeleteVersion("G1", 3), IsOk());
   EXPECT_EQ(Put("G1"), 4);  // not 3 again, though 3 was the highest
   ASSERT_THAT(registry_->DeleteVersion("G1", 4), IsOk());
@@ -212,6 +212,8 @@ TEST_F(AliasTest, DeletedNumbersAreNeverReused) {
   EXPECT_EQ(gyros.items[0].num_versions, 1);
   EXPECT_EQ(gyros.items[0].latest_version, 5);
 }
+
+GYRO_REGISTRY_SUITE(AliasTest);
 
 }  // namespace
 }  // namespace gyrocomp::testing

@@ -1,5 +1,6 @@
-// Concurrent writers: threads of one registry, two registries on one file,
-// and two processes; busy stores; reads during a write.
+// Concurrent writers: threads of one registry, two registries on one store
+// (two replicas), and two processes, on both backends; busy SQLite stores;
+// reads during a write.
 
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -65,7 +66,7 @@ void ExpectVersionsOneTo(std::vector<std::int64_t> versions, int n) {
   EXPECT_EQ(versions, OneTo(n));
 }
 
-TEST_F(RegistryTest, EightThreadsTimesTenPutsGetDistinctConsecutiveVersions) {
+TEST_P(RegistryTest, EightThreadsTimesTenPutsGetDistinctConsecutiveVersions) {
   ExpectVersionsOneTo(PutConcurrently({registry_.get()}, "G1", 8, 10), 80);
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
   ASSERT_EQ(gyros.items.size(), 1u);
@@ -74,8 +75,8 @@ TEST_F(RegistryTest, EightThreadsTimesTenPutsGetDistinctConsecutiveVersions) {
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
 }
 
-TEST_F(RegistryTest, TwoRegistriesOnOneFileShareTheCounter) {
-  GYRO_ASSERT_OK_AND_ASSIGN(auto other, OpenSqliteRegistry(db_path_));
+TEST_P(RegistryTest, TwoRegistriesOnOneFileShareTheCounter) {
+  GYRO_ASSERT_OK_AND_ASSIGN(auto other, store_.Open());
   ExpectVersionsOneTo(
       PutConcurrently({registry_.get(), other.get()}, "G1", 8, 10), 80);
   GYRO_ASSERT_OK_AND_ASSIGN(std::int64_t latest,
@@ -83,12 +84,13 @@ TEST_F(RegistryTest, TwoRegistriesOnOneFileShareTheCounter) {
   EXPECT_EQ(latest, 80);
 }
 
-// One registry per thread: eight writers contend on SQLite's lock alone.
-TEST_F(RegistryTest, EightRegistriesOnOneFileShareTheCounter) {
+// One registry per thread: eight writers contend on the store's own
+// locking alone.
+TEST_P(RegistryTest, EightRegistriesOnOneFileShareTheCounter) {
   std::vector<std::unique_ptr<ModelRegistry>> owned;
   std::vector<ModelRegistry*> registries;
   for (int i = 0; i < 8; ++i) {
-    GYRO_ASSERT_OK_AND_ASSIGN(auto r, OpenSqliteRegistry(db_path_));
+    GYRO_ASSERT_OK_AND_ASSIGN(auto r, store_.Open());
     registries.push_back(r.get());
     owned.push_back(std::move(r));
   }
@@ -98,14 +100,14 @@ TEST_F(RegistryTest, EightRegistriesOnOneFileShareTheCounter) {
 
 // Real processes: the child and the parent each open their own registry and
 // put concurrently.
-TEST_F(RegistryTest, TwoProcessesGetDistinctConsecutiveVersions) {
+TEST_P(RegistryTest, TwoProcessesGetDistinctConsecutiveVersions) {
   constexpr int kPutsPerProcess = 25;
   registry_.reset();  // no connection crosses fork()
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     int failures = 0;
-    auto registry = OpenSqliteRegistry(db_path_);
+    auto registry = store_.Open();
     if (!registry.ok()) ::_exit(2);
     for (int i = 0; i < kPutsPerProcess; ++i) {
       if (!(*registry)->PutVersion(MakeVersion("G1", "child")).ok()) {
@@ -114,7 +116,7 @@ TEST_F(RegistryTest, TwoProcessesGetDistinctConsecutiveVersions) {
     }
     ::_exit(failures == 0 ? 0 : 1);
   }
-  GYRO_ASSERT_OK_AND_ASSIGN(auto registry, OpenSqliteRegistry(db_path_));
+  GYRO_ASSERT_OK_AND_ASSIGN(auto registry, store_.Open());
   for (int i = 0; i < kPutsPerProcess; ++i) {
     EXPECT_THAT(registry->PutVersion(MakeVersion("G1", "parent")), IsOk());
   }
@@ -141,7 +143,7 @@ TEST_F(RegistryTest, TwoProcessesGetDistinctConsecutiveVersions) {
   EXPECT_EQ(from_child, kPutsPerProcess);
 }
 
-TEST_F(RegistryTest, WriteStaysBusyIsUnavailable) {
+TEST_F(SqliteRegistryTest, WriteStaysBusyIsUnavailable) {
   RegistryOptions options;
   options.busy_timeout_ms = 20;
   options.max_busy_retries = 1;
@@ -159,7 +161,7 @@ TEST_F(RegistryTest, WriteStaysBusyIsUnavailable) {
   EXPECT_EQ(info.version, 1);  // the busy attempt consumed nothing
 }
 
-TEST_F(RegistryTest, ReadsAreNotBlockedByAnOpenWriteTransaction) {
+TEST_F(SqliteRegistryTest, ReadsAreNotBlockedByAnOpenWriteTransaction) {
   ASSERT_EQ(Put("G1", "v1"), 1);
   SQLite::Database writer(db_path_, SQLite::OPEN_READWRITE);
   SQLite::Transaction tx(writer, SQLite::TransactionBehavior::IMMEDIATE);
@@ -172,7 +174,7 @@ TEST_F(RegistryTest, ReadsAreNotBlockedByAnOpenWriteTransaction) {
   EXPECT_EQ(gyros.items.size(), 1u);
 }
 
-TEST_F(RegistryTest, ReadersRunWhileWritersPut) {
+TEST_P(RegistryTest, ReadersRunWhileWritersPut) {
   ASSERT_EQ(Put("G1"), 1);
   std::atomic<bool> done{false};
   std::atomic<int> read_failures{0};

@@ -19,7 +19,7 @@ using ::testing::IsEmpty;
 
 constexpr auto kInvalid = absl::StatusCode::kInvalidArgument;
 
-TEST_F(RegistryTest, ListGyrosWalksAllPagesInSerialOrder) {
+TEST_P(RegistryTest, ListGyrosWalksAllPagesInSerialOrder) {
   std::vector<std::string> expected;
   for (int i = 0; i < 23; ++i) {
     // Inserted out of order; listed in byte order.
@@ -49,7 +49,7 @@ TEST_F(RegistryTest, ListGyrosWalksAllPagesInSerialOrder) {
   EXPECT_THAT(page_sizes, ElementsAre(5, 5, 5, 5, 3));
 }
 
-TEST_F(RegistryTest, ExactlyFullLastPageHasNoNextToken) {
+TEST_P(RegistryTest, ExactlyFullLastPageHasNoNextToken) {
   for (int i = 0; i < 4; ++i) ASSERT_GT(Put(absl::StrFormat("S%d", i)), 0);
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> first,
                             registry_->ListGyros({2, ""}));
@@ -63,7 +63,7 @@ TEST_F(RegistryTest, ExactlyFullLastPageHasNoNextToken) {
   EXPECT_THAT(all.next_page_token, IsEmpty());
 }
 
-TEST_F(RegistryTest, ListModelsNewestFirstAcrossPagesAndSkipsDeleted) {
+TEST_P(RegistryTest, ListModelsNewestFirstAcrossPagesAndSkipsDeleted) {
   for (int i = 0; i < 12; ++i) ASSERT_EQ(Put("G1"), i + 1);
   ASSERT_GT(Put("G2"), 0);  // another gyro must not leak into G1's listing
   ASSERT_THAT(registry_->DeleteVersion("G1", 8), IsOk());
@@ -86,7 +86,7 @@ TEST_F(RegistryTest, ListModelsNewestFirstAcrossPagesAndSkipsDeleted) {
             (std::vector<std::int64_t>{12, 11, 10, 9, 7, 6, 5, 4, 3, 2, 1}));
 }
 
-TEST_F(RegistryTest, ListModelsOfUnknownOrEmptyGyro) {
+TEST_P(RegistryTest, ListModelsOfUnknownOrEmptyGyro) {
   EXPECT_THAT(registry_->ListModels("NOPE", {}),
               StatusIs(absl::StatusCode::kNotFound));
   ASSERT_EQ(Put("G1"), 1);
@@ -97,7 +97,7 @@ TEST_F(RegistryTest, ListModelsOfUnknownOrEmptyGyro) {
   EXPECT_THAT(page.next_page_token, IsEmpty());
 }
 
-TEST_F(RegistryTest, BadPageTokensAndSizesAreInvalidArgument) {
+TEST_P(RegistryTest, BadPageTokensAndSizesAreInvalidArgument) {
   for (int i = 0; i < 3; ++i) ASSERT_EQ(Put("G1"), i + 1);
   ASSERT_EQ(Put("G2"), 1);
   EXPECT_THAT(registry_->ListGyros({0, "garbage!"}), StatusIs(kInvalid));

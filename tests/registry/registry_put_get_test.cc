@@ -1,10 +1,9 @@
-// PutVersion / GetVersion on a real SQLite file.
+// PutVersion / GetVersion, on both backends.
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
-#include "SQLiteCpp/Database.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
 #include "gmock/gmock.h"
@@ -29,7 +28,7 @@ std::string AllByteValuesBlob() {
   return blob;
 }
 
-TEST_F(RegistryTest, PutThenGetRoundTripsEveryField) {
+TEST_P(RegistryTest, PutThenGetRoundTripsEveryField) {
   NewModelVersion v = MakeVersion("G4-0001", AllByteValuesBlob());
   v.recipe = "lstm-small";
   v.report_json = R"({"std_ratio": 0.31, "text": "\u00e9"})";
@@ -62,7 +61,7 @@ TEST_F(RegistryTest, PutThenGetRoundTripsEveryField) {
   EXPECT_EQ(got.info.model_size_bytes, 1 << 20);
 }
 
-TEST_F(RegistryTest, GetWithoutModelLeavesBytesEmpty) {
+TEST_P(RegistryTest, GetWithoutModelLeavesBytesEmpty) {
   ASSERT_EQ(Put("G1", "abc"), 1);
   GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
                             registry_->GetVersion("G1", 1, false));
@@ -71,7 +70,7 @@ TEST_F(RegistryTest, GetWithoutModelLeavesBytesEmpty) {
   EXPECT_EQ(got.info.parent_version, std::nullopt);
 }
 
-TEST_F(RegistryTest, VersionsAreConsecutivePerSerial) {
+TEST_P(RegistryTest, VersionsAreConsecutivePerSerial) {
   EXPECT_EQ(Put("A"), 1);
   EXPECT_EQ(Put("A"), 2);
   EXPECT_EQ(Put("B"), 1);
@@ -79,7 +78,7 @@ TEST_F(RegistryTest, VersionsAreConsecutivePerSerial) {
   EXPECT_EQ(Put("B"), 2);
 }
 
-TEST_F(RegistryTest, GetUnknownNamesSerialOrVersion) {
+TEST_P(RegistryTest, GetUnknownNamesSerialOrVersion) {
   EXPECT_THAT(registry_->GetVersion("NOPE", 1, false),
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("\"NOPE\"")));
   ASSERT_EQ(Put("G1"), 1);
@@ -90,7 +89,7 @@ TEST_F(RegistryTest, GetUnknownNamesSerialOrVersion) {
               StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
-TEST_F(RegistryTest, InvalidSerialsAreRejectedEverywhere) {
+TEST_P(RegistryTest, InvalidSerialsAreRejectedEverywhere) {
   const std::string bad[] = {"", "G4 0001", "G4\x01", std::string(65, 'x'),
                              "tab\there"};
   for (const std::string& serial : bad) {
@@ -116,7 +115,7 @@ TEST_F(RegistryTest, InvalidSerialsAreRejectedEverywhere) {
   EXPECT_THAT(gyros.items, IsEmpty());
 }
 
-TEST_F(RegistryTest, RejectsEmptyModelAndBadParent) {
+TEST_P(RegistryTest, RejectsEmptyModelAndBadParent) {
   EXPECT_THAT(
       registry_->PutVersion(MakeVersion("G1", "")),
       StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("model_bytes")));
@@ -127,7 +126,7 @@ TEST_F(RegistryTest, RejectsEmptyModelAndBadParent) {
                        HasSubstr("parent_version")));
 }
 
-TEST_F(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
+TEST_P(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
   const std::string hostile = "'; DROP TABLE gyros; --";
   // Serials cannot hold spaces, so the serial keeps every other metacharacter.
   const std::string serial = "';DROP_TABLE_gyros;--\"%_\\";
@@ -163,7 +162,7 @@ TEST_F(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
 }
 
-TEST_F(RegistryTest, PutWithInvalidAliasLeavesNothingBehind) {
+TEST_P(RegistryTest, PutWithInvalidAliasLeavesNothingBehind) {
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "latest";
   EXPECT_THAT(registry_->PutVersion(v),
@@ -176,13 +175,8 @@ TEST_F(RegistryTest, PutWithInvalidAliasLeavesNothingBehind) {
 
 // A failure deep inside the transaction (after the gyro, the version and the
 // alias rows were written) rolls all of it back, counter included.
-TEST_F(RegistryTest, PutFailingMidTransactionRollsBackEverything) {
-  {
-    SQLite::Database raw(db_path_, SQLite::OPEN_READWRITE);
-    raw.exec(
-        "CREATE TRIGGER refuse_history BEFORE INSERT ON alias_history "
-        "BEGIN SELECT RAISE(ABORT, 'history refused'); END");
-  }
+TEST_P(RegistryTest, PutFailingMidTransactionRollsBackEverything) {
+  store_.RefuseHistoryInserts(true);
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "production";
   EXPECT_THAT(registry_->PutVersion(v),
@@ -190,25 +184,21 @@ TEST_F(RegistryTest, PutFailingMidTransactionRollsBackEverything) {
                        HasSubstr("history refused")));
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
   EXPECT_THAT(gyros.items, IsEmpty());
-  {
-    SQLite::Database raw(db_path_, SQLite::OPEN_READWRITE);
-    EXPECT_EQ(raw.execAndGet("SELECT count(*) FROM model_versions").getInt(),
-              0);
-    EXPECT_EQ(raw.execAndGet("SELECT count(*) FROM aliases").getInt(), 0);
-    raw.exec("DROP TRIGGER refuse_history");
-  }
+  EXPECT_EQ(store_.CountRows("model_versions"), 0);
+  EXPECT_EQ(store_.CountRows("aliases"), 0);
+  store_.RefuseHistoryInserts(false);
   EXPECT_EQ(Put("G1"), 1);  // number 1 was not consumed
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
 }
 
-TEST_F(RegistryTest, ReopenedRegistryKeepsEverything) {
+TEST_P(RegistryTest, ReopenedRegistryKeepsEverything) {
   ASSERT_EQ(Put("G1", "first"), 1);
   ASSERT_EQ(Put("G1", "second"), 2);
   ASSERT_THAT(registry_->SetAlias("G1", "production", 1, 0, "me"), IsOk());
   ASSERT_THAT(registry_->DeleteVersion("G1", 2), IsOk());
   registry_.reset();
 
-  GYRO_ASSERT_OK_AND_ASSIGN(auto reopened, OpenSqliteRegistry(db_path_));
+  GYRO_ASSERT_OK_AND_ASSIGN(auto reopened, store_.Open());
   GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
                             reopened->GetVersion("G1", 1, true));
   EXPECT_EQ(got.model_bytes, "first");
@@ -220,6 +210,15 @@ TEST_F(RegistryTest, ReopenedRegistryKeepsEverything) {
   EXPECT_EQ(put->version, 3);  // the deleted 2 stays retired across reopen
   EXPECT_THAT(reopened->CheckIntegrity(), IsOk());
 }
+
+TEST_P(RegistryTest, IntegrityCheckPassesOnHealthyStore) {
+  EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
+  ASSERT_EQ(Put("G1"), 1);
+  ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "me"), IsOk());
+  EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
+}
+
+GYRO_REGISTRY_SUITE(RegistryTest);
 
 }  // namespace
 }  // namespace gyrocomp::testing

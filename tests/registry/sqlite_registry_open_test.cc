@@ -153,14 +153,7 @@ TEST(SqliteRegistryOpenTest, TwoOpenersOfOneFileMigrateOnce) {
   EXPECT_EQ(seen.info.version, 2);
 }
 
-TEST_F(RegistryTest, IntegrityCheckPassesOnHealthyStore) {
-  EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
-  ASSERT_EQ(Put("G1"), 1);
-  ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "me"), IsOk());
-  EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
-}
-
-TEST_F(RegistryTest, IntegrityCheckReportsForeignKeyViolations) {
+TEST_F(SqliteRegistryTest, IntegrityCheckReportsForeignKeyViolations) {
   ASSERT_EQ(Put("G1"), 1);
   {
     // Bypasses the registry (and foreign keys) to plant a dangling alias.
@@ -175,7 +168,7 @@ TEST_F(RegistryTest, IntegrityCheckReportsForeignKeyViolations) {
                        HasSubstr("foreign key violation in aliases")));
 }
 
-TEST_F(RegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
+TEST_F(SqliteRegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
   ASSERT_EQ(Put("G1"), 1);
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "me"), IsOk());
   // The foreign key backs up DeleteVersion's own alias check.

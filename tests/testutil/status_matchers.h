@@ -38,6 +38,15 @@ MATCHER_P2(StatusIs, code, message_matcher, "has code and message") {
                                        result_listener);
 }
 
+// An OK StatusOr whose value matches `value_matcher`.
+MATCHER_P(IsOkAndHolds, value_matcher, "is OK and holds a matching value") {
+  if (!arg.ok()) {
+    *result_listener << "status is " << arg.status().ToString();
+    return false;
+  }
+  return ::testing::ExplainMatchResult(value_matcher, *arg, result_listener);
+}
+
 }  // namespace gyrocomp::testing
 
 #define GYRO_ASSERT_OK_AND_ASSIGN(lhs, expr)                    \
