@@ -34,14 +34,20 @@ Engine::Engine(std::unique_ptr<ModelRegistry> registry, const EngineOptions& opt
     : options_(options),
       registry_(std::move(registry)),
       cache_(registry_.get(), options.model_cache_capacity),
+      resolutions_(&cache_, options.resolution_cache_capacity),
       pool_(std::make_unique<WorkerPool>(options.training_threads, options.training_queue)),
       evaluation_pool_(
-          std::make_unique<WorkerPool>(options.evaluation_threads, options.evaluation_queue)) {}
+          std::make_unique<WorkerPool>(options.evaluation_threads, options.evaluation_queue)) {
+  // UNIMPLEMENTED (SQLite) leaves the resolution cache off: every stream
+  // then resolves its selector in the registry.
+  (void)registry_->Watch(&resolutions_);
+}
 
 Engine::~Engine() {
   Shutdown();
   evaluation_pool_.reset();  // joins the workers before the registry goes
   pool_.reset();
+  registry_.reset();  // stops the change feed before the caches go
 }
 
 void Engine::Shutdown() {
@@ -77,7 +83,11 @@ absl::StatusOr<std::int64_t> Engine::ResolveVersion(const std::string& serial,
       *resolved_from = absl::StrCat("alias ", selection.alias);
       break;
   }
-  return registry_->Resolve(serial, selector);
+  const ResolutionCache::Lookup cached = resolutions_.Find(serial, selector);
+  if (cached.version.has_value()) return *cached.version;
+  absl::StatusOr<std::int64_t> version = registry_->Resolve(serial, selector);
+  if (version.ok()) resolutions_.Insert(serial, selector, *version, cached.generation);
+  return version;
 }
 
 absl::StatusOr<ResolvedModel> Engine::LoadModel(const std::string& serial,

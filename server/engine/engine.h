@@ -17,6 +17,7 @@
 #include "registry/model_registry.h"
 #include "server/engine/compensation_session.h"
 #include "server/engine/model_cache.h"
+#include "server/engine/resolution_cache.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"
 #include "server/engine/version_selection.h"
@@ -28,6 +29,9 @@ namespace gyrocomp {
 struct EngineOptions {
   // Decoded models kept in memory (LRU by serial and version).
   std::size_t model_cache_capacity = 64;
+  // Selector resolutions kept while the registry's change feed is live
+  // (server/engine/resolution_cache.h).
+  std::size_t resolution_cache_capacity = 4096;
   // Threads that train; trainings beyond these wait in the queue.
   int training_threads = 2;
   // Trainings allowed to wait; one more is RESOURCE_EXHAUSTED.
@@ -57,7 +61,9 @@ struct ResolvedModel {
 // Thread-safe.
 class Engine {
  public:
-  // REQUIRES: registry != nullptr.
+  // REQUIRES: registry != nullptr. Subscribes to the registry's change
+  // feed when it has one (PostgreSQL), which keeps the caches coherent with
+  // the writes of other replicas.
   Engine(std::unique_ptr<ModelRegistry> registry, const EngineOptions& options);
   // Cancels running trainings, waits for the workers, closes the registry.
   ~Engine();
@@ -123,11 +129,15 @@ class Engine {
   void Shutdown();
 
   ModelCache::Stats cache_stats() const { return cache_.stats(); }
+  // True while resolutions are cached, i.e. the registry's change feed is
+  // live (never with SQLite).
+  bool resolution_cache_live() const { return resolutions_.live(); }
 
  private:
   EngineOptions options_;
   std::unique_ptr<ModelRegistry> registry_;
   ModelCache cache_;
+  ResolutionCache resolutions_;
   std::mutex jobs_mu_;
   std::list<std::weak_ptr<TrainingJob>> jobs_;  // for cancellation on shutdown
   // Declared last: destroyed first, so its threads are joined while the

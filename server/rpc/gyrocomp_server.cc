@@ -7,7 +7,7 @@
 #include <grpcpp/health_check_service_interface.h>
 
 #include "absl/strings/str_cat.h"
-#include "registry/sqlite_registry.h"
+#include "registry/registry_factory.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -71,7 +71,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   if (!credentials.ok()) return credentials.status();
 
   absl::StatusOr<std::unique_ptr<ModelRegistry>> registry =
-      OpenSqliteRegistry(options.registry_path);
+      OpenRegistry(options.registry_path);
   if (!registry.ok()) return registry.status();
   server->engine_ = std::make_unique<Engine>(*std::move(registry), options.engine);
 
@@ -109,7 +109,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
                options.tls_cert_path.empty()          ? "plaintext"
                : options.tls_client_ca_path.empty() ? "TLS"
                                                       : "mutual TLS",
-               options.registry_path);
+               RedactRegistryLocation(options.registry_path));
   return server;
 }
 

@@ -16,7 +16,7 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.set_config("--config", "", "read settings from a file of 'key = value' lines");
   app.add_option("--listen", o.listen, "host:port to listen on (port 0: any free port)")
       ->capture_default_str();
-  app.add_option("--registry", o.registry_path, "SQLite registry file")->capture_default_str();
+  app.add_option("--registry", o.registry_path, "registry: an SQLite file path, or postgresql://user@host:port/dbname for a registry shared by several servers")->capture_default_str();
   app.add_option("--tls-cert", o.tls_cert_path, "PEM server certificate chain");
   app.add_option("--tls-key", o.tls_key_path, "PEM server private key");
   app.add_option("--tls-client-ca", o.tls_client_ca_path,
