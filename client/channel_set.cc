@@ -38,7 +38,34 @@ grpc::ChannelArguments MakeArguments(const ClientOptions& options) {
   if (options.use_tls && !options.tls_server_name.empty()) {
     args.SetSslTargetNameOverride(options.tls_server_name);
   }
+  if (options.round_robin) args.SetLoadBalancingPolicyName("round_robin");
   return args;
+}
+
+// "a.b.c.d:port" with nothing else (no scheme, no name).
+bool IsIpv4HostPort(const std::string& address) {
+  int dots = 0;
+  int colons = 0;
+  for (char c : address) {
+    if (c == '.') {
+      ++dots;
+    } else if (c == ':') {
+      ++colons;
+    } else if (c < '0' || c > '9') {
+      return false;
+    }
+  }
+  return dots == 3 && colons == 1;
+}
+
+// The channel targets: the addresses as given, or with round_robin several
+// literal IPv4 addresses joined into one balanced "ipv4:" target.
+std::vector<std::string> Targets(const ClientOptions& options) {
+  const bool joinable = options.round_robin && options.addresses.size() > 1 &&
+                        std::all_of(options.addresses.begin(),
+                                    options.addresses.end(), IsIpv4HostPort);
+  if (!joinable) return options.addresses;
+  return {absl::StrCat("ipv4:", absl::StrJoin(options.addresses, ","))};
 }
 
 std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(
@@ -61,7 +88,7 @@ absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(
   const grpc::ChannelArguments args = MakeArguments(options);
   const std::shared_ptr<grpc::ChannelCredentials> creds =
       MakeCredentials(options);
-  for (const std::string& address : options.addresses) {
+  for (const std::string& address : Targets(options)) {
     auto e = std::make_unique<Endpoint>();
     e->address = address;
     e->channel = grpc::CreateCustomChannel(address, creds, args);

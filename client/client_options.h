@@ -69,6 +69,13 @@ struct ClientOptions {
   // client then keeps using the address that answered.
   // REQUIRES: at least one non-empty entry.
   std::vector<std::string> addresses;
+  // Spread calls over the servers with gRPC's own round_robin load
+  // balancing instead of sticking to one: each channel round-robins over
+  // the addresses its target resolves to (every A/AAAA record of a DNS
+  // name), and several literal IPv4 "a.b.c.d:port" addresses become one
+  // channel "ipv4:a:p,b:p,..." balanced the same way. A server that goes
+  // away is skipped by new calls; calls already on it fail UNAVAILABLE.
+  bool round_robin = false;
 
   // Bearer token sent as "authorization: Bearer <token>" on every call;
   // empty sends none. Servers started without tokens ignore it.

@@ -21,7 +21,8 @@ struct CompensateStream::Call {
       rw;
   v1::CompensateRequest request;    // reused by the writing thread
   v1::CompensateResponse response;  // reused by the reading thread
-  bool writes_done = false;         // writing thread only
+  std::string address;        // the server target, set once the stream is open
+  bool writes_done = false;   // writing thread only
   bool finished = false;      // reading side only: rw->Finish() was called
   absl::Status final_status;  // valid once finished
 };

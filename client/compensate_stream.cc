@@ -10,11 +10,22 @@
 namespace gyrocomp {
 namespace {
 
-// Ends the call once and keeps its status.
+// Ends the call once and keeps its status. A stream whose server went
+// away (UNAVAILABLE after it was open) says so plainly and how to go on.
 const absl::Status& FinishCall(CompensateStream::Call& call) {
   if (!call.finished) {
     call.final_status = FromGrpcStatus(call.rw->Finish());
     call.finished = true;
+    if (absl::IsUnavailable(call.final_status) && !call.address.empty()) {
+      call.final_status = absl::UnavailableError(absl::StrCat(
+          "the Compensate stream to gyrocomp-server ", call.address,
+          " broke (the server stopped or the connection was lost: ",
+          call.final_status.message(),
+          "); batches answered so far are valid, the unanswered ones were "
+          "not compensated. Open a new stream (the client moves to another "
+          "reachable server) and resume from the first record not answered "
+          "in full, as record 0 of the new stream."));
+    }
   }
   return call.final_status;
 }
@@ -52,6 +63,7 @@ absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
   info->resolved_from = opened.resolved_from();
   info->recipe = opened.recipe();
   info->sample_period_s = opened.sample_period_s();
+  call->address = endpoint.address;
   return call;
 }
 

@@ -15,6 +15,10 @@ void AddRemoteFlags(CLI::App* cmd, RemoteFlags* f) {
          "--server", f->server,
          "gyrocomp-server address host:port (several: comma-separated)")
       ->envname("GYROCOMP_SERVER");
+  cmd->add_flag("--round-robin", f->round_robin,
+                "spread calls over all servers (gRPC round_robin load "
+                "balancing over the --server list or a DNS name's records)")
+      ->envname("GYROCOMP_ROUND_ROBIN");
   cmd->add_option("--token", f->token, "bearer token")
       ->envname("GYROCOMP_TOKEN");
   cmd->add_flag("--tls", f->tls, "use TLS with the system's root certificates");
@@ -43,6 +47,7 @@ absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(const RemoteFlags& f) {
         "no server given: use --server HOST:PORT or set GYROCOMP_SERVER");
   }
   options.token = f.token;
+  options.round_robin = f.round_robin;
   if (!(f.timeout_s > 0.0) || !std::isfinite(f.timeout_s)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--timeout must be positive, got ", f.timeout_s));

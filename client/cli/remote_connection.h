@@ -20,6 +20,7 @@ namespace gyrocomp::cli {
 //   --json                    machine-readable output on stdout
 struct RemoteFlags {
   std::string server;
+  bool round_robin = false;  // --round-robin
   std::string token;
   bool tls = false;
   std::string tls_ca;
