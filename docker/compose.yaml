@@ -46,5 +46,46 @@ services:
       - GYROCOMP_TOKEN
     restart: "no"
 
+  # The "fleet" profile (docs/SCALE_OUT.md): PostgreSQL plus three
+  # replicas sharing it as their registry. Clients use
+  #   --server dns:///replica:50051 --round-robin
+  # from the compose network (its DNS answers with every replica).
+  #   docker compose -f docker/compose.yaml --profile fleet up -d
+  # Needs docker/registry-db-password (one line) and docker/registry-pgpass
+  # ("registry-db:5432:gyrocomp:gyrocomp:PASSWORD", mode 0600, readable by
+  # uid 10001) next to docker/tokens.
+  registry-db:
+    profiles: ["fleet"]
+    image: localhost/gyrocomp-registry-db:latest
+    build:
+      context: ..
+      dockerfile: docker/registry-db.Dockerfile
+    environment:
+      GYROCOMP_DB_PASSWORD_FILE: /run/secrets/registry-db-password
+    volumes:
+      - registry-db:/var/lib/postgresql/data
+      - ${GYROCOMP_DB_PASSWORD_FILE:-./registry-db-password}:/run/secrets/registry-db-password:ro
+    restart: unless-stopped
+
+  replica:
+    image: ${GYROCOMP_IMAGE:-localhost/gyrocomp-server:latest}
+    profiles: ["fleet"]
+    deploy:
+      replicas: 3
+    depends_on:
+      registry-db:
+        condition: service_healthy
+    environment:
+      GYROCOMP_TOKENS: /etc/gyrocomp/tokens
+      GYROCOMP_REGISTRY: postgresql://gyrocomp@registry-db:5432/gyrocomp
+      PGPASSFILE: /etc/gyrocomp/pgpass
+      GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
+    volumes:
+      - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
+      - ${GYROCOMP_PGPASS_FILE:-./registry-pgpass}:/etc/gyrocomp/pgpass:ro
+    restart: unless-stopped
+    stop_grace_period: 15s
+
 volumes:
   registry:
+  registry-db:
