@@ -20,6 +20,7 @@
 #include "server/engine/resolution_cache.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"
+#include "server/engine/training_stats.h"
 #include "server/engine/version_selection.h"
 #include "server/engine/worker_pool.h"
 #include "server/export/export_file.h"
@@ -97,8 +98,7 @@ class Engine {
   // a stream can be refused before its samples are sent.
   absl::Status CheckTrainingSpec(const TrainingSpec& spec);
 
-  absl::StatusOr<Evaluation> Evaluate(const std::string& serial,
-                                      const VersionSelection& selection,
+  absl::StatusOr<Evaluation> Evaluate(const std::string& serial, const VersionSelection& selection,
                                       const std::vector<Record>& records);
 
   // Runs `work` (an evaluation) on the evaluation pool, off the RPC
@@ -133,6 +133,12 @@ class Engine {
   // live (never with SQLite).
   bool resolution_cache_live() const { return resolutions_.live(); }
 
+  // Trainings waiting in the queue and running now, and what finished ones
+  // did (durations, outcomes).
+  std::size_t trainings_queued() const { return pool_->queued(); }
+  std::size_t trainings_running() const { return pool_->running(); }
+  const TrainingStats& training_stats() const { return training_stats_; }
+
  private:
   EngineOptions options_;
   std::unique_ptr<ModelRegistry> registry_;
@@ -140,6 +146,7 @@ class Engine {
   ResolutionCache resolutions_;
   std::mutex jobs_mu_;
   std::list<std::weak_ptr<TrainingJob>> jobs_;  // for cancellation on shutdown
+  TrainingStats training_stats_;
   // Declared last: destroyed first, so its threads are joined while the
   // registry and cache still exist.
   std::unique_ptr<WorkerPool> pool_;
