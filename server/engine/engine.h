@@ -17,6 +17,7 @@
 #include "registry/model_registry.h"
 #include "server/engine/compensation_session.h"
 #include "server/engine/model_cache.h"
+#include "server/engine/resolution_cache.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"
 #include "server/engine/training_stats.h"
@@ -29,6 +30,9 @@ namespace gyrocomp {
 struct EngineOptions {
   // Decoded models kept in memory (LRU by serial and version).
   std::size_t model_cache_capacity = 64;
+  // Selector resolutions kept while the registry's change feed is live
+  // (server/engine/resolution_cache.h).
+  std::size_t resolution_cache_capacity = 4096;
   // Threads that train; trainings beyond these wait in the queue.
   int training_threads = 2;
   // Trainings allowed to wait; one more is RESOURCE_EXHAUSTED.
@@ -58,7 +62,9 @@ struct ResolvedModel {
 // Thread-safe.
 class Engine {
  public:
-  // REQUIRES: registry != nullptr.
+  // REQUIRES: registry != nullptr. Subscribes to the registry's change
+  // feed when it has one (PostgreSQL), which keeps the caches coherent with
+  // the writes of other replicas.
   Engine(std::unique_ptr<ModelRegistry> registry, const EngineOptions& options);
   // Cancels running trainings, waits for the workers, closes the registry.
   ~Engine();
@@ -123,6 +129,9 @@ class Engine {
   void Shutdown();
 
   ModelCache::Stats cache_stats() const { return cache_.stats(); }
+  // True while resolutions are cached, i.e. the registry's change feed is
+  // live (never with SQLite).
+  bool resolution_cache_live() const { return resolutions_.live(); }
 
   // Trainings waiting in the queue and running now, and what finished ones
   // did (durations, outcomes).
@@ -134,6 +143,7 @@ class Engine {
   EngineOptions options_;
   std::unique_ptr<ModelRegistry> registry_;
   ModelCache cache_;
+  ResolutionCache resolutions_;
   std::mutex jobs_mu_;
   std::list<std::weak_ptr<TrainingJob>> jobs_;  // for cancellation on shutdown
   TrainingStats training_stats_;

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
-#include "registry/sqlite_registry.h"
+#include "registry/registry_factory.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/metrics_interceptor.h"
 #include "spdlog/spdlog.h"
@@ -74,7 +74,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   if (!credentials.ok()) return credentials.status();
 
   absl::StatusOr<std::unique_ptr<ModelRegistry>> registry =
-      OpenSqliteRegistry(options.registry_path);
+      OpenRegistry(options.registry_path);
   if (!registry.ok()) return registry.status();
   server->engine_ = std::make_unique<Engine>(*std::move(registry), options.engine);
 
@@ -129,7 +129,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
                options.tls_cert_path.empty()        ? "plaintext"
                : options.tls_client_ca_path.empty() ? "TLS"
                                                     : "mutual TLS",
-               options.registry_path);
+               RedactRegistryLocation(options.registry_path));
   return server;
 }
 
