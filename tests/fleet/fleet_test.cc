@@ -202,11 +202,15 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
     absl::SleepFor(absl::Milliseconds(20));
   }
   servers[0]->Stop(/*hard=*/true);
+  const int failover_records_at_kill = failover_records.load();
   killed = true;
   for (std::thread& t : load) t.join();
-  std::printf("failover bench: %d records, %d move-overs\n",
-              failover_records.load(), failover_moves.load());
-  EXPECT_GE(failover_moves.load(), 1);
+  std::printf("failover bench: %d records (%d before the kill), %d move-overs\n",
+              failover_records.load(), failover_records_at_kill, failover_moves.load());
+  // It kept compensating after replica 0 died: either its stream broke and
+  // resumed on a survivor (a move-over), or the kill fell between two of
+  // its streams and the next one opened on a survivor straight away.
+  EXPECT_GT(failover_records.load(), failover_records_at_kill);
   std::printf(
       "fleet: %d trainings acknowledged, %d lost with the replica, "
       "%d records compensated, %d stream move-overs\n",

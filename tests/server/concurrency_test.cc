@@ -154,12 +154,20 @@ TEST(ConcurrencyTest, FullTrainingQueueIsResourceExhausted) {
     });
   }
   for (std::thread& t : threads) t.join();
-  EXPECT_EQ(refused.load(), 2);
+  // Two are refused when the worker has taken the first job off the queue
+  // before the others arrive; on a loaded machine the first job can still
+  // sit in the queue's one slot, and then three are refused. Never fewer
+  // than two, and at least one call held a place until it was cancelled.
+  EXPECT_GE(refused.load(), 2);
+  EXPECT_LE(refused.load(), 3);
+  int cancelled = 0;
   for (const grpc::Status& s : statuses) {
     EXPECT_TRUE(s.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED ||
                 s.error_code() == grpc::StatusCode::CANCELLED)
         << s.error_message();
+    if (s.error_code() == grpc::StatusCode::CANCELLED) ++cancelled;
   }
+  EXPECT_GE(cancelled, 1);
 }
 
 }  // namespace
