@@ -124,11 +124,15 @@ void TrainReactor::OnTimer(bool ok) {
   if (!finished_) ArmTimerLocked();
 }
 
-// Sends what is due: the result once the job is done, otherwise progress
-// when the last one is older than progress_interval. One write at a time.
+// Sends what is due: the result once the job is done and one progress report
+// has gone out, otherwise progress when the last one is older than
+// progress_interval. One write at a time.
 void TrainReactor::PumpLocked() {
   if (finished_ || write_in_flight_ || job_ == nullptr) return;
-  if (job_->done()) {
+  // Every call sees at least one progress report (queued, or how far it got)
+  // before its result, however fast the job was.
+  const bool progress_sent = last_progress_.time_since_epoch().count() != 0;
+  if (job_->done() && progress_sent) {
     const absl::StatusOr<TrainingOutcome>& outcome = job_->outcome();
     if (!outcome.ok()) {
       spdlog::warn("{}", LogEvent("train.failed")
@@ -155,8 +159,7 @@ void TrainReactor::PumpLocked() {
     return;
   }
   const auto now = std::chrono::steady_clock::now();
-  if (last_progress_.time_since_epoch().count() != 0 &&
-      now - last_progress_ < services_.progress_interval) {
+  if (progress_sent && now - last_progress_ < services_.progress_interval) {
     return;
   }
   last_progress_ = now;
