@@ -126,6 +126,8 @@ TrainResult FromProto(const v1::TrainResult& r) {
   out.num_records = r.num_records();
   out.num_samples = r.num_samples();
   out.glitches_replaced = r.glitches_replaced();
+  out.hops_found = r.hops_found();
+  out.modes_tracked = r.modes_tracked();
   out.alias_set = r.alias_set();
   out.elapsed_s = r.elapsed_s();
   return out;

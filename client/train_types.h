@@ -66,6 +66,8 @@ struct TrainResult {
   int num_records = 0;
   std::int64_t num_samples = 0;
   int glitches_replaced = 0;
+  int hops_found = 0;      // mode hops in the training records
+  int modes_tracked = 0;   // modes besides the start mode the model tracks
   std::string alias_set;   // empty when none
   double elapsed_s = 0.0;  // server-side training time, s
 };

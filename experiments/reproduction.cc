@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "core/data/preprocess.h"
 #include "core/model/evaluate.h"
 #include "core/status_macros.h"
 #include "core/train/fit.h"
@@ -57,8 +58,8 @@ std::vector<PaperResult> PaperResults() {
 }
 
 // The best any intensity model could do on the simulator: subtract the
-// simulator's own ground-truth drift (what remains is the random walk and
-// white noise intensity cannot explain).
+// simulator's own ground-truth drift from the deglitched record (what
+// remains is the random walk and white noise intensity cannot explain).
 absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
                                           sim::Scenario scenario) {
   std::vector<RecordScore> scores;
@@ -72,12 +73,15 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
                             sim::Simulate(serial, scenario,
                                           options.first_test_seed +
                                               static_cast<std::uint64_t>(k)));
-      std::vector<double> compensated(s.record.size());
+      // Deglitched as the recipes' test records are (EvaluateModel replays
+      // the default preprocessing): a bias glitch is not drift.
+      GYRO_ASSIGN_OR_RETURN(const Record clean, Preprocess(s.record, PreprocessOptions{}));
+      std::vector<double> compensated(clean.size());
       for (std::size_t t = 0; t < compensated.size(); ++t) {
-        compensated[t] = s.record.bias_hz[t] - s.truth.drift_hz[t];
+        compensated[t] = clean.bias_hz[t] - s.truth.drift_hz[t];
       }
       serial_scores.push_back(
-          ScoreCompensation(s.record.t_s, s.record.bias_hz, compensated, 0.0));
+          ScoreCompensation(clean.t_s, clean.bias_hz, compensated, 0.0));
       scores.push_back(serial_scores.back());
     }
     row.serial_ratios.push_back(AggregateScores(serial_scores).ratio);

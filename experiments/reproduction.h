@@ -17,7 +17,10 @@ namespace gyrocomp {
 // scenario (other seeds, never seen in training).
 struct ReproductionOptions {
   std::vector<std::string> serials = {"DILAG-1001", "DILAG-1002", "DILAG-1003"};
-  int train_records_per_scenario = 2;  // seeds 1 .. n
+  // Seeds 1 .. n. Three mode-hop records hold 9 to 15 hops: with two, one
+  // of the simulated serials never visits one of its neighbour modes in
+  // training (SEED-METHOD: rare events dominate).
+  int train_records_per_scenario = 3;
   int test_records_per_scenario = 2;   // seeds first_test_seed ..
   // 1001 for the reported tables; recipes are tuned on another range (501)
   // so that the reported records never steered a choice.

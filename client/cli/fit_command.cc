@@ -32,6 +32,8 @@ nlohmann::json ReportJson(const FitReport& r) {
           {"validation_rmse_hz", r.validation_rmse_hz},
           {"validation_ratio", r.validation_ratio},
           {"glitches_replaced", r.glitches_replaced},
+          {"hops_found", r.hops_found},
+          {"modes_tracked", r.modes_tracked},
           {"num_records", r.num_records},
           {"num_samples", r.num_samples},
           {"data_fingerprint", r.data_fingerprint}};
@@ -67,7 +69,11 @@ int RunFit(const FitArgs& a) {
             Sci(r.validation_rmse_hz, 4), Percent(r.validation_ratio)});
   t.Print(std::cout);
   std::cout << "model written to " << a.out << " (" << r.num_records << " records, "
-            << r.num_samples << " samples, " << r.glitches_replaced << " glitches replaced)\n";
+            << r.num_samples << " samples, " << r.glitches_replaced << " glitches replaced";
+  if (r.hops_found > 0) {
+    std::cout << ", " << r.hops_found << " mode hops into " << r.modes_tracked << " other modes";
+  }
+  std::cout << ")\n";
   return kExitOk;
 }
 

@@ -38,6 +38,8 @@ nlohmann::json ToJson(const TrainResult& r) {
           {"num_records", r.num_records},
           {"num_samples", r.num_samples},
           {"glitches_replaced", r.glitches_replaced},
+          {"hops_found", r.hops_found},
+          {"modes_tracked", r.modes_tracked},
           {"alias_set", r.alias_set},
           {"elapsed_s", r.elapsed_s}};
 }

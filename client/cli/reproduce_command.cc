@@ -13,9 +13,9 @@ namespace {
 struct ReproduceArgs {
   std::vector<std::string> recipes;
   std::vector<std::string> serials;
-  int train_records = 2;
-  int test_records = 2;
-  std::uint64_t first_test_seed = 1001;
+  int train_records = ReproductionOptions{}.train_records_per_scenario;
+  int test_records = ReproductionOptions{}.test_records_per_scenario;
+  std::uint64_t first_test_seed = ReproductionOptions{}.first_test_seed;
   bool json = false;
 };
 
@@ -80,7 +80,7 @@ void AddReproduceCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--recipe", args->recipes, "recipes to compare (repeatable)");
   cmd->add_option("--serial", args->serials, "simulated serials (repeatable)");
   cmd->add_option("--train-records", args->train_records,
-                  "training records per scenario");
+                  "training records per scenario (default 3)");
   cmd->add_option("--test-records", args->test_records,
                   "test records per scenario");
   cmd->add_option(

@@ -1,5 +1,6 @@
 #include "core/metrics/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -41,6 +42,16 @@ double Rms(std::span<const double> values) {
   double sum_sq = 0.0;
   for (double v : values) sum_sq += v * v;
   return std::sqrt(sum_sq / static_cast<double>(values.size()));
+}
+
+double RobustStd(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  const double median = *mid;
+  for (double& v : values) v = std::fabs(v - median);
+  std::nth_element(values.begin(), mid, values.end());
+  return 1.4826 * *mid;
 }
 
 }  // namespace gyrocomp

@@ -2,6 +2,7 @@
 #define GYROCOMP_CORE_METRICS_STATISTICS_H_
 
 #include <span>
+#include <vector>
 
 namespace gyrocomp {
 
@@ -20,6 +21,11 @@ double Variance(std::span<const double> values);
 // sqrt(Variance(values)): the sample standard deviation (n-1 denominator),
 // the "std of bias" the method reports. NaN for fewer than 2 values.
 double StdDev(std::span<const double> values);
+
+// 1.4826 * median |x_i - median x|: the standard deviation of Gaussian
+// noise, unmoved by the few values that carry a real signal. The median is
+// the element of rank n/2 (the upper one for even n). 0 for an empty input.
+double RobustStd(std::vector<double> values);
 
 // Root mean square, sqrt((1/n) Σ x_i^2) (not centred). NaN for an empty input.
 double Rms(std::span<const double> values);

@@ -23,7 +23,8 @@ Compensation CompensateRecord(const Model& model, const Record& record) {
 StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
     : model_(std::move(model)),
       block_x_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
-      block_still_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)) {
+      block_still_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
+      hop_filter_(model_->hops.rule) {
   std::vector<const Network*> shapes;  // the first member of each shape
   for (const Network& net : model_->ensemble) {
     std::size_t e = 0;
@@ -42,10 +43,29 @@ void StreamingCompensator::StartRecord() {
   prev_i_ = 0.0;
   prev_di_ = 0.0;
   drift_hz_ = 0.0;
+  hop_filter_.Reset();
+  mode_level_ = 0.0;
+}
+
+StreamingCompensator::Output StreamingCompensator::StepWithHops(double bias_hz,
+                                                                double intensity_v) {
+  const Normaliser& norm = model_->normaliser;
+  HopSample decided[2];
+  const int count = hop_filter_.Push(norm.NormaliseIntensity(intensity_v), decided);
+  for (int k = 0; k < count; ++k) {
+    const double features[kNumFeatures] = {decided[k].u, decided[k].du, decided[k].d2u};
+    const double level = model_->ModeLevel(decided[k]);
+    const double step = model_->PredictStep(features) + (level - mode_level_);
+    mode_level_ = level;
+    drift_hz_ += norm.bias_span_hz() * step;
+  }
+  ++index_;
+  return {bias_hz - drift_hz_, drift_hz_};
 }
 
 StreamingCompensator::Output StreamingCompensator::Step(double bias_hz,
                                                         double intensity_v) {
+  if (model_->hops.enabled()) return StepWithHops(bias_hz, intensity_v);
   const Normaliser& norm = model_->normaliser;
   const double i = norm.NormaliseIntensity(intensity_v);
   if (index_ == 0) {
@@ -84,7 +104,8 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
     }
   };
   // The first samples of a record carry no features, so no network runs.
-  while (t < n && index_ < kFirstFeatureSample) step_scalar(t + 1);
+  // Hop tracking decides some samples a sample late: sample by sample.
+  while (t < n && (index_ < kFirstFeatureSample || model_->hops.enabled())) step_scalar(t + 1);
 
   const Normaliser& norm = model_->normaliser;
   const bool anchored = model_->anchored;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "core/data/hop_filter.h"
 #include "core/data/record.h"
 #include "core/model/model.h"
 #include "core/nn/block_evaluator.h"
@@ -27,7 +28,9 @@ struct Compensation {
 Compensation CompensateRecord(const Model& model, const Record& record);
 
 // Sample-by-sample compensation with O(1) state per record: the last two
-// normalised intensities and the accumulated drift. Step() and StepBatch()
+// normalised intensities and the accumulated drift (and, for a model with
+// hop tracking, the hop state: a hop candidate's step is added one sample
+// late, with the next sample's; core/data/hop_filter.h). Step() and StepBatch()
 // do not allocate (the block workspace is sized in the constructor) and give
 // bit-identical numbers to CompensateRecord() on the same record, however a
 // record is split into Step and StepBatch calls.
@@ -63,6 +66,11 @@ class StreamingCompensator {
  private:
   static constexpr int kBlock = BlockEvaluator::kBlockSize;
 
+  // Step() of a model with hop tracking: the features come from the
+  // HopFilter, each decided sample adds its ensemble step and the change of
+  // the mode level (Model::ModeLevel).
+  Output StepWithHops(double bias_hz, double intensity_v);
+
   std::shared_ptr<const Model> model_;
   // One forward-only evaluator per distinct member shape (one for every
   // recipe's models), shared by the members of that shape.
@@ -74,6 +82,8 @@ class StreamingCompensator {
   double prev_i_ = 0.0;    // Ī_{t-1}
   double prev_di_ = 0.0;   // ΔĪ_{t-1}
   double drift_hz_ = 0.0;  // D_{t-1}
+  HopFilter hop_filter_;     // hop tracking only
+  double mode_level_ = 0.0;  // mode level of the last decided sample
 };
 
 }  // namespace gyrocomp

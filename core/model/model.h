@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data/hop_modes.h"
 #include "core/data/normaliser.h"
 #include "core/data/preprocess.h"
 #include "core/nn/network.h"
@@ -31,6 +32,22 @@ struct Model {
   Normaliser normaliser;
   std::vector<Network> ensemble;       // at least one member
   bool anchored = false;               // see above
+  // Mode-hop tracking (core/data/hop_filter.h): the features are taken of
+  // the de-hopped intensity u, and while the gyro is in mode m of
+  // hops.levels its drift carries the level mode_offset[m] + mode_slope[m] u
+  // (normalised bias units). Disabled: the plain features of Ī.
+  HopModes hops;
+  std::vector<double> mode_offset;
+  std::vector<double> mode_slope;
+
+  // The mode level of a decided sample (0 in the start mode). Does not
+  // allocate.
+  double ModeLevel(const HopSample& s) const {
+    const int m = hops.ModeOf(s.h);
+    if (m < 0) return 0.0;
+    const auto k = static_cast<std::size_t>(m);
+    return mode_offset[k] + mode_slope[k] * s.u;
+  }
 
   // Mean member output for one feature vector. Does not allocate.
   double PredictStep(const double features[3]) const {

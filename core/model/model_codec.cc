@@ -17,6 +17,49 @@ constexpr std::size_t kDigestBytes = 32;
 constexpr std::uint32_t kMaxString = 4096;
 constexpr std::uint32_t kMaxMembers = 64;
 constexpr std::uint32_t kMaxLayers = 16;
+constexpr std::uint32_t kMaxModes = 16;
+
+void EncodeHops(const Model& m, ByteWriter& w) {
+  w.F64(m.hops.rule.jump_threshold);
+  w.F64(m.hops.rule.settle_ratio);
+  w.F64(m.hops.tolerance);
+  w.U32(static_cast<std::uint32_t>(m.hops.levels.size()));
+  for (std::size_t k = 0; k < m.hops.levels.size(); ++k) {
+    w.F64(m.hops.levels[k]);
+    w.F64(m.mode_offset[k]);
+    w.F64(m.mode_slope[k]);
+  }
+}
+
+absl::Status DecodeHops(ByteReader& r, Model& m) {
+  GYRO_ASSIGN_OR_RETURN(auto threshold, r.F64("hops.jump_threshold"));
+  GYRO_ASSIGN_OR_RETURN(auto settle, r.F64("hops.settle_ratio"));
+  GYRO_ASSIGN_OR_RETURN(auto tolerance, r.F64("hops.tolerance"));
+  if (!std::isfinite(threshold) || !(threshold > 0) || !(settle > 0 && settle <= 1) ||
+      !std::isfinite(tolerance) || !(tolerance > 0)) {
+    return absl::DataLossError("hop tracking rule out of range");
+  }
+  GYRO_ASSIGN_OR_RETURN(auto modes, r.U32("hops mode count"));
+  if (modes < 1 || modes > kMaxModes) {
+    return absl::DataLossError(absl::StrCat("hop mode count ", modes, " is impossible"));
+  }
+  m.hops.rule = {threshold, settle};
+  m.hops.tolerance = tolerance;
+  for (std::uint32_t k = 0; k < modes; ++k) {
+    const std::string what = absl::StrCat("hop mode ", k);
+    GYRO_ASSIGN_OR_RETURN(auto level, r.F64(what + " level"));
+    GYRO_ASSIGN_OR_RETURN(auto offset, r.F64(what + " offset"));
+    GYRO_ASSIGN_OR_RETURN(auto slope, r.F64(what + " slope"));
+    if (!std::isfinite(level) || !std::isfinite(offset) || !std::isfinite(slope) ||
+        (k > 0 && !(level > m.hops.levels.back()))) {
+      return absl::DataLossError(what + ": non-finite or out of order");
+    }
+    m.hops.levels.push_back(level);
+    m.mode_offset.push_back(offset);
+    m.mode_slope.push_back(slope);
+  }
+  return absl::OkStatus();
+}
 
 void EncodeNetwork(const Network& net, ByteWriter& w) {
   w.U32(static_cast<std::uint32_t>(net.layer_sizes().size()));
@@ -57,7 +100,7 @@ absl::StatusOr<Network> DecodeNetwork(ByteReader& r, std::uint32_t member) {
   return *std::move(net);
 }
 
-absl::StatusOr<Model> DecodePayload(ByteReader& r) {
+absl::StatusOr<Model> DecodePayload(ByteReader& r, std::uint32_t version) {
   Model m;
   GYRO_ASSIGN_OR_RETURN(auto serial, r.Str("serial", kMaxString));
   GYRO_ASSIGN_OR_RETURN(auto recipe, r.Str("recipe", kMaxString));
@@ -95,6 +138,7 @@ absl::StatusOr<Model> DecodePayload(ByteReader& r) {
     GYRO_ASSIGN_OR_RETURN(auto net, DecodeNetwork(r, k));
     m.ensemble.push_back(std::move(net));
   }
+  if (version >= 2) GYRO_RETURN_IF_ERROR(DecodeHops(r, m));
   if (r.remaining() != 0) {
     return absl::DataLossError(absl::StrCat(r.remaining(), " unexpected bytes after the model"));
   }
@@ -119,10 +163,12 @@ std::string EncodeModel(const Model& model) {
   payload.U8(model.anchored ? 1 : 0);
   payload.U32(static_cast<std::uint32_t>(model.ensemble.size()));
   for (const Network& net : model.ensemble) EncodeNetwork(net, payload);
+  const bool hops = model.hops.enabled();
+  if (hops) EncodeHops(model, payload);
 
   ByteWriter file;
   file.Bytes(kMagic);
-  file.U32(kModelFormatVersion);
+  file.U32(hops ? kModelFormatVersion : kOldestModelFormatVersion);
   file.U64(payload.out().size());
   file.Bytes(payload.out());
   const std::string digest = Sha256(file.out());
@@ -151,13 +197,13 @@ absl::StatusOr<Model> DecodeModel(std::string_view bytes) {
   if (Sha256(body) != bytes.substr(bytes.size() - kDigestBytes)) {
     return absl::DataLossError("model checksum mismatch (corrupt bytes)");
   }
-  if (version != kModelFormatVersion) {
+  if (version < kOldestModelFormatVersion || version > kModelFormatVersion) {
     return absl::FailedPreconditionError(absl::StrCat(
         "model format version ", version, " is not supported (this build reads ",
-        kModelFormatVersion, ")"));
+        kOldestModelFormatVersion, " to ", kModelFormatVersion, ")"));
   }
   ByteReader payload(bytes.substr(kHeader, length));
-  return DecodePayload(payload);
+  return DecodePayload(payload, version);
 }
 
 }  // namespace gyrocomp

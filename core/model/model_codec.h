@@ -15,7 +15,13 @@ namespace gyrocomp {
 //
 // Layout: magic "GYROMDL\0" | u32 format version | u64 payload length |
 // payload | 32-byte SHA-256 of everything before it.
-inline constexpr int kModelFormatVersion = 1;
+//
+// Version 2 appends the mode-hop tracking (threshold, settle ratio,
+// tolerance, then level, offset and slope per mode) to the version 1
+// payload. A model without hop tracking is written as version 1, so its
+// bytes are the same as before; both versions are read.
+inline constexpr int kModelFormatVersion = 2;
+inline constexpr int kOldestModelFormatVersion = 1;
 
 std::string EncodeModel(const Model& model);
 

@@ -10,17 +10,53 @@
 
 namespace gyrocomp {
 
+namespace {
+
+// The de-hopped features and where each step lands (DriftRecord).
+void FillHopFeatures(const Record& rec, const Normaliser& normaliser, const HopModes& hops,
+                     DriftRecord& d) {
+  const Eigen::Index n = static_cast<Eigen::Index>(rec.size());
+  const int modes = static_cast<int>(hops.levels.size());
+  d.x = Eigen::MatrixXd::Zero(kNumFeatures, n - kFirstFeatureSample);
+  d.applied_row.assign(static_cast<std::size_t>(n - kFirstFeatureSample), n);
+  d.mode_basis = Eigen::MatrixXd::Zero(n, 2 * modes);
+  HopFilter filter(hops.rule);
+  HopSample out[2];
+  Eigen::RowVectorXd last = Eigen::RowVectorXd::Zero(2 * modes);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    const int count =
+        filter.Push(normaliser.NormaliseIntensity(rec.intensity_v[static_cast<std::size_t>(t)]), out);
+    for (int j = 0; j < count; ++j) {
+      const Eigen::Index k = out[j].index - kFirstFeatureSample;
+      d.x.col(k) << out[j].u, out[j].du, out[j].d2u;
+      d.applied_row[static_cast<std::size_t>(k)] = t;
+      last.setZero();
+      const int m = hops.ModeOf(out[j].h);
+      if (m >= 0) {
+        last[2 * m] = 1.0;
+        last[2 * m + 1] = out[j].u;
+      }
+    }
+    d.mode_basis.row(t) = last;
+  }
+}
+
+}  // namespace
+
 std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
                                           const Normaliser& normaliser,
-                                          double spread_exponent) {
+                                          double spread_exponent, const HopModes* hops) {
   std::vector<DriftRecord> out;
   for (const Record& rec : records) {
     if (rec.size() <= static_cast<std::size_t>(kFirstFeatureSample)) continue;
-    const FeatureSet f = MakeFeatures({rec}, normaliser);
     DriftRecord d;
-    d.x = Eigen::Map<const Eigen::MatrixXd>(f.x.data(), kNumFeatures,
-                                            f.num_samples());
-    d.still = Eigen::MatrixXd::Zero(kNumFeatures, f.num_samples());
+    if (hops != nullptr && hops->enabled()) {
+      FillHopFeatures(rec, normaliser, *hops, d);
+    } else {
+      const FeatureSet f = MakeFeatures({rec}, normaliser);
+      d.x = Eigen::Map<const Eigen::MatrixXd>(f.x.data(), kNumFeatures, f.num_samples());
+    }
+    d.still = Eigen::MatrixXd::Zero(kNumFeatures, d.x.cols());
     d.still.row(0) = d.x.row(0);
     d.bias.resize(static_cast<Eigen::Index>(rec.size()));
     for (std::size_t t = 0; t < rec.size(); ++t) {

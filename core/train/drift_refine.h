@@ -6,6 +6,7 @@
 
 #include "Eigen/Core"
 #include "absl/status/statusor.h"
+#include "core/data/hop_modes.h"
 #include "core/data/normaliser.h"
 #include "core/data/record.h"
 #include "core/nn/network.h"
@@ -46,13 +47,22 @@ struct DriftRecord {
   Eigen::MatrixXd still;  // x with the difference rows zeroed (anchoring)
   Eigen::VectorXd bias;   // n normalised bias values b̄_t
   double weight = 1.0;    // w_r above (1 / n_r for a constant record)
+  // Hop tracking only (empty otherwise; core/data/hop_filter.h): x holds
+  // the de-hopped features [u, Δu, Δ²u], column k is applied to the drift at
+  // row applied_row[k] (a candidate one row late; bias.size() = never), and
+  // row t of mode_basis holds, for each mode m of HopModes::levels, the
+  // pair [1{mode m}, 1{mode m} u] of the last sample applied by row t.
+  std::vector<Eigen::Index> applied_row;
+  Eigen::MatrixXd mode_basis;  // n x 2 * levels, or 0 x 0
 };
 
 // Builds the normalised per-record data with weights for `spread_exponent`
-// α (above, >= 0). Records shorter than 3 samples are skipped.
+// α (above, >= 0). Records shorter than 3 samples are skipped. With
+// enabled `hops`, the hop-tracking fields above are filled.
 std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
                                           const Normaliser& normaliser,
-                                          double spread_exponent = 1.0);
+                                          double spread_exponent = 1.0,
+                                          const HopModes* hops = nullptr);
 
 struct DriftRefineOptions {
   int epochs = 100;            // LM steps at most

@@ -11,6 +11,7 @@
 #include "core/model/compensator.h"
 #include "core/status_macros.h"
 #include "core/train/drift_refine.h"
+#include "core/train/hop_fit.h"
 #include "core/train/record_split.h"
 #include "core/train/recipe_options.h"
 #include "core/train/train_member.h"
@@ -25,6 +26,7 @@ constexpr int kMinTrainingSamples = 50;
 struct Candidate {
   TrainedMember member;
   std::vector<Eigen::VectorXd> held_out_drift;  // records left out whole, if any
+  Eigen::VectorXd mode_coefficients;            // hop tracking, if any
   double ratio = 0.0;  // compensated std / raw std, pooled over held-out records
   int index = 0;
 };
@@ -76,6 +78,42 @@ double CompensatedRatio(const Model& model, const std::vector<Record>& records) 
   }
   if (before <= 0.0) return after <= 0.0 ? 1.0 : INFINITY;
   return std::sqrt(after / before);
+}
+
+// The members' networks and, with hop tracking, the mean of their mode
+// terms (the model predicts the members' mean, and the terms are linear).
+void SetMembers(const std::vector<const Candidate*>& members, Model& model) {
+  model.ensemble.clear();
+  for (const Candidate* c : members) model.ensemble.push_back(c->member.network);
+  const std::size_t modes = model.hops.levels.size();
+  model.mode_offset.assign(modes, 0.0);
+  model.mode_slope.assign(modes, 0.0);
+  if (!model.hops.enabled()) return;
+  for (std::size_t m = 0; m < modes; ++m) {
+    for (const Candidate* c : members) {
+      const auto k = static_cast<Eigen::Index>(2 * m);
+      model.mode_offset[m] += c->mode_coefficients[k];
+      model.mode_slope[m] += c->mode_coefficients[k + 1];
+    }
+    model.mode_offset[m] /= static_cast<double>(members.size());
+    model.mode_slope[m] /= static_cast<double>(members.size());
+  }
+}
+
+// Root mean squared error of the compensated bias steps b_t - b_{t-1}
+// against the predicted drift steps, t >= 2, over records, in Hz.
+double CompensatedStepRmse(const Model& model, const std::vector<Record>& records) {
+  double sum = 0.0;
+  long steps = 0;
+  for (const Record& r : records) {
+    const Compensation c = CompensateRecord(model, r);
+    for (std::size_t t = kFirstFeatureSample; t < r.size(); ++t) {
+      const double e = c.compensated_bias_hz[t] - c.compensated_bias_hz[t - 1];
+      sum += e * e;
+      ++steps;
+    }
+  }
+  return steps > 0 ? std::sqrt(sum / static_cast<double>(steps)) : 0.0;
 }
 
 // Mean squared per-step error of the model on features, normalised units.
@@ -158,12 +196,17 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   const double span_hz = model.normaliser.bias_span_hz();
   const double goal_mse = std::pow(recipe.goal_rmse_hz / span_hz, 2.0);
 
+  if (recipe.hop_tracking) {
+    model.hops = FindHopModes(split.train, model.normaliser, {}, &report.hops_found);
+    if (!model.hops.enabled()) model.hops = HopModes{};
+    report.modes_tracked = static_cast<int>(model.hops.levels.size());
+  }
   MemberData data{train, held_out, {}, {}, goal_mse};
   if (recipe.drift_epochs > 0 || recipe.start == MemberStart::kOutputError) {
-    data.drift_train =
-        MakeDriftRecords(split.train, model.normaliser, recipe.drift_weight_exponent);
-    data.drift_held_out =
-        MakeDriftRecords(split.held_out, model.normaliser, recipe.drift_weight_exponent);
+    data.drift_train = MakeDriftRecords(split.train, model.normaliser,
+                                        recipe.drift_weight_exponent, &model.hops);
+    data.drift_held_out = MakeDriftRecords(split.held_out, model.normaliser,
+                                           recipe.drift_weight_exponent, &model.hops);
   }
 
   const int restarts = recipe.trainer == TrainerKind::kLinear ? 1 : recipe.restarts;
@@ -177,12 +220,13 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
     };
     GYRO_ASSIGN_OR_RETURN(BuiltMember built, BuildMember(recipe, data, MemberSeed(recipe.seed, k),
                                                          on_member, hooks.cancelled));
-    Candidate c{std::move(built.member), std::move(built.held_out_drift), 0.0, k};
+    Candidate c{std::move(built.member), std::move(built.held_out_drift),
+                std::move(built.mode_coefficients), 0.0, k};
     if (!c.held_out_drift.empty()) {
       c.ratio = LeaveOneOutFigures(data.drift_train, {&c}).ratio;
     } else {
       Model single = model;
-      single.ensemble = {c.member.network};
+      SetMembers({&c}, single);
       c.ratio = CompensatedRatio(single, selection);
     }
     candidates.push_back(std::move(c));
@@ -194,17 +238,20 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.ratio < b.ratio; });
   const int members = std::min<int>(recipe.ensemble, static_cast<int>(candidates.size()));
-  for (int k = 0; k < members; ++k) model.ensemble.push_back(candidates[k].member.network);
+  std::vector<const Candidate*> chosen;
+  for (int k = 0; k < members; ++k) chosen.push_back(&candidates[k]);
+  SetMembers(chosen, model);
 
   report.layer_sizes = model.ensemble.front().layer_sizes();
   report.ensemble_size = members;
   report.epochs = candidates.front().member.epochs;
-  report.train_rmse_hz = std::sqrt(FeatureMse(model, train)) * span_hz;
+  // With hop tracking the one-step features are not the model's: its steps
+  // come from the compensator.
+  report.train_rmse_hz = model.hops.enabled() ? CompensatedStepRmse(model, split.train)
+                                              : std::sqrt(FeatureMse(model, train)) * span_hz;
   if (!candidates.front().held_out_drift.empty()) {
     // Records held out whole: the ensemble of the chosen members, each
     // solved without the record it is scored on.
-    std::vector<const Candidate*> chosen;
-    for (int k = 0; k < members; ++k) chosen.push_back(&candidates[k]);
     const HeldOutFigures f = LeaveOneOutFigures(data.drift_train, chosen);
     report.validation_ratio = f.ratio;
     report.validation_rmse_hz = std::sqrt(f.step_mse) * span_hz;

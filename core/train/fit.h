@@ -45,6 +45,8 @@ struct FitReport {
   double validation_rmse_hz = 0.0;   // per-step on held-out samples, Hz
   double validation_ratio = 0.0;     // compensated std ratio on held-out data
   int glitches_replaced = 0;
+  int hops_found = 0;     // mode hops in the training records (hop tracking)
+  int modes_tracked = 0;  // modes besides the start mode the model knows
   int num_records = 0;
   long num_samples = 0;
   std::string data_fingerprint;      // hex SHA-256 of the raw training data

@@ -6,24 +6,13 @@
 
 #include "Eigen/Cholesky"
 #include "core/data/features.h"
+#include "core/metrics/statistics.h"
 #include "core/nn/activation.h"
 #include "core/nn/uniform_random.h"
 #include "core/status_macros.h"
 
 namespace gyrocomp {
 namespace {
-
-// 1.4826 * median |v - median v|: the standard deviation of Gaussian noise,
-// unmoved by the few samples that carry a real rate.
-double RobustScale(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  const double m = *mid;
-  for (double& x : v) x = std::fabs(x - m);
-  std::nth_element(v.begin(), mid, v.end());
-  return 1.4826 * *mid;
-}
 
 // Noise level of feature row `row` over the records. Noise-free data has a
 // MAD of 0; then a thousandth of the largest magnitude sets the scale.
@@ -36,7 +25,7 @@ double FeatureNoise(const std::vector<DriftRecord>& records, int row) {
       largest = std::max(largest, std::fabs(r.x(row, t)));
     }
   }
-  const double s = RobustScale(std::move(v));
+  const double s = RobustStd(std::move(v));
   if (s > 0.0) return s;
   return largest > 0.0 ? largest * 1e-3 : 1.0;
 }
@@ -86,22 +75,34 @@ void DrawFirstLayer(const std::vector<DriftRecord>& train, const OutputErrorOpti
   }
 }
 
-// S_r of the header, centred: row t is the cumulative sum of the basis up to
-// sample t (rows 0 and 1 are zero before centring).
+// The drift row at which column k of r.x is applied.
+Eigen::Index AppliedRow(const DriftRecord& r, Eigen::Index k) {
+  return r.applied_row.empty() ? k + kFirstFeatureSample
+                               : r.applied_row[static_cast<std::size_t>(k)];
+}
+
+// S_r of the header, centred: row t is the cumulative sum of the basis of
+// the samples applied by row t (rows 0 and 1 are zero before centring),
+// then the record's mode basis (hop tracking) as it is.
 Eigen::MatrixXd CumulativeBasis(const std::vector<int>& sizes, const Eigen::VectorXd& p,
                                 const DriftRecord& r, bool anchored) {
   const int hidden = sizes[sizes.size() - 2];
   const int k = anchored ? hidden : hidden + 1;
+  const Eigen::Index modes = r.mode_basis.cols();
   Eigen::MatrixXd phi = LastHidden(sizes, p, r.x);
   if (anchored) phi -= LastHidden(sizes, p, r.still);
   const Eigen::Index n = r.bias.size();
-  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(n, k);
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(n, k + modes);
   Eigen::RowVectorXd acc = Eigen::RowVectorXd::Zero(k);
-  for (Eigen::Index t = kFirstFeatureSample; t < n; ++t) {
-    acc.head(hidden) += phi.col(t - kFirstFeatureSample).transpose();
-    if (!anchored) acc[hidden] += 1.0;
-    s.row(t) = acc;
+  Eigen::Index column = 0;
+  for (Eigen::Index t = 0; t < n; ++t) {
+    for (; column < phi.cols() && AppliedRow(r, column) == t; ++column) {
+      acc.head(hidden) += phi.col(column).transpose();
+      if (!anchored) acc[hidden] += 1.0;
+    }
+    s.row(t).head(k) = acc;
   }
+  if (modes > 0) s.rightCols(modes) = r.mode_basis;
   s.rowwise() -= s.colwise().mean();
   return s;
 }
@@ -122,7 +123,14 @@ absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& sizes
   DrawFirstLayer(train, o, sizes[1], seed, p);
 
   const int hidden = sizes[sizes.size() - 2];
-  const int k = o.anchored ? hidden : hidden + 1;
+  const Eigen::Index modes = train.front().mode_basis.cols();
+  for (const DriftRecord& r : train) {
+    if (r.mode_basis.cols() != modes) {
+      return absl::InvalidArgumentError("output-error start: records disagree on the modes");
+    }
+  }
+  const int network_columns = o.anchored ? hidden : hidden + 1;
+  const Eigen::Index k = network_columns + modes;
   std::vector<Eigen::MatrixXd> basis;
   std::vector<Eigen::MatrixXd> share_n;  // w_r S_r' S_r
   std::vector<Eigen::VectorXd> share_v;  // w_r S_r' C b̄_r
@@ -140,10 +148,18 @@ absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& sizes
     v_all += share_v.back();
     share_n.push_back(std::move(nr));
   }
-  const double mean_diag = n_all.trace() / k;
-  const double ridge = o.ridge * (mean_diag > 0.0 ? mean_diag : 1.0);
+  // The ridge is relative to each block's mean diagonal: the network's
+  // cumulated columns and the mode levels differ in scale by orders.
+  Eigen::VectorXd ridge(k);
+  const auto block_ridge = [&](Eigen::Index first, Eigen::Index size) {
+    if (size == 0) return;
+    const double mean_diag = n_all.diagonal().segment(first, size).mean();
+    ridge.segment(first, size).setConstant(o.ridge * (mean_diag > 0.0 ? mean_diag : 1.0));
+  };
+  block_ridge(0, network_columns);
+  block_ridge(network_columns, modes);
   auto solve = [&](Eigen::MatrixXd a, const Eigen::VectorXd& b) {
-    a.diagonal().array() += ridge;
+    a.diagonal() += ridge;
     return Eigen::VectorXd(a.ldlt().solve(b));
   };
   const Eigen::VectorXd theta = solve(n_all, v_all);
@@ -155,7 +171,7 @@ absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& sizes
   p[p.size() - 1] = o.anchored ? 0.0 : theta[hidden];
   net.set_params(p);
 
-  OutputErrorMember member{std::move(net), {}};
+  OutputErrorMember member{std::move(net), {}, theta.tail(modes)};
   if (train.size() > 1) {
     for (std::size_t q = 0; q < train.size(); ++q) {
       const Eigen::VectorXd theta_q = solve(n_all - share_n[q], v_all - share_v[q]);

@@ -41,7 +41,10 @@ namespace gyrocomp {
 //       N = Σ_r w_r S_r' C S_r,
 //     S_r(t, :) = Σ_{k=2..t} φ(x_k), φ = last hidden activations (minus
 //     their still value φ(Ī, 0, 0) when anchored) and a 1 for the output
-//     bias (not when anchored: it cancels), C centres each record.
+//     bias (not when anchored: it cancels), C centres each record. With hop
+//     tracking, S_r also holds the record's mode basis (drift_refine.h),
+//     solved with its own ridge, and each column of φ is summed from the
+//     row its step is applied at.
 //  3. Because the solve is closed-form, leaving one record out costs one
 //     more K x K solve with that record's share of N removed. For every
 //     record the drift predicted by the network solved without it is
@@ -68,6 +71,11 @@ struct OutputErrorMember {
   // predicted by this member's hidden layer with the output layer solved on
   // the other records. Empty when there is only one record.
   std::vector<Eigen::VectorXd> held_out_drift;
+  // With hop tracking (DriftRecord::mode_basis), solved with the output
+  // layer: per mode of HopModes::levels its [offset, slope] in normalised
+  // bias units, the level offset + slope * u added to the drift while the
+  // gyro is in that mode. Empty without.
+  Eigen::VectorXd mode_coefficients;
 };
 
 // INVALID_ARGUMENT for an empty `train`, or a shape that is not {3,

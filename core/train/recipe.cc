@@ -74,7 +74,9 @@ Recipe DriftRecipe() {
 // variance^-1/4 (drift_refine.h). All members are averaged: on simulated
 // benches, averaging all 30 beat keeping the best by the leave-one-record-out
 // ratio. Records are held out whole for the reported held-out figures, so no
-// tail is split off.
+// tail is split off. Mode hops are tracked (hop_fit.h): without it a
+// memoryless network cannot tell the modes apart and mode-hop records stay
+// near 50 % (docs/REPRODUCTION.md#mode-hops).
 Recipe OutputErrorRecipe() {
   Recipe r;
   r.name = "oe";
@@ -86,6 +88,7 @@ Recipe OutputErrorRecipe() {
   r.validation_fraction = 0.0;
   r.restarts = 30;
   r.ensemble = 30;
+  r.hop_tracking = true;
   return r;
 }
 

@@ -61,6 +61,10 @@ struct Recipe {
   double oe_rate_max = 30000.0;
   double oe_second_difference_gain = 0.0;
   double oe_ridge = 1e-7;
+  // Track longitudinal-mode hops (core/data/hop_filter.h, hop_fit.h):
+  // features of the de-hopped intensity and a level per mode, solved with
+  // the output layer. kOutputError only, without drift refinement.
+  bool hop_tracking = false;
   std::uint64_t seed = 1;
 };
 

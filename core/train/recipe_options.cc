@@ -130,6 +130,7 @@ absl::Status ApplyRecipeOption(Recipe& r, absl::string_view key,
   }
   if (key == "deglitch") return ParseBool(key, value, r.preprocess.deglitch);
   if (key == "anchored") return ParseBool(key, value, r.anchored);
+  if (key == "hop_tracking") return ParseBool(key, value, r.hop_tracking);
   if (key == "start") {
     if (value == "one_step") {
       r.start = MemberStart::kOneStep;
@@ -185,6 +186,10 @@ absl::Status ValidateRecipe(const Recipe& r) {
     return absl::InvalidArgumentError(
         absl::StrCat("recipe: ", TrainerName(r.trainer),
                      " needs at least one hidden layer"));
+  }
+  if (r.hop_tracking && (r.start != MemberStart::kOutputError || r.drift_epochs > 0)) {
+    return absl::InvalidArgumentError(
+        "recipe: hop_tracking needs start=output_error and drift_epochs=0");
   }
   if (r.start == MemberStart::kOutputError && r.hidden.empty()) {
     return absl::InvalidArgumentError(

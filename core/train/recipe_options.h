@@ -14,7 +14,8 @@ namespace gyrocomp {
 // gives it. Keys: hidden ("5", "2,3", "" for none), trainer
 // (linear|traingdx|trainlm), max_epochs, goal_rmse_hz, min_grad, max_fail,
 // restarts, ensemble, drift_epochs, drift_weight_exponent, weight_decay,
-// validation_fraction, seed, start (one_step|output_error), anchored and
+// validation_fraction, seed, start (one_step|output_error), anchored,
+// hop_tracking and
 // deglitch (true|false), hampel_half_window, hampel_threshold, average_factor,
 // and for the output-error start oe_level_scale, oe_rate_min, oe_rate_max,
 // oe_second_difference_gain, oe_ridge.

@@ -82,7 +82,7 @@ absl::StatusOr<BuiltMember> StartMember(
                           StartOutputError(sizes, data.drift_train, o, seed));
     if (progress) progress("train", 0, 0.0, 0.0);
     return BuiltMember{TrainedMember{std::move(start.network), 0, 0.0},
-                       std::move(start.held_out_drift)};
+                       std::move(start.held_out_drift), std::move(start.mode_coefficients)};
   }
   auto on_epoch = [&](int epoch, double mse, double val_mse) {
     if (progress) progress("train", epoch, mse, val_mse);
@@ -90,7 +90,7 @@ absl::StatusOr<BuiltMember> StartMember(
   GYRO_ASSIGN_OR_RETURN(TrainedMember member,
                         TrainMember(recipe, data.train, data.held_out,
                                     data.goal_mse, seed, on_epoch, cancelled));
-  return BuiltMember{std::move(member), {}};
+  return BuiltMember{std::move(member), {}, {}};
 }
 
 }  // namespace

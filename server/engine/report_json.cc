@@ -15,6 +15,8 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
       {"validation_rmse_hz", report.validation_rmse_hz},
       {"validation_ratio", report.validation_ratio},
       {"glitches_replaced", report.glitches_replaced},
+      {"hops_found", report.hops_found},
+      {"modes_tracked", report.modes_tracked},
       {"num_records", report.num_records},
       {"num_samples", report.num_samples},
       {"data_fingerprint", report.data_fingerprint},

@@ -135,6 +135,8 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
   out->set_num_records(r.num_records);
   out->set_num_samples(r.num_samples);
   out->set_glitches_replaced(r.glitches_replaced);
+  out->set_hops_found(r.hops_found);
+  out->set_modes_tracked(r.modes_tracked);
   out->set_alias_set(outcome.alias_set);
   out->set_elapsed_s(outcome.elapsed_s);
   for (const SweepRow& row : outcome.sweep) {

@@ -43,12 +43,10 @@ TEST_F(ReproductionTest, DefaultRecipeBeatsLinearOnEveryScenario) {
   }
 }
 
-// The paper's numbers are beaten on start-up and current steps. Mode hops
-// are not (docs/REPRODUCTION.md explains why: the simulated hop offsets do
-// not follow the intensity, which a memoryless intensity model cannot see).
-TEST_F(ReproductionTest, DefaultRecipeBeatsThePaperOnStartupAndCurrentSteps) {
+// The acceptance test: the paper's ratios (0.116 start-up, 0.313
+// mode hops, 0.152 current steps) are beaten on every scenario.
+TEST_F(ReproductionTest, DefaultRecipeBeatsThePaperOnEveryScenario) {
   for (const PaperResult& paper : PaperResults()) {
-    if (paper.scenario == sim::Scenario::kModeHop) continue;
     EXPECT_LT(Row(DefaultRecipeName(), paper.scenario).ratio, paper.ratio)
         << sim::ScenarioName(paper.scenario);
   }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/data/record.h"
@@ -37,6 +38,39 @@ inline Record SmoothRecord(int n, double phase = 0.0) {
     r.intensity_v.push_back(i);
     r.bias_hz.push_back(20.0 * (i / 2.0 - 1.0) + 0.001 * std::sin(1.7 * t));
   }
+  return r;
+}
+
+// RandomModel with hop tracking: hops of at least 0.02 in normalised
+// intensity, and two modes besides the start mode at hop states -0.05 and
+// +0.05 with their own offsets and slopes.
+inline Model HopModel(std::vector<int> hidden, int members, std::uint64_t seed) {
+  Model m = RandomModel(std::move(hidden), members, seed);
+  m.hops.rule = {0.02, 0.3};
+  m.hops.tolerance = 0.0125;
+  m.hops.levels = {-0.05, 0.05};
+  m.mode_offset = {0.05, -0.03};
+  m.mode_slope = {-0.4, 0.7};
+  return m;
+}
+
+// A slowly wandering record (steps of at most 0.0026 in HopModel's
+// normaliser, whose intensity span is 0.2 V) with mode hops of 0.01 V
+// (0.05 normalised): down one mode for a while, back, up one mode, back,
+// and a one-sample intensity glitch.
+inline Record HoppingRecord(int n) {
+  Record r;
+  r.name = "hopping";
+  for (int t = 0; t < n; ++t) {
+    const int phase = 5 * t / n;  // 0 start mode, 1 down, 2 start, 3 up, 4 start
+    double i = 2.0 + 0.05 * std::sin(0.01 * t) + 0.0001 * std::cos(0.13 * t);
+    if (phase == 1) i -= 0.01;
+    if (phase == 3) i += 0.01;
+    r.t_s.push_back(t);
+    r.intensity_v.push_back(i);
+    r.bias_hz.push_back(20.0 * (i / 2.0 - 1.0) + 0.001 * std::sin(1.7 * t));
+  }
+  r.intensity_v[static_cast<std::size_t>(n / 2 + 7)] += 0.02;
   return r;
 }
 

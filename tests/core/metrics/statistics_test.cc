@@ -34,6 +34,13 @@ TEST(StatisticsTest, LargeOffsetDoesNotCancelSmallSpread) {
   EXPECT_NEAR(StdDev(v), expected, expected * 1e-9);
 }
 
+TEST(StatisticsTest, RobustStdIgnoresOutliers) {
+  // median 3; |x - 3| = {2, 1, 0, 1, 97}, median 1.
+  EXPECT_DOUBLE_EQ(RobustStd({1.0, 2.0, 3.0, 4.0, 100.0}), 1.4826);
+  EXPECT_DOUBLE_EQ(RobustStd({5.0, 5.0, 5.0}), 0.0);
+  EXPECT_EQ(RobustStd({}), 0.0);
+}
+
 TEST(StatisticsTest, TooFewValuesGiveNaN) {
   EXPECT_TRUE(std::isnan(Mean(std::vector<double>{})));
   EXPECT_TRUE(std::isnan(Rms(std::vector<double>{})));

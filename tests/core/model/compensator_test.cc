@@ -124,5 +124,58 @@ TEST(CompensatorTest, HandlesTinyRecords) {
   }
 }
 
+// Hop tracking decides some samples one sample late and runs sample by
+// sample: every way of feeding a record gives the same bits.
+TEST(CompensatorTest, HopTrackingStreamingIsBitIdenticalToBatch) {
+  auto model = std::make_shared<const Model>(testing::HopModel({5}, 3, 11));
+  const Record rec = testing::HoppingRecord(3000);
+  const Compensation batch = CompensateRecord(*model, rec);
+  StreamingCompensator stream(model);
+  for (std::size_t t = 0; t < rec.size(); ++t) {
+    const auto out = stream.Step(rec.bias_hz[t], rec.intensity_v[t]);
+    ASSERT_TRUE(BitEqual(out.compensated_bias_hz, batch.compensated_bias_hz[t])) << t;
+  }
+  stream.StartRecord();
+  std::vector<double> comp(rec.size()), drift(rec.size());
+  std::size_t t = 0;
+  for (std::size_t piece : {1, 7, 599, 600, 601, 2}) {
+    piece = std::min(piece, rec.size() - t);
+    stream.StepBatch(std::span(rec.bias_hz).subspan(t, piece),
+                     std::span(rec.intensity_v).subspan(t, piece),
+                     std::span(comp).subspan(t, piece), std::span(drift).subspan(t, piece));
+    t += piece;
+  }
+  stream.StepBatch(std::span(rec.bias_hz).subspan(t), std::span(rec.intensity_v).subspan(t),
+                   std::span(comp).subspan(t), std::span(drift).subspan(t));
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    ASSERT_TRUE(BitEqual(drift[k], batch.predicted_drift_hz[k])) << k;
+  }
+}
+
+// With networks that predict nothing, the drift is the mode level alone:
+// span * (offset + slope * u) while in a mode, back to 0 in the start mode,
+// one sample late at each hop, and a glitch changes nothing.
+TEST(CompensatorTest, ModeLevelFollowsTheHops) {
+  Model m = testing::HopModel({5}, 1, 3);
+  m.ensemble.front().set_params(Eigen::VectorXd::Zero(m.ensemble.front().num_params()));
+  const Record rec = testing::HoppingRecord(1000);
+  const Compensation c = CompensateRecord(m, rec);
+  const double span = m.normaliser.bias_span_hz();
+  const auto norm = [&](std::size_t t) { return m.normaliser.NormaliseIntensity(rec.intensity_v[t]); };
+  double h = 0.0;  // the hop state by the rule: the sum of the hop samples' steps
+  for (std::size_t t = 2; t < rec.size(); ++t) {
+    const int phase = static_cast<int>(5 * t / rec.size());
+    if (5 * (t - 1) / rec.size() != 5 * t / rec.size()) {
+      h += norm(t) - norm(t - 1);
+      continue;  // a hop sample: decided with the next sample
+    }
+    const double u = norm(t) - h;
+    double expected = 0.0;
+    if (phase == 1) expected = span * (0.05 - 0.4 * u);
+    if (phase == 3) expected = span * (-0.03 + 0.7 * u);
+    ASSERT_NEAR(c.predicted_drift_hz[t], expected, 1e-12) << t;
+  }
+}
+
 }  // namespace
 }  // namespace gyrocomp

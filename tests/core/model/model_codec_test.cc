@@ -80,6 +80,33 @@ TEST(ModelCodecTest, UnknownVersionIsFailedPrecondition) {
               StatusIs(absl::StatusCode::kFailedPrecondition, HasSubstr("version 99")));
 }
 
+TEST(ModelCodecTest, HopTrackingRoundTripsAsVersion2) {
+  const Model model = testing::HopModel({5}, 2, 4);
+  const std::string bytes = EncodeModel(model);
+  EXPECT_EQ(bytes[8], 2);  // the u32 version after the 8-byte magic
+  auto decoded = DecodeModel(bytes);
+  ASSERT_TRUE(decoded.ok()) << decoded.status();
+  EXPECT_EQ(decoded->hops.rule.jump_threshold, model.hops.rule.jump_threshold);
+  EXPECT_EQ(decoded->hops.rule.settle_ratio, model.hops.rule.settle_ratio);
+  EXPECT_EQ(decoded->hops.tolerance, model.hops.tolerance);
+  EXPECT_EQ(decoded->hops.levels, model.hops.levels);
+  EXPECT_EQ(decoded->mode_offset, model.mode_offset);
+  EXPECT_EQ(decoded->mode_slope, model.mode_slope);
+  EXPECT_EQ(EncodeModel(*decoded), bytes);
+  const Record rec = testing::HoppingRecord(800);
+  EXPECT_EQ(CompensateRecord(*decoded, rec).predicted_drift_hz,
+            CompensateRecord(model, rec).predicted_drift_hz);
+  for (std::size_t n = 0; n < bytes.size(); n += 7) {
+    EXPECT_THAT(DecodeModel(std::string_view(bytes).substr(0, n)),
+                StatusIs(absl::StatusCode::kDataLoss));
+  }
+}
+
+// A model without hop tracking keeps the version 1 bytes older builds read.
+TEST(ModelCodecTest, ModelWithoutHopsIsVersion1) {
+  EXPECT_EQ(EncodeModel(RandomModel({5}, 1, 1))[8], 1);
+}
+
 TEST(ModelCodecTest, GarbageIsDataLoss) {
   EXPECT_THAT(DecodeModel(""), StatusIs(absl::StatusCode::kDataLoss));
   EXPECT_THAT(DecodeModel(std::string(1000, '\xff')),
