@@ -47,31 +47,34 @@ services:
     restart: "no"
 
   # The "fleet" profile (docs/SCALE_OUT.md): PostgreSQL plus three
-  # replicas sharing it as their registry. Clients use
+  # replicas sharing it as their registry, each published on its own host
+  # port (127.0.0.1:50061..50063 unless GYROCOMP_FLEET_PUBLISH_1..3 say
+  # otherwise). From the host:
+  #   gyrocomp ... --server 127.0.0.1:50061,127.0.0.1:50062,127.0.0.1:50063 --round-robin
+  # From the compose network (Docker Compose; podman-compose 1.0.3 ignores
+  # network aliases, use replica-1:50051,... there):
   #   --server dns:///replica:50051 --round-robin
-  # from the compose network (its DNS answers with every replica).
   #   docker compose -f docker/compose.yaml --profile fleet up -d
   # Needs docker/registry-db-password (one line) and docker/registry-pgpass
-  # ("registry-db:5432:gyrocomp:gyrocomp:PASSWORD", mode 0600, readable by
-  # uid 10001) next to docker/tokens.
+  # ("registry-db:5432:gyrocomp:gyrocomp:PASSWORD", mode 0600, owned by uid 10001)
+  # next to docker/tokens.
   registry-db:
     profiles: ["fleet"]
-    image: localhost/gyrocomp-registry-db:latest
+    image: ${GYROCOMP_DB_IMAGE:-localhost/gyrocomp-registry-db:latest}
     build:
-      context: ..
-      dockerfile: docker/registry-db.Dockerfile
+      context: .
+      dockerfile: registry-db.Dockerfile
     environment:
       GYROCOMP_DB_PASSWORD_FILE: /run/secrets/registry-db-password
     volumes:
       - registry-db:/var/lib/postgresql/data
       - ${GYROCOMP_DB_PASSWORD_FILE:-./registry-db-password}:/run/secrets/registry-db-password:ro
     restart: unless-stopped
+    stop_grace_period: 15s
 
-  replica:
+  replica-1: &replica
     image: ${GYROCOMP_IMAGE:-localhost/gyrocomp-server:latest}
     profiles: ["fleet"]
-    deploy:
-      replicas: 3
     depends_on:
       registry-db:
         condition: service_healthy
@@ -79,12 +82,27 @@ services:
       GYROCOMP_TOKENS: /etc/gyrocomp/tokens
       GYROCOMP_REGISTRY: postgresql://gyrocomp@registry-db:5432/gyrocomp
       PGPASSFILE: /etc/gyrocomp/pgpass
+      GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
     volumes:
       - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
       - ${GYROCOMP_PGPASS_FILE:-./registry-pgpass}:/etc/gyrocomp/pgpass:ro
+    networks:
+      default:
+        aliases: [replica]
+    ports:
+      - "${GYROCOMP_FLEET_PUBLISH_1:-127.0.0.1:50061}:50051"
+    # Until the registry answers a replica exits at start; it is restarted.
     restart: unless-stopped
     stop_grace_period: 15s
+  replica-2:
+    <<: *replica
+    ports:
+      - "${GYROCOMP_FLEET_PUBLISH_2:-127.0.0.1:50062}:50051"
+  replica-3:
+    <<: *replica
+    ports:
+      - "${GYROCOMP_FLEET_PUBLISH_3:-127.0.0.1:50063}:50051"
 
 volumes:
   registry:

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -74,6 +75,16 @@ struct GyroInfo {
   std::int64_t num_versions = 0;
   std::int64_t latest_version = 0;
   absl::Time created_at;
+};
+
+// How big a registry is: its gyros, its existing (not deleted) versions,
+// and the bytes its store occupies by part: SQLite "db" and "wal" (the
+// database file and its write-ahead log), PostgreSQL "db" (the registry's
+// tables with their indexes and out-of-line storage, on the server).
+struct RegistrySize {
+  std::int64_t gyros = 0;
+  std::int64_t versions = 0;
+  std::vector<std::pair<std::string, std::int64_t>> bytes;
 };
 
 // Keyset paging: an empty page_token starts at the beginning; the returned
@@ -170,6 +181,9 @@ class ModelRegistry {
   // Runs the store's own consistency check (SQLite: PRAGMA integrity_check
   // and foreign_key_check). DATA_LOSS listing the problems when it fails.
   virtual absl::Status CheckIntegrity() = 0;
+
+  // Counts and storage bytes as of now (one snapshot for the counts).
+  virtual absl::StatusOr<RegistrySize> Size() = 0;
 
   // Starts delivering the committed changes of every instance sharing the
   // store (this one included) to `watcher`, first calling

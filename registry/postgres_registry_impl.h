@@ -59,6 +59,7 @@ class PostgresRegistry final : public ModelRegistry {
   absl::Status DeleteVersion(const std::string& serial,
                              std::int64_t version) override;
   absl::Status CheckIntegrity() override;
+  absl::StatusOr<RegistrySize> Size() override;
   absl::Status Watch(RegistryWatcher* watcher) override;
 
  private:

@@ -1,5 +1,5 @@
 // PostgresRegistry's reads: GetVersion, Resolve, listings, history,
-// integrity.
+// integrity, size.
 
 #include <cstdint>
 #include <string>
@@ -240,6 +240,26 @@ absl::Status PostgresRegistry::CheckIntegrity() {
     if (problems.size() > 10) problems.resize(10);
     return absl::DataLossError(absl::StrCat("registry integrity check failed: ",
                                             absl::StrJoin(problems, "; ")));
+  });
+}
+
+absl::StatusOr<RegistrySize> PostgresRegistry::Size() {
+  constexpr absl::string_view kWhat = "registry size";
+  return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<RegistrySize> {
+    absl::StatusOr<PgResult> r = c.RunSql(
+        "SELECT (SELECT count(*) FROM gyros), "
+        "(SELECT count(*) FROM model_versions), "
+        "pg_total_relation_size('gyros') + "
+        "pg_total_relation_size('model_versions') + "
+        "pg_total_relation_size('aliases') + "
+        "pg_total_relation_size('alias_history')",
+        PgParams(), kWhat);
+    if (!r.ok()) return r.status();
+    RegistrySize size;
+    size.gyros = r->Int64(0, 0);
+    size.versions = r->Int64(0, 1);
+    size.bytes = {{"db", r->Int64(0, 2)}};
+    return size;
   });
 }
 

@@ -57,6 +57,7 @@ class SqliteRegistry final : public ModelRegistry {
   absl::Status DeleteVersion(const std::string& serial,
                              std::int64_t version) override;
   absl::Status CheckIntegrity() override;
+  absl::StatusOr<RegistrySize> Size() override;
 
  private:
   // Runs fn(Connection&) on a pooled connection; exceptions become statuses

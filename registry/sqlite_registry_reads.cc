@@ -1,6 +1,8 @@
-// SqliteRegistry's reads: GetVersion, Resolve, listings, history, integrity.
+// SqliteRegistry's reads: GetVersion, Resolve, listings, history, integrity,
+// size.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -216,6 +218,33 @@ absl::Status SqliteRegistry::CheckIntegrity() {
     if (problems.size() > 10) problems.resize(10);
     return absl::DataLossError(absl::StrCat("registry integrity check failed: ",
                                             absl::StrJoin(problems, "; ")));
+  });
+}
+
+namespace {
+
+// Bytes of a file, 0 when it does not exist (no write-ahead log yet).
+std::int64_t FileBytes(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  return error ? 0 : static_cast<std::int64_t>(size);
+}
+
+}  // namespace
+
+absl::StatusOr<RegistrySize> SqliteRegistry::Size() {
+  return Read("registry size", [&](Connection& c) -> absl::StatusOr<RegistrySize> {
+    RegistrySize size;
+    SQLite::Statement q(c.db(),
+                        "SELECT (SELECT count(*) FROM gyros), "
+                        "(SELECT count(*) FROM model_versions)");
+    if (q.executeStep()) {
+      size.gyros = q.getColumn(0).getInt64();
+      size.versions = q.getColumn(1).getInt64();
+    }
+    const std::string file = c.db().getFilename();
+    size.bytes = {{"db", FileBytes(file)}, {"wal", FileBytes(file + "-wal")}};
+    return size;
   });
 }
 

@@ -108,10 +108,9 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   }
   if (!options.metrics_listen.empty()) {
     GyrocompServer* self = server.get();
-    const std::string registry_path = options.registry_path;
     absl::StatusOr<std::unique_ptr<MetricsHttpServer>> http = MetricsHttpServer::Start(
         options.metrics_listen,
-        [self, registry_path] { return self->metrics_.Render(*self->engine_, registry_path); });
+        [self] { return self->metrics_.Render(*self->engine_, self->engine_->registry()); });
     if (!http.ok()) return http.status();
     server->metrics_http_ = *std::move(http);
     spdlog::info("{}", LogEvent("metrics.listening")

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 
 #include "absl/status/status.h"
@@ -26,13 +25,6 @@ TextExposition::Labels MethodLabels(const std::string& full_name) {
 
 std::string CodeName(int code) {
   return absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
-}
-
-// Bytes of a file, 0 when it does not exist.
-double FileBytes(const std::string& path) {
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  return error ? 0.0 : static_cast<double>(size);
 }
 
 // Resident set size from /proc/self/statm (pages), bytes; 0 if unreadable.
@@ -63,7 +55,7 @@ std::int64_t ServerMetrics::open_streams(Stream kind) const {
   return open_streams_[static_cast<int>(kind)].load(std::memory_order_relaxed);
 }
 
-std::string ServerMetrics::Render(const Engine& engine, const std::string& registry_path) const {
+std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry) const {
   TextExposition out;
   {
     std::lock_guard<std::mutex> lock(methods_mu_);
@@ -137,10 +129,21 @@ std::string ServerMetrics::Render(const Engine& engine, const std::string& regis
   out.Family("gyrocomp_model_cache_entries", Type::kGauge, "Decoded models held in the cache.");
   out.Sample("gyrocomp_model_cache_entries", {}, static_cast<double>(cache.size));
 
+  // A registry that cannot answer now leaves its families without samples.
+  const absl::StatusOr<RegistrySize> size = registry.Size();
   out.Family("gyrocomp_registry_size_bytes", Type::kGauge,
-             "Registry database file and its write-ahead log on disk.");
-  out.Sample("gyrocomp_registry_size_bytes", {{"file", "db"}}, FileBytes(registry_path));
-  out.Sample("gyrocomp_registry_size_bytes", {{"file", "wal"}}, FileBytes(registry_path + "-wal"));
+             "Bytes the registry occupies: the SQLite database file (db) and its write-ahead "
+             "log (wal), or the registry tables on PostgreSQL (db).");
+  if (size.ok()) {
+    for (const auto& [part, bytes] : size->bytes) {
+      out.Sample("gyrocomp_registry_size_bytes", {{"file", part}}, static_cast<double>(bytes));
+    }
+  }
+  out.Family("gyrocomp_registry_gyros", Type::kGauge, "Gyros in the registry.");
+  if (size.ok()) out.Sample("gyrocomp_registry_gyros", {}, static_cast<double>(size->gyros));
+  out.Family("gyrocomp_registry_versions", Type::kGauge,
+             "Model versions in the registry (not counting deleted ones).");
+  if (size.ok()) out.Sample("gyrocomp_registry_versions", {}, static_cast<double>(size->versions));
 
   out.Family("process_resident_memory_bytes", Type::kGauge, "Resident memory size in bytes.");
   out.Sample("process_resident_memory_bytes", {}, ResidentBytes());

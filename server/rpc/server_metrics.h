@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "registry/model_registry.h"
 #include "server/engine/engine.h"
 #include "server/metrics/histogram.h"
 #include "server/metrics/status_code_counts.h"
@@ -55,8 +56,8 @@ class ServerMetrics {
   std::int64_t open_streams(Stream kind) const;
 
   // The exposition text: everything above plus the engine's and the
-  // registry file's numbers read now.
-  std::string Render(const Engine& engine, const std::string& registry_path) const;
+  // registry's numbers (ModelRegistry::Size) read now.
+  std::string Render(const Engine& engine, ModelRegistry& registry) const;
 
  private:
   mutable std::mutex methods_mu_;

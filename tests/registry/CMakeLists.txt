@@ -10,6 +10,10 @@ target_link_libraries(registry_tests PRIVATE gyrocomp_registry gyrocomp_registry
   PkgConfig::LIBPQ absl::strings absl::str_format Threads::Threads
   gyrocomp_testutil GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_options(registry_tests PRIVATE ${GYROCOMP_WARNINGS})
+# postgres_migrate_cli_test runs the command itself.
+target_compile_definitions(registry_tests PRIVATE
+  GYROCOMP_MIGRATE_PATH="$<TARGET_FILE:gyrocomp-registry-migrate>")
+add_dependencies(registry_tests gyrocomp-registry-migrate)
 gtest_discover_tests(registry_tests DISCOVERY_TIMEOUT 60
   TEST_FILTER "-*/Postgres:Postgres*")
 add_test(NAME registry_postgres_tests

@@ -81,6 +81,7 @@ std::string CliBinary() {
 absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
     const Options& options) {
   std::unique_ptr<ServerProcess> p(new ServerProcess());
+  p->host_ = options.host;
   p->registry_path_ = options.registry_path.empty()
                           ? p->dir_.File("registry.db")
                           : options.registry_path;
@@ -88,7 +89,7 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
   const std::string log_file = p->dir_.File("server.log");
   std::vector<std::string> args = {ServerBinary(),
                                    "--listen",
-                                   absl::StrCat("127.0.0.1:", options.port),
+                                   absl::StrCat(options.host, ":", options.port),
                                    "--registry",
                                    p->registry_path_,
                                    "--port-file",

@@ -39,6 +39,7 @@ std::string CliBinary();
 class ServerProcess {
  public:
   struct Options {
+    std::string host = "127.0.0.1";  // a loopback address to listen on
     int port = 0;               // 0: any free port (read from --port-file)
     std::string registry_path;  // empty: <dir>/registry.db
     std::string tokens_text;    // non-empty: written to a tokens file
@@ -55,7 +56,7 @@ class ServerProcess {
   ~ServerProcess();  // SIGTERM, then waits
 
   int port() const { return port_; }
-  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  std::string address() const { return host_ + ":" + std::to_string(port_); }
   const std::string& registry_path() const { return registry_path_; }
   // Stops the server now (SIGKILL when `hard`) and waits for it.
   void Stop(bool hard = false);
@@ -65,6 +66,7 @@ class ServerProcess {
 
   TempDir dir_;
   pid_t pid_ = -1;
+  std::string host_;
   int port_ = 0;
   std::string registry_path_;
 };

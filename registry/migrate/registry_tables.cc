@@ -1,0 +1,55 @@
+#include "registry/migrate/registry_tables.h"
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+
+namespace gyrocomp::registry_migrate {
+
+const std::vector<Table>& Tables() {
+  static const auto* const tables = new std::vector<Table>{
+      {"gyros",
+       {{"serial", Kind::kText}, {"created_at", Kind::kInt}, {"next_version", Kind::kInt}},
+       "serial"},
+      {"model_versions",
+       {{"serial", Kind::kText},
+        {"version", Kind::kInt},
+        {"recipe", Kind::kBytes},
+        {"report_json", Kind::kBytes},
+        {"data_fingerprint", Kind::kBytes},
+        {"station", Kind::kBytes},
+        {"notes", Kind::kBytes},
+        {"parent_version", Kind::kOptionalInt},
+        {"created_at", Kind::kInt},
+        {"size", Kind::kInt},
+        {"model", Kind::kBytes}},
+       "serial, version"},
+      {"aliases",
+       {{"serial", Kind::kText},
+        {"alias", Kind::kText},
+        {"version", Kind::kInt},
+        {"updated_at", Kind::kInt}},
+       "serial, alias"},
+      {"alias_history",
+       {{"id", Kind::kInt},
+        {"serial", Kind::kText},
+        {"alias", Kind::kText},
+        {"from_version", Kind::kOptionalInt},
+        {"to_version", Kind::kOptionalInt},
+        {"actor", Kind::kBytes},
+        {"at", Kind::kInt}},
+       "id"},
+  };
+  return *tables;
+}
+
+std::string ColumnList(const Table& t) {
+  std::vector<std::string> names;
+  for (const Column& c : t.columns) names.push_back(c.name);
+  return absl::StrJoin(names, ", ");
+}
+
+std::string SelectSql(const Table& t) {
+  return absl::StrCat("SELECT ", ColumnList(t), " FROM ", t.name, " ORDER BY ", t.order_by);
+}
+
+}  // namespace gyrocomp::registry_migrate

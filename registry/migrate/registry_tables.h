@@ -1,0 +1,36 @@
+#ifndef GYROCOMP_REGISTRY_MIGRATE_REGISTRY_TABLES_H_
+#define GYROCOMP_REGISTRY_MIGRATE_REGISTRY_TABLES_H_
+
+// The registry's tables as the migration copies them (the same on both
+// backends): columns with their kind, in foreign-key order, each read in
+// primary-key order so both sides list rows alike.
+
+#include <string>
+#include <vector>
+
+namespace gyrocomp::registry_migrate {
+
+enum class Kind { kInt, kOptionalInt, kText, kBytes };
+
+struct Column {
+  const char* name;
+  Kind kind;
+};
+
+struct Table {
+  const char* name;
+  std::vector<Column> columns;
+  const char* order_by;
+};
+
+// gyros, model_versions, aliases, alias_history.
+const std::vector<Table>& Tables();
+
+// "a, b, c"
+std::string ColumnList(const Table& t);
+// SELECT every column in primary-key order.
+std::string SelectSql(const Table& t);
+
+}  // namespace gyrocomp::registry_migrate
+
+#endif  // GYROCOMP_REGISTRY_MIGRATE_REGISTRY_TABLES_H_
