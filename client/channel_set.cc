@@ -1,6 +1,7 @@
 #include "client/channel_set.h"
 
 #include <algorithm>
+#include <random>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -59,13 +60,19 @@ bool IsIpv4HostPort(const std::string& address) {
 }
 
 // The channel targets: the addresses as given, or with round_robin several
-// literal IPv4 addresses joined into one balanced "ipv4:" target.
+// literal IPv4 addresses joined into one balanced "ipv4:" target, in a
+// random order: the first call of a new channel goes to the address that
+// connects first, so short-lived clients (a CLI run makes one call) would
+// otherwise all start on the first address.
 std::vector<std::string> Targets(const ClientOptions& options) {
   const bool joinable = options.round_robin && options.addresses.size() > 1 &&
                         std::all_of(options.addresses.begin(),
                                     options.addresses.end(), IsIpv4HostPort);
   if (!joinable) return options.addresses;
-  return {absl::StrCat("ipv4:", absl::StrJoin(options.addresses, ","))};
+  std::vector<std::string> shuffled = options.addresses;
+  std::mt19937 random{std::random_device{}()};
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  return {absl::StrCat("ipv4:", absl::StrJoin(shuffled, ","))};
 }
 
 std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(

@@ -4,7 +4,7 @@
 // three (a DNS server in the test, FakeDnsServer, that gRPC's resolver asks
 // through dns://127.0.0.1:PORT/NAME). Checks that the client library and
 // the CLI's --round-robin spread calls over every replica for a DNS name
-// and for several literal addresses, that without round robin the CLI
+// and for several literal addresses, that without round robin a client
 // sticks to one, and that the registry size metrics count the PostgreSQL
 // registry on every replica.
 
@@ -185,30 +185,45 @@ TEST_F(FleetRoundRobinTest, WithoutRoundRobinADnsNameSticksToOneReplica) {
   EXPECT_EQ(spread[0] + spread[1] + spread[2], 12);
 }
 
-// The CLI, one process per call: with --round-robin its calls land on
-// several replicas; without, every process picks the first address.
+// The CLI, one process per call. A new channel's first call goes to the
+// replica that connects first, so spreading short-lived clients is up to
+// the order of the addresses: a round-robin DNS server rotates them, and
+// the client shuffles a literal list under --round-robin. Without
+// --round-robin a literal list is tried in order: every run uses the first.
 TEST_F(FleetRoundRobinTest, CliRoundRobinFlagSpreadsCallsOverReplicas) {
   constexpr int kRuns = 15;
-  auto run = [&](bool round_robin) {
+  std::string literal;
+  for (const std::string& a : LiteralAddresses()) {
+    absl::StrAppend(&literal, literal.empty() ? "" : ",", a);
+  }
+  auto run = [&](const std::string& server, bool round_robin) {
     const std::vector<double> before = ListGyrosCalls();
     for (int i = 0; i < kRuns; ++i) {
-      std::vector<std::string> args = {"gyros", "list", "--server", DnsTarget(), "--timeout", "20"};
+      std::vector<std::string> args = {"gyros", "list", "--server", server, "--timeout", "20"};
       if (round_robin) args.push_back("--round-robin");
       const CliResult r = RunCli(args);
       EXPECT_EQ(r.exit_code, 0) << r.err;
     }
-    return Minus(ListGyrosCalls(), before);
+    const std::vector<double> calls = Minus(ListGyrosCalls(), before);
+    EXPECT_EQ(calls[0] + calls[1] + calls[2], kRuns) << server;
+    return calls;
   };
-  const std::vector<double> sticky = run(false);
-  const std::vector<double> spread = run(true);
-  std::printf("CLI, %d runs each: without --round-robin %s, with %s\n", kRuns, Show(sticky).c_str(),
-              Show(spread).c_str());
-  EXPECT_EQ(sticky[0], kRuns);  // pick_first: the first address
-  int used = 0;
-  for (double n : spread) used += n > 0 ? 1 : 0;
-  EXPECT_GE(used, 2);
-  EXPECT_EQ(spread[0] + spread[1] + spread[2], kRuns);
-  // The same through the environment variable.
+  auto replicas_used = [](const std::vector<double>& calls) {
+    int used = 0;
+    for (double n : calls) used += n > 0 ? 1 : 0;
+    return used;
+  };
+  const std::vector<double> sticky = run(literal, false);
+  const std::vector<double> shuffled = run(literal, true);
+  const std::vector<double> dns = run(DnsTarget(), true);
+  std::printf(
+      "CLI, %d runs each, calls per replica: three addresses %s, with --round-robin %s; "
+      "DNS name with --round-robin %s\n",
+      kRuns, Show(sticky).c_str(), Show(shuffled).c_str(), Show(dns).c_str());
+  EXPECT_EQ(sticky[0], kRuns);  // the first address, every time
+  EXPECT_GE(replicas_used(shuffled), 2);
+  EXPECT_GE(replicas_used(dns), 2);
+  // The flag's environment variable does the same.
   const std::vector<double> before = ListGyrosCalls();
   const CliResult r =
       RunCli({"gyros", "list"}, {{"GYROCOMP_SERVER", DnsTarget()}, {"GYROCOMP_ROUND_ROBIN", "1"}});

@@ -2,7 +2,8 @@
 #define GYROCOMP_TESTS_TESTUTIL_FAKE_DNS_SERVER_H_
 
 // A DNS server on 127.0.0.1 (UDP, a free port) that answers every A query
-// with the same fixed addresses and every other query (AAAA, SRV, TXT)
+// with the same addresses, rotated by one per query as round-robin DNS
+// servers do (BIND's default "cyclic" order), and every other query (AAAA, SRV, TXT)
 // with no records, so a test can give a client a real DNS name that
 // resolves to several addresses without touching the machine's resolver:
 //
@@ -73,7 +74,7 @@ class FakeDnsServer {
         static_cast<std::uint16_t>((static_cast<unsigned char>(query[at + 1]) << 8) |
                                    static_cast<unsigned char>(query[at + 2]));
     const bool a = qtype == 1;
-    if (a) ++a_queries_;
+    const int rotation = a ? a_queries_++ : 0;
     std::string out = query.substr(0, 2);  // the id
     // QR, opcode 0, RD as asked; RA, NOERROR.
     out.push_back(static_cast<char>(0x80 | (query[2] & 0x01)));
@@ -84,7 +85,8 @@ class FakeDnsServer {
     Put16(&out, 0);
     out.append(query, 12, question_end - 12);
     if (!a) return out;
-    for (const std::string& address : addresses_) {
+    for (std::size_t k = 0; k < addresses_.size(); ++k) {
+      const std::string& address = addresses_[(k + rotation) % addresses_.size()];
       in_addr ip{};
       ::inet_pton(AF_INET, address.c_str(), &ip);
       Put16(&out, 0xc00c);  // the name: a pointer to the question's
