@@ -51,9 +51,8 @@ services:
   # port (127.0.0.1:50061..50063 unless GYROCOMP_FLEET_PUBLISH_1..3 say
   # otherwise). From the host:
   #   gyrocomp ... --server 127.0.0.1:50061,127.0.0.1:50062,127.0.0.1:50063 --round-robin
-  # From the compose network (Docker Compose; podman-compose 1.0.3 ignores
-  # network aliases, use replica-1:50051,... there):
-  #   --server dns:///replica:50051 --round-robin
+  # From the compose network: --server replica-1:50051,replica-2:50051,replica-3:50051
+  # (failover in that order; see docs/SCALE_OUT.md for round robin there).
   #   docker compose -f docker/compose.yaml --profile fleet up -d
   # Needs docker/registry-db-password (one line) and docker/registry-pgpass
   # ("registry-db:5432:gyrocomp:gyrocomp:PASSWORD", mode 0600, owned by uid 10001)
@@ -87,9 +86,6 @@ services:
     volumes:
       - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
       - ${GYROCOMP_PGPASS_FILE:-./registry-pgpass}:/etc/gyrocomp/pgpass:ro
-    networks:
-      default:
-        aliases: [replica]
     ports:
       - "${GYROCOMP_FLEET_PUBLISH_1:-127.0.0.1:50061}:50051"
     # Until the registry answers a replica exits at start; it is restarted.

@@ -158,6 +158,8 @@ TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
   EXPECT_EQ(Value(text, "gyrocomp_model_cache_misses_total"), 1);
   EXPECT_GE(Value(text, "gyrocomp_model_cache_hits_total"), 1);
   EXPECT_GT(Value(text, "gyrocomp_registry_size_bytes{file=\"db\"}"), 0);
+  EXPECT_EQ(Value(text, "gyrocomp_registry_gyros"), 1);
+  EXPECT_EQ(Value(text, "gyrocomp_registry_versions"), 1);
   EXPECT_GT(Value(text, "process_resident_memory_bytes"), 0);
 }
 
