@@ -49,8 +49,7 @@ TrainSpec LinearSpec(const std::string& serial, int seed) {
   return spec;
 }
 
-std::unique_ptr<Client> ClientFor(const std::vector<std::string>& addresses,
-                                  bool round_robin) {
+std::unique_ptr<Client> ClientFor(const std::vector<std::string>& addresses, bool round_robin) {
   ClientOptions options;
   options.addresses = addresses;
   options.round_robin = round_robin;
@@ -67,10 +66,8 @@ std::unique_ptr<Client> ClientFor(const std::vector<std::string>& addresses,
 // Returns how many times it had to move over; records_done counts
 // records compensated in full.
 int CompensateWithResume(Client& client, const std::string& serial,
-                         const std::vector<Record>& records,
-                         std::atomic<int>* records_done,
-                         std::atomic<int>* failures,
-                         absl::Duration pause = absl::ZeroDuration()) {
+                         const std::vector<Record>& records, std::atomic<int>* records_done,
+                         std::atomic<int>* failures, absl::Duration pause = absl::ZeroDuration()) {
   int moves = 0;
   std::size_t next = 0;
   while (next < records.size() && moves < 20) {
@@ -83,8 +80,7 @@ int CompensateWithResume(Client& client, const std::string& serial,
     bool broke = false;
     const std::size_t first = next;  // record 0 of this stream
     for (std::size_t r = first; r < records.size() && !broke; ++r) {
-      const auto batches =
-          SplitRecord(records[r], static_cast<std::uint32_t>(r - first), 100);
+      const auto batches = SplitRecord(records[r], static_cast<std::uint32_t>(r - first), 100);
       for (const SampleBatch& batch : batches) {
         absl::StatusOr<CompensatedBatch> out = (*stream)->Process(batch);
         if (!out.ok()) {
@@ -108,16 +104,18 @@ int CompensateWithResume(Client& client, const std::string& serial,
     }
     if (broke) {
       ++moves;
-    } else {
-      EXPECT_THAT((*stream)->Finish(), IsOk());
+    } else if (absl::Status finished = (*stream)->Finish(); !finished.ok()) {
+      // Every batch was answered, so the output is complete; the server
+      // may still have died before the stream's end reached the client.
+      EXPECT_TRUE(absl::IsUnavailable(finished) && absl::StrContains(finished.message(), "broke"))
+          << finished;
     }
   }
   return moves;
 }
 
 TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
-  GYRO_ASSERT_OK_AND_ASSIGN(std::string db,
-                            PostgresCluster::Shared().NewDatabase());
+  GYRO_ASSERT_OK_AND_ASSIGN(std::string db, PostgresCluster::Shared().NewDatabase());
   std::vector<std::unique_ptr<ServerProcess>> servers;
   std::vector<std::string> addresses;
   for (int i = 0; i < kReplicas; ++i) {
@@ -154,8 +152,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
       auto client = ClientFor(addresses, true);
       for (int k = 0; k < 5; ++k) {
         const std::string serial = kSerials[(t + k) % 2];
-        auto trained =
-            client->Train(LinearSpec(serial, 10 * t + k + 2), records[serial]);
+        auto trained = client->Train(LinearSpec(serial, 10 * t + k + 2), records[serial]);
         if (trained.ok()) {
           std::lock_guard<std::mutex> lock(mu);
           EXPECT_TRUE(acknowledged[serial].insert(trained->version).second)
@@ -174,8 +171,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
       auto client = ClientFor(addresses, true);
       for (int k = 0; k < 6; ++k) {
         moves += CompensateWithResume(*client, kSerials[(t + k) % 2],
-                                      records[kSerials[(t + k) % 2]],
-                                      &records_done, &failures);
+                                      records[kSerials[(t + k) % 2]], &records_done, &failures);
       }
     });
   }
@@ -190,15 +186,13 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
     bool last_pass = false;
     while (!last_pass) {
       last_pass = killed.load();
-      failover_moves += CompensateWithResume(
-          *client, "FLEET-A", records["FLEET-A"], &failover_records, &failures,
-          absl::Milliseconds(5));
+      failover_moves += CompensateWithResume(*client, "FLEET-A", records["FLEET-A"],
+                                             &failover_records, &failures, absl::Milliseconds(5));
     }
   });
   // Kill replica 0 once the load is well under way.
   const absl::Time give_up = absl::Now() + absl::Seconds(120);
-  while ((trainings_done.load() < 3 || failover_records.load() < 1) &&
-         absl::Now() < give_up) {
+  while ((trainings_done.load() < 3 || failover_records.load() < 1) && absl::Now() < give_up) {
     absl::SleepFor(absl::Milliseconds(20));
   }
   servers[0]->Stop(/*hard=*/true);
@@ -214,8 +208,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   std::printf(
       "fleet: %d trainings acknowledged, %d lost with the replica, "
       "%d records compensated, %d stream move-overs\n",
-      trainings_done.load(), unavailable_trainings.load(), records_done.load(),
-      moves.load());
+      trainings_done.load(), unavailable_trainings.load(), records_done.load(), moves.load());
   EXPECT_EQ(failures.load(), 0);
   EXPECT_EQ(records_done.load(), 3 * 6 * 3);  // every record, resumed or not
   EXPECT_GE(trainings_done.load(), 3);
@@ -224,8 +217,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   const std::vector<std::string> survivors = {addresses[1], addresses[2]};
   auto check = ClientFor(survivors, false);
   for (const char* serial : kSerials) {
-    GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> models,
-                              check->ListAllModels(serial));
+    GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> models, check->ListAllModels(serial));
     std::vector<std::int64_t> versions;
     for (const ModelInfo& m : models) versions.push_back(m.version);
     std::sort(versions.begin(), versions.end());
@@ -233,8 +225,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
       EXPECT_EQ(versions[i], static_cast<std::int64_t>(i + 1)) << serial;
     }
     for (std::int64_t v : acknowledged[serial]) {
-      EXPECT_THAT(check->GetModel(serial, ModelSelector::Version(v), true),
-                  IsOk())
+      EXPECT_THAT(check->GetModel(serial, ModelSelector::Version(v), true), IsOk())
           << serial << " version " << v;
     }
   }
@@ -244,13 +235,12 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   // Each survivor still trains and compensates on its own.
   for (const std::string& address : survivors) {
     auto one = ClientFor({address}, false);
-    GYRO_ASSERT_OK_AND_ASSIGN(
-        TrainResult trained,
-        one->Train(LinearSpec("FLEET-A", 99), records["FLEET-A"]));
+    GYRO_ASSERT_OK_AND_ASSIGN(TrainResult trained,
+                              one->Train(LinearSpec("FLEET-A", 99), records["FLEET-A"]));
     CompensateStreamInfo info;
-    ASSERT_THAT(one->CompensateRecord("FLEET-A", ModelSelector::Latest(),
-                                      records["FLEET-A"][0], &info),
-                IsOk());
+    ASSERT_THAT(
+        one->CompensateRecord("FLEET-A", ModelSelector::Latest(), records["FLEET-A"][0], &info),
+        IsOk());
     EXPECT_EQ(info.version, trained.version);
   }
 
@@ -258,20 +248,20 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   // stream on replica 2 serves the new version.
   auto mover = ClientFor({addresses[1]}, false);
   auto watcher = ClientFor({addresses[2]}, false);
-  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> versions,
-                            check->ListAllModels("FLEET-A"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> versions, check->ListAllModels("FLEET-A"));
   ASSERT_GE(versions.size(), 2u);
   std::vector<double> propagation_ms;
+  int most_streams = 0;  // streams opened on replica 2 until one followed
   for (int round = 0; round < 10; ++round) {
     const std::int64_t target = versions[round % 2].version;
     // Warm replica 2's caches on the current production version first.
-    (void)watcher->CompensateRecord("FLEET-A", ModelSelector::Production(),
-                                    records["FLEET-A"][0]);
+    (void)watcher->CompensateRecord("FLEET-A", ModelSelector::Production(), records["FLEET-A"][0]);
     ASSERT_THAT(mover->SetAlias("FLEET-A", "production", target), IsOk());
     const absl::Time moved = absl::Now();
-    for (;;) {
+    for (int streams = 1;; ++streams) {
       auto stream = watcher->OpenCompensateStream("FLEET-A");
       ASSERT_THAT(stream, IsOk());
+      most_streams = std::max(most_streams, streams);
       if ((*stream)->info().version == target) break;
       ASSERT_LT(absl::Now() - moved, absl::Seconds(10))
           << "replica 2 never saw production move to " << target;
@@ -281,9 +271,10 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   std::sort(propagation_ms.begin(), propagation_ms.end());
   std::printf(
       "alias propagation replica 1 -> replica 2 over %zu moves: "
-      "min %.2f ms, median %.2f ms, max %.2f ms\n",
-      propagation_ms.size(), propagation_ms.front(),
-      propagation_ms[propagation_ms.size() / 2], propagation_ms.back());
+      "min %.2f ms, median %.2f ms, max %.2f ms; at most %d stream(s) "
+      "opened until one served the new version\n",
+      propagation_ms.size(), propagation_ms.front(), propagation_ms[propagation_ms.size() / 2],
+      propagation_ms.back(), most_streams);
 }
 
 }  // namespace
