@@ -1,4 +1,4 @@
-# gyrocomp_registry_migrate: SQLite -> PostgreSQL registry copy, and its
+# gyrocomp_registry_migrate: SQLite -> PostgreSQL registry copy and back, and its
 # command gyrocomp-registry-migrate.
 gyrocomp_library(gyrocomp_registry_migrate
   DEPS absl::status absl::statusor

@@ -3,9 +3,9 @@
 
 // A DNS server on 127.0.0.1 (UDP, a free port) that answers every A query
 // with the same addresses, rotated by one per query as round-robin DNS
-// servers do (BIND's default "cyclic" order), and every other query (AAAA, SRV, TXT)
-// with no records, so a test can give a client a real DNS name that
-// resolves to several addresses without touching the machine's resolver:
+// does, and every other query (AAAA, SRV, TXT) with no records, so a test
+// can give a client a real DNS name that resolves to several addresses
+// without touching the machine's resolver:
 //
 //   FakeDnsServer dns({"127.0.0.1", "127.0.0.2", "127.0.0.3"});
 //   target = "dns://127.0.0.1:" + port + "/fleet.test:50051";  // gRPC c-ares
