@@ -29,12 +29,19 @@ absl::Status PrepareRegistryFile(const std::string& path,
     return absl::NotFoundError(
         absl::StrCat("registry file ", path, " does not exist"));
   }
-  if (file.has_parent_path()) {
+  if (file.has_parent_path() && !fs::exists(file.parent_path(), ec)) {
     fs::create_directories(file.parent_path(), ec);
     if (ec) {
       return absl::UnavailableError(absl::StrCat("cannot create directory ",
                                                  file.parent_path().string(),
                                                  ": ", ec.message()));
+    }
+    // The directory that holds the registry is the owner's alone (0700),
+    // whatever the umask; directories above it keep the umask's mode.
+    fs::permissions(file.parent_path(), fs::perms::owner_all, ec);
+    if (ec) {
+      return absl::UnavailableError(absl::StrCat("cannot set mode 0700 on ",
+                                                 file.parent_path().string(), ": ", ec.message()));
     }
   }
   // O_EXCL: when another process creates the file first, use theirs.

@@ -17,8 +17,9 @@
 
 namespace gyrocomp::registry_internal {
 
-// Creates the parent directory and, when the file is missing, an empty file
-// with mode 0600 (an existing file keeps its mode). SQLite gives the -wal and
+// Creates the parent directory (mode 0700) when missing and, when the file
+// is missing, an empty file with mode 0600 (an existing file or directory
+// keeps its mode). SQLite gives the -wal and
 // -shm files the mode of the database file.
 // NOT_FOUND when the file is missing and !options.create_if_missing;
 // UNAVAILABLE when the directory or file cannot be created.

@@ -146,6 +146,11 @@ absl::StatusOr<std::shared_ptr<TrainingJob>> Engine::StartTraining(TrainingSpec 
     job->Run();
     stats->Record(job->outcome().status(), job->snapshot().elapsed_s);
   });
+  if (absl::IsResourceExhausted(submitted)) {
+    return absl::ResourceExhaustedError(absl::StrCat("training ", submitted.message(),
+                                                     ": training-queue = ", options_.training_queue,
+                                                     "; try again later"));
+  }
   if (!submitted.ok()) return submitted;
   std::lock_guard<std::mutex> lock(jobs_mu_);
   jobs_.remove_if([](const std::weak_ptr<TrainingJob>& w) { return w.expired(); });
@@ -164,7 +169,9 @@ absl::StatusOr<Evaluation> Engine::Evaluate(const std::string& serial,
 absl::Status Engine::RunEvaluation(std::function<void()> work) {
   absl::Status s = evaluation_pool_->Submit(std::move(work));
   if (absl::IsResourceExhausted(s)) {
-    return absl::ResourceExhaustedError("evaluation queue is full; try again later");
+    return absl::ResourceExhaustedError(
+        absl::StrCat("evaluation ", s.message(), ": evaluation queue = ", options_.evaluation_queue,
+                     "; try again later"));
   }
   return s;
 }

@@ -23,8 +23,7 @@ absl::Status WorkerPool::Submit(std::function<void()> task) {
     if (stopping_) return absl::UnavailableError("the server is shutting down");
     if (queue_.size() >= max_queued_) {
       return absl::ResourceExhaustedError(absl::StrCat(
-          "training queue is full (", queue_.size(), " waiting, ", running_,
-          " running); try again later"));
+          "queue is full (", queue_.size(), " waiting, the most allowed; ", running_, " running)"));
     }
     queue_.push_back(std::move(task));
   }

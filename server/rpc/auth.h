@@ -56,6 +56,12 @@ struct Caller {
 // "anonymous" admin. The server only does that on a loopback address.
 //
 // Thread-safe (immutable after construction).
+// OK when only the owner may read or write the tokens file at `path` (mode
+// 0600, 0400 ...). FAILED_PRECONDITION naming the file, its mode and the
+// fix (chmod 600) when group or others have any permission on it: it holds
+// every caller's secret. NOT_FOUND when it cannot be looked at.
+absl::Status CheckTokensFileMode(const std::string& path);
+
 class Authorizer {
  public:
   // An authoriser that allows everything.

@@ -1,6 +1,7 @@
 #include "server/rpc/compensate_reactor.h"
 
 #include "core/status_macros.h"
+#include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
@@ -15,10 +16,22 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
       open_stream_(services.metrics, ServerMetrics::Stream::kCompensate) {
   absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kCompensate);
   if (!caller.ok()) {
-    Finish(ToGrpcStatus(caller.status()));
+    End(caller.status());
     return;
   }
+  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
+  if (!slot.ok()) {
+    End(slot.status());
+    return;
+  }
+  slot_ = *std::move(slot);
   StartRead(&request_);
+}
+
+void CompensateReactor::End(const absl::Status& status) {
+  // The client may open its next stream as soon as it sees this one end.
+  slot_.Release();
+  Finish(ToGrpcStatus(status));
 }
 
 absl::Status CompensateReactor::HandleRequest() {
@@ -77,16 +90,16 @@ absl::Status CompensateReactor::HandleRequest() {
 void CompensateReactor::OnReadDone(bool ok) {
   if (!ok) {
     if (context_->IsCancelled()) {
-      Finish(ToGrpcStatus(absl::CancelledError("Compensate cancelled by the client")));
+      End(absl::CancelledError("Compensate cancelled by the client"));
     } else if (session_ == nullptr) {
-      Finish(ToGrpcStatus(absl::InvalidArgumentError("Compensate stream ended without a header")));
+      End(absl::InvalidArgumentError("Compensate stream ended without a header"));
     } else {
-      Finish(grpc::Status::OK);
+      End(absl::OkStatus());
     }
     return;
   }
   if (absl::Status s = HandleRequest(); !s.ok()) {
-    Finish(ToGrpcStatus(s));
+    End(s);
     return;
   }
   StartWrite(&response_);
@@ -94,7 +107,7 @@ void CompensateReactor::OnReadDone(bool ok) {
 
 void CompensateReactor::OnWriteDone(bool ok) {
   if (!ok) {
-    Finish(ToGrpcStatus(absl::CancelledError("Compensate stream broke")));
+    End(absl::CancelledError("Compensate stream broke"));
     return;
   }
   StartRead(&request_);

@@ -27,10 +27,13 @@ class CompensateReactor
 
  private:
   absl::Status HandleRequest();
+  // Releases the stream slot and finishes the call with `status`.
+  void End(const absl::Status& status);
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
   const ServerMetrics::OpenStream open_stream_;
+  ClientStreamQuota::Slot slot_;
   v1::CompensateRequest request_;
   v1::CompensateResponse response_;
   std::unique_ptr<CompensationSession> session_;

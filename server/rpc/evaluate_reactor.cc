@@ -1,5 +1,6 @@
 #include "server/rpc/evaluate_reactor.h"
 
+#include "server/rpc/client_identity.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
 
@@ -20,10 +21,22 @@ EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
       assembler_(services.engine->options().limits) {
   absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kEvaluate);
   if (!caller.ok()) {
-    Finish(ToGrpcStatus(caller.status()));
+    End(caller.status());
     return;
   }
+  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
+  if (!slot.ok()) {
+    End(slot.status());
+    return;
+  }
+  slot_ = *std::move(slot);
   StartRead(&request_);
+}
+
+void EvaluateReactor::End(const absl::Status& status) {
+  // The client may open its next stream as soon as it sees this one end.
+  slot_.Release();
+  Finish(ToGrpcStatus(status));
 }
 
 absl::Status EvaluateReactor::HandleRequest() {
@@ -68,21 +81,21 @@ absl::Status EvaluateReactor::StartScoring() {
       response_->set_version(model_.version);
       ToProto(*evaluation, response_);
     }
-    Finish(ToGrpcStatus(evaluation.status()));  // this may be deleted from here on
+    End(evaluation.status());  // this may be deleted from here on
   });
 }
 
 void EvaluateReactor::OnReadDone(bool ok) {
   if (!ok) {
     if (context_->IsCancelled()) {
-      Finish(ToGrpcStatus(absl::CancelledError("Evaluate cancelled by the client")));
+      End(absl::CancelledError("Evaluate cancelled by the client"));
       return;
     }
-    if (absl::Status s = StartScoring(); !s.ok()) Finish(ToGrpcStatus(s));
+    if (absl::Status s = StartScoring(); !s.ok()) End(s);
     return;
   }
   if (absl::Status s = HandleRequest(); !s.ok()) {
-    Finish(ToGrpcStatus(s));
+    End(s);
     return;
   }
   StartRead(&request_);

@@ -25,10 +25,13 @@ class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
  private:
   absl::Status HandleRequest();
   absl::Status StartScoring();
+  // Releases the stream slot and finishes the call with `status`.
+  void End(const absl::Status& status);
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
   const ServerMetrics::OpenStream open_stream_;
+  ClientStreamQuota::Slot slot_;
   v1::EvaluateResponse* const response_;
   v1::EvaluateRequest request_;
   bool have_header_ = false;

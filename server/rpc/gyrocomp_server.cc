@@ -64,6 +64,11 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
                  options.listen);
     server->authorizer_ = std::make_unique<Authorizer>(Authorizer::Open());
   } else {
+    if (absl::Status mode = CheckTokensFileMode(options.tokens_path); !mode.ok()) {
+      if (!absl::IsFailedPrecondition(mode) || !options.allow_readable_tokens_file) return mode;
+      spdlog::warn("{}",
+                   LogEvent("tokens.readable").With("message", std::string(mode.message())).line());
+    }
     absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
     if (!authorizer.ok()) return authorizer.status();
     spdlog::info("{} bearer tokens loaded from {}", authorizer->num_tokens(), options.tokens_path);
@@ -82,6 +87,8 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   services.engine = server->engine_.get();
   services.authorizer = server->authorizer_.get();
   services.metrics = &server->metrics_;
+  server->stream_quota_ = std::make_unique<ClientStreamQuota>(options.max_streams_per_client);
+  services.stream_quota = server->stream_quota_.get();
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
 

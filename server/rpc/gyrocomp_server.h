@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "absl/status/statusor.h"
+#include "server/engine/client_stream_quota.h"
 #include "server/engine/engine.h"
 #include "server/metrics/metrics_http_server.h"
 #include "server/rpc/auth.h"
@@ -55,6 +56,7 @@ class GyrocompServer {
   int port_ = 0;
   ServerMetrics metrics_;
   std::unique_ptr<Authorizer> authorizer_;
+  std::unique_ptr<ClientStreamQuota> stream_quota_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;

@@ -25,6 +25,11 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--tls-client-ca", o.tls_client_ca_path,
                  "PEM CA bundle; clients must present a certificate it signed (mTLS)");
   app.add_option("--tokens", o.tokens_path, "bearer tokens file: lines 'TOKEN ROLE NAME'");
+  app.add_flag("--allow-readable-tokens-file", o.allow_readable_tokens_file,
+               "only warn when group or others may read the tokens file (default: refuse)");
+  app.add_option("--max-streams-per-client", o.max_streams_per_client,
+                 "streams one client (token, certificate CN or address) may have open at once")
+      ->capture_default_str();
   app.add_option("--max-message-bytes", o.max_message_bytes, "largest message, bytes")
       ->capture_default_str();
   app.add_option("--max-batch-samples", limits.max_batch_samples, "samples per batch message")
@@ -97,6 +102,9 @@ absl::Status ValidateServerOptions(const ServerOptions& o) {
   }
   if (o.max_message_bytes < 1024) {
     return absl::InvalidArgumentError("max-message-bytes must be at least 1024");
+  }
+  if (o.max_streams_per_client < 1) {
+    return absl::InvalidArgumentError("max-streams-per-client must be at least 1");
   }
   const StreamLimits& l = o.engine.limits;
   if (l.max_batch_samples < 1 || l.max_records < 1 || l.max_samples < 1) {

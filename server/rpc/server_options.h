@@ -1,6 +1,7 @@
 #ifndef GYROCOMP_SERVER_RPC_SERVER_OPTIONS_H_
 #define GYROCOMP_SERVER_RPC_SERVER_OPTIONS_H_
 
+#include <cstdint>
 #include <string>
 
 #include "absl/status/statusor.h"
@@ -25,6 +26,16 @@ struct ServerOptions {
   // Bearer tokens file (see server/rpc/auth.h). Without one every call is
   // allowed, which the server accepts only on a loopback address.
   std::string tokens_path;
+  // The tokens file must not be readable or writable by group or others
+  // (mode 0600 or 0400): otherwise the server refuses to start. With this
+  // set it only warns, for a file that must be shared through a group, e.g.
+  // a container bind mount owned by another uid.
+  bool allow_readable_tokens_file = false;
+  // The most streams (Train, Compensate, Evaluate together) one client may
+  // have open at once; one more is RESOURCE_EXHAUSTED. A client is its
+  // token's name, else its certificate's CN, else its address
+  // (server/rpc/client_identity.h).
+  std::int64_t max_streams_per_client = 256;
   // Largest message received or sent, bytes; a bigger one is
   // RESOURCE_EXHAUSTED.
   int max_message_bytes = 64 * 1024 * 1024;

@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "server/engine/client_stream_quota.h"
 #include "server/engine/engine.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/server_metrics.h"
@@ -16,6 +17,8 @@ struct ServiceContext {
   Engine* engine = nullptr;
   const Authorizer* authorizer = nullptr;
   ServerMetrics* metrics = nullptr;
+  // Streams open per client (Train, Compensate, Evaluate together).
+  ClientStreamQuota* stream_quota = nullptr;
   // How often a Train stream looks at its job (progress goes out at least
   // every progress_interval).
   std::chrono::milliseconds poll_interval{100};

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"
@@ -28,6 +29,13 @@ TrainReactor::TrainReactor(grpc::CallbackServerContext* context, const ServiceCo
     FinishLocked(caller.status());
     return;
   }
+  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
+  if (!slot.ok()) {
+    std::lock_guard<std::mutex> lock(mu_);
+    FinishLocked(slot.status());
+    return;
+  }
+  slot_ = *std::move(slot);
   caller_ = *std::move(caller);
   StartRead(&request_);
 }
@@ -155,6 +163,7 @@ void TrainReactor::PumpLocked() {
     ToProto(*outcome, response_.mutable_result());
     write_in_flight_ = true;
     finished_ = true;
+    slot_.Release();
     StartWriteAndFinish(&response_, grpc::WriteOptions(), grpc::Status::OK);
     return;
   }
@@ -194,6 +203,8 @@ void TrainReactor::OnCancel() {
 void TrainReactor::FinishLocked(const absl::Status& status) {
   if (finished_) return;
   finished_ = true;
+  // The client may open its next stream as soon as it sees this one end.
+  slot_.Release();
   Finish(ToGrpcStatus(status));
 }
 

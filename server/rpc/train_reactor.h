@@ -60,6 +60,7 @@ class TrainReactor : public grpc::ServerBidiReactor<v1::TrainRequest, v1::TrainR
   bool finished_ = false;  // Finish() called
   bool done_ = false;      // OnDone() called
   bool cancelled_ = false;
+  ClientStreamQuota::Slot slot_;  // released when the call finishes
 };
 
 }  // namespace gyrocomp

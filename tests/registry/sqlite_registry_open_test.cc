@@ -46,6 +46,10 @@ TEST(SqliteRegistryOpenTest, CreatesParentDirsAndFileWithMode0600) {
   // SQLite gives the WAL the database file's mode.
   ASSERT_TRUE(std::filesystem::exists(path + "-wal"));
   EXPECT_EQ(FileMode(path + "-wal"), 0600u);
+  ASSERT_TRUE(std::filesystem::exists(path + "-shm"));
+  EXPECT_EQ(FileMode(path + "-shm"), 0600u);
+  // The directory made for it is the owner's alone.
+  EXPECT_EQ(FileMode(dir.File("a/b")), 0700u);
 }
 
 TEST(SqliteRegistryOpenTest, SetsIdentityWalAndForeignKeys) {

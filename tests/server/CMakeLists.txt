@@ -1,6 +1,6 @@
 # Server tests: engine units, services over TCP loopback, the real binary,
 # and a Python station script.
-add_library(gyrocomp_server_testutil STATIC test_server.cc server_process.cc)
+add_library(gyrocomp_server_testutil STATIC test_server.cc server_process.cc test_certificates.cc)
 target_link_libraries(gyrocomp_server_testutil PUBLIC gyrocomp_rpc gyrocomp_sim gyrocomp_testutil
                       GTest::gtest spdlog::spdlog)
 target_include_directories(gyrocomp_server_testutil PUBLIC ${PROJECT_SOURCE_DIR})

@@ -39,7 +39,7 @@ constexpr char kToken[] = "very-secret-token-0123456789";
 
 TEST(EventLogServerTest, CallsAreLoggedAsEventsWithoutTokensOrSamples) {
   TempDir dir;
-  std::ofstream(dir.File("tokens")) << kToken << " admin calib-eng\n";
+  WriteTokensFile(dir.File("tokens"), std::string(kToken) + " admin calib-eng\n");
   ServerOptions options = TestOptions(dir);
   options.tokens_path = dir.File("tokens");
   TestServer server(options);

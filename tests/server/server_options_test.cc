@@ -1,12 +1,12 @@
 #include "server/rpc/server_options.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <fstream>
 #include <optional>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
@@ -115,6 +115,43 @@ TEST(ServerOptionsTest, FlagsAndConfigFileWinOverEnvironment) {
   EXPECT_EQ(parsed.options.listen, "127.0.0.1:7000");
   EXPECT_EQ(parsed.options.registry_path, "/srv/gyro/registry.db");
   EXPECT_EQ(parsed.options.engine.training_threads, 5);
+}
+
+TEST(ServerOptionsTest, SecuritySettingsFromFlagsConfigFileAndEnvironment) {
+  const char* defaults_argv[] = {"gyrocomp-server"};
+  ParsedCommandLine defaults = ParseCommandLine(1, defaults_argv);
+  EXPECT_EQ(defaults.options.max_streams_per_client, 256);
+  EXPECT_FALSE(defaults.options.allow_readable_tokens_file);
+
+  const char* flags_argv[] = {"gyrocomp-server", "--max-streams-per-client", "8",
+                              "--allow-readable-tokens-file"};
+  ParsedCommandLine flags = ParseCommandLine(4, flags_argv);
+  ASSERT_FALSE(flags.exit_now);
+  EXPECT_EQ(flags.options.max_streams_per_client, 8);
+  EXPECT_TRUE(flags.options.allow_readable_tokens_file);
+
+  testing::TempDir dir;
+  const std::string config = dir.File("server.conf");
+  std::ofstream(config) << "max-streams-per-client = 12\nallow-readable-tokens-file = true\n";
+  const std::string config_flag = "--config=" + config;
+  const char* config_argv[] = {"gyrocomp-server", config_flag.c_str()};
+  ParsedCommandLine from_file = ParseCommandLine(2, config_argv);
+  ASSERT_FALSE(from_file.exit_now);
+  EXPECT_EQ(from_file.options.max_streams_per_client, 12);
+  EXPECT_TRUE(from_file.options.allow_readable_tokens_file);
+
+  ScopedEnv streams("GYROCOMP_MAX_STREAMS_PER_CLIENT", "3");
+  ScopedEnv readable("GYROCOMP_ALLOW_READABLE_TOKENS_FILE", "1");
+  ParsedCommandLine from_env = ParseCommandLine(1, defaults_argv);
+  ASSERT_FALSE(from_env.exit_now);
+  EXPECT_EQ(from_env.options.max_streams_per_client, 3);
+  EXPECT_TRUE(from_env.options.allow_readable_tokens_file);
+
+  ServerOptions zero;
+  zero.max_streams_per_client = 0;
+  EXPECT_EQ(ValidateServerOptions(zero).code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(ValidateServerOptions(zero).message()),
+              ::testing::HasSubstr("max-streams-per-client"));
 }
 
 TEST(ServerOptionsTest, BadEnvironmentValueExits) {

@@ -34,6 +34,10 @@ class TempDir {
   std::string path_;
 };
 
+// Writes a tokens file (lines "TOKEN ROLE NAME") with mode 0600, as the
+// server requires.
+void WriteTokensFile(const std::string& path, const std::string& text);
+
 // Options for a test server in `dir`: 127.0.0.1:0, registry dir/registry.db,
 // quiet logs, short shutdown grace.
 ServerOptions TestOptions(const TempDir& dir);

@@ -99,7 +99,10 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
                                    "1"};
   if (!options.tokens_text.empty()) {
     const std::string tokens = p->dir_.File("tokens");
-    std::ofstream(tokens) << options.tokens_text;
+    { std::ofstream(tokens) << options.tokens_text; }
+    // The server refuses a tokens file others may read.
+    std::filesystem::permissions(
+        tokens, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
     args.push_back("--tokens");
     args.push_back(tokens);
   }

@@ -1,0 +1,113 @@
+// File modes: the server refuses a tokens file that group or others may
+// read (or only warns when told to), and the registry files the real
+// server creates (the database, its -wal and -shm) are 0600 even under a
+// permissive umask.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "server/rpc/auth.h"
+#include "tests/server/server_process.h"
+#include "tests/server/test_certificates.h"
+#include "tests/server/test_server.h"
+#include "tests/testutil/status_matchers.h"
+
+namespace gyrocomp::testing {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+constexpr char kToken[] = "file-mode-token-0123456789";
+
+mode_t FileMode(const std::string& path) {
+  struct stat st {};
+  EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
+  return st.st_mode & 0777;
+}
+
+std::string WriteTokens(const TempDir& dir, mode_t mode) {
+  const std::string path = dir.File("tokens");
+  WriteTokensFile(path, std::string(kToken) + " admin ops\n");
+  EXPECT_EQ(::chmod(path.c_str(), mode), 0);
+  return path;
+}
+
+TEST(TokensFileModeTest, OnlyOwnerOnlyModesPass) {
+  TempDir dir;
+  for (mode_t mode : {0600, 0400}) {
+    EXPECT_THAT(CheckTokensFileMode(WriteTokens(dir, mode)), IsOk()) << std::oct << mode;
+  }
+  for (mode_t mode : {0644, 0640, 0604, 0620, 0602, 0660, 0666}) {
+    const std::string path = WriteTokens(dir, mode);
+    char octal[8];
+    std::snprintf(octal, sizeof(octal), "%04o", static_cast<unsigned>(mode));
+    EXPECT_THAT(CheckTokensFileMode(path),
+                StatusIs(absl::StatusCode::kFailedPrecondition,
+                         AllOf(HasSubstr(path), HasSubstr(octal), HasSubstr("chmod 600"))))
+        << octal;
+  }
+  EXPECT_THAT(CheckTokensFileMode(dir.File("missing")), StatusIs(absl::StatusCode::kNotFound));
+}
+
+TEST(TokensFileModeTest, ServerRefusesAReadableTokensFileUnlessToldToWarn) {
+  TempDir dir;
+  ServerOptions options = TestOptions(dir);
+  options.tokens_path = WriteTokens(dir, 0644);
+  {
+    TestServer refused(options);
+    EXPECT_EQ(refused.start_status().code(), absl::StatusCode::kFailedPrecondition);
+    EXPECT_THAT(std::string(refused.start_status().message()),
+                AllOf(HasSubstr("0644"), HasSubstr("--allow-readable-tokens-file")));
+  }
+  options.allow_readable_tokens_file = true;
+  TestServer warned(options);
+  ASSERT_TRUE(warned.ok()) << warned.start_status();
+  // And the tokens still count.
+  auto registry = v1::Registry::NewStub(warned.Channel());
+  grpc::ClientContext context;
+  v1::ListGyrosResponse response;
+  EXPECT_EQ(registry->ListGyros(&context, v1::ListGyrosRequest(), &response).error_code(),
+            grpc::StatusCode::UNAUTHENTICATED);
+}
+
+TEST(TokensFileModeTest, TheBinaryExitsNamingTheModeAndStartsOnceItIsPrivate) {
+  TempDir dir;
+  const std::string tokens = WriteTokens(dir, 0640);
+  {
+    ServerProcess refused(dir, "readable", {"--tokens", tokens});
+    EXPECT_FALSE(refused.running());
+    EXPECT_THAT(ReadText(refused.log_path()),
+                AllOf(HasSubstr("tokens file"), HasSubstr("mode 0640"), HasSubstr("chmod 600")));
+  }
+  ASSERT_EQ(::chmod(tokens.c_str(), 0600), 0);
+  ServerProcess started(dir, "private", {"--tokens", tokens});
+  EXPECT_TRUE(started.running()) << ReadText(started.log_path());
+}
+
+TEST(RegistryFileModeTest, TheServerCreatesTheRegistryWalAndShmWithMode0600) {
+  TempDir dir;
+  const std::string registry = dir.File("var/registry.db");
+  // The most permissive umask: the modes must not depend on it.
+  const mode_t old_umask = ::umask(0);
+  ServerProcess server(dir, "modes", {}, registry);
+  ::umask(old_umask);
+  ASSERT_TRUE(server.running()) << ReadText(server.log_path());
+  auto compensation = v1::Compensation::NewStub(server.Channel());
+  TrainCall trained =
+      Train(*compensation, LinearSpec("GYRO-M"), ToBatches(SimRecords("GYRO-M", 1, 3), 300));
+  ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
+  for (const std::string& path : {registry, registry + "-wal", registry + "-shm"}) {
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    EXPECT_EQ(FileMode(path), 0600u) << path;
+  }
+  EXPECT_EQ(FileMode(dir.File("var")), 0700u);
+}
+
+}  // namespace
+}  // namespace gyrocomp::testing
