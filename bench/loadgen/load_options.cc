@@ -1,5 +1,8 @@
 #include "bench/loadgen/load_options.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 
@@ -19,7 +22,43 @@ bool IsLoopbackTarget(const std::string& target) {
   return host == "localhost" || absl::StartsWith(host, "127.");
 }
 
+std::string ReadPem(const std::string& path, const char* what, std::string* pem) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::StrCat("cannot read ", what, " ", path);
+  std::stringstream text;
+  text << in.rdbuf();
+  *pem = text.str();
+  return "";
+}
+
+std::shared_ptr<grpc::ChannelCredentials> Credentials(const LoadOptions& options) {
+  if (options.tls_ca_pem.empty()) return grpc::InsecureChannelCredentials();
+  grpc::SslCredentialsOptions ssl;
+  ssl.pem_root_certs = options.tls_ca_pem;
+  ssl.pem_cert_chain = options.tls_cert_pem;
+  ssl.pem_private_key = options.tls_key_pem;
+  return grpc::SslCredentials(ssl);
+}
+
 }  // namespace
+
+std::string ReadTlsFiles(LoadOptions* o) {
+  if (o->tls_cert_path.empty() != o->tls_key_path.empty()) {
+    return "--tls-cert and --tls-key go together";
+  }
+  if (o->tls_ca_path.empty()) {
+    if (!o->tls_cert_path.empty() || !o->tls_server_name.empty()) {
+      return "--tls-cert, --tls-key and --tls-server-name need --tls-ca";
+    }
+    return "";
+  }
+  if (std::string p = ReadPem(o->tls_ca_path, "TLS CA", &o->tls_ca_pem); !p.empty()) return p;
+  if (o->tls_cert_path.empty()) return "";
+  if (std::string p = ReadPem(o->tls_cert_path, "TLS certificate", &o->tls_cert_pem); !p.empty()) {
+    return p;
+  }
+  return ReadPem(o->tls_key_path, "TLS key", &o->tls_key_pem);
+}
 
 std::string CheckOptions(const LoadOptions& o) {
   if (!IsLoopbackTarget(o.target)) {
@@ -47,14 +86,15 @@ std::string CheckOptions(const LoadOptions& o) {
 
 std::vector<std::shared_ptr<grpc::Channel>> MakeChannels(const LoadOptions& options) {
   std::vector<std::shared_ptr<grpc::Channel>> channels;
+  const std::shared_ptr<grpc::ChannelCredentials> credentials = Credentials(options);
   for (int i = 0; i < options.channels; ++i) {
     grpc::ChannelArguments args;
     // Distinct arguments keep gRPC from sharing one connection.
     args.SetInt("gyrocomp.loadgen.channel", i);
     args.SetMaxReceiveMessageSize(64 * 1024 * 1024);
     args.SetMaxSendMessageSize(64 * 1024 * 1024);
-    channels.push_back(
-        grpc::CreateCustomChannel(options.target, grpc::InsecureChannelCredentials(), args));
+    if (!options.tls_server_name.empty()) args.SetSslTargetNameOverride(options.tls_server_name);
+    channels.push_back(grpc::CreateCustomChannel(options.target, credentials, args));
   }
   return channels;
 }

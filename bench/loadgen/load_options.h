@@ -16,6 +16,18 @@ struct LoadOptions {
   // host:port of the server; must be a loopback address.
   std::string target = "127.0.0.1:50051";
   std::string token;  // bearer token; empty: none
+  // TLS: with a CA file the channels are TLS and trust that CA; a client
+  // certificate and key (both or neither) are presented for mutual TLS;
+  // server_name overrides the name checked against the server's
+  // certificate (default: the target's host). Empty: plaintext.
+  std::string tls_ca_path;
+  std::string tls_cert_path;
+  std::string tls_key_path;
+  std::string tls_server_name;
+  // The PEM contents of those files, filled by ReadTlsFiles.
+  std::string tls_ca_pem;
+  std::string tls_cert_pem;
+  std::string tls_key_pem;
   std::string serial = "LOAD-0001";
   // Compensate mode: streams open at once, samples per batch, seconds.
   int streams = 8;
@@ -37,7 +49,13 @@ struct LoadOptions {
 // positive counts, streams <= 1024, duration <= 600 s, a loopback target.
 std::string CheckOptions(const LoadOptions& options);
 
-// `options.channels` channels to the target.
+// Reads the TLS files named in `options` into its *_pem fields. A message
+// naming the file or the missing half of a certificate/key pair, or empty
+// when they are read (or there are none).
+std::string ReadTlsFiles(LoadOptions* options);
+
+// `options.channels` channels to the target: plaintext, or TLS trusting
+// tls_ca_pem (presenting tls_cert_pem when set) once ReadTlsFiles has run.
 std::vector<std::shared_ptr<grpc::Channel>> MakeChannels(const LoadOptions& options);
 
 // Adds the bearer token, when there is one.

@@ -2,6 +2,7 @@
 //
 //   gyrocomp-loadgen compensate --target 127.0.0.1:50051 --streams 64 --batch 100 --duration-s 30
 //   gyrocomp-loadgen train-storm --target 127.0.0.1:50051 --trainings 40 --concurrency 20
+//   gyrocomp-loadgen --tls-ca ca.pem --token "$TOKEN" compensate ...   (a TLS server with tokens)
 //
 // Prints one human-readable summary and, with --json, one JSON object on
 // the last line. Exit code 0 when no call failed (training-storm refusals
@@ -87,7 +88,12 @@ int main(int argc, char** argv) {
   CLI::App app{"gyrocomp-loadgen: Compensate streams or a training storm against a local server"};
   app.require_subcommand(1);
   app.add_option("--target", o.target, "server host:port (loopback only)")->capture_default_str();
-  app.add_option("--token", o.token, "bearer token");
+  app.add_option("--token", o.token, "bearer token")->envname("GYROCOMP_TOKEN");
+  app.add_option("--tls-ca", o.tls_ca_path, "PEM CA bundle: speak TLS and trust this CA");
+  app.add_option("--tls-cert", o.tls_cert_path, "PEM client certificate (mutual TLS)");
+  app.add_option("--tls-key", o.tls_key_path, "PEM client private key (mutual TLS)");
+  app.add_option("--tls-server-name", o.tls_server_name,
+                 "name to check the server certificate against (default: the target host)");
   app.add_option("--serial", o.serial, "gyro serial to load")->capture_default_str();
   app.add_option("--channels", o.channels, "TCP connections to spread calls over")
       ->capture_default_str();
@@ -110,6 +116,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (const std::string problem = gyrocomp::loadgen::CheckOptions(o); !problem.empty()) {
+    std::fprintf(stderr, "gyrocomp-loadgen: %s\n", problem.c_str());
+    return 2;
+  }
+  if (const std::string problem = gyrocomp::loadgen::ReadTlsFiles(&o); !problem.empty()) {
     std::fprintf(stderr, "gyrocomp-loadgen: %s\n", problem.c_str());
     return 2;
   }

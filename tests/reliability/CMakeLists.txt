@@ -4,6 +4,10 @@ gyrocomp_test(reliability_tests DEPS gyrocomp_server_testutil gyrocomp_rpc gyroc
               gyrocomp_sim gyrocomp_proto)
 if(TARGET reliability_tests)
   add_dependencies(reliability_tests gyrocomp-server)
+  # secured_load_test.cc runs the load generator (skipped without it).
+  if(GYROCOMP_BUILD_BENCH)
+    add_dependencies(reliability_tests gyrocomp-loadgen)
+  endif()
 endif()
 
 # 64 Compensate streams for 30 s: no errors, RSS growth under 10 %, open

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,8 +24,12 @@ ServerProcess::ServerProcess(const TempDir& dir, const std::string& tag,
   log_ = dir.File("server-" + tag + ".log");
   if (registry.empty()) registry = dir.File("registry.db");
   std::vector<std::string> args = {
-      ServerBinary(), "--listen",    "127.0.0.1:0", "--registry",         registry, "--port-file",
-      port_file_,     "--log-level", "warn",        "--shutdown-grace-s", "2"};
+      ServerBinary(), "--listen", "127.0.0.1:0",        "--registry", registry,
+      "--port-file",  port_file_, "--shutdown-grace-s", "2"};
+  // Quiet unless the caller asks for another level.
+  if (std::find(extra_args.begin(), extra_args.end(), "--log-level") == extra_args.end()) {
+    args.insert(args.end(), {"--log-level", "warn"});
+  }
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = fork();
   if (pid_ == 0) {

@@ -21,7 +21,7 @@ std::string ServerBinary();
 class ServerProcess {
  public:
   // `registry` defaults to dir/registry.db; `extra_args` go after the
-  // standard ones.
+  // standard ones (--log-level warn unless they name another level).
   ServerProcess(const TempDir& dir, const std::string& tag,
                 const std::vector<std::string>& extra_args = {}, std::string registry = "");
   ~ServerProcess();
