@@ -1,10 +1,11 @@
 // Many trainings and compensation streams at once against one server.
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <set>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "core/model/compensator.h"
 #include "core/model/model_codec.h"
@@ -145,6 +146,9 @@ TEST(ConcurrencyTest, FullTrainingQueueIsResourceExhausted) {
       statuses[static_cast<std::size_t>(i)] = stream->Finish();
       if (statuses[static_cast<std::size_t>(i)].error_code() ==
           grpc::StatusCode::RESOURCE_EXHAUSTED) {
+        EXPECT_THAT(statuses[static_cast<std::size_t>(i)].error_message(),
+                    ::testing::AllOf(::testing::HasSubstr("training queue is full"),
+                                     ::testing::HasSubstr("training-queue = 1")));
         if (++refused == 2) {
           // Two of four refused: the other two hold the worker and the
           // slot. Stop them.
