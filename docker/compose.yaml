@@ -19,6 +19,8 @@ services:
       dockerfile: docker/Dockerfile
     environment:
       GYROCOMP_TOKENS: /etc/gyrocomp/tokens
+      # A tokens file others may read is refused unless this is true.
+      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-}
       GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
     volumes:
@@ -77,6 +79,8 @@ services:
         condition: service_healthy
     environment:
       GYROCOMP_TOKENS: /etc/gyrocomp/tokens
+      # A tokens file others may read is refused unless this is true.
+      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-}
       GYROCOMP_REGISTRY: postgresql://gyrocomp@registry-db:5432/gyrocomp
       PGPASSFILE: /etc/gyrocomp/pgpass
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
