@@ -8,7 +8,7 @@ namespace gyrocomp::cli {
 // Each Add*Commands registers its subcommands on `app`. A subcommand's
 // callback stores its exit code (cli/exit_codes.h) in *exit_code.
 
-// Offline verbs: simulate, fit, apply, score, sweep, reproduce.
+// Offline verbs: simulate, fit, apply, score, sweep, reproduce, tokens.
 void AddOfflineCommands(CLI::App& app, int* exit_code);
 
 // Remote verbs against gyrocomp-server: train, compensate, evaluate,

@@ -12,6 +12,7 @@ void AddOfflineCommands(CLI::App& app, int* exit_code) {
   AddScoreCommand(app, exit_code);
   AddSweepCommand(app, exit_code);
   AddReproduceCommand(app, exit_code);
+  AddTokensCommand(app, exit_code);
 }
 
 }  // namespace gyrocomp::cli

@@ -12,6 +12,8 @@ void AddApplyCommand(CLI::App& app, int* exit_code);
 void AddScoreCommand(CLI::App& app, int* exit_code);
 void AddSweepCommand(CLI::App& app, int* exit_code);
 void AddReproduceCommand(CLI::App& app, int* exit_code);
+// tokens add: writes the server's tokens file (client/cli/tokens_file.h).
+void AddTokensCommand(CLI::App& app, int* exit_code);
 
 }  // namespace gyrocomp::cli
 
