@@ -15,6 +15,7 @@
 #include "registry/sqlite_registry.h"
 #include "registry/sqlite_schema.h"
 #include "tests/registry/registry_test_util.h"
+#include "tests/testutil/file_mode.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {
@@ -26,12 +27,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 constexpr auto kPrecondition = absl::StatusCode::kFailedPrecondition;
-
-mode_t FileMode(const std::string& path) {
-  struct stat st {};
-  EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
-  return st.st_mode & 0777;
-}
 
 TEST(SqliteRegistryOpenTest, CreatesParentDirsAndFileWithMode0600) {
   ScratchDir dir;

@@ -35,6 +35,16 @@ std::shared_ptr<grpc::Channel> TlsChannel(const TestServer& server, const TempDi
   return grpc::CreateCustomChannel(server.address(), grpc::SslCredentials(ssl), args);
 }
 
+// A test server with server.pem / server.key of `dir`, requiring client
+// certificates signed by ca.pem when `mutual`.
+ServerOptions TlsOptions(const TempDir& dir, bool mutual) {
+  ServerOptions options = TestOptions(dir);
+  options.tls_cert_path = dir.File("server.pem");
+  options.tls_key_path = dir.File("server.key");
+  if (mutual) options.tls_client_ca_path = dir.File("ca.pem");
+  return options;
+}
+
 grpc::Status ListGyros(const std::shared_ptr<grpc::Channel>& channel,
                        const std::string& token = "") {
   auto registry = v1::Registry::NewStub(channel);
@@ -48,9 +58,7 @@ grpc::Status ListGyros(const std::shared_ptr<grpc::Channel>& channel,
 TEST(TlsTest, TlsServesTlsClientsOnly) {
   TempDir dir;
   ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
-  ServerOptions options = TestOptions(dir);
-  options.tls_cert_path = dir.File("server.pem");
-  options.tls_key_path = dir.File("server.key");
+  ServerOptions options = TlsOptions(dir, /*mutual=*/false);
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   EXPECT_TRUE(ListGyros(TlsChannel(server, dir, false)).ok());
@@ -60,10 +68,7 @@ TEST(TlsTest, TlsServesTlsClientsOnly) {
 TEST(TlsTest, MutualTlsRefusesClientsWithoutCertificate) {
   TempDir dir;
   ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
-  ServerOptions options = TestOptions(dir);
-  options.tls_cert_path = dir.File("server.pem");
-  options.tls_key_path = dir.File("server.key");
-  options.tls_client_ca_path = dir.File("ca.pem");
+  ServerOptions options = TlsOptions(dir, /*mutual=*/true);
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   EXPECT_EQ(ListGyros(TlsChannel(server, dir, false)).error_code(), grpc::StatusCode::UNAVAILABLE);
@@ -73,9 +78,7 @@ TEST(TlsTest, MutualTlsRefusesClientsWithoutCertificate) {
 TEST(TlsTest, ClientsRefuseAServerOfAnotherCaOrWithAnExpiredCertificate) {
   TempDir dir;
   ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
-  ServerOptions options = TestOptions(dir);
-  options.tls_cert_path = dir.File("server.pem");
-  options.tls_key_path = dir.File("server.key");
+  ServerOptions options = TlsOptions(dir, /*mutual=*/false);
   {
     TestServer server(options);
     ASSERT_TRUE(server.ok()) << server.start_status();
@@ -94,10 +97,7 @@ TEST(TlsTest, ClientsRefuseAServerOfAnotherCaOrWithAnExpiredCertificate) {
 TEST(TlsTest, MutualTlsRefusesExpiredAndStrangerClientCertificates) {
   TempDir dir;
   ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
-  ServerOptions options = TestOptions(dir);
-  options.tls_cert_path = dir.File("server.pem");
-  options.tls_key_path = dir.File("server.key");
-  options.tls_client_ca_path = dir.File("ca.pem");
+  ServerOptions options = TlsOptions(dir, /*mutual=*/true);
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   EXPECT_EQ(ListGyros(TlsChannel(server, dir, true, "ca.pem", "client-expired")).error_code(),
@@ -119,10 +119,7 @@ TEST(TlsTest, MissingCertificateFileIsNotFound) {
 TEST(TlsTest, MutualTlsClientsWithoutTokensAreCountedByCertificateName) {
   TempDir dir;
   ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
-  ServerOptions options = TestOptions(dir);
-  options.tls_cert_path = dir.File("server.pem");
-  options.tls_key_path = dir.File("server.key");
-  options.tls_client_ca_path = dir.File("ca.pem");
+  ServerOptions options = TlsOptions(dir, /*mutual=*/true);
   options.max_streams_per_client = 1;
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();

@@ -15,6 +15,7 @@
 #include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/file_mode.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {
@@ -24,12 +25,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 constexpr char kToken[] = "file-mode-token-0123456789";
-
-mode_t FileMode(const std::string& path) {
-  struct stat st {};
-  EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
-  return st.st_mode & 0777;
-}
 
 std::string WriteTokens(const TempDir& dir, mode_t mode) {
   const std::string path = dir.File("tokens");

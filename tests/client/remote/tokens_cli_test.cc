@@ -11,6 +11,7 @@
 #include "gtest/gtest.h"
 #include "tests/client/remote/cli_runner.h"
 #include "tests/client/remote/server_process.h"
+#include "tests/testutil/file_mode.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {
@@ -18,17 +19,12 @@ namespace {
 
 using ::gyrocomp::testing::CliResult;
 using ::gyrocomp::testing::Env;
+using ::gyrocomp::testing::FileMode;
 using ::gyrocomp::testing::RunCli;
 using ::gyrocomp::testing::ServerProcess;
 using ::gyrocomp::testing::TempDir;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
-
-mode_t FileMode(const std::string& path) {
-  struct stat st {};
-  EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
-  return st.st_mode & 0777;
-}
 
 std::string Token(const CliResult& r) {
   std::string out = r.out;
