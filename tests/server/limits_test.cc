@@ -18,6 +18,13 @@ using ::testing::HasSubstr;
 constexpr char kSerial[] = "GYRO-LIMITS";
 constexpr auto kExhausted = grpc::StatusCode::RESOURCE_EXHAUSTED;
 
+// RESOURCE_EXHAUSTED with a message matching `message`.
+template <typename Matcher>
+void ExpectExhausted(const grpc::Status& status, Matcher message) {
+  EXPECT_EQ(status.error_code(), kExhausted) << status.error_message();
+  EXPECT_THAT(status.error_message(), message);
+}
+
 class LimitsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -45,32 +52,26 @@ class LimitsTest : public ::testing::Test {
 TEST_F(LimitsTest, SamplesPerBatch) {
   const std::vector<v1::SampleBatch> big = ToBatches(SimRecords(kSerial, 1, 2, 600.0), 501);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), big);
-  EXPECT_EQ(train.status.error_code(), kExhausted);
-  EXPECT_THAT(train.status.error_message(), AllOf(HasSubstr("record 0"), HasSubstr("501 samples"),
-                                                  HasSubstr("limit of 500 samples per batch")));
+  ExpectExhausted(train.status, AllOf(HasSubstr("record 0"), HasSubstr("501 samples"),
+                                      HasSubstr("limit of 500 samples per batch")));
   CompensateCall compensate =
       Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), big));
-  EXPECT_EQ(compensate.status.error_code(), kExhausted);
-  EXPECT_THAT(compensate.status.error_message(), HasSubstr("limit of 500 samples per batch"));
+  ExpectExhausted(compensate.status, HasSubstr("limit of 500 samples per batch"));
   EvaluateCall evaluate = Evaluate(*compensation_, EvaluateRequests(Header(kSerial, 1), big));
-  EXPECT_EQ(evaluate.status.error_code(), kExhausted);
-  EXPECT_THAT(evaluate.status.error_message(), HasSubstr("limit of 500 samples per batch"));
+  ExpectExhausted(evaluate.status, HasSubstr("limit of 500 samples per batch"));
 }
 
 TEST_F(LimitsTest, RecordsPerCall) {
   // Three records of 100 samples: 300 samples, but one record too many.
   const std::vector<v1::SampleBatch> three = ToBatches(SimRecords(kSerial, 3, 3, 100.0), 100);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), three);
-  EXPECT_EQ(train.status.error_code(), kExhausted);
-  EXPECT_THAT(train.status.error_message(),
-              AllOf(HasSubstr("record 2"), HasSubstr("more than 2 records in one call")));
+  ExpectExhausted(train.status,
+                  AllOf(HasSubstr("record 2"), HasSubstr("more than 2 records in one call")));
   EvaluateCall evaluate = Evaluate(*compensation_, EvaluateRequests(Header(kSerial, 1), three));
-  EXPECT_EQ(evaluate.status.error_code(), kExhausted);
-  EXPECT_THAT(evaluate.status.error_message(), HasSubstr("more than 2 records in one call"));
+  ExpectExhausted(evaluate.status, HasSubstr("more than 2 records in one call"));
   CompensateCall compensate =
       Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), three));
-  EXPECT_EQ(compensate.status.error_code(), kExhausted);
-  EXPECT_THAT(compensate.status.error_message(), HasSubstr("more than 2 records in one call"));
+  ExpectExhausted(compensate.status, HasSubstr("more than 2 records in one call"));
   EXPECT_EQ(compensate.batches.size(), 2u);  // the first two records were answered
 }
 
@@ -78,12 +79,10 @@ TEST_F(LimitsTest, SamplesPerCallForTrainAndEvaluateButNotCompensate) {
   // Two records of 600 samples: 1200 > 1000 samples in one call.
   const std::vector<v1::SampleBatch> long_call = ToBatches(SimRecords(kSerial, 2, 4, 600.0), 300);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), long_call);
-  EXPECT_EQ(train.status.error_code(), kExhausted);
-  EXPECT_THAT(train.status.error_message(),
-              AllOf(HasSubstr("record 1"), HasSubstr("more than 1000 samples in one call")));
+  ExpectExhausted(train.status,
+                  AllOf(HasSubstr("record 1"), HasSubstr("more than 1000 samples in one call")));
   EvaluateCall evaluate = Evaluate(*compensation_, EvaluateRequests(Header(kSerial, 1), long_call));
-  EXPECT_EQ(evaluate.status.error_code(), kExhausted);
-  EXPECT_THAT(evaluate.status.error_message(), HasSubstr("more than 1000 samples in one call"));
+  ExpectExhausted(evaluate.status, HasSubstr("more than 1000 samples in one call"));
   // A Compensate stream is long-lived: it may carry more.
   CompensateCall compensate =
       Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), long_call));
@@ -102,11 +101,9 @@ TEST_F(LimitsTest, MessageSizeOnStreamsAndUnaryCalls) {
   }
   CompensateCall compensate =
       Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), {huge}));
-  EXPECT_EQ(compensate.status.error_code(), kExhausted);
-  EXPECT_THAT(compensate.status.error_message(), HasSubstr("larger than max"));
+  ExpectExhausted(compensate.status, HasSubstr("larger than max"));
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), {huge});
-  EXPECT_EQ(train.status.error_code(), kExhausted);
-  EXPECT_THAT(train.status.error_message(), HasSubstr("larger than max"));
+  ExpectExhausted(train.status, HasSubstr("larger than max"));
 
   grpc::ClientContext context;
   v1::ImportModelRequest request;
@@ -114,8 +111,7 @@ TEST_F(LimitsTest, MessageSizeOnStreamsAndUnaryCalls) {
   request.set_file(std::string(70 * 1024, 'x'));
   v1::ImportModelResponse response;
   const grpc::Status import = registry_->ImportModel(&context, request, &response);
-  EXPECT_EQ(import.error_code(), kExhausted);
-  EXPECT_THAT(import.error_message(), HasSubstr("larger than max"));
+  ExpectExhausted(import, HasSubstr("larger than max"));
 }
 
 }  // namespace
