@@ -66,8 +66,10 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   } else {
     if (absl::Status mode = CheckTokensFileMode(options.tokens_path); !mode.ok()) {
       if (!absl::IsFailedPrecondition(mode) || !options.allow_readable_tokens_file) return mode;
-      spdlog::warn("{}",
-                   LogEvent("tokens.readable").With("message", std::string(mode.message())).line());
+      spdlog::warn("{}", LogEvent("tokens.readable")
+                             .With("message", std::string(mode.message()))
+                             .With("accepted_by", "--allow-readable-tokens-file")
+                             .line());
     }
     absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
     if (!authorizer.ok()) return authorizer.status();

@@ -71,7 +71,7 @@ TEST(TokensFileModeTest, ServerRefusesAReadableTokensFileUnlessToldToWarn) {
             grpc::StatusCode::UNAUTHENTICATED);
 }
 
-TEST(TokensFileModeTest, TheBinaryExitsNamingTheModeAndStartsOnceItIsPrivate) {
+TEST(TokensFileModeTest, TheBinaryExitsNamingTheModeWarnsWhenToldAndStartsOnceItIsPrivate) {
   TempDir dir;
   const std::string tokens = WriteTokens(dir, 0640);
   {
@@ -79,6 +79,15 @@ TEST(TokensFileModeTest, TheBinaryExitsNamingTheModeAndStartsOnceItIsPrivate) {
     EXPECT_FALSE(refused.running());
     EXPECT_THAT(ReadText(refused.log_path()),
                 AllOf(HasSubstr("tokens file"), HasSubstr("mode 0640"), HasSubstr("chmod 600")));
+  }
+  {
+    // Told to, it starts and says so loudly (a warning at the default
+    // --log-level warn of the test).
+    ServerProcess warned(dir, "warned", {"--tokens", tokens, "--allow-readable-tokens-file"});
+    EXPECT_TRUE(warned.running()) << ReadText(warned.log_path());
+    EXPECT_THAT(ReadText(warned.log_path()),
+                AllOf(HasSubstr("event=tokens.readable"), HasSubstr("mode 0640"),
+                      HasSubstr("accepted_by=--allow-readable-tokens-file")));
   }
   ASSERT_EQ(::chmod(tokens.c_str(), 0600), 0);
   ServerProcess started(dir, "private", {"--tokens", tokens});
