@@ -189,28 +189,30 @@ TEST_F(SecuredLoadTest, AKilledClientsStreamSlotsComeBack) {
       {"--target", server.address(), "--serial", "LIMIT-1", "--duration-s", "60", "--channels", "2",
        "compensate", "--streams", std::to_string(kLimit), "--batch", "10"},
       kToken, dir_.File("load.out"));
+  // Wait for its streams on the server's open-stream gauge: a probe stream
+  // would take a slot the load generator may not have reached yet, and its
+  // refused stream would not come back.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  bool full = false;
-  while (!full && std::chrono::steady_clock::now() < give_up) {
-    Stream probe(*stub, kToken);
-    if (probe.opened) {
-      probe.Close();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    } else {
-      ASSERT_EQ(probe.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
-          << probe.status.error_message();
-      EXPECT_THAT(probe.status.error_message(), HasSubstr("token \"loadgen\""));
-      full = true;
-    }
+  auto open_streams = [&] {
+    return server.server().metrics().open_streams(ServerMetrics::Stream::kCompensate);
+  };
+  while (open_streams() < kLimit + 1 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  ASSERT_TRUE(full) << "the load generator never held its " << kLimit
-                    << " streams: " << ReadText(dir_.File("load.out"));
-  EXPECT_EQ(server.server().metrics().open_streams(ServerMetrics::Stream::kCompensate), kLimit + 1);
+  ASSERT_EQ(open_streams(), kLimit + 1) << ReadText(dir_.File("load.out"));
+  // Its token has every stream it may have.
+  Stream probe(*stub, kToken);
+  ASSERT_FALSE(probe.opened);
+  EXPECT_EQ(probe.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
+      << probe.status.error_message();
+  EXPECT_THAT(probe.status.error_message(), HasSubstr("token \"loadgen\""));
 
   // SIGKILL: no cancel, no goodbye; the kernel closes its connections.
   load.Kill();
+  const auto slots_back_by = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   std::vector<std::unique_ptr<Stream>> again;
-  while (static_cast<int>(again.size()) < kLimit && std::chrono::steady_clock::now() < give_up) {
+  while (static_cast<int>(again.size()) < kLimit &&
+         std::chrono::steady_clock::now() < slots_back_by) {
     auto stream = std::make_unique<Stream>(*stub, kToken);
     if (stream->opened) {
       again.push_back(std::move(stream));
