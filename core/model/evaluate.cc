@@ -1,10 +1,26 @@
 #include "core/model/evaluate.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "absl/strings/str_cat.h"
 #include "core/data/preprocess.h"
 #include "core/status_macros.h"
 
 namespace gyrocomp {
+namespace {
+
+// Median spacing of the sample times: a dropped sample or two does not move it.
+double MedianPeriod(const Record& r) {
+  std::vector<double> d;
+  for (std::size_t t = 1; t < r.t_s.size(); ++t) d.push_back(r.t_s[t] - r.t_s[t - 1]);
+  const auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+  std::nth_element(d.begin(), mid, d.end());
+  return *mid;
+}
+
+}  // namespace
 
 RecordScore ScoreRecord(const Model& model, const Record& record,
                         const Compensation& compensation) {
@@ -12,8 +28,7 @@ RecordScore ScoreRecord(const Model& model, const Record& record,
                            model.sample_period_s);
 }
 
-absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
-                                         const std::vector<Record>& records) {
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records) {
   Evaluation out;
   std::vector<RecordScore> scores;
   for (const Record& raw : records) {
@@ -21,9 +36,18 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
     PreprocessReport report;
     GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, model.preprocess, &report));
     if (rec.size() < 3) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("record '", raw.name, "': ", rec.size(),
+                       " samples after preprocessing, at least 3 are needed to score"));
+    }
+    // The features are differences per sample: at another period the model
+    // would compensate wrongly without any error.
+    const double period = MedianPeriod(rec);
+    if (std::fabs(period - model.sample_period_s) > kPeriodTolerance * model.sample_period_s) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "record '", raw.name, "': ", rec.size(),
-          " samples after preprocessing, at least 3 are needed to score"));
+          "record '", raw.name, "': sample period ", period, " s after preprocessing, but model ",
+          model.serial, " was trained at ", model.sample_period_s,
+          " s; resample the record or train a model at this period"));
     }
     const Compensation comp = CompensateRecord(model, rec);
     RecordEvaluation ev;

@@ -26,8 +26,11 @@ struct Evaluation {
 
 // Replays the model's preprocessing on each record, compensates it and
 // scores it (what `gyrocomp score` and the Evaluate RPC report).
-// INVALID_ARGUMENT naming the record and sample for a bad record or one too
-// short to score (fewer than 3 samples after preprocessing).
+// INVALID_ARGUMENT naming the record and sample for a bad record, one too
+// short to score (fewer than 3 samples after preprocessing), or one whose
+// median sample period after preprocessing differs from the model's by more
+// than kPeriodTolerance (relative).
+inline constexpr double kPeriodTolerance = 0.01;
 absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
                                          const std::vector<Record>& records);
 
