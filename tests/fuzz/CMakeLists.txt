@@ -1,6 +1,8 @@
 # libFuzzer targets (clang with -fsanitize=fuzzer), built only with
 # -DGYROCOMP_FUZZ=ON in a clang sanitizer build (scripts/sanitize), and the
-# seed corpus generator. Corpora: tests/fuzz/corpus/<target>/.
+# seed corpus generator. Corpora: tests/fuzz/corpus/<target>/; inputs that
+# once crashed a target: tests/fuzz/regressions/<target>/. Each target runs
+# every seed and regression input once as a ctest test (fuzz.<target>.inputs).
 set(fuzz_deps_csv_reader gyrocomp_core)
 set(fuzz_deps_model_codec gyrocomp_core)
 set(fuzz_deps_export_file gyrocomp_export gyrocomp_core)
@@ -15,6 +17,9 @@ foreach(name csv_reader model_codec export_file request_convert)
   target_link_libraries(${name}_fuzz PRIVATE ${fuzz_deps_${name}})
   target_include_directories(${name}_fuzz PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*
+       ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  add_test(NAME fuzz.${name}.inputs COMMAND ${name}_fuzz ${inputs})
 endforeach()
 
 add_executable(make_seed_corpus make_seed_corpus.cc)
