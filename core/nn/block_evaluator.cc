@@ -94,7 +94,7 @@ void BlockEvaluator::Bind(const Network& net) {
 // on CPUs that have it. AVX2 does not imply FMA, and the library is built
 // with -ffp-contract=off, so every lane still performs the same IEEE-754
 // operations as Network::Forward: the results stay bit-identical.
-__attribute__((target_clones("avx2", "default"))) void BlockEvaluator::Forward(
+__attribute__((target_clones("avx2", "default"))) void BlockEvaluator::ForwardLanes(
     const Eigen::MatrixXd& x, Eigen::Index first, int count) {
   assert(x.rows() == net_->num_inputs());
   assert(count > 0 && count <= kB && first + count <= x.cols());
@@ -149,6 +149,10 @@ __attribute__((target_clones("avx2", "default"))) void BlockEvaluator::Forward(
         break;
     }
   }
+}
+
+void BlockEvaluator::Forward(const Eigen::MatrixXd& x, Eigen::Index first, int count) {
+  ForwardLanes(x, first, count);
 }
 
 void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {

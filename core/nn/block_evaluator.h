@@ -64,6 +64,13 @@ class BlockEvaluator {
   void OutputJacobian(Eigen::MatrixXd* jacobian);
 
  private:
+  // Forward's body, built for AVX2 and for the baseline and picked at load
+  // time. Kept apart from Forward so that callers in other files call an
+  // ordinary function: clang 14 names the dispatcher of a function with
+  // target_clones differently in other translation units, and the link
+  // fails.
+  void ForwardLanes(const Eigen::MatrixXd& x, Eigen::Index first, int count);
+
   const double* Activations(int layer) const {
     return activations_.data() +
            static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
