@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "google/protobuf/stubs/logging.h"
 #include "gyrocomp/v1/compensation.pb.h"
 #include "server/engine/record_assembler.h"
 #include "server/engine/stream_cursor.h"
@@ -25,6 +26,14 @@ gyrocomp::StreamLimits SmallLimits() {
 }
 
 }  // namespace
+
+// Protobuf logs every string field with invalid UTF-8 it parses; a null
+// handler drops those lines, which would otherwise fill the log and slow
+// the target several times.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const gyrocomp::StreamLimits limits = SmallLimits();
