@@ -33,7 +33,7 @@ const Dataset& TrainingSet() {
   return *data;
 }
 
-void Report(benchmark::State& state, const TrainResult& r) {
+void Report(benchmark::State& state, const TrainerResult& r) {
   state.counters["epochs"] = r.epochs;
   state.counters["perf"] = r.train_perf;
   state.counters["perf_over_floor"] = r.train_perf / kNoiseVariance;
@@ -43,8 +43,7 @@ void BM_TrainGdx1000Epochs(benchmark::State& state) {
   const Dataset& train = TrainingSet();
   const Network initial = Network::CreateRandom({3, 5, 1}, 1).value();
   for (auto _ : state) {
-    absl::StatusOr<TrainResult> r =
-        TrainGdx(initial, train, nullptr, GdxOptions{});
+    absl::StatusOr<TrainerResult> r = TrainGdx(initial, train, nullptr, GdxOptions{});
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       return;
@@ -64,7 +63,7 @@ void BM_TrainLmToNoiseFloor(benchmark::State& state) {
   LmOptions options;
   options.goal = 1.02 * kNoiseVariance;
   for (auto _ : state) {
-    absl::StatusOr<TrainResult> r = TrainLm(initial, train, nullptr, options);
+    absl::StatusOr<TrainerResult> r = TrainLm(initial, train, nullptr, options);
     if (!r.ok() || r->stop_reason != StopReason::kGoal) {
       state.SkipWithError("trainlm did not reach the noise floor");
       return;
@@ -84,7 +83,7 @@ void BM_TrainLm100Epochs(benchmark::State& state) {
   LmOptions options;
   options.epochs = 100;
   for (auto _ : state) {
-    absl::StatusOr<TrainResult> r = TrainLm(initial, train, nullptr, options);
+    absl::StatusOr<TrainerResult> r = TrainLm(initial, train, nullptr, options);
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       return;

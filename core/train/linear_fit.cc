@@ -50,9 +50,8 @@ absl::StatusOr<Network> FitLinear(const Dataset& data, double weight_decay) {
   return net;
 }
 
-absl::StatusOr<TrainResult> TrainLinear(const Dataset& train,
-                                        const Dataset* validation,
-                                        double weight_decay) {
+absl::StatusOr<TrainerResult> TrainLinear(const Dataset& train, const Dataset* validation,
+                                          double weight_decay) {
   absl::StatusOr<Network> net = FitLinear(train, weight_decay);
   if (!net.ok()) return net.status();
   if (absl::Status s = CheckTrainerInputs(*net, train, validation); !s.ok()) {
@@ -65,7 +64,7 @@ absl::StatusOr<TrainResult> TrainLinear(const Dataset& train,
                      : 0.0;
   Eigen::VectorXd gradient;
   PerfGradient(*net, train, weight_decay, &gradient);
-  return TrainResult{
+  return TrainerResult{
       .network = *std::move(net),
       .stop_reason = StopReason::kClosedForm,
       .epochs = 0,

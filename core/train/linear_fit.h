@@ -27,9 +27,8 @@ absl::StatusOr<Network> FitLinear(const Dataset& data,
 // FitLinear packaged like the iterative trainers' results:
 // stop_reason = kClosedForm, epochs = 0, train_perf and (when `validation`
 // is non-null and non-empty) validation_perf of the fitted network.
-absl::StatusOr<TrainResult> TrainLinear(const Dataset& train,
-                                        const Dataset* validation,
-                                        double weight_decay = 0.0);
+absl::StatusOr<TrainerResult> TrainLinear(const Dataset& train, const Dataset* validation,
+                                          double weight_decay = 0.0);
 
 }  // namespace gyrocomp
 

@@ -31,7 +31,7 @@ absl::StatusOr<TrainedMember> TrainMember(
     };
   }
 
-  auto train_one = [&]() -> absl::StatusOr<TrainResult> {
+  auto train_one = [&]() -> absl::StatusOr<TrainerResult> {
     if (recipe.trainer == TrainerKind::kLinear) {
       return TrainLinear(train_set, val, recipe.weight_decay);
     }
@@ -57,7 +57,7 @@ absl::StatusOr<TrainedMember> TrainMember(
     o.weight_decay = recipe.weight_decay;
     return TrainLm(initial, train_set, val, o, hooks);
   };
-  GYRO_ASSIGN_OR_RETURN(TrainResult result, train_one());
+  GYRO_ASSIGN_OR_RETURN(TrainerResult result, train_one());
   return TrainedMember{std::move(result.network), result.epochs,
                        result.train_perf};
 }

@@ -22,7 +22,7 @@ enum class StopReason {
 std::string_view StopReasonName(StopReason reason);
 
 // Outcome of a successful training run.
-struct TrainResult {
+struct TrainerResult {
   // The network returned, MATLAB's best_net: with a validation set, the
   // parameters of the lowest validation perf seen; without one, those of the
   // lowest training perf.

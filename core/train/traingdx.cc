@@ -32,11 +32,9 @@ absl::Status ValidateGdxOptions(const GdxOptions& o) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<TrainResult> TrainGdx(const Network& initial,
-                                     const Dataset& train,
-                                     const Dataset* validation,
-                                     const GdxOptions& options,
-                                     const TrainHooks& hooks) {
+absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& train,
+                                       const Dataset* validation, const GdxOptions& options,
+                                       const TrainHooks& hooks) {
   if (absl::Status s = ValidateGdxOptions(options); !s.ok()) return s;
   if (absl::Status s = CheckTrainerInputs(initial, train, validation);
       !s.ok()) {
@@ -117,7 +115,7 @@ absl::StatusOr<TrainResult> TrainGdx(const Network& initial,
   }
 
   net.set_params(early.best_params());
-  return TrainResult{
+  return TrainerResult{
       .network = std::move(net),
       .stop_reason = stop,
       .epochs = epoch,

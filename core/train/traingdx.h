@@ -48,11 +48,9 @@ struct GdxOptions {
 // non-finite initial perf; CANCELLED when hooks.cancelled() returned true.
 // Deterministic: the same network, data and options give bit-identical
 // results. Thread safety: reentrant; the hooks run on the calling thread.
-absl::StatusOr<TrainResult> TrainGdx(const Network& initial,
-                                     const Dataset& train,
-                                     const Dataset* validation,
-                                     const GdxOptions& options,
-                                     const TrainHooks& hooks = {});
+absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& train,
+                                       const Dataset* validation, const GdxOptions& options,
+                                       const TrainHooks& hooks = {});
 
 // The option checks TrainGdx performs (OK or INVALID_ARGUMENT).
 absl::Status ValidateGdxOptions(const GdxOptions& options);

@@ -67,11 +67,9 @@ absl::Status ValidateLmOptions(const LmOptions& o) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<TrainResult> TrainLm(const Network& initial,
-                                    const Dataset& train,
-                                    const Dataset* validation,
-                                    const LmOptions& options,
-                                    const TrainHooks& hooks) {
+absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& train,
+                                      const Dataset* validation, const LmOptions& options,
+                                      const TrainHooks& hooks) {
   if (absl::Status s = ValidateLmOptions(options); !s.ok()) return s;
   if (absl::Status s = CheckTrainerInputs(initial, train, validation);
       !s.ok()) {
@@ -160,7 +158,7 @@ absl::StatusOr<TrainResult> TrainLm(const Network& initial,
   }
 
   net.set_params(early.best_params());
-  return TrainResult{
+  return TrainerResult{
       .network = std::move(net),
       .stop_reason = stop,
       .epochs = epoch,

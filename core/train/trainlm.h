@@ -51,11 +51,9 @@ struct LmOptions {
 // perf; CANCELLED when hooks.cancelled() returned true.
 // Deterministic: the same network, data and options give bit-identical
 // results. Thread safety: reentrant; the hooks run on the calling thread.
-absl::StatusOr<TrainResult> TrainLm(const Network& initial,
-                                    const Dataset& train,
-                                    const Dataset* validation,
-                                    const LmOptions& options,
-                                    const TrainHooks& hooks = {});
+absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& train,
+                                      const Dataset* validation, const LmOptions& options,
+                                      const TrainHooks& hooks = {});
 
 // The option checks TrainLm performs (OK or INVALID_ARGUMENT).
 absl::Status ValidateLmOptions(const LmOptions& options);

@@ -108,8 +108,15 @@ int CompensateWithResume(Client& client, const std::string& serial,
     }
     if (broke) {
       ++moves;
+      continue;
+    }
+    // The kill can also land after the last answered batch, before Finish:
+    // every record was answered, so that is a move-over, not a failure.
+    const absl::Status finished = (*stream)->Finish();
+    if (absl::IsUnavailable(finished) && absl::StrContains(finished.message(), "broke")) {
+      ++moves;
     } else {
-      EXPECT_THAT((*stream)->Finish(), IsOk());
+      EXPECT_THAT(finished, IsOk());
     }
   }
   return moves;

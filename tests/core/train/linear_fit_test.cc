@@ -80,7 +80,7 @@ TEST(LinearFitTest, RejectsCollinearInputsTooFewSamplesAndBadDecay) {
 TEST(LinearFitTest, TrainLinearReportsLikeTheIterativeTrainers) {
   const Dataset train = LinearDataset(300, 8, 0.2);
   const Dataset validation = LinearDataset(100, 9, 0.2);
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult r, TrainLinear(train, &validation));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r, TrainLinear(train, &validation));
   EXPECT_EQ(r.stop_reason, StopReason::kClosedForm);
   EXPECT_EQ(StopReasonName(r.stop_reason), "closed_form");
   EXPECT_EQ(r.epochs, 0);

@@ -63,8 +63,7 @@ TEST(TrainGdxTest, DefaultsAreMatlabs) {
 TEST(TrainGdxTest, FitsSmoothFunctionWellBeyondLinear) {
   const Dataset train = SmoothDataset(1000, 1);
   const Dataset test = SmoothDataset(500, 2);
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r, TrainGdx(RandomNet(1), train, nullptr, GdxOptions{}));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r, TrainGdx(RandomNet(1), train, nullptr, GdxOptions{}));
   EXPECT_EQ(r.stop_reason, StopReason::kMaxEpochs);
   EXPECT_EQ(r.epochs, 1000);
   EXPECT_FALSE(r.has_validation);
@@ -83,12 +82,10 @@ TEST(TrainGdxTest, SameInputsGiveBitIdenticalResults) {
   o.epochs = 200;
   Recorded first_run;
   Recorded second_run;
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult a,
-      TrainGdx(RandomNet(5), train, &validation, o, first_run.Hooks()));
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult b,
-      TrainGdx(RandomNet(5), train, &validation, o, second_run.Hooks()));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult a,
+                            TrainGdx(RandomNet(5), train, &validation, o, first_run.Hooks()));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult b,
+                            TrainGdx(RandomNet(5), train, &validation, o, second_run.Hooks()));
   EXPECT_EQ(a.network.params(), b.network.params());
   EXPECT_EQ(a.epochs, b.epochs);
   EXPECT_EQ(a.train_perf, b.train_perf);
@@ -99,8 +96,7 @@ TEST(TrainGdxTest, SameInputsGiveBitIdenticalResults) {
     EXPECT_EQ(first_run.reports[i].learning_rate,
               second_run.reports[i].learning_rate);
   }
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult c,
-                            TrainGdx(RandomNet(6), train, &validation, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult c, TrainGdx(RandomNet(6), train, &validation, o));
   EXPECT_NE(a.network.params(), c.network.params());
 }
 
@@ -110,8 +106,8 @@ TEST(TrainGdxTest, ReportsEveryEpochAndAdaptsLearningRateAsMatlab) {
   o.epochs = 300;
   o.lr = 0.5;  // large enough that some steps overshoot and are rejected
   Recorded rec;
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r, TrainGdx(RandomNet(8), train, nullptr, o, rec.Hooks()));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r,
+                            TrainGdx(RandomNet(8), train, nullptr, o, rec.Hooks()));
   ASSERT_EQ(rec.reports.size(), 301u);
   int rejected = 0;
   for (std::size_t e = 1; e < rec.reports.size(); ++e) {
@@ -186,9 +182,8 @@ TEST(TrainGdxTest, EarlyStoppingReturnsBestValidationWeights) {
   const Dataset train = SmoothDataset(300, 11);
   const Dataset validation = SmoothDataset(100, 12, -1.0);
   Recorded rec;
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r,
-      TrainGdx(RandomNet(13), train, &validation, GdxOptions{}, rec.Hooks()));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r,
+                            TrainGdx(RandomNet(13), train, &validation, GdxOptions{}, rec.Hooks()));
   EXPECT_EQ(r.stop_reason, StopReason::kValidation);
   EXPECT_TRUE(r.has_validation);
   EXPECT_LT(r.epochs, 1000);
@@ -206,24 +201,21 @@ TEST(TrainGdxTest, StopsAtGoalMinGradAndEpochLimit) {
   const Dataset train = SmoothDataset(300, 14);
   GdxOptions goal;
   goal.goal = 0.02;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult g,
-                            TrainGdx(RandomNet(15), train, nullptr, goal));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult g, TrainGdx(RandomNet(15), train, nullptr, goal));
   EXPECT_EQ(g.stop_reason, StopReason::kGoal);
   EXPECT_LE(g.train_perf, 0.02);
   EXPECT_LT(g.epochs, 1000);
 
   GdxOptions grad;
   grad.min_grad = 1e6;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult m,
-                            TrainGdx(RandomNet(15), train, nullptr, grad));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult m, TrainGdx(RandomNet(15), train, nullptr, grad));
   EXPECT_EQ(m.stop_reason, StopReason::kMinGrad);
   EXPECT_EQ(m.epochs, 0);
   EXPECT_EQ(m.network.params(), RandomNet(15).params());
 
   GdxOptions few;
   few.epochs = 7;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult f,
-                            TrainGdx(RandomNet(15), train, nullptr, few));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult f, TrainGdx(RandomNet(15), train, nullptr, few));
   EXPECT_EQ(f.stop_reason, StopReason::kMaxEpochs);
   EXPECT_EQ(f.epochs, 7);
 }
@@ -246,10 +238,8 @@ TEST(TrainGdxTest, WeightDecayShrinksWeights) {
   plain.epochs = 300;
   GdxOptions decayed = plain;
   decayed.weight_decay = 0.05;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult a,
-                            TrainGdx(RandomNet(19), train, nullptr, plain));
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult b,
-                            TrainGdx(RandomNet(19), train, nullptr, decayed));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult a, TrainGdx(RandomNet(19), train, nullptr, plain));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult b, TrainGdx(RandomNet(19), train, nullptr, decayed));
   EXPECT_LT(b.network.params().norm(), a.network.params().norm());
   EXPECT_EQ(b.train_perf, Perf(b.network, train, 0.05));
 }
@@ -296,8 +286,7 @@ TEST(TrainGdxTest, RejectsBadShapes) {
   // An empty validation set means no validation.
   GdxOptions o;
   o.epochs = 3;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult r,
-                            TrainGdx(RandomNet(1), train, &empty, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r, TrainGdx(RandomNet(1), train, &empty, o));
   EXPECT_FALSE(r.has_validation);
 }
 

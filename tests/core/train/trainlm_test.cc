@@ -51,14 +51,13 @@ TEST(TrainLmTest, FitsSmoothFunctionFarBetterThanGdx) {
   const Dataset test = SmoothDataset(500, 2);
   LmOptions o;
   o.epochs = 200;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult r,
-                            TrainLm(RandomNet(1), train, nullptr, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r, TrainLm(RandomNet(1), train, nullptr, o));
   // Measured 4.2e-6 after 200 epochs; traingdx reaches 2.7e-4 in 1000.
   EXPECT_LT(r.train_perf, 2e-5);
   EXPECT_LT(Perf(r.network, test, 0.0), 5e-5);
   EXPECT_EQ(r.train_perf, Perf(r.network, train, 0.0));
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult gdx, TrainGdx(RandomNet(1), train, nullptr, GdxOptions{}));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult gdx,
+                            TrainGdx(RandomNet(1), train, nullptr, GdxOptions{}));
   EXPECT_LT(r.train_perf, 0.1 * gdx.train_perf);
 }
 
@@ -66,8 +65,8 @@ TEST(TrainLmTest, TwoHiddenLayersTrainToo) {
   const Dataset train = SmoothDataset(500, 3);
   LmOptions o;
   o.epochs = 100;
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r, TrainLm(RandomNet(4, {3, 2, 3, 1}), train, nullptr, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r,
+                            TrainLm(RandomNet(4, {3, 2, 3, 1}), train, nullptr, o));
   // Measured 2.5e-3 (a 2-unit first layer limits the fit); linear: 1.5e-2.
   EXPECT_LT(r.train_perf, 4e-3);
   GYRO_ASSERT_OK_AND_ASSIGN(Network linear, FitLinear(train));
@@ -81,8 +80,7 @@ TEST(TrainLmTest, PerfNeverIncreasesAndMuFollowsMatlabRule) {
   std::vector<EpochReport> reports;
   TrainHooks hooks;
   hooks.on_epoch = [&](const EpochReport& r) { reports.push_back(r); };
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult r,
-                            TrainLm(RandomNet(6), train, nullptr, o, hooks));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r, TrainLm(RandomNet(6), train, nullptr, o, hooks));
   ASSERT_EQ(reports.size(), static_cast<std::size_t>(r.epochs) + 1);
   EXPECT_EQ(reports[0].mu, 0.001);
   for (std::size_t e = 1; e < reports.size(); ++e) {
@@ -103,10 +101,8 @@ TEST(TrainLmTest, SameInputsGiveBitIdenticalResults) {
   const Dataset validation = SmoothDataset(100, 8);
   LmOptions o;
   o.epochs = 40;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult a,
-                            TrainLm(RandomNet(9), train, &validation, o));
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult b,
-                            TrainLm(RandomNet(9), train, &validation, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult a, TrainLm(RandomNet(9), train, &validation, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult b, TrainLm(RandomNet(9), train, &validation, o));
   EXPECT_EQ(a.network.params(), b.network.params());
   EXPECT_EQ(a.epochs, b.epochs);
   EXPECT_EQ(a.validation_perf, b.validation_perf);
@@ -122,9 +118,8 @@ TEST(TrainLmTest, EarlyStoppingReturnsBestValidationWeights) {
     reports.push_back(r);
     params.push_back(*r.params);
   };
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r,
-      TrainLm(RandomNet(12), train, &validation, LmOptions{}, hooks));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r,
+                            TrainLm(RandomNet(12), train, &validation, LmOptions{}, hooks));
   EXPECT_EQ(r.stop_reason, StopReason::kValidation);
   EXPECT_EQ(reports.back().validation_failures, 6);
   EXPECT_GT(r.best_epoch, 0);  // measured: best at epoch 2, stop at 8
@@ -138,30 +133,26 @@ TEST(TrainLmTest, StopsAtGoalMinGradMaxMuAndEpochLimit) {
   const Dataset train = SmoothDataset(300, 13);
   LmOptions goal;
   goal.goal = 1e-3;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult g,
-                            TrainLm(RandomNet(14), train, nullptr, goal));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult g, TrainLm(RandomNet(14), train, nullptr, goal));
   EXPECT_EQ(g.stop_reason, StopReason::kGoal);
   EXPECT_LE(g.train_perf, 1e-3);
 
   LmOptions grad;
   grad.min_grad = 1e6;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult m,
-                            TrainLm(RandomNet(14), train, nullptr, grad));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult m, TrainLm(RandomNet(14), train, nullptr, grad));
   EXPECT_EQ(m.stop_reason, StopReason::kMinGrad);
   EXPECT_EQ(m.epochs, 0);
 
   LmOptions mu;
   mu.mu = 1.0;
   mu.mu_max = 1.0;  // mu >= mu_max at the first check
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult x,
-                            TrainLm(RandomNet(14), train, nullptr, mu));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult x, TrainLm(RandomNet(14), train, nullptr, mu));
   EXPECT_EQ(x.stop_reason, StopReason::kMaxMu);
   EXPECT_EQ(x.epochs, 0);
 
   LmOptions few;
   few.epochs = 3;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult f,
-                            TrainLm(RandomNet(14), train, nullptr, few));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult f, TrainLm(RandomNet(14), train, nullptr, few));
   EXPECT_EQ(f.stop_reason, StopReason::kMaxEpochs);
   EXPECT_EQ(f.epochs, 3);
 }
@@ -180,9 +171,8 @@ TEST(TrainLmTest, NoImprovingStepRaisesMuPastMaxAndStops) {
   LmOptions o;
   o.min_grad = 0.0;
   o.mu_max = 1e3;
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      TrainResult r,
-      TrainLm(Network::Create({3, 1}).value(), train, nullptr, o));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult r,
+                            TrainLm(Network::Create({3, 1}).value(), train, nullptr, o));
   EXPECT_EQ(r.stop_reason, StopReason::kMaxMu);
   EXPECT_LT(r.epochs, 1000);
   GYRO_ASSERT_OK_AND_ASSIGN(Network exact, FitLinear(train));
@@ -206,10 +196,8 @@ TEST(TrainLmTest, WeightDecayShrinksWeightsAndIsPartOfPerf) {
   plain.epochs = 50;
   LmOptions decayed = plain;
   decayed.weight_decay = 0.01;
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult a,
-                            TrainLm(RandomNet(19), train, nullptr, plain));
-  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult b,
-                            TrainLm(RandomNet(19), train, nullptr, decayed));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult a, TrainLm(RandomNet(19), train, nullptr, plain));
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult b, TrainLm(RandomNet(19), train, nullptr, decayed));
   EXPECT_LT(b.network.params().norm(), a.network.params().norm());
   EXPECT_EQ(b.train_perf, Perf(b.network, train, 0.01));
 }
