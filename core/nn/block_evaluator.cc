@@ -94,7 +94,22 @@ void BlockEvaluator::Bind(const Network& net) {
 // on CPUs that have it. AVX2 does not imply FMA, and the library is built
 // with -ffp-contract=off, so every lane still performs the same IEEE-754
 // operations as Network::Forward: the results stay bit-identical.
+//
+// Under ThreadSanitizer only the baseline is built: the load-time resolver
+// that picks a clone would run instrumented before the TSan runtime is
+// initialised, and the program would crash at start.
+#if defined(__SANITIZE_THREAD__)
+#define GYROCOMP_NN_NO_CLONES
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define GYROCOMP_NN_NO_CLONES
+#endif
+#endif
+#ifdef GYROCOMP_NN_NO_CLONES
+void BlockEvaluator::ForwardLanes(
+#else
 __attribute__((target_clones("avx2", "default"))) void BlockEvaluator::ForwardLanes(
+#endif
     const Eigen::MatrixXd& x, Eigen::Index first, int count) {
   assert(x.rows() == net_->num_inputs());
   assert(count > 0 && count <= kB && first + count <= x.cols());

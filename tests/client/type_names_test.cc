@@ -21,9 +21,10 @@ TEST(TypeNamesTest, ClientAndTrainerResultsAreDistinctTypes) {
   TrainResult client_result;
   client_result.serial = "GYRO-1";
   client_result.layer_sizes = {3, 5, 1};
-  TrainerResult trainer_result;
-  trainer_result.epochs = 7;
+  const TrainerResult trainer_result{.network = Network::CreateRandom({3, 5, 1}, 1).value(),
+                                     .epochs = 7};
   EXPECT_EQ(client_result.layer_sizes.size(), 3u);
+  EXPECT_EQ(trainer_result.network.layer_sizes(), client_result.layer_sizes);
   EXPECT_EQ(trainer_result.epochs, 7);
 }
 
