@@ -64,6 +64,13 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
                  options.listen);
     server->authorizer_ = std::make_unique<Authorizer>(Authorizer::Open());
   } else {
+    if (absl::Status mode = CheckTokensFileMode(options.tokens_path); !mode.ok()) {
+      if (!absl::IsFailedPrecondition(mode) || !options.allow_readable_tokens_file) return mode;
+      spdlog::warn("{}", LogEvent("tokens.readable")
+                             .With("message", std::string(mode.message()))
+                             .With("accepted_by", "--allow-readable-tokens-file")
+                             .line());
+    }
     absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
     if (!authorizer.ok()) return authorizer.status();
     spdlog::info("{} bearer tokens loaded from {}", authorizer->num_tokens(), options.tokens_path);
@@ -82,6 +89,8 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   services.engine = server->engine_.get();
   services.authorizer = server->authorizer_.get();
   services.metrics = &server->metrics_;
+  server->stream_quota_ = std::make_unique<ClientStreamQuota>(options.max_streams_per_client);
+  services.stream_quota = server->stream_quota_.get();
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
 
@@ -96,6 +105,10 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   // policy allows one per 5 minutes and closes the connection otherwise).
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  // gRPC binds with SO_REUSEPORT by default: a second server of the same
+  // user on this port would then silently take a share of its clients. Off,
+  // a port in use makes Start fail instead.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
   interceptors.push_back(std::make_unique<MetricsInterceptorFactory>(&server->metrics_));
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
@@ -108,10 +121,9 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   }
   if (!options.metrics_listen.empty()) {
     GyrocompServer* self = server.get();
-    const std::string registry_path = options.registry_path;
     absl::StatusOr<std::unique_ptr<MetricsHttpServer>> http = MetricsHttpServer::Start(
         options.metrics_listen,
-        [self, registry_path] { return self->metrics_.Render(*self->engine_, registry_path); });
+        [self] { return self->metrics_.Render(*self->engine_, self->engine_->registry()); });
     if (!http.ok()) return http.status();
     server->metrics_http_ = *std::move(http);
     spdlog::info("{}", LogEvent("metrics.listening")

@@ -81,6 +81,7 @@ std::string CliBinary() {
 absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
     const Options& options) {
   std::unique_ptr<ServerProcess> p(new ServerProcess());
+  p->host_ = options.host;
   p->registry_path_ = options.registry_path.empty()
                           ? p->dir_.File("registry.db")
                           : options.registry_path;
@@ -88,7 +89,7 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
   const std::string log_file = p->dir_.File("server.log");
   std::vector<std::string> args = {ServerBinary(),
                                    "--listen",
-                                   absl::StrCat("127.0.0.1:", options.port),
+                                   absl::StrCat(options.host, ":", options.port),
                                    "--registry",
                                    p->registry_path_,
                                    "--port-file",
@@ -99,7 +100,10 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
                                    "1"};
   if (!options.tokens_text.empty()) {
     const std::string tokens = p->dir_.File("tokens");
-    std::ofstream(tokens) << options.tokens_text;
+    { std::ofstream(tokens) << options.tokens_text; }
+    // The server refuses a tokens file others may read.
+    std::filesystem::permissions(
+        tokens, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
     args.push_back("--tokens");
     args.push_back(tokens);
   }
