@@ -20,7 +20,7 @@ services:
     environment:
       GYROCOMP_TOKENS: /etc/gyrocomp/tokens
       # A tokens file others may read is refused unless this is true.
-      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-}
+      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-false}
       GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
     volumes:
@@ -82,7 +82,7 @@ services:
     environment:
       GYROCOMP_TOKENS: /etc/gyrocomp/tokens
       # A tokens file others may read is refused unless this is true.
-      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-}
+      GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-false}
       GYROCOMP_REGISTRY: postgresql://gyrocomp@registry-db:5432/gyrocomp
       PGPASSFILE: /etc/gyrocomp/pgpass
       GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
