@@ -4,6 +4,7 @@
 //   build/bench/compensator_bench
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "benchmark/benchmark.h"
@@ -77,6 +78,45 @@ void BM_CompensateRecord(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(rec.size()));
 }
 BENCHMARK(BM_CompensateRecord)->ArgNames({"anchored"})->Arg(0)->Arg(1);
+
+// The default recipe's shape (core/train/recipe.cc, `oe`): 30 anchored 3x20x1
+// members with mode-hop tracking, on a record with hops and a glitch, fed in
+// 1,000-sample batches as a Compensate stream does: through Step() (arg 0)
+// or StepBatch() (arg 1).
+void BM_HopModelBatch1000(benchmark::State& state) {
+  Model m = testing::HopModel({20}, 30, 3);
+  m.anchored = true;
+  auto model = std::make_shared<const Model>(std::move(m));
+  const bool blockwise = state.range(0) != 0;
+  const Record rec = testing::HoppingRecord(10000);
+  std::vector<double> comp(rec.size()), drift(rec.size());
+  StreamingCompensator stream(model);
+  constexpr std::size_t kBatch = 1000;
+  std::size_t t = 0;
+  for (auto _ : state) {
+    if (blockwise) {
+      stream.StepBatch(std::span(rec.bias_hz).subspan(t, kBatch),
+                       std::span(rec.intensity_v).subspan(t, kBatch),
+                       std::span(comp).subspan(t, kBatch),
+                       std::span(drift).subspan(t, kBatch));
+    } else {
+      for (std::size_t k = t; k < t + kBatch; ++k) {
+        const auto out = stream.Step(rec.bias_hz[k], rec.intensity_v[k]);
+        comp[k] = out.compensated_bias_hz;
+        drift[k] = out.predicted_drift_hz;
+      }
+    }
+    benchmark::DoNotOptimize(comp.data());
+    benchmark::DoNotOptimize(drift.data());
+    t += kBatch;
+    if (t == rec.size()) {
+      t = 0;
+      stream.StartRecord();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
+}
+BENCHMARK(BM_HopModelBatch1000)->ArgNames({"blockwise"})->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace gyrocomp
