@@ -21,8 +21,7 @@ std::shared_ptr<const Model> BenchModel(bool anchored, int members) {
 }
 
 void BM_StreamingStep(benchmark::State& state) {
-  auto model =
-      BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
+  auto model = BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
   const Record rec = testing::SmoothRecord(4096);
   StreamingCompensator stream(model);
   std::size_t t = 0;
@@ -97,8 +96,7 @@ void BM_HopModelBatch1000(benchmark::State& state) {
     if (blockwise) {
       stream.StepBatch(std::span(rec.bias_hz).subspan(t, kBatch),
                        std::span(rec.intensity_v).subspan(t, kBatch),
-                       std::span(comp).subspan(t, kBatch),
-                       std::span(drift).subspan(t, kBatch));
+                       std::span(comp).subspan(t, kBatch), std::span(drift).subspan(t, kBatch));
     } else {
       for (std::size_t k = t; k < t + kBatch; ++k) {
         const auto out = stream.Step(rec.bias_hz[k], rec.intensity_v[k]);

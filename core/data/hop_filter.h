@@ -59,6 +59,9 @@ class HopFilter {
   int Push(double intensity, HopSample out[2]);
 
   long samples() const { return index_; }
+  // The last sample pushed is an undecided candidate: the next Push may
+  // emit 2 samples (otherwise at most 1).
+  bool pending() const { return pending_; }
   double hop_state() const { return h_; }
 
  private:

@@ -15,8 +15,8 @@ Compensation CompensateRecord(const Model& model, const Record& record) {
   // Non-owning pointer: the caller's model outlives this call.
   StreamingCompensator compensator(
       std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model));
-  compensator.StepBatch(record.bias_hz, record.intensity_v,
-                        out.compensated_bias_hz, out.predicted_drift_hz);
+  compensator.StepBatch(record.bias_hz, record.intensity_v, out.compensated_bias_hz,
+                        out.predicted_drift_hz);
   return out;
 }
 
@@ -28,8 +28,7 @@ StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
   std::vector<const Network*> shapes;  // the first member of each shape
   for (const Network& net : model_->ensemble) {
     std::size_t e = 0;
-    while (e < shapes.size() && shapes[e]->layer_sizes() != net.layer_sizes())
-      ++e;
+    while (e < shapes.size() && shapes[e]->layer_sizes() != net.layer_sizes()) ++e;
     if (e == shapes.size()) {
       shapes.push_back(&net);
       evaluators_.emplace_back(net);
@@ -63,8 +62,7 @@ StreamingCompensator::Output StreamingCompensator::StepWithHops(double bias_hz,
   return {bias_hz - drift_hz_, drift_hz_};
 }
 
-StreamingCompensator::Output StreamingCompensator::Step(double bias_hz,
-                                                        double intensity_v) {
+StreamingCompensator::Output StreamingCompensator::Step(double bias_hz, double intensity_v) {
   if (model_->hops.enabled()) return StepWithHops(bias_hz, intensity_v);
   const Normaliser& norm = model_->normaliser;
   const double i = norm.NormaliseIntensity(intensity_v);
@@ -104,14 +102,16 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
     }
   };
   // The first samples of a record carry no features, so no network runs.
-  // Hop tracking decides some samples a sample late: sample by sample.
-  while (t < n && (index_ < kFirstFeatureSample || model_->hops.enabled())) step_scalar(t + 1);
+  while (t < n && index_ < kFirstFeatureSample) step_scalar(t + 1);
 
+  if (model_->hops.enabled()) {
+    t = StepBlocksWithHops(t, kMinBlock, bias_hz, intensity_v, compensated_bias_hz,
+                           predicted_drift_hz);
+    step_scalar(n);
+    return;
+  }
   const Normaliser& norm = model_->normaliser;
-  const bool anchored = model_->anchored;
-  const double members = static_cast<double>(model_->ensemble.size());
-  double step_sum[kBlock];
-  double y_x[kBlock];
+  double step[kBlock];
   while (n - t >= kMinBlock) {
     const int count = static_cast<int>(std::min<std::size_t>(kBlock, n - t));
     // The features Step() would build, one column per sample.
@@ -124,33 +124,84 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
       prev_i_ = i;
       prev_di_ = di;
     }
-    if (anchored) block_still_.row(0) = block_x_.row(0);
-    // Members summed in order, each as (f(x) - f(still)) when anchored:
-    // the operations of Model::PredictStep, lane by lane.
-    std::fill(step_sum, step_sum + count, 0.0);
-    for (std::size_t k = 0; k < model_->ensemble.size(); ++k) {
-      BlockEvaluator& evaluator = evaluators_[member_evaluator_[k]];
-      evaluator.Bind(model_->ensemble[k]);
-      evaluator.Forward(block_x_, 0, count);
-      if (!anchored) {
-        const double* y = evaluator.outputs();
-        for (int j = 0; j < count; ++j) step_sum[j] += y[j];
-        continue;
-      }
-      std::copy(evaluator.outputs(), evaluator.outputs() + count, y_x);
-      evaluator.Forward(block_still_, 0, count);
-      const double* y_still = evaluator.outputs();
-      for (int j = 0; j < count; ++j) step_sum[j] += y_x[j] - y_still[j];
-    }
+    BlockSteps(count, step);
     // D_t = D_{t-1} + (b_max - b_min) * mean step.
     for (int j = 0; j < count; ++j, ++t) {
-      drift_hz_ += norm.bias_span_hz() * (step_sum[j] / members);
+      drift_hz_ += norm.bias_span_hz() * step[j];
       compensated_bias_hz[t] = bias_hz[t] - drift_hz_;
       predicted_drift_hz[t] = drift_hz_;
     }
     index_ += count;
   }
   step_scalar(n);
+}
+
+void StreamingCompensator::BlockSteps(int count, double* step) {
+  const bool anchored = model_->anchored;
+  if (anchored) block_still_.row(0) = block_x_.row(0);
+  // Members summed in order, each as (f(x) - f(still)) when anchored, then
+  // divided by their number.
+  double y_x[kBlock];
+  std::fill(step, step + count, 0.0);
+  for (std::size_t k = 0; k < model_->ensemble.size(); ++k) {
+    BlockEvaluator& evaluator = evaluators_[member_evaluator_[k]];
+    evaluator.Bind(model_->ensemble[k]);
+    evaluator.Forward(block_x_, 0, count);
+    if (!anchored) {
+      const double* y = evaluator.outputs();
+      for (int j = 0; j < count; ++j) step[j] += y[j];
+      continue;
+    }
+    std::copy(evaluator.outputs(), evaluator.outputs() + count, y_x);
+    evaluator.Forward(block_still_, 0, count);
+    const double* y_still = evaluator.outputs();
+    for (int j = 0; j < count; ++j) step[j] += y_x[j] - y_still[j];
+  }
+  const double members = static_cast<double>(model_->ensemble.size());
+  for (int j = 0; j < count; ++j) step[j] /= members;
+}
+
+std::size_t StreamingCompensator::StepBlocksWithHops(std::size_t t, std::size_t min_block,
+                                                     std::span<const double> bias_hz,
+                                                     std::span<const double> intensity_v,
+                                                     std::span<double> compensated_bias_hz,
+                                                     std::span<double> predicted_drift_hz) {
+  const Normaliser& norm = model_->normaliser;
+  const std::size_t n = bias_hz.size();
+  HopSample decided[kBlock];    // the block's columns
+  int columns_through[kBlock];  // columns emitted up to and including sample j
+  double step[kBlock];
+  while (n - t >= min_block) {
+    // Push samples while the next one's columns (at most 2 after a
+    // candidate, else 1) still fit.
+    int columns = 0;
+    int samples = 0;
+    while (samples < kBlock && t + static_cast<std::size_t>(samples) < n &&
+           columns + (hop_filter_.pending() ? 2 : 1) <= kBlock) {
+      const double i = norm.NormaliseIntensity(intensity_v[t + samples]);
+      const int emitted = hop_filter_.Push(i, decided + columns);
+      for (int k = 0; k < emitted; ++k, ++columns) {
+        block_x_(0, columns) = decided[columns].u;
+        block_x_(1, columns) = decided[columns].du;
+        block_x_(2, columns) = decided[columns].d2u;
+      }
+      columns_through[samples++] = columns;
+    }
+    if (columns > 0) BlockSteps(columns, step);
+    // Each decided sample adds its step and the change of the mode level.
+    int c = 0;
+    for (int j = 0; j < samples; ++j, ++t) {
+      for (; c < columns_through[j]; ++c) {
+        const double level = model_->ModeLevel(decided[c]);
+        drift_hz_ += norm.bias_span_hz() * (step[c] + (level - mode_level_));
+        mode_level_ = level;
+      }
+      compensated_bias_hz[t] = bias_hz[t] - drift_hz_;
+      predicted_drift_hz[t] = drift_hz_;
+    }
+    index_ += samples;
+  }
+  return t;
 }
 
 }  // namespace gyrocomp

@@ -55,10 +55,8 @@ class StreamingCompensator {
   // BlockEvaluator::kBlockSize samples (core/nn/block_evaluator.h) in one
   // pass that also builds the features.
   // REQUIRES: all four spans have the same size.
-  void StepBatch(std::span<const double> bias_hz,
-                 std::span<const double> intensity_v,
-                 std::span<double> compensated_bias_hz,
-                 std::span<double> predicted_drift_hz);
+  void StepBatch(std::span<const double> bias_hz, std::span<const double> intensity_v,
+                 std::span<double> compensated_bias_hz, std::span<double> predicted_drift_hz);
 
   const Model& model() const { return *model_; }
   long samples_in_record() const { return index_; }
@@ -71,6 +69,24 @@ class StreamingCompensator {
   // the mode level (Model::ModeLevel).
   Output StepWithHops(double bias_hz, double intensity_v);
 
+  // StepBatch() of a model with hop tracking from sample t on: the HopFilter
+  // fills a block with the decided samples' features (in order, up to
+  // kBlock columns), the ensemble runs over it, and the steps are applied in
+  // column order, each sample's output written once the columns emitted up
+  // to and including it are applied: the additions StepWithHops() makes.
+  // Returns the first sample not processed (runs shorter than
+  // `min_block` are left to Step()).
+  std::size_t StepBlocksWithHops(std::size_t t, std::size_t min_block,
+                                 std::span<const double> bias_hz,
+                                 std::span<const double> intensity_v,
+                                 std::span<double> compensated_bias_hz,
+                                 std::span<double> predicted_drift_hz);
+
+  // The ensemble's mean step (Model::PredictStep's operations, lane by
+  // lane) for columns [0, count) of block_x_, into step[0..count).
+  // REQUIRES: 0 < count <= kBlock.
+  void BlockSteps(int count, double* step);
+
   std::shared_ptr<const Model> model_;
   // One forward-only evaluator per distinct member shape (one for every
   // recipe's models), shared by the members of that shape.
@@ -79,9 +95,9 @@ class StreamingCompensator {
   Eigen::MatrixXd block_x_;                    // kNumFeatures x kBlock features
   Eigen::MatrixXd block_still_;                // [Ī, 0, 0] columns (anchored)
   long index_ = 0;
-  double prev_i_ = 0.0;    // Ī_{t-1}
-  double prev_di_ = 0.0;   // ΔĪ_{t-1}
-  double drift_hz_ = 0.0;  // D_{t-1}
+  double prev_i_ = 0.0;      // Ī_{t-1}
+  double prev_di_ = 0.0;     // ΔĪ_{t-1}
+  double drift_hz_ = 0.0;    // D_{t-1}
   HopFilter hop_filter_;     // hop tracking only
   double mode_level_ = 0.0;  // mode level of the last decided sample
 };
