@@ -16,8 +16,7 @@ namespace {
 using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
-Eigen::MatrixXd RandomInputs(int rows, Eigen::Index cols, std::uint64_t seed,
-                             double scale) {
+Eigen::MatrixXd RandomInputs(int rows, Eigen::Index cols, std::uint64_t seed, double scale) {
   SplitMix64 random(seed);
   Eigen::MatrixXd x(rows, cols);
   for (Eigen::Index c = 0; c < cols; ++c) {
@@ -27,19 +26,15 @@ Eigen::MatrixXd RandomInputs(int rows, Eigen::Index cols, std::uint64_t seed,
 }
 
 TEST(NetworkTest, CreateRejectsBadShapes) {
-  EXPECT_THAT(Network::Create({}),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(Network::Create({3}), StatusIs(absl::StatusCode::kInvalidArgument,
-                                             HasSubstr("2 layers")));
-  EXPECT_THAT(
-      Network::Create({3, 0, 1}),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("layer 1")));
-  EXPECT_THAT(Network::Create({3, -2, 1}),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Network::Create({}), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Network::Create({3}),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("2 layers")));
+  EXPECT_THAT(Network::Create({3, 0, 1}),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("layer 1")));
+  EXPECT_THAT(Network::Create({3, -2, 1}), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(Network::Create({3, Network::kMaxWidth + 1, 1}),
               StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(Network::CreateRandom({3, 5, 0}, 1),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Network::CreateRandom({3, 5, 0}, 1), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(NetworkTest, ShapeAndZeroParameters) {
@@ -105,23 +100,20 @@ TEST(NetworkTest, CreateRandomGoldenValuesArePlatformIndependent) {
 // sizes that are and are not multiples of the block size.
 TEST(NetworkTest, ForwardBatchIsBitIdenticalToForward) {
   const std::vector<std::vector<int>> shapes = {
-      {3, 5, 1},     {3, 2, 3, 1}, {3, 1},         {1, 4, 1},      {3, 8, 8, 1},
-      {3, 12, 9, 1}, {10, 20, 1},  {3, 64, 64, 2}, {2, 7, 3, 5, 1}};
+      {3, 5, 1},     {3, 2, 3, 1}, {3, 1},     {1, 4, 1},      {3, 8, 8, 1},
+      {3, 12, 9, 1}, {10, 20, 1},  {3, 20, 1}, {3, 64, 64, 2}, {2, 7, 3, 5, 1}};
   const std::vector<Eigen::Index> counts = {1, 63, 64, 65, 200, 1000};
   std::uint64_t seed = 100;
   for (const std::vector<int>& shape : shapes) {
     for (Eigen::Index n : counts) {
-      GYRO_ASSERT_OK_AND_ASSIGN(Network net,
-                                Network::CreateRandom(shape, ++seed));
+      GYRO_ASSERT_OK_AND_ASSIGN(Network net, Network::CreateRandom(shape, ++seed));
       // Wide inputs so the hidden units saturate, too.
       const Eigen::MatrixXd x = RandomInputs(shape[0], n, ++seed, 4.0);
       const Eigen::VectorXd batch = net.ForwardBatch(x);
       ASSERT_EQ(batch.size(), n);
       for (Eigen::Index i = 0; i < n; ++i) {
-        const double single =
-            net.Forward({x.col(i).data(), static_cast<std::size_t>(x.rows())});
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(batch[i]),
-                  std::bit_cast<std::uint64_t>(single))
+        const double single = net.Forward({x.col(i).data(), static_cast<std::size_t>(x.rows())});
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(batch[i]), std::bit_cast<std::uint64_t>(single))
             << "shape size " << shape.size() << " n " << n << " column " << i;
       }
     }
