@@ -84,6 +84,14 @@ class Engine {
                                               const VersionSelection& selection,
                                               std::string* resolved_from);
 
+  // A version as stored (info and encoded bytes), through the model cache
+  // that Compensate streams use: a cached version reads nothing from the
+  // registry. NOT_FOUND for an unknown serial or version.
+  absl::StatusOr<std::shared_ptr<const StoredModel>> StoredVersion(const std::string& serial,
+                                                                   std::int64_t version) {
+    return cache_.GetStored(serial, version);
+  }
+
   absl::StatusOr<std::unique_ptr<CompensationSession>> OpenCompensation(
       const std::string& serial, const VersionSelection& selection);
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -15,11 +16,13 @@
 
 namespace gyrocomp {
 
-// Decoded models kept in memory, a bounded LRU keyed by (serial, version).
-// Versions are immutable, so an entry never goes stale; a deleted version
-// is dropped with Erase(). A miss reads the registry and decodes the model
-// (outside the lock, so one slow load does not block hits); the streams
-// themselves hold shared_ptrs and never touch the registry per sample.
+// Decoded models kept in memory with their stored versions (info and
+// encoded bytes), a bounded LRU keyed by (serial, version). Versions are
+// immutable, so an entry never goes stale; a deleted version is dropped with
+// Erase(). A miss reads the registry and decodes the model (outside the
+// lock, so one slow load does not block hits); the streams themselves hold
+// shared_ptrs and never touch the registry per sample. Compensate streams
+// (Get) and GetModel (GetStored) share the entries.
 //
 // Thread-safe.
 class ModelCache {
@@ -30,8 +33,15 @@ class ModelCache {
   // The decoded model. NOT_FOUND for an unknown serial or version,
   // DATA_LOSS / FAILED_PRECONDITION when the stored bytes do not decode,
   // INTERNAL when they decode to a model of another serial.
-  absl::StatusOr<std::shared_ptr<const Model>> Get(const std::string& serial,
-                                                   std::int64_t version);
+  absl::StatusOr<std::shared_ptr<const Model>> Get(const std::string& serial, std::int64_t version);
+
+  // The stored version (info and encoded bytes) as GetModel returns it.
+  // A miss reads the registry and caches the decoded model as Get() does;
+  // bytes that do not decode (or decode to another serial) are returned
+  // anyway, uncached: GetModel hands out what is stored. NOT_FOUND for an
+  // unknown serial or version.
+  absl::StatusOr<std::shared_ptr<const StoredModel>> GetStored(const std::string& serial,
+                                                               std::int64_t version);
 
   void Erase(const std::string& serial, std::int64_t version);
 
@@ -46,8 +56,20 @@ class ModelCache {
   using Key = std::pair<std::string, std::int64_t>;
   struct Entry {
     std::shared_ptr<const Model> model;
+    std::shared_ptr<const StoredModel> stored;
     std::list<Key>::iterator lru_pos;
   };
+
+  // The entry of `key`, counted as a hit, or nullopt (counted as a miss).
+  std::optional<Entry> Find(const Key& key);
+  // Reads the version from the registry and decodes it; `stored` is set
+  // whenever the registry read succeeded, also when decoding fails.
+  absl::StatusOr<std::shared_ptr<const Model>> Load(const Key& key,
+                                                    std::shared_ptr<const StoredModel>* stored);
+  // Adds a loaded entry, or returns the one another thread added meanwhile
+  // (so all streams share one model).
+  Entry Insert(const Key& key, std::shared_ptr<const Model> model,
+               std::shared_ptr<const StoredModel> stored);
 
   ModelRegistry* registry_;
   std::size_t capacity_;

@@ -65,14 +65,16 @@ grpc::ServerUnaryReactor* RegistryService::GetModel(grpc::CallbackServerContext*
     absl::StatusOr<std::int64_t> version =
         engine.ResolveVersion(request->serial(), *selection, &resolved_from);
     if (!version.ok()) return version.status();
-    absl::StatusOr<StoredModel> stored =
-        engine.registry().GetVersion(request->serial(), *version, request->include_model());
+    // Through the model cache: versions are immutable, so only the
+    // resolution and the aliases are read from the registry each time.
+    absl::StatusOr<std::shared_ptr<const StoredModel>> stored =
+        engine.StoredVersion(request->serial(), *version);
     if (!stored.ok()) return stored.status();
     absl::StatusOr<std::vector<AliasInfo>> aliases =
         engine.registry().ListAliases(request->serial());
     if (!aliases.ok()) return aliases.status();
-    ToProto(stored->info, response->mutable_info());
-    response->set_model(std::move(stored->model_bytes));
+    ToProto((*stored)->info, response->mutable_info());
+    if (request->include_model()) response->set_model((*stored)->model_bytes);
     for (const AliasInfo& a : *aliases) {
       if (a.version == *version) response->add_aliases(a.alias);
     }

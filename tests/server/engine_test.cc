@@ -1,15 +1,16 @@
 // The engine without gRPC: model cache, worker pool, training jobs.
 
-#include <atomic>
-#include <chrono>
-#include <thread>
+#include "server/engine/engine.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "core/model/model_codec.h"
 #include "registry/sqlite_registry.h"
-#include "server/engine/engine.h"
 #include "server/engine/model_cache.h"
 #include "server/engine/worker_pool.h"
 #include "tests/server/test_server.h"
@@ -59,6 +60,40 @@ TEST(ModelCacheTest, HitsMissesAndEviction) {
   EXPECT_THAT(cache.Get("NOPE", 1), StatusIs(absl::StatusCode::kNotFound));
 }
 
+// GetStored (GetModel's path) and Get (Compensate's) share the entries: a
+// version loaded by either is a hit for both and is not read again, and
+// Erase drops both.
+TEST(ModelCacheTest, StoredVersionsShareTheEntriesOfDecodedModels) {
+  testing::TempDir dir;
+  GYRO_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ModelRegistry> registry,
+                            OpenSqliteRegistry(dir.File("r.db")));
+  Put(*registry, "GYRO-S", 1);
+  Put(*registry, "GYRO-S", 2);
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel expected, registry->GetVersion("GYRO-S", 1, true));
+  ModelCache cache(registry.get(), 4);
+  GYRO_ASSERT_OK_AND_ASSIGN(auto first, cache.GetStored("GYRO-S", 1));
+  EXPECT_EQ(first->info.version, 1);
+  EXPECT_EQ(first->model_bytes, expected.model_bytes);
+  EXPECT_EQ(cache.stats().misses, 1);
+  GYRO_ASSERT_OK_AND_ASSIGN(auto again, cache.GetStored("GYRO-S", 1));
+  EXPECT_EQ(again.get(), first.get());  // not read again
+  GYRO_ASSERT_OK_AND_ASSIGN(auto model, cache.Get("GYRO-S", 1));
+  EXPECT_EQ(model->serial, "GYRO-S");
+  EXPECT_EQ(cache.stats().hits, 2);
+  EXPECT_EQ(cache.stats().misses, 1);
+  // Loaded for a stream, then asked for by GetModel: a hit.
+  ASSERT_THAT(cache.Get("GYRO-S", 2).status(), IsOk());
+  GYRO_ASSERT_OK_AND_ASSIGN(auto second, cache.GetStored("GYRO-S", 2));
+  EXPECT_EQ(second->info.version, 2);
+  EXPECT_EQ(cache.stats().hits, 3);
+  EXPECT_EQ(cache.stats().misses, 2);
+  cache.Erase("GYRO-S", 1);
+  ASSERT_THAT(cache.GetStored("GYRO-S", 1).status(), IsOk());
+  EXPECT_EQ(cache.stats().misses, 3);
+  EXPECT_THAT(cache.GetStored("GYRO-S", 9), StatusIs(absl::StatusCode::kNotFound));
+  EXPECT_THAT(cache.GetStored("NOPE", 1), StatusIs(absl::StatusCode::kNotFound));
+}
+
 TEST(WorkerPoolTest, BoundedQueue) {
   WorkerPool pool(1, 1);
   std::atomic<bool> release{false};
@@ -74,7 +109,8 @@ TEST(WorkerPoolTest, BoundedQueue) {
   release = true;
   pool.Shutdown();
   EXPECT_THAT(pool.Submit(blocker), StatusIs(absl::StatusCode::kUnavailable));
-  while (pool.running() + pool.queued() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (pool.running() + pool.queued() > 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(ran.load(), 2);
 }
 

@@ -22,8 +22,8 @@ class RegistryServiceTest : public ::testing::Test {
   }
 
   void TrainVersion(const std::string& serial, std::uint64_t seed) {
-    TrainCall call = Train(*compensation_, LinearSpec(serial),
-                           ToBatches(SimRecords(serial, 2, seed), 600));
+    TrainCall call =
+        Train(*compensation_, LinearSpec(serial), ToBatches(SimRecords(serial, 2, seed), 600));
     ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   }
 
@@ -90,6 +90,68 @@ TEST_F(RegistryServiceTest, ListGyrosAndModelsWithPaging) {
   EXPECT_GT(response.models(0).created_at().seconds(), 0);
 }
 
+// GetModel goes through the model cache: asking again for a version does
+// not read it from the registry (the cache's miss count stays), while a new
+// version and alias moves are still seen at once (with SQLite the selector
+// and the aliases are read on every call; versions are immutable).
+TEST_F(RegistryServiceTest, GetModelIsServedFromTheModelCacheAndSeesAliasMoves) {
+  TrainVersion("GYRO-G", 1);
+  struct Got {
+    grpc::Status status;
+    v1::GetModelResponse response;
+  };
+  const auto get = [&](auto select, bool include_model = true) {
+    grpc::ClientContext context;
+    v1::GetModelRequest request;
+    request.set_serial("GYRO-G");
+    select(request.mutable_selector());
+    request.set_include_model(include_model);
+    Got got;
+    got.status = registry_->GetModel(&context, request, &got.response);
+    return got;
+  };
+  const auto version = [](std::int64_t v) {
+    return [v](v1::VersionSelector* s) { s->set_version(v); };
+  };
+  const auto alias = [](const char* a) { return [a](v1::VersionSelector* s) { s->set_alias(a); }; };
+  const auto latest = [](v1::VersionSelector* s) { s->set_latest(true); };
+  const auto stats = [&] { return server_->server().engine().cache_stats(); };
+
+  const ModelCache::Stats before = stats();
+  const Got first = get(version(1));
+  ASSERT_TRUE(first.status.ok()) << first.status.error_message();
+  EXPECT_FALSE(first.response.model().empty());
+  EXPECT_EQ(stats().misses, before.misses + 1);
+  const Got second = get(version(1));
+  ASSERT_TRUE(second.status.ok());
+  EXPECT_EQ(second.response.model(), first.response.model());
+  EXPECT_EQ(second.response.info().SerializeAsString(), first.response.info().SerializeAsString());
+  EXPECT_EQ(stats().misses, before.misses + 1);  // not read again
+  EXPECT_EQ(stats().hits, before.hits + 1);
+  const Got info_only = get(version(1), false);
+  ASSERT_TRUE(info_only.status.ok());
+  EXPECT_TRUE(info_only.response.model().empty());
+  EXPECT_EQ(info_only.response.info().version(), 1);
+  EXPECT_EQ(stats().misses, before.misses + 1);
+
+  // A new version is the latest at once; an alias move is seen at once,
+  // also in the aliases of a cached version.
+  TrainVersion("GYRO-G", 2);
+  EXPECT_EQ(get(latest).response.info().version(), 2);
+  ASSERT_TRUE(SetAlias("GYRO-G", "production", 1).ok());
+  Got production = get(alias("production"));
+  EXPECT_EQ(production.response.info().version(), 1);
+  EXPECT_THAT(production.response.aliases(), ::testing::Contains("production"));
+  ASSERT_TRUE(SetAlias("GYRO-G", "production", 2, 1).ok());
+  production = get(alias("production"));
+  EXPECT_EQ(production.response.info().version(), 2);
+  EXPECT_THAT(get(version(1)).response.aliases(),
+              ::testing::Not(::testing::Contains("production")));
+  // A deleted version is gone, not served from the cache.
+  ASSERT_TRUE(Delete("GYRO-G", 1).ok());
+  EXPECT_EQ(get(version(1)).status.error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
 TEST_F(RegistryServiceTest, AliasCompareAndSetAndHistory) {
   TrainVersion("GYRO-A", 1);
   TrainVersion("GYRO-A", 2);
@@ -134,8 +196,9 @@ TEST_F(RegistryServiceTest, DeleteIsRefusedWhileAliased) {
   EXPECT_TRUE(Delete("GYRO-D", 2).ok());
   EXPECT_EQ(Delete("GYRO-D", 2).error_code(), grpc::StatusCode::NOT_FOUND);
   // The deleted version is gone for streams too (dropped from the cache).
-  EXPECT_EQ(Compensate(*compensation_, CompensateRequests(Header("GYRO-D", 2), {})).status.error_code(),
-            grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(
+      Compensate(*compensation_, CompensateRequests(Header("GYRO-D", 2), {})).status.error_code(),
+      grpc::StatusCode::NOT_FOUND);
   TrainVersion("GYRO-D", 3);  // numbers are never reused
   grpc::ClientContext context;
   v1::ListModelsRequest request;
@@ -178,8 +241,10 @@ TEST_F(RegistryServiceTest, ExportThenImportIntoAnotherRegistry) {
 
   // Both servers compensate the same data identically.
   const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-X", 1, 77), 300);
-  CompensateCall here = Compensate(*compensation_, CompensateRequests(Header("GYRO-X", 1), batches));
-  CompensateCall there = Compensate(*other_compensation, CompensateRequests(Header("GYRO-X"), batches));
+  CompensateCall here =
+      Compensate(*compensation_, CompensateRequests(Header("GYRO-X", 1), batches));
+  CompensateCall there =
+      Compensate(*other_compensation, CompensateRequests(Header("GYRO-X"), batches));
   ASSERT_TRUE(here.status.ok());
   ASSERT_TRUE(there.status.ok()) << there.status.error_message();
   ASSERT_EQ(here.batches.size(), there.batches.size());

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Compensate load on the default recipe's model beside a 3x5x1 one, in one
+# run: simulates three mode-hop records, trains BENCH-OE (recipe oe: 30
+# anchored 3x20x1 members, hop tracking) and BENCH-PAPER (recipe paper,
+# 3x5x1) on them through a fresh gyrocomp-server, then drives each serial
+# with gyrocomp-loadgen, alternately, REPS times: 4 streams of 1,000-sample
+# batches, and 1 stream of single-sample batches (lock-step round trip).
+# Prints every loadgen summary and the load average before and after.
+#
+#   bench/loadgen/run_default_model.sh [BUILD_DIR] [SECONDS] [REPS]
+#
+# GYROCOMP_SERVER=path runs another gyrocomp-server binary (before/after).
+set -euo pipefail
+build=${1:-build}
+seconds=${2:-10}
+reps=${3:-2}
+work=$(mktemp -d)
+server_pid=
+cleanup() {
+  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+cli="$build/client/gyrocomp"
+for seed in 1 2 3; do
+  "$cli" simulate --serial BENCH-OE --scenario modehop --seed "$seed" --out "$work/r$seed.csv" >/dev/null
+done
+"${GYROCOMP_SERVER:-$build/server/gyrocomp-server}" --listen 127.0.0.1:0 --registry "$work/registry.db" \
+  --port-file "$work/port" --log-level warn &
+server_pid=$!
+for _ in $(seq 100); do
+  [ -f "$work/port" ] && break
+  sleep 0.1
+done
+target="127.0.0.1:$(cat "$work/port")"
+for model in BENCH-OE:oe BENCH-PAPER:paper; do
+  "$cli" train --server "$target" --serial "${model%%:*}" --recipe "${model##*:}" --alias production \
+    --timeout 600 "$work"/r*.csv | tail -1
+done
+
+echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+for _ in $(seq "$reps"); do
+  for serial in BENCH-OE BENCH-PAPER; do
+    for load in "--streams 4 --batch 1000" "--streams 1 --batch 1"; do
+      echo "== $serial compensate $load"
+      # shellcheck disable=SC2086
+      "$build/bench/loadgen/gyrocomp-loadgen" --target "$target" --serial "$serial" \
+        --duration-s "$seconds" compensate $load
+    done
+  done
+done
+echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
