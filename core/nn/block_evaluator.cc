@@ -90,10 +90,12 @@ void BlockEvaluator::Bind(const Network& net) {
   net_ = &net;
 }
 
-// Also built for AVX2 (4 lanes instead of SSE2's 2) and picked at load time
-// on CPUs that have it. AVX2 does not imply FMA, and the library is built
-// with -ffp-contract=off, so every lane still performs the same IEEE-754
-// operations as Network::Forward: the results stay bit-identical.
+// Also built for AVX-512 (8 lanes) and AVX2 (4 lanes instead of SSE2's 2);
+// the widest the CPU has is picked at load time. Both targets have FMA
+// instructions, but the library is built with -ffp-contract=off, so no
+// multiply-add is fused and every lane still performs the same IEEE-754
+// operations as Network::Forward: the results stay bit-identical whichever
+// clone runs (tests/core/nn checks it on the CPU it runs on).
 //
 // Under ThreadSanitizer only the baseline is built: the load-time resolver
 // that picks a clone would run instrumented before the TSan runtime is
@@ -108,7 +110,7 @@ void BlockEvaluator::Bind(const Network& net) {
 #ifdef GYROCOMP_NN_NO_CLONES
 void BlockEvaluator::ForwardLanes(
 #else
-__attribute__((target_clones("avx2", "default"))) void BlockEvaluator::ForwardLanes(
+__attribute__((target_clones("avx512f", "avx2", "default"))) void BlockEvaluator::ForwardLanes(
 #endif
     const Eigen::MatrixXd& x, Eigen::Index first, int count) {
   assert(x.rows() == net_->num_inputs());
