@@ -1,6 +1,7 @@
 # TLS for docker/compose.yaml: docker compose -f docker/compose.yaml
 # -f docker/compose.tls.yaml up -d server. Put server.pem (certificate
-# chain) and server.key (readable by uid 10001) in docker/tls/ or in
+# chain) and server.key (owned by uid 10001, mode 0400; or any readable
+# key with GYROCOMP_ALLOW_READABLE_TLS_KEY=true) in docker/tls/ or in
 # GYROCOMP_TLS_DIR. For mutual TLS also ca.pem and
 # GYROCOMP_TLS_CLIENT_CA=/etc/gyrocomp/tls/ca.pem (docs/DOCKER.md).
 services:
@@ -8,6 +9,7 @@ services:
     environment:
       GYROCOMP_TLS_CERT: /etc/gyrocomp/tls/server.pem
       GYROCOMP_TLS_KEY: /etc/gyrocomp/tls/server.key
+      GYROCOMP_ALLOW_READABLE_TLS_KEY: ${GYROCOMP_ALLOW_READABLE_TLS_KEY:-false}
       # The healthcheck verifies the certificate against this CA under
       # this name (the defaults suit a self-signed one for localhost).
       GYROCOMP_HEALTHCHECK_CA: ${GYROCOMP_HEALTHCHECK_CA:-/etc/gyrocomp/tls/server.pem}

@@ -14,6 +14,8 @@ constexpr char kMagic[8] = {'G', 'Y', 'R', 'O', 'E', 'X', 'P', '\0'};
 constexpr std::size_t kDigestBytes = 32;
 constexpr std::string_view kFormatName = "gyrocomp-model-export";
 
+// Its own digest over OpenSSL, not core/model's: this library is read by
+// navigation computers without core (see CMakeLists.txt).
 std::string Sha256(std::string_view bytes) {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int len = 0;

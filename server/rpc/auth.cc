@@ -2,11 +2,7 @@
 
 #include <openssl/crypto.h>
 #include <openssl/evp.h>
-#include <sys/stat.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +10,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "server/rpc/private_file.h"
 
 namespace gyrocomp {
 namespace {
@@ -75,22 +72,10 @@ const char* PermissionName(Permission permission) {
 }
 
 absl::Status CheckTokensFileMode(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    return absl::NotFoundError(
-        absl::StrCat("cannot read tokens file ", path, ": ", std::strerror(errno)));
-  }
-  const unsigned mode = st.st_mode & 0777;
-  if ((mode & 077) != 0) {
-    char octal[8];
-    std::snprintf(octal, sizeof(octal), "%04o", mode);
-    return absl::FailedPreconditionError(
-        absl::StrCat("tokens file ", path, " has mode ", octal,
-                     ": group or others may read or change the bearer tokens; make it private with "
-                     "\"chmod 600 ",
-                     path, "\" (or start with --allow-readable-tokens-file to only warn)"));
-  }
-  return absl::OkStatus();
+  return CheckPrivateFileMode({.path = path,
+                               .what = "tokens file",
+                               .secret = "the bearer tokens",
+                               .allow_flag = "--allow-readable-tokens-file"});
 }
 
 Authorizer Authorizer::Open() { return Authorizer(true, {}); }

@@ -10,6 +10,7 @@
 #include "registry/registry_factory.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/metrics_interceptor.h"
+#include "server/rpc/private_file.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -25,11 +26,32 @@ absl::StatusOr<std::string> ReadFile(const std::string& path, const char* what) 
   return text.str();
 }
 
+// `mode`, a secret file's mode check, unless it is FAILED_PRECONDITION and
+// `allowed`: then OK after one warning line (event `event`, accepted_by
+// `flag`).
+absl::Status AcceptFileMode(absl::Status mode, bool allowed, const char* event, const char* flag) {
+  if (mode.ok() || !absl::IsFailedPrecondition(mode) || !allowed) return mode;
+  spdlog::warn("{}", LogEvent(event)
+                         .With("message", std::string(mode.message()))
+                         .With("accepted_by", flag)
+                         .line());
+  return absl::OkStatus();
+}
+
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
     const ServerOptions& options) {
   if (options.tls_cert_path.empty()) return grpc::InsecureServerCredentials();
   absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_path, "TLS certificate");
   if (!cert.ok()) return cert.status();
+  if (absl::Status mode = AcceptFileMode(
+          CheckPrivateFileMode({.path = options.tls_key_path,
+                                .what = "TLS key",
+                                .secret = "the server's private key",
+                                .allow_flag = "--allow-readable-tls-key"}),
+          options.allow_readable_tls_key, "tls_key.readable", "--allow-readable-tls-key");
+      !mode.ok()) {
+    return mode;
+  }
   absl::StatusOr<std::string> key = ReadFile(options.tls_key_path, "TLS key");
   if (!key.ok()) return key.status();
   grpc::SslServerCredentialsOptions ssl;
@@ -64,12 +86,11 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
                  options.listen);
     server->authorizer_ = std::make_unique<Authorizer>(Authorizer::Open());
   } else {
-    if (absl::Status mode = CheckTokensFileMode(options.tokens_path); !mode.ok()) {
-      if (!absl::IsFailedPrecondition(mode) || !options.allow_readable_tokens_file) return mode;
-      spdlog::warn("{}", LogEvent("tokens.readable")
-                             .With("message", std::string(mode.message()))
-                             .With("accepted_by", "--allow-readable-tokens-file")
-                             .line());
+    if (absl::Status mode = AcceptFileMode(CheckTokensFileMode(options.tokens_path),
+                                           options.allow_readable_tokens_file, "tokens.readable",
+                                           "--allow-readable-tokens-file");
+        !mode.ok()) {
+      return mode;
     }
     absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
     if (!authorizer.ok()) return authorizer.status();

@@ -21,7 +21,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
       ->capture_default_str();
   app.add_option("--registry", o.registry_path, "registry: an SQLite file path, or postgresql://user@host:port/dbname for a registry shared by several servers")->capture_default_str();
   app.add_option("--tls-cert", o.tls_cert_path, "PEM server certificate chain");
-  app.add_option("--tls-key", o.tls_key_path, "PEM server private key");
+  app.add_option("--tls-key", o.tls_key_path, "PEM server private key (mode 0600 or 0400)");
+  app.add_flag("--allow-readable-tls-key", o.allow_readable_tls_key,
+               "only warn when group or others may read the TLS key (default: refuse)");
   app.add_option("--tls-client-ca", o.tls_client_ca_path,
                  "PEM CA bundle; clients must present a certificate it signed (mTLS)");
   app.add_option("--tokens", o.tokens_path, "bearer tokens file: lines 'TOKEN ROLE NAME'");

@@ -31,6 +31,9 @@ struct ServerOptions {
   // set it only warns, for a file that must be shared through a group, e.g.
   // a container bind mount owned by another uid.
   bool allow_readable_tokens_file = false;
+  // The same rule for the TLS private key (tls_key_path): refused at start
+  // when group or others have any permission on it, unless this is set.
+  bool allow_readable_tls_key = false;
   // The most streams (Train, Compensate, Evaluate together) one client may
   // have open at once; one more is RESOURCE_EXHAUSTED. A client is its
   // token's name, else its certificate's CN, else its address

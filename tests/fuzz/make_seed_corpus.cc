@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   const gyrocomp::Model ensemble = RandomModel({3, 2}, 2, 2);
   Write(root / "model_codec" / "small.bin", gyrocomp::EncodeModel(small));
   Write(root / "model_codec" / "ensemble.bin", gyrocomp::EncodeModel(ensemble));
+  // Format 2: a model with hop tracking (modes, their offsets and slopes).
+  const gyrocomp::Model hops = gyrocomp::testing::HopModel({3}, 2, 3);
+  Write(root / "model_codec" / "hops.bin", gyrocomp::EncodeModel(hops));
 
   gyrocomp::ExportedModel exported;
   exported.serial = small.serial;
@@ -85,6 +88,8 @@ int main(int argc, char** argv) {
   exported.model_bytes = gyrocomp::EncodeModel(ensemble);
   exported.parent_version.reset();
   Write(root / "export_file" / "ensemble.gyroexp", gyrocomp::EncodeExportFile(exported));
+  exported.model_bytes = gyrocomp::EncodeModel(hops);
+  Write(root / "export_file" / "hops.gyroexp", gyrocomp::EncodeExportFile(exported));
 
   gyrocomp::v1::TrainRequest spec;
   spec.mutable_spec()->set_serial("GYRO-1");

@@ -122,6 +122,7 @@ TEST(ServerOptionsTest, SecuritySettingsFromFlagsConfigFileAndEnvironment) {
   ParsedCommandLine defaults = ParseCommandLine(1, defaults_argv);
   EXPECT_EQ(defaults.options.max_streams_per_client, 256);
   EXPECT_FALSE(defaults.options.allow_readable_tokens_file);
+  EXPECT_FALSE(defaults.options.allow_readable_tls_key);
 
   const char* flags_argv[] = {"gyrocomp-server", "--max-streams-per-client", "8",
                               "--allow-readable-tokens-file"};
@@ -142,10 +143,12 @@ TEST(ServerOptionsTest, SecuritySettingsFromFlagsConfigFileAndEnvironment) {
 
   ScopedEnv streams("GYROCOMP_MAX_STREAMS_PER_CLIENT", "3");
   ScopedEnv readable("GYROCOMP_ALLOW_READABLE_TOKENS_FILE", "1");
+  ScopedEnv readable_key("GYROCOMP_ALLOW_READABLE_TLS_KEY", "true");
   ParsedCommandLine from_env = ParseCommandLine(1, defaults_argv);
   ASSERT_FALSE(from_env.exit_now);
   EXPECT_EQ(from_env.options.max_streams_per_client, 3);
   EXPECT_TRUE(from_env.options.allow_readable_tokens_file);
+  EXPECT_TRUE(from_env.options.allow_readable_tls_key);
 
   ServerOptions zero;
   zero.max_streams_per_client = 0;

@@ -4,7 +4,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -63,6 +65,32 @@ TEST(TlsTest, TlsServesTlsClientsOnly) {
   ASSERT_TRUE(server.ok()) << server.start_status();
   EXPECT_TRUE(ListGyros(TlsChannel(server, dir, false)).ok());
   EXPECT_EQ(ListGyros(server.Channel()).error_code(), grpc::StatusCode::UNAVAILABLE);
+}
+
+TEST(TlsTest, RefusesAKeyGroupOrOthersMayReadUnlessToldToWarn) {
+  TempDir dir;
+  ASSERT_TRUE(MakeCertificates(dir)) << ReadText(dir.File("openssl.log"));
+  ServerOptions options = TlsOptions(dir, /*mutual=*/false);
+  for (mode_t mode : {0640, 0604, 0644}) {
+    ASSERT_EQ(::chmod(options.tls_key_path.c_str(), mode), 0);
+    char octal[8];
+    std::snprintf(octal, sizeof(octal), "%04o", static_cast<unsigned>(mode));
+    TestServer refused(options);
+    EXPECT_EQ(refused.start_status().code(), absl::StatusCode::kFailedPrecondition) << octal;
+    EXPECT_THAT(std::string(refused.start_status().message()),
+                AllOf(HasSubstr("TLS key"), HasSubstr(options.tls_key_path), HasSubstr(octal),
+                      HasSubstr("chmod 600"), HasSubstr("--allow-readable-tls-key")));
+  }
+  options.allow_readable_tls_key = true;
+  TestServer warned(options);
+  ASSERT_TRUE(warned.ok()) << warned.start_status();
+  EXPECT_TRUE(ListGyros(TlsChannel(warned, dir, false)).ok());
+  // Private again: served without being told.
+  ASSERT_EQ(::chmod(options.tls_key_path.c_str(), 0400), 0);
+  options.allow_readable_tls_key = false;
+  TestServer private_key(options);
+  ASSERT_TRUE(private_key.ok()) << private_key.start_status();
+  EXPECT_TRUE(ListGyros(TlsChannel(private_key, dir, false)).ok());
 }
 
 TEST(TlsTest, MutualTlsRefusesClientsWithoutCertificate) {

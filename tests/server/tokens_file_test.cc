@@ -1,5 +1,6 @@
 // File modes: the server refuses a tokens file that group or others may
-// read (or only warns when told to), and the registry files the real
+// read (or only warns when told to); the TLS key's rule is the same check
+// (tls_auth_test.cc), and the registry files the real
 // server creates (the database, its -wal and -shm) are 0600 even under a
 // permissive umask.
 
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "server/rpc/auth.h"
+#include "server/rpc/private_file.h"
 #include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
@@ -48,6 +50,31 @@ TEST(TokensFileModeTest, OnlyOwnerOnlyModesPass) {
         << octal;
   }
   EXPECT_THAT(CheckTokensFileMode(dir.File("missing")), StatusIs(absl::StatusCode::kNotFound));
+}
+
+TEST(SecretFileModeTest, TheMessageNamesTheFileItsSecretAndBothFixes) {
+  TempDir dir;
+  const std::string path = WriteTokens(dir, 0660);
+  const auto key = [](const std::string& p) {
+    return SecretFile{.path = p,
+                      .what = "TLS key",
+                      .secret = "the server's private key",
+                      .allow_flag = "--allow-readable-tls-key"};
+  };
+  EXPECT_THAT(CheckPrivateFileMode(key(path)),
+              StatusIs(absl::StatusCode::kFailedPrecondition,
+                       AllOf(HasSubstr("TLS key " + path + " has mode 0660"),
+                             HasSubstr("the server's private key"),
+                             HasSubstr("\"chmod 600 " + path + "\""),
+                             HasSubstr("--allow-readable-tls-key to only warn"))));
+  ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+  EXPECT_THAT(CheckPrivateFileMode(key(path)), IsOk());
+  // A link to a private file is the file's mode that counts.
+  const std::string link = dir.File("key-link");
+  std::filesystem::create_symlink(path, link);
+  EXPECT_THAT(CheckPrivateFileMode(key(link)), IsOk());
+  EXPECT_THAT(CheckPrivateFileMode(key(dir.File("none"))),
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("TLS key " + dir.File("none"))));
 }
 
 TEST(TokensFileModeTest, ServerRefusesAReadableTokensFileUnlessToldToWarn) {
