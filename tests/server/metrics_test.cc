@@ -129,19 +129,21 @@ TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
             grpc::StatusCode::NOT_FOUND);
 
   // The server side of a finished stream goes away shortly after the
-  // client has its status (a Train reactor at its next poll); wait
-  // (bounded) for it.
+  // client has its status (a Train reactor at its next poll, the metrics
+  // interceptor's hook after the status is sent); wait (bounded) for it.
+  const std::string compensate = "service=\"gyrocomp.v1.Compensation\",method=\"Compensate\"";
   std::string text;
   for (int i = 0; i < 100; ++i) {
     text = Scrape(server_->server().metrics_port());
     if (Value(text, "gyrocomp_open_streams{kind=\"Compensate\"}") == 0 &&
         Value(text, "gyrocomp_open_streams{kind=\"Train\"}") == 0 &&
+        Value(text, "gyrocomp_rpc_in_flight{" + compensate + "}") == 0 &&
+        Value(text, "gyrocomp_rpc_duration_seconds_count{" + compensate + "}") == 3 &&
         Value(text, "gyrocomp_trainings_total{code=\"OK\"}") == 1) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  const std::string compensate = "service=\"gyrocomp.v1.Compensation\",method=\"Compensate\"";
   EXPECT_EQ(Value(text, "gyrocomp_rpc_calls_total{" + compensate + ",code=\"OK\"}"), 2);
   EXPECT_EQ(Value(text, "gyrocomp_rpc_calls_total{" + compensate + ",code=\"NOT_FOUND\"}"), 1);
   EXPECT_EQ(Value(text, "gyrocomp_rpc_errors_total{" + compensate + "}"), 1);
