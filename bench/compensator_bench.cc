@@ -9,6 +9,7 @@
 
 #include "benchmark/benchmark.h"
 #include "core/model/compensator.h"
+#include "core/train/recipe_options.h"
 #include "tests/testutil/models.h"
 
 namespace gyrocomp {
@@ -78,13 +79,14 @@ void BM_CompensateRecord(benchmark::State& state) {
 }
 BENCHMARK(BM_CompensateRecord)->ArgNames({"anchored"})->Arg(0)->Arg(1);
 
-// The default recipe's shape (core/train/recipe.cc, `oe`): 30 anchored 3x20x1
-// members with mode-hop tracking, on a record with hops and a glitch, fed in
+// The default recipe's shape (core/train/recipe.cc, `oe`, read from it: 12
+// anchored 3x20x1 members) with mode-hop tracking, on a record with hops and a glitch, fed in
 // 1,000-sample batches as a Compensate stream does: through Step() (arg 0)
 // or StepBatch() (arg 1).
 void BM_HopModelBatch1000(benchmark::State& state) {
-  Model m = testing::HopModel({20}, 30, 3);
-  m.anchored = true;
+  const Recipe oe = RecipeFromSpec("oe").value();
+  Model m = testing::HopModel(oe.hidden, oe.ensemble, 3);
+  m.anchored = oe.anchored;
   auto model = std::make_shared<const Model>(std::move(m));
   const bool blockwise = state.range(0) != 0;
   const Record rec = testing::HoppingRecord(10000);

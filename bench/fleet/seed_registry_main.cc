@@ -7,7 +7,8 @@
 // random-weight model of the chosen shape (the weights do not change the
 // cost of anything measured), and alias "production" points at the newest
 // version. Shapes: "paper" = one 3x5x1 network (the paper and lm recipes),
-// "oe" = 30 anchored 3x20x1 members (the default oe recipe). Writes through
+// "oe" = 30 anchored 3x20x1 members (the oe recipe's shape when the fleet
+// numbers in docs/PERFORMANCE.md were measured; it has 12 members now). Writes through
 // the ModelRegistry interface, one transaction per version, as the server
 // would. Refuses a registry that already has gyros.
 
@@ -104,7 +105,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--versions", versions, "versions per gyro")
       ->check(CLI::PositiveNumber);
-  app.add_option("--shape", shape, "paper (3x5x1) or oe (30 anchored 3x20x1)")
+  app.add_option("--shape", shape, "paper (3x5x1) or oe (30 anchored 3x20x1 members)")
       ->check(CLI::IsMember({"paper", "oe"}));
   CLI11_PARSE(app, argc, argv);
   return gyrocomp::Run(path, gyros, versions, shape);

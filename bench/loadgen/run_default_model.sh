@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Compensate load on the default recipe's model beside a 3x5x1 one, in one
-# run: simulates three mode-hop records, trains BENCH-OE (recipe oe: 30
-# anchored 3x20x1 members, hop tracking) and BENCH-PAPER (recipe paper,
+# run: simulates three mode-hop records, trains BENCH-OE (recipe oe: 12
+# anchored 3x20x1 members, hop tracking; OE_RECIPE=spec for another, e.g.
+# oe:ensemble=30:restarts=30) and BENCH-PAPER (recipe paper,
 # 3x5x1) on them through a fresh gyrocomp-server, then drives each serial
 # with gyrocomp-loadgen, alternately, REPS times: 4 streams of 1,000-sample
 # batches, and 1 stream of single-sample batches (lock-step round trip).
@@ -34,8 +35,8 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 target="127.0.0.1:$(cat "$work/port")"
-for model in BENCH-OE:oe BENCH-PAPER:paper; do
-  "$cli" train --server "$target" --serial "${model%%:*}" --recipe "${model##*:}" --alias production \
+for model in "BENCH-OE:${OE_RECIPE:-oe}" BENCH-PAPER:paper; do
+  "$cli" train --server "$target" --serial "${model%%:*}" --recipe "${model#*:}" --alias production \
     --timeout 600 "$work"/r*.csv | tail -1
 done
 

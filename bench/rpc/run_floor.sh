@@ -8,7 +8,7 @@
 #
 #   bench/rpc/run_floor.sh [BUILD_DIR] [SECONDS] [REPS] [SHAPE]
 #
-# SHAPE is the model: paper (3x5x1, default) or oe (30 anchored 3x20x1).
+# SHAPE is the model: paper (3x5x1, default) or oe (the default recipe: 12 anchored 3x20x1).
 # GYROCOMP_SERVER=path runs another gyrocomp-server binary (e.g. an older
 # build, for before/after comparisons); BATCHES overrides the batch sizes;
 # WARMUP_S the unmeasured seconds before each run (default 1).

@@ -67,13 +67,15 @@ Recipe DriftRecipe() {
 }
 
 // Output-error ensemble (docs/METHOD.md): every member is trained for the
-// compensated residual itself, not for the one-step targets. 30 members of
+// compensated residual itself, not for the one-step targets. 12 members of
 // 3x20x1 with anchored steps; each member's hidden layer is spread over the
 // scales of the intensity rate and its output layer solved in closed form on
 // the drift objective (output_error_start.h), records weighted by their raw
 // variance^-1/4 (drift_refine.h). All members are averaged: on simulated
-// benches, averaging all 30 beat keeping the best by the leave-one-record-out
-// ratio. Records are held out whole for the reported held-out figures, so no
+// benches, averaging all beat keeping the best by the leave-one-record-out
+// ratio. 12 members score as 30 did on the tuning seeds (within 0.3 points
+// per scenario, docs/REPRODUCTION.md#members) at 2.5x less compensation and
+// training work; fewer lose on current steps. Records are held out whole for the reported held-out figures, so no
 // tail is split off. Mode hops are tracked (hop_fit.h): without it a
 // memoryless network cannot tell the modes apart and mode-hop records stay
 // near 50 % (docs/REPRODUCTION.md#mode-hops).
@@ -86,8 +88,8 @@ Recipe OutputErrorRecipe() {
   r.anchored = true;
   r.drift_weight_exponent = 0.25;
   r.validation_fraction = 0.0;
-  r.restarts = 30;
-  r.ensemble = 30;
+  r.restarts = 12;
+  r.ensemble = 12;
   r.hop_tracking = true;
   return r;
 }
