@@ -164,6 +164,9 @@ class PostgresRegistryTest : public ::testing::Test {
     GYRO_ASSERT_OK_AND_ASSIGN(registry_, OpenPostgresRegistry(db_));
   }
   std::string db_;
+  // Declared before registry_, so it outlives the registry and the change
+  // feed thread that calls it (Watch's contract).
+  RecordingWatcher watcher_;
   std::unique_ptr<ModelRegistry> registry_;
 };
 
@@ -251,7 +254,7 @@ TEST_F(PostgresRegistryTest, CompareAndSetRaceAcrossReplicasHasOneWinner) {
 // The watched instance's own writes reach its watcher before the call
 // returns (read-your-writes on the replica that wrote).
 TEST_F(PostgresRegistryTest, OwnWritesReachTheWatcherBeforeReturning) {
-  RecordingWatcher watcher;
+  RecordingWatcher& watcher = watcher_;
   ASSERT_THAT(registry_->Watch(&watcher), IsOk());
   ASSERT_THAT(registry_->PutVersion(MakeVersion("G1")), IsOk());
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "me"), IsOk());
@@ -281,7 +284,7 @@ TEST_F(PostgresRegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
 // Another replica's committed writes arrive at the watcher in commit
 // order; a rolled-back write sends nothing.
 TEST_F(PostgresRegistryTest, WatchDeliversCommittedChangesOfEveryReplica) {
-  RecordingWatcher watcher;
+  RecordingWatcher& watcher = watcher_;
   ASSERT_THAT(registry_->Watch(&watcher), IsOk());
   EXPECT_THAT(registry_->Watch(&watcher), StatusIs(kPrecondition));
   ASSERT_THAT(watcher.WaitForStates(1), ::testing::ElementsAre(true));
@@ -324,7 +327,7 @@ TEST_F(PostgresRegistryTest, WatchDeliversCommittedChangesOfEveryReplica) {
 // The feed says when it lost its connection and when it listens again, and
 // delivers the changes made after that.
 TEST_F(PostgresRegistryTest, WatchReportsLossAndRecovery) {
-  RecordingWatcher watcher;
+  RecordingWatcher& watcher = watcher_;
   ASSERT_THAT(registry_->Watch(&watcher), IsOk());
   ASSERT_THAT(watcher.WaitForStates(1), ::testing::ElementsAre(true));
   ASSERT_THAT(PostgresCluster::Exec(
