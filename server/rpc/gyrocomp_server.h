@@ -29,7 +29,9 @@ class GyrocompServer {
   // Opens the registry, loads the tokens, listens and starts serving.
   // INVALID_ARGUMENT for bad options; NOT_FOUND for unreadable TLS or
   // tokens files; FAILED_PRECONDITION when there is no tokens file and the
-  // address is not loopback; UNAVAILABLE when the address cannot be bound;
+  // address is not loopback, or when group or others may read the tokens
+  // file or the TLS key (unless the matching allow_readable_* option is
+  // set: then a warning line); UNAVAILABLE when the address cannot be bound;
   // the registry's error when it cannot be opened.
   static absl::StatusOr<std::unique_ptr<GyrocompServer>> Start(const ServerOptions& options);
 
