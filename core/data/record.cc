@@ -1,5 +1,6 @@
 #include "core/data/record.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -84,6 +85,15 @@ absl::Status ValidateRecord(const Record& record, std::size_t min_samples) {
     }
   }
   return absl::OkStatus();
+}
+
+double MedianSamplePeriod(const Record& record) {
+  std::vector<double> spacing;
+  spacing.reserve(record.size() - 1);
+  for (std::size_t t = 1; t < record.size(); ++t) spacing.push_back(record.t_s[t] - record.t_s[t - 1]);
+  const auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
+  std::nth_element(spacing.begin(), mid, spacing.end());
+  return *mid;
 }
 
 }  // namespace gyrocomp

@@ -33,6 +33,12 @@ struct Record {
 // intensity_v is NaN"). min_samples: fewer samples is INVALID_ARGUMENT too.
 absl::Status ValidateRecord(const Record& record, std::size_t min_samples = 1);
 
+// The record's sample period: the median spacing of t_s, so a dropped
+// sample or a gap does not move it (the mean would). Training stores it in
+// the model and scoring compares against it (core/model/evaluate.h).
+// REQUIRES: record.size() >= 2.
+double MedianSamplePeriod(const Record& record);
+
 }  // namespace gyrocomp
 
 #endif  // GYROCOMP_CORE_DATA_RECORD_H_

@@ -6,21 +6,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/data/preprocess.h"
+#include "core/data/record.h"
 #include "core/status_macros.h"
 
 namespace gyrocomp {
-namespace {
-
-// Median spacing of the sample times: a dropped sample or two does not move it.
-double MedianPeriod(const Record& r) {
-  std::vector<double> d;
-  for (std::size_t t = 1; t < r.t_s.size(); ++t) d.push_back(r.t_s[t] - r.t_s[t - 1]);
-  const auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
-  std::nth_element(d.begin(), mid, d.end());
-  return *mid;
-}
-
-}  // namespace
 
 RecordScore ScoreRecord(const Model& model, const Record& record,
                         const Compensation& compensation) {
@@ -42,7 +31,7 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<R
     }
     // The features are differences per sample: at another period the model
     // would compensate wrongly without any error.
-    const double period = MedianPeriod(rec);
+    const double period = MedianSamplePeriod(rec);
     if (std::fabs(period - model.sample_period_s) > kPeriodTolerance * model.sample_period_s) {
       return absl::InvalidArgumentError(absl::StrCat(
           "record '", raw.name, "': sample period ", period, " s after preprocessing, but model ",

@@ -1,3 +1,4 @@
+#include "core/data/record.h"
 #include "core/train/fit.h"
 
 #include <algorithm>
@@ -172,14 +173,13 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   model.recipe = recipe.name;
   model.preprocess = recipe.preprocess;
   model.anchored = recipe.anchored;
-  model.sample_period_s = 1.0;
-  if (!clean.empty() && clean.front().size() > 1) {
-    const Record& r = clean.front();
-    model.sample_period_s = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.size() - 1);
-  }
   if (clean.empty()) {
     return absl::InvalidArgumentError("no record has 3 samples after preprocessing");
   }
+  // The first record's median spacing, as scoring measures it: a gap in a
+  // training record must not shift the period every later record is
+  // checked against.
+  model.sample_period_s = MedianSamplePeriod(clean.front());
   GYRO_ASSIGN_OR_RETURN(model.normaliser, Normaliser::Fit(clean));
 
   const RecordSplit split = SplitRecords(clean, recipe.validation_fraction);

@@ -23,6 +23,16 @@ Record MakeRecord() {
   return r;
 }
 
+TEST(MedianSamplePeriodTest, AGapDoesNotMoveIt) {
+  EXPECT_EQ(MedianSamplePeriod(MakeRecord()), 1.0);
+  Record gap;
+  gap.t_s = {0.0, 0.5, 1.0, 1.5, 5.0, 5.5};  // mean spacing 1.1
+  EXPECT_EQ(MedianSamplePeriod(gap), 0.5);
+  Record two;
+  two.t_s = {10.0, 10.25};
+  EXPECT_EQ(MedianSamplePeriod(two), 0.25);
+}
+
 TEST(ValidateRecordTest, AcceptsValidRecord) {
   EXPECT_THAT(ValidateRecord(MakeRecord()), IsOk());
   Record r = MakeRecord();

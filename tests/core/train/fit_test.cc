@@ -18,6 +18,7 @@
 namespace gyrocomp {
 namespace {
 
+using ::gyrocomp::testing::IsOk;
 using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
@@ -67,6 +68,24 @@ TEST(FitTest, ReportDescribesTheModel) {
   EXPECT_GT(f.report.validation_ratio, 0.0);
   EXPECT_TRUE(std::isfinite(f.report.validation_ratio));
   EXPECT_EQ(f.report.data_fingerprint, FingerprintRecords(train));
+}
+
+// The model's sample period is the median spacing, as scoring measures it:
+// a gap in the first training record (91 samples dropped of 900, mean
+// spacing 1.11 s) must not make every gap-free record "another period".
+TEST(FitTest, AGapInATrainingRecordDoesNotShiftTheSamplePeriod) {
+  std::vector<Record> train = Simulated(1);
+  Record& first = train.front();
+  const auto drop = [](std::vector<double>& column) {
+    if (!column.empty()) column.erase(column.begin() + 100, column.begin() + 191);
+  };
+  for (std::vector<double>* column : {&first.t_s, &first.bias_hz, &first.intensity_v,
+                                      &first.temperature_c, &first.current_ma}) {
+    drop(*column);
+  }
+  const FitResult f = Fit("DILAG-1002", train, Quick("linear")).value();
+  EXPECT_EQ(f.model.sample_period_s, 1.0);
+  EXPECT_THAT(EvaluateModel(f.model, Simulated(2)), IsOk());
 }
 
 // The default recipe compensates fresh records of the same gyro well below
