@@ -1,4 +1,3 @@
-#include "core/data/record.h"
 #include "core/train/fit.h"
 
 #include <algorithm>
