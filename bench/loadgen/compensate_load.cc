@@ -97,7 +97,9 @@ CompensateReport RunCompensateLoad(const LoadOptions& options) {
     report.samples += r.samples;
     report.mismatched_batches += r.mismatched;
     if (!r.status.ok()) {
-      ++report.errors_by_code[StatusCodeName(r.status.error_code())];
+      const std::string code = StatusCodeName(r.status.error_code());
+      ++report.errors_by_code[code];
+      report.first_error_message.try_emplace(code, r.status.error_message());
     }
     latencies.insert(latencies.end(), r.latencies_s.begin(), r.latencies_s.end());
   }

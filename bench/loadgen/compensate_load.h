@@ -20,6 +20,8 @@ struct CompensateReport {
   // Streams that ended with an error, by status code name, and answers
   // whose length or timestamps did not match what was sent.
   std::map<std::string, int> errors_by_code;
+  // The first failed stream's status message for each code, for diagnosis.
+  std::map<std::string, std::string> first_error_message;
   std::int64_t mismatched_batches = 0;
   std::int64_t errors() const;
 };

@@ -42,6 +42,9 @@ int PrintCompensate(const CompensateReport& r, const LoadOptions& o, bool json) 
       r.batch_latency.p99_s * 1e3, r.batch_latency.p999_s * 1e3, r.batch_latency.max_s * 1e3,
       static_cast<long long>(r.errors()), ErrorsJson(r.errors_by_code).c_str(),
       static_cast<long long>(r.mismatched_batches));
+  for (const auto& [code, message] : r.first_error_message) {
+    std::printf("  first %s: %s\n", code.c_str(), message.c_str());
+  }
   if (json) {
     std::printf(
         "{\"mode\":\"compensate\",\"streams\":%d,\"batch_samples\":%d,\"elapsed_s\":%.3f,"
