@@ -1,16 +1,11 @@
 # gyrocomp_client: the C++ client library (remote calls + LocalCompensator),
 # from client/*.cc, once the protocol exists.
 if(TARGET gyrocomp_proto)
-  # LocalCompensator reads export files with the gRPC-free export library
-  # that lives with the server; build it here if the server tree does not.
-  if(NOT TARGET gyrocomp_export AND EXISTS ${PROJECT_SOURCE_DIR}/server/export/CMakeLists.txt)
-    add_subdirectory(${PROJECT_SOURCE_DIR}/server/export ${PROJECT_BINARY_DIR}/server/export)
-  endif()
   file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(client_srcs)
     gyrocomp_library(gyrocomp_client
       DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor absl::time
-      PRIVATE_DEPS gyrocomp_export absl::strings)
+      PRIVATE_DEPS absl::strings)
     add_library(gyrocomp::client ALIAS gyrocomp_client)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/InstallClient.cmake)
   endif()

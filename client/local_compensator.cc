@@ -8,7 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/model/model_codec.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 
 namespace gyrocomp {
 namespace {

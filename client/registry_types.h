@@ -79,7 +79,7 @@ struct ModelPage {
   std::string next_page_token;    // empty on the last page
 };
 
-// A portable export file (format "GYROEXP", server/export/export_file.h).
+// A portable export file (format "GYROEXP", core/model/export_file.h).
 struct ExportedModelFile {
   std::string file_bytes;
   std::string file_name;  // suggested name, e.g. "GYRO-17_v3.gyroexp"

@@ -1,6 +1,5 @@
-# The gyrocomp server: an export-file library, a gRPC-free engine, the gRPC
-# service layer and the gyrocomp-server executable.
-add_subdirectory(export)  # gyrocomp_export
+# The gyrocomp server: a gRPC-free engine, the gRPC service layer and the
+# gyrocomp-server executable.
 add_subdirectory(metrics)  # gyrocomp_server_metrics
 add_subdirectory(engine)  # gyrocomp_engine
 add_subdirectory(rpc)     # gyrocomp_rpc

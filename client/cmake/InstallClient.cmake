@@ -3,14 +3,14 @@
 #   target_link_libraries(app PRIVATE gyrocomp::client)
 # Everything goes into the install component `gyrocomp_sdk`
 # (cmake --install BUILD --component gyrocomp_sdk --prefix DIR): the client
-# library, the static libraries it links (core, generated protocol code,
-# export-file reader), the public client headers and the core headers they
+# library, the static libraries it links (core, which reads export files,
+# and the generated protocol code), the public client headers and the core headers they
 # include, and the package files.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(gyrocomp_sdk_targets
-  gyrocomp_client gyrocomp_proto gyrocomp_export
+  gyrocomp_client gyrocomp_proto
   gyrocomp_core gyrocomp_data gyrocomp_nn gyrocomp_metrics gyrocomp_model gyrocomp_train)
 
 # gyrocomp_proto publishes its generated-code directory as a plain build

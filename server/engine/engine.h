@@ -23,7 +23,7 @@
 #include "server/engine/training_stats.h"
 #include "server/engine/version_selection.h"
 #include "server/engine/worker_pool.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 
 namespace gyrocomp {
 

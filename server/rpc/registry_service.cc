@@ -1,7 +1,7 @@
 #include "server/rpc/registry_service.h"
 
 #include "absl/strings/str_cat.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/status_mapping.h"

@@ -5,7 +5,7 @@
 # every seed and regression input once as a ctest test (fuzz.<target>.inputs).
 set(fuzz_deps_csv_reader gyrocomp_core)
 set(fuzz_deps_model_codec gyrocomp_core)
-set(fuzz_deps_export_file gyrocomp_export gyrocomp_core)
+set(fuzz_deps_export_file gyrocomp_core)
 set(fuzz_deps_request_convert gyrocomp_engine gyrocomp_proto)
 foreach(name csv_reader model_codec export_file request_convert)
   set(extra_srcs)
@@ -23,6 +23,6 @@ foreach(name csv_reader model_codec export_file request_convert)
 endforeach()
 
 add_executable(make_seed_corpus make_seed_corpus.cc)
-target_link_libraries(make_seed_corpus PRIVATE gyrocomp_core gyrocomp_export gyrocomp_proto
+target_link_libraries(make_seed_corpus PRIVATE gyrocomp_core gyrocomp_proto
                       gyrocomp_testutil)
 target_include_directories(make_seed_corpus PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

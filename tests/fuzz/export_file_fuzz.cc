@@ -1,4 +1,4 @@
-// libFuzzer target: the import path. An export file (server/export) is
+// libFuzzer target: the import path. An export file (core/model/export_file.h) is
 // decoded and, when its framing and checksum pass, its model bytes go
 // through the model decoder, as Engine::Import does.
 //
@@ -12,7 +12,7 @@
 #include <string_view>
 
 #include "core/model/model_codec.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "tests/fuzz/digest_fixup.h"
 
 namespace {

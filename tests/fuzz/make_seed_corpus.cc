@@ -12,7 +12,7 @@
 #include "core/data/csv.h"
 #include "core/model/model_codec.h"
 #include "gyrocomp/v1/compensation.pb.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "tests/testutil/models.h"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "tests/server/test_server.h"
 
 namespace gyrocomp::testing {

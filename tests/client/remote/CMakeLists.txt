@@ -12,7 +12,7 @@ target_compile_definitions(client_remote_testutil PRIVATE
   GYROCOMP_SERVER_PATH="$<TARGET_FILE:gyrocomp-server>"
   GYROCOMP_CLI_PATH="$<TARGET_FILE:gyrocomp>")
 
-gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_export gyrocomp_sim client_remote_testutil)
+gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_sim client_remote_testutil)
 add_dependencies(client_remote_tests gyrocomp-server gyrocomp)
 
 # The installed package: cmake --install into a temp prefix, build

@@ -16,7 +16,7 @@
 #include "core/model/model_codec.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "tests/client/remote/server_process.h"
 #include "tests/testutil/models.h"
 #include "tests/testutil/status_matchers.h"

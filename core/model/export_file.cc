@@ -1,10 +1,9 @@
-#include "server/export/export_file.h"
-
-#include <openssl/evp.h>
+#include "core/model/export_file.h"
 
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "core/model/byte_io.h"
 #include "nlohmann/json.hpp"
 
 namespace gyrocomp {
@@ -13,69 +12,6 @@ namespace {
 constexpr char kMagic[8] = {'G', 'Y', 'R', 'O', 'E', 'X', 'P', '\0'};
 constexpr std::size_t kDigestBytes = 32;
 constexpr std::string_view kFormatName = "gyrocomp-model-export";
-
-// Its own digest over OpenSSL, not core/model's: this library is read by
-// navigation computers without core (see CMakeLists.txt).
-std::string Sha256(std::string_view bytes) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(bytes.data(), bytes.size(), digest, &len, EVP_sha256(), nullptr);
-  return std::string(reinterpret_cast<const char*>(digest), len);
-}
-
-std::string Hex(std::string_view raw) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hex;
-  hex.reserve(raw.size() * 2);
-  for (unsigned char c : raw) {
-    hex.push_back(kHex[c >> 4]);
-    hex.push_back(kHex[c & 15]);
-  }
-  return hex;
-}
-
-void PutU32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-void PutU64(std::string& out, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-
-// A bounds-checked little-endian reader over the file bytes.
-class Reader {
- public:
-  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
-  std::size_t remaining() const { return bytes_.size() - pos_; }
-  bool ReadU32(std::uint32_t* v) {
-    if (remaining() < 4) return false;
-    *v = 0;
-    for (int i = 0; i < 4; ++i) {
-      *v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
-    }
-    pos_ += 4;
-    return true;
-  }
-  bool ReadU64(std::uint64_t* v) {
-    if (remaining() < 8) return false;
-    *v = 0;
-    for (int i = 0; i < 8; ++i) {
-      *v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
-    }
-    pos_ += 8;
-    return true;
-  }
-  // A view of the next n bytes; false (and nothing read) if fewer remain.
-  bool ReadBytes(std::uint64_t n, std::string_view* out) {
-    if (n > remaining()) return false;
-    *out = bytes_.substr(pos_, n);
-    pos_ += n;
-    return true;
-  }
-
- private:
-  std::string_view bytes_;
-  std::size_t pos_ = 0;
-};
 
 absl::Status Corrupt(absl::string_view what) {
   return absl::DataLossError(absl::StrCat("corrupt model export file: ", what));
@@ -95,22 +31,22 @@ std::string EncodeExportFile(const ExportedModel& model) {
       {"notes", model.notes},
       {"parent_version", nullptr},
       {"created_at", absl::FormatTime(absl::RFC3339_full, model.created_at, absl::UTCTimeZone())},
-      {"model_sha256", Hex(Sha256(model.model_bytes))},
+      {"model_sha256", Sha256Hex(model.model_bytes)},
       {"model_size_bytes", model.model_bytes.size()},
   };
   if (model.parent_version.has_value()) meta["parent_version"] = *model.parent_version;
   // Replacement of invalid UTF-8 keeps dump() from throwing on odd notes.
-  const std::string meta_text =
-      meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string meta_text = meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 
-  std::string out(kMagic, sizeof(kMagic));
-  PutU32(out, kExportFormatVersion);
-  PutU64(out, meta_text.size());
-  out += meta_text;
-  PutU64(out, model.model_bytes.size());
-  out += model.model_bytes;
-  out += Sha256(out);
-  return out;
+  ByteWriter out;
+  out.Bytes(std::string_view(kMagic, sizeof(kMagic)));
+  out.U32(kExportFormatVersion);
+  out.U64(meta_text.size());
+  out.Bytes(meta_text);
+  out.U64(model.model_bytes.size());
+  out.Bytes(model.model_bytes);
+  out.Bytes(Sha256(out.out()));
+  return std::move(out.out());
 }
 
 absl::StatusOr<ExportedModel> DecodeExportFile(std::string_view bytes) {
@@ -124,27 +60,24 @@ absl::StatusOr<ExportedModel> DecodeExportFile(std::string_view bytes) {
   if (Sha256(body) != bytes.substr(bytes.size() - kDigestBytes)) {
     return Corrupt("checksum mismatch");
   }
-  Reader in(body.substr(sizeof(kMagic)));
-  std::uint32_t format = 0;
-  in.ReadU32(&format);
+  ByteReader in(body.substr(sizeof(kMagic)));
+  const std::uint32_t format = in.U32("format version").value_or(0);
   if (format != kExportFormatVersion) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "model export format version ", format, " is not supported (this build reads ",
-        kExportFormatVersion, ")"));
+    return absl::FailedPreconditionError(absl::StrCat("model export format version ", format,
+                                                      " is not supported (this build reads ",
+                                                      kExportFormatVersion, ")"));
   }
-  std::uint64_t meta_len = 0;
-  std::string_view meta_text;
-  if (!in.ReadU64(&meta_len) || !in.ReadBytes(meta_len, &meta_text)) {
-    return Corrupt("metadata length exceeds the file");
-  }
-  std::uint64_t model_len = 0;
-  std::string_view model_bytes;
-  if (!in.ReadU64(&model_len) || !in.ReadBytes(model_len, &model_bytes)) {
-    return Corrupt("model length exceeds the file");
-  }
+  // ByteReader checks each length against the bytes left before copying.
+  absl::StatusOr<std::string> meta_text =
+      in.Take("metadata", in.U64("metadata length").value_or(~0ull));
+  if (!meta_text.ok()) return Corrupt("metadata length exceeds the file");
+  absl::StatusOr<std::string> model_bytes =
+      in.Take("model", in.U64("model length").value_or(~0ull));
+  if (!model_bytes.ok()) return Corrupt("model length exceeds the file");
   if (in.remaining() != 0) return Corrupt("trailing bytes after the model");
 
-  const nlohmann::json meta = nlohmann::json::parse(meta_text, nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json meta =
+      nlohmann::json::parse(*meta_text, nullptr, /*allow_exceptions=*/false);
   if (!meta.is_object()) return Corrupt("metadata is not a JSON object");
   ExportedModel out;
   try {
@@ -164,16 +97,16 @@ absl::StatusOr<ExportedModel> DecodeExportFile(std::string_view bytes) {
                          &out.created_at, &err)) {
       return Corrupt(absl::StrCat("created_at: ", err));
     }
-    if (meta.at("model_sha256").get<std::string>() != Hex(Sha256(model_bytes))) {
+    if (meta.at("model_sha256").get<std::string>() != Sha256Hex(*model_bytes)) {
       return Corrupt("model digest does not match the metadata");
     }
-    if (meta.at("model_size_bytes").get<std::uint64_t>() != model_bytes.size()) {
+    if (meta.at("model_size_bytes").get<std::uint64_t>() != model_bytes->size()) {
       return Corrupt("model size does not match the metadata");
     }
   } catch (const nlohmann::json::exception& e) {
     return Corrupt(absl::StrCat("metadata: ", e.what()));
   }
-  out.model_bytes = std::string(model_bytes);
+  out.model_bytes = *std::move(model_bytes);
   return out;
 }
 

@@ -1,5 +1,5 @@
-#ifndef GYROCOMP_SERVER_EXPORT_EXPORT_FILE_H_
-#define GYROCOMP_SERVER_EXPORT_EXPORT_FILE_H_
+#ifndef GYROCOMP_CORE_MODEL_EXPORT_FILE_H_
+#define GYROCOMP_CORE_MODEL_EXPORT_FILE_H_
 
 #include <cstdint>
 #include <optional>
@@ -60,4 +60,4 @@ std::string ExportFileName(const std::string& serial, std::int64_t version);
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_SERVER_EXPORT_EXPORT_FILE_H_
+#endif  // GYROCOMP_CORE_MODEL_EXPORT_FILE_H_

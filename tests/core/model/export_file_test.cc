@@ -1,4 +1,4 @@
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
