@@ -35,7 +35,7 @@ find_package(OpenSSL REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(sim)
-add_subdirectory(experiments)
+add_subdirectory(reproduction)
 add_subdirectory(registry)
 if(EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
   add_subdirectory(proto)

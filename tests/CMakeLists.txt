@@ -4,7 +4,7 @@ target_link_libraries(gyrocomp_testutil INTERFACE absl::status absl::statusor GT
 
 add_subdirectory(core)
 add_subdirectory(sim)
-add_subdirectory(experiments)
+add_subdirectory(reproduction)
 add_subdirectory(registry)
 if(TARGET gyrocomp_rpc)
   add_subdirectory(server)

@@ -4,7 +4,7 @@
 #include "client/cli/exit_codes.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/table.h"
-#include "experiments/reproduction.h"
+#include "reproduction/reproduction.h"
 #include "nlohmann/json.hpp"
 
 namespace gyrocomp::cli {

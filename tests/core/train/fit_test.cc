@@ -90,7 +90,7 @@ TEST(FitTest, AGapInATrainingRecordDoesNotShiftTheSamplePeriod) {
 
 // The default recipe compensates fresh records of the same gyro well below
 // their raw spread and beats the prior art (the full three-serial
-// comparison is tests/experiments/reproduction_test.cc).
+// comparison is tests/reproduction/reproduction_test.cc).
 TEST(FitTest, DefaultRecipeCompensatesFreshRecords) {
   const std::vector<Record> train = Simulated(1, 1800);
   const std::vector<Record> test = Simulated(2001, 1800);

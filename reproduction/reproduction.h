@@ -1,5 +1,5 @@
-#ifndef GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
-#define GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
+#ifndef GYROCOMP_REPRODUCTION_REPRODUCTION_H_
+#define GYROCOMP_REPRODUCTION_REPRODUCTION_H_
 
 #include <cstdint>
 #include <functional>
@@ -64,4 +64,4 @@ absl::StatusOr<ReproductionResult> RunReproduction(
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_EXPERIMENTS_REPRODUCTION_H_
+#endif  // GYROCOMP_REPRODUCTION_REPRODUCTION_H_

@@ -1,4 +1,4 @@
-#include "experiments/reproduction.h"
+#include "reproduction/reproduction.h"
 
 #include <map>
 #include <string>

@@ -1,1 +1,0 @@
-gyrocomp_library(gyrocomp_experiments DEPS gyrocomp_core gyrocomp_sim absl::status absl::statusor)

@@ -1,1 +1,0 @@
-gyrocomp_test(experiments_tests DEPS gyrocomp_experiments)

@@ -1,0 +1,1 @@
+gyrocomp_test(reproduction_tests DEPS gyrocomp_reproduction)
