@@ -10,7 +10,7 @@
 #include "benchmark/benchmark.h"
 #include "core/model/compensator.h"
 #include "core/train/recipe_options.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 
 namespace gyrocomp {
 namespace {

@@ -1,6 +1,6 @@
 add_library(gyrocomp_testutil INTERFACE)
 target_include_directories(gyrocomp_testutil INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(gyrocomp_testutil INTERFACE absl::status absl::statusor GTest::gmock)
+target_link_libraries(gyrocomp_testutil INTERFACE gyrocomp_fixtures absl::status absl::statusor GTest::gmock)
 
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -13,7 +13,7 @@
 #include "core/model/model_codec.h"
 #include "gyrocomp/v1/compensation.pb.h"
 #include "core/model/export_file.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include "server/engine/model_cache.h"
 #include "server/engine/worker_pool.h"
 #include "tests/server/test_server.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {

@@ -18,7 +18,7 @@
 #include "gtest/gtest.h"
 #include "core/model/export_file.h"
 #include "tests/client/remote/server_process.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 
 namespace gyrocomp {
 namespace {

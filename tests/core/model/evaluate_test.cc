@@ -2,7 +2,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {

@@ -6,7 +6,7 @@
 #include "core/model/byte_io.h"
 #include "core/model/compensator.h"
 #include "gtest/gtest.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {
