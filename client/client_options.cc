@@ -1,28 +1,19 @@
 #include "client/client_options.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
 #include "absl/strings/str_cat.h"
+#include "core/base/file_io.h"
 
 namespace gyrocomp {
 namespace {
 
 absl::Status ReadPemFile(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    const std::string what =
-        absl::StrCat("cannot read '", path, "': ", std::strerror(err));
-    if (err == ENOENT) return absl::NotFoundError(what);
-    if (err == EACCES) return absl::PermissionDeniedError(what);
-    return absl::InvalidArgumentError(what);
+  absl::StatusOr<std::string> text = ReadFile(path);
+  if (!text.ok()) {
+    const absl::Status& s = text.status();
+    if (absl::IsNotFound(s) || absl::IsPermissionDenied(s)) return s;
+    return absl::InvalidArgumentError(s.message());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  *out = text.str();
+  *out = *std::move(text);
   if (out->find("-----BEGIN ") == std::string::npos) {
     return absl::InvalidArgumentError(
         absl::StrCat("'", path, "' holds no PEM block"));

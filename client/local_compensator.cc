@@ -1,34 +1,14 @@
 #include "client/local_compensator.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "core/base/file_io.h"
 #include "core/model/model_codec.h"
 #include "core/model/export_file.h"
 
 namespace gyrocomp {
 namespace {
-
-absl::StatusOr<std::string> ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    const std::string what =
-        absl::StrCat("cannot open '", path, "': ", std::strerror(err));
-    if (err == ENOENT) return absl::NotFoundError(what);
-    if (err == EACCES) return absl::PermissionDeniedError(what);
-    return absl::UnavailableError(what);
-  }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad())
-    return absl::DataLossError(absl::StrCat("error reading '", path, "'"));
-  return bytes.str();
-}
 
 std::string Label(std::int64_t index, const std::string& name) {
   if (name.empty()) return absl::StrCat("record ", index);

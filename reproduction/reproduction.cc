@@ -6,7 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/data/preprocess.h"
 #include "core/model/evaluate.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
 #include "core/train/recipe_options.h"

@@ -1,10 +1,8 @@
 #include "bench/loadgen/load_options.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "core/base/file_io.h"
 
 namespace gyrocomp::loadgen {
 namespace {
@@ -23,11 +21,9 @@ bool IsLoopbackTarget(const std::string& target) {
 }
 
 std::string ReadPem(const std::string& path, const char* what, std::string* pem) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::StrCat("cannot read ", what, " ", path);
-  std::stringstream text;
-  text << in.rdbuf();
-  *pem = text.str();
+  absl::StatusOr<std::string> text = ReadFile(path);
+  if (!text.ok()) return absl::StrCat("cannot read ", what, " ", path);
+  *pem = *std::move(text);
   return "";
 }
 

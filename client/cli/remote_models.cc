@@ -14,6 +14,7 @@
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
 #include "client/cli/table.h"
+#include "core/base/file_io.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -194,12 +195,10 @@ int RunExport(Client& client, const ModelsArgs& a) {
 }
 
 int RunImport(Client& client, const ModelsArgs& a) {
-  std::ifstream in(a.file, std::ios::binary);
-  if (!in) return Fail(absl::NotFoundError("cannot open '" + a.file + "'"));
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
+  absl::StatusOr<std::string> bytes = ReadFile(a.file);
+  if (!bytes.ok()) return Fail(absl::NotFoundError("cannot open '" + a.file + "'"));
   absl::StatusOr<ImportResult> imported =
-      client.ImportModel(a.serial, bytes.str(), a.alias);
+      client.ImportModel(a.serial, *bytes, a.alias);
   if (!imported.ok()) return Fail(imported.status());
   if (a.remote.json) {
     nlohmann::json j{{"model", ToJson(imported->info)},

@@ -1,1 +1,1 @@
-gyrocomp_library(gyrocomp_data DEPS absl::status absl::statusor absl::strings)
+gyrocomp_library(gyrocomp_data DEPS gyrocomp_base absl::status absl::statusor absl::strings)

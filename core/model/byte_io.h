@@ -98,10 +98,6 @@ class ByteReader {
   std::string_view rest_;
 };
 
-// Hex SHA-256 and raw 32-byte SHA-256 (OpenSSL).
-std::string Sha256(std::string_view bytes);
-std::string Sha256Hex(std::string_view bytes);
-
 }  // namespace gyrocomp
 
 #endif  // GYROCOMP_CORE_MODEL_BYTE_IO_H_

@@ -7,7 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/data/preprocess.h"
 #include "core/data/record.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 
 namespace gyrocomp {
 

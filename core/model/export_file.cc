@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "core/base/sha256.h"
 #include "core/model/byte_io.h"
 #include "nlohmann/json.hpp"
 

@@ -6,8 +6,9 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/data/features.h"
+#include "core/base/sha256.h"
 #include "core/model/byte_io.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 
 namespace gyrocomp {
 namespace {

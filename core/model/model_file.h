@@ -9,14 +9,9 @@
 
 namespace gyrocomp {
 
-// Whole-file helpers. ReadFileBytes: NOT_FOUND when the file cannot be
-// opened. WriteFileAtomically writes "<path>.tmp" then renames it over
-// `path`, so a reader never sees half a file.
-absl::StatusOr<std::string> ReadFileBytes(const std::string& path);
-absl::Status WriteFileAtomically(const std::string& path, const std::string& bytes);
-
-// A model file as written by `gyrocomp fit` (EncodeModel bytes).
-// Errors of DecodeModel are prefixed with the path.
+// A model file as written by `gyrocomp fit` (EncodeModel bytes). Load:
+// ReadFile's errors (core/base/file_io.h), or DecodeModel's prefixed with
+// the path. Save: WriteFileAtomically's errors.
 absl::StatusOr<Model> LoadModelFile(const std::string& path);
 absl::Status SaveModelFile(const std::string& path, const Model& model);
 

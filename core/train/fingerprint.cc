@@ -1,6 +1,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "core/base/sha256.h"
 #include "core/model/byte_io.h"
 #include "core/train/fit.h"
 

@@ -9,7 +9,7 @@
 #include "core/data/preprocess.h"
 #include "core/metrics/statistics.h"
 #include "core/model/compensator.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 #include "core/train/drift_refine.h"
 #include "core/train/hop_fit.h"
 #include "core/train/record_split.h"

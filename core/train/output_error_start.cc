@@ -9,7 +9,7 @@
 #include "core/metrics/statistics.h"
 #include "core/nn/activation.h"
 #include "core/nn/uniform_random.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 
 namespace gyrocomp {
 namespace {

@@ -1,7 +1,7 @@
 #include "core/train/sweep.h"
 
 #include "core/model/evaluate.h"
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 #include "core/train/recipe_options.h"
 
 namespace gyrocomp {

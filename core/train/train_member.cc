@@ -3,7 +3,7 @@
 #include <optional>
 #include <utility>
 
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 #include "core/train/dataset.h"
 #include "core/train/linear_fit.h"
 #include "core/train/output_error_start.h"

@@ -1,6 +1,6 @@
 #include "server/rpc/compensate_reactor.h"
 
-#include "core/status_macros.h"
+#include "core/base/status_macros.h"
 #include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"

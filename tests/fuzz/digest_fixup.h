@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/base/sha256.h"
 #include "core/model/byte_io.h"
 
 namespace gyrocomp::fuzz {

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/base/sha256.h"
 #include "core/model/byte_io.h"
 #include "core/model/compensator.h"
 #include "gtest/gtest.h"
