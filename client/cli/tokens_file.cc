@@ -6,16 +6,12 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
-#include <vector>
 
-#include "absl/strings/ascii.h"
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_split.h"
+#include "core/base/file_io.h"
+#include "core/base/tokens_file.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -37,9 +33,8 @@ absl::StatusOr<std::string> RandomToken() {
     if (n <= 0) return absl::UnavailableError("cannot read the kernel's random source");
     got += static_cast<std::size_t>(n);
   }
-  std::string hex;
-  for (unsigned char b : bytes) absl::StrAppend(&hex, absl::Hex(b, absl::kZeroPad2));
-  return hex;
+  return absl::BytesToHexString(
+      absl::string_view(reinterpret_cast<const char*>(bytes), sizeof(bytes)));
 }
 
 absl::Status CheckName(const std::string& name) {
@@ -72,13 +67,9 @@ absl::StatusOr<int> OpenPrivate(const std::string& path, bool* created) {
     ::close(fd);
     return s;
   }
-  if ((st.st_mode & 077) != 0) {
+  if (absl::Status mode = CheckPrivateMode(st.st_mode, TokensFileSecret(path, "")); !mode.ok()) {
     ::close(fd);
-    char octal[8];
-    std::snprintf(octal, sizeof(octal), "%04o", static_cast<unsigned>(st.st_mode & 0777));
-    return absl::FailedPreconditionError(absl::StrCat("tokens file ", path, " has mode ", octal,
-                                                      ": group or others may read it; \"chmod 600 ",
-                                                      path, "\" first"));
+    return mode;
   }
   return fd;
 }
@@ -87,9 +78,9 @@ absl::StatusOr<int> OpenPrivate(const std::string& path, bool* created) {
 
 absl::StatusOr<std::string> AddTokenToFile(const std::string& path, const std::string& role,
                                            const std::string& name) {
-  if (role != "station" && role != "navigation" && role != "admin") {
+  if (!IsTokenRole(role)) {
     return absl::InvalidArgumentError(
-        absl::StrCat("unknown role \"", role, "\" (station, navigation or admin)"));
+        absl::StrCat("unknown role \"", role, "\" (", kTokenRoles, ")"));
   }
   if (absl::Status s = CheckName(name); !s.ok()) return s;
   bool created = false;
@@ -97,16 +88,9 @@ absl::StatusOr<std::string> AddTokenToFile(const std::string& path, const std::s
   if (!fd.ok()) return fd.status();
   std::string existing;
   if (!created) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    existing = text.str();
-    for (absl::string_view line : absl::StrSplit(existing, '\n')) {
-      line = absl::StripAsciiWhitespace(line);
-      if (line.empty() || line[0] == '#') continue;
-      std::vector<absl::string_view> fields =
-          absl::StrSplit(line, absl::ByAnyChar(" \t"), absl::SkipEmpty());
-      if (fields.size() == 3 && fields[2] == name) {
+    existing = ReadFile(path).value_or("");
+    for (const TokensFileLine& line : SplitTokensFile(existing)) {
+      if (line.fields.size() == 3 && line.fields[2] == name) {
         ::close(*fd);
         return absl::InvalidArgumentError(absl::StrCat("name \"", name, "\" is already in ", path));
       }

@@ -1,29 +1,17 @@
 #include "server/rpc/auth.h"
 
 #include <openssl/crypto.h>
-#include <openssl/evp.h>
 
-#include <fstream>
-#include <sstream>
-
-#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_split.h"
-#include "server/rpc/private_file.h"
+#include "core/base/file_io.h"
+#include "core/base/sha256.h"
 
 namespace gyrocomp {
 namespace {
 
 constexpr std::size_t kMinTokenLength = 16;
 constexpr char kBearerPrefix[] = "Bearer ";
-
-std::array<unsigned char, 32> Digest(absl::string_view token) {
-  std::array<unsigned char, 32> out{};
-  unsigned int len = 0;
-  EVP_Digest(token.data(), token.size(), out.data(), &len, EVP_sha256(), nullptr);
-  return out;
-}
 
 std::optional<Role> ParseRole(absl::string_view name) {
   if (name == "station") return Role::kStation;
@@ -71,26 +59,14 @@ const char* PermissionName(Permission permission) {
   return "unknown";
 }
 
-absl::Status CheckTokensFileMode(const std::string& path) {
-  return CheckPrivateFileMode({.path = path,
-                               .what = "tokens file",
-                               .secret = "the bearer tokens",
-                               .allow_flag = "--allow-readable-tokens-file"});
-}
-
 Authorizer Authorizer::Open() { return Authorizer(true, {}); }
 
 absl::StatusOr<Authorizer> Authorizer::FromTokensText(const std::string& text,
                                                       const std::string& source_name) {
   std::vector<Token> tokens;
-  int line_number = 0;
-  for (absl::string_view line : absl::StrSplit(text, '\n')) {
-    ++line_number;
-    line = absl::StripAsciiWhitespace(line);
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<absl::string_view> fields =
-        absl::StrSplit(line, absl::ByAnyChar(" \t"), absl::SkipEmpty());
-    const std::string where = absl::StrCat(source_name, ":", line_number);
+  for (const TokensFileLine& line : SplitTokensFile(text)) {
+    const std::vector<absl::string_view>& fields = line.fields;
+    const std::string where = absl::StrCat(source_name, ":", line.line_number);
     if (fields.size() != 3) {
       return absl::InvalidArgumentError(absl::StrCat(
           where, ": expected \"TOKEN ROLE NAME\", found ", fields.size(), " fields"));
@@ -102,9 +78,9 @@ absl::StatusOr<Authorizer> Authorizer::FromTokensText(const std::string& text,
     std::optional<Role> role = ParseRole(fields[1]);
     if (!role.has_value()) {
       return absl::InvalidArgumentError(absl::StrCat(
-          where, ": unknown role \"", fields[1], "\" (station, navigation or admin)"));
+          where, ": unknown role \"", fields[1], "\" (", kTokenRoles, ")"));
     }
-    Token token{Digest(fields[0]), *role, std::string(fields[2])};
+    Token token{Sha256(std::string(fields[0])), *role, std::string(fields[2])};
     for (const Token& other : tokens) {
       if (other.digest == token.digest) {
         return absl::InvalidArgumentError(absl::StrCat(where, ": duplicate token"));
@@ -119,11 +95,9 @@ absl::StatusOr<Authorizer> Authorizer::FromTokensText(const std::string& text,
 }
 
 absl::StatusOr<Authorizer> Authorizer::FromTokensFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot read tokens file ", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromTokensText(text.str(), path);
+  absl::StatusOr<std::string> text = ReadFile(path);
+  if (!text.ok()) return absl::NotFoundError(absl::StrCat("cannot read tokens file ", path));
+  return FromTokensText(*text, path);
 }
 
 absl::StatusOr<Caller> Authorizer::Check(const std::optional<std::string>& authorization,
@@ -136,7 +110,8 @@ absl::StatusOr<Caller> Authorizer::Check(const std::optional<std::string>& autho
   if (!absl::StartsWith(*authorization, kBearerPrefix)) {
     return absl::UnauthenticatedError("authorization metadata is not \"Bearer <token>\"");
   }
-  const auto presented = Digest(absl::string_view(*authorization).substr(sizeof(kBearerPrefix) - 1));
+  const std::string presented =
+      Sha256(std::string_view(*authorization).substr(sizeof(kBearerPrefix) - 1));
   // Compare against every token in full so the time taken does not depend
   // on which token (if any) matches or on how much of it matches.
   const Token* match = nullptr;

@@ -9,6 +9,7 @@
 #include <grpcpp/server_context.h>
 
 #include "absl/status/statusor.h"
+#include "core/base/tokens_file.h"
 
 namespace gyrocomp {
 
@@ -56,12 +57,7 @@ struct Caller {
 // "anonymous" admin. The server only does that on a loopback address.
 //
 // Thread-safe (immutable after construction).
-// OK when only the owner may read or write the tokens file at `path` (mode
-// 0600, 0400 ...). FAILED_PRECONDITION naming the file, its mode and the
-// fix (chmod 600) when group or others have any permission on it: it holds
-// every caller's secret. NOT_FOUND when it cannot be looked at.
-absl::Status CheckTokensFileMode(const std::string& path);
-
+// The tokens file's format and CheckTokensFileMode: core/base/tokens_file.h.
 class Authorizer {
  public:
   // An authoriser that allows everything.
@@ -90,7 +86,7 @@ class Authorizer {
 
  private:
   struct Token {
-    std::array<unsigned char, 32> digest;
+    std::string digest;  // SHA-256 of the token (core/base/sha256.h)
     Role role;
     std::string name;
   };

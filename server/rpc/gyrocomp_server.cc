@@ -3,14 +3,12 @@
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "absl/strings/str_cat.h"
+#include "core/base/file_io.h"
 #include "registry/registry_factory.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/metrics_interceptor.h"
-#include "server/rpc/private_file.h"
+#include "core/base/private_file.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -18,12 +16,10 @@ namespace {
 
 constexpr const char* kServiceNames[] = {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"};
 
-absl::StatusOr<std::string> ReadFile(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot read ", what, " ", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+absl::StatusOr<std::string> ReadTlsFile(const std::string& path, const char* what) {
+  absl::StatusOr<std::string> text = ReadFile(path);
+  if (!text.ok()) return absl::NotFoundError(absl::StrCat("cannot read ", what, " ", path));
+  return text;
 }
 
 // `mode`, a secret file's mode check, unless it is FAILED_PRECONDITION and
@@ -41,7 +37,7 @@ absl::Status AcceptFileMode(absl::Status mode, bool allowed, const char* event, 
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
     const ServerOptions& options) {
   if (options.tls_cert_path.empty()) return grpc::InsecureServerCredentials();
-  absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_path, "TLS certificate");
+  absl::StatusOr<std::string> cert = ReadTlsFile(options.tls_cert_path, "TLS certificate");
   if (!cert.ok()) return cert.status();
   if (absl::Status mode = AcceptFileMode(
           CheckPrivateFileMode({.path = options.tls_key_path,
@@ -52,12 +48,12 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
       !mode.ok()) {
     return mode;
   }
-  absl::StatusOr<std::string> key = ReadFile(options.tls_key_path, "TLS key");
+  absl::StatusOr<std::string> key = ReadTlsFile(options.tls_key_path, "TLS key");
   if (!key.ok()) return key.status();
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
   if (!options.tls_client_ca_path.empty()) {
-    absl::StatusOr<std::string> ca = ReadFile(options.tls_client_ca_path, "TLS client CA");
+    absl::StatusOr<std::string> ca = ReadTlsFile(options.tls_client_ca_path, "TLS client CA");
     if (!ca.ok()) return ca.status();
     ssl.pem_root_certs = *ca;
     ssl.client_certificate_request = GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY;

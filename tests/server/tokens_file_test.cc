@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "server/rpc/auth.h"
-#include "server/rpc/private_file.h"
+#include "core/base/private_file.h"
 #include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
