@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
+#include "core/base/serial.h"
 #include "registry/registry_change.h"
 
 namespace gyrocomp {
@@ -198,9 +199,7 @@ class ModelRegistry {
   }
 };
 
-// Serial numbers: 1..64 bytes of printable ASCII (0x21..0x7E, no spaces or
-// control characters). INVALID_ARGUMENT naming the problem otherwise.
-absl::Status ValidateSerial(const std::string& serial);
+// Serial numbers: ValidateSerial in core/base/serial.h.
 // Alias names: 1..64 bytes of [A-Za-z0-9_.-], starting with a letter, and
 // not "latest" or all digits (those are selectors). Case-sensitive.
 absl::Status ValidateAlias(const std::string& alias);

@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "core/base/serial.h"
 #include "sim/gyro_physics.h"
 #include "sim/rng.h"
 #include "sim/schedule.h"
@@ -14,7 +15,6 @@ namespace {
 
 constexpr std::size_t kMinSamples = 32;
 constexpr std::size_t kMaxSamples = 10'000'000;
-constexpr std::size_t kMaxSerialLength = 128;
 constexpr int kMaxEvents = 20;
 constexpr std::size_t kMinGlitchGap = 20;
 
@@ -43,22 +43,6 @@ Rng StreamRng(std::uint64_t base, Stream stream) {
 
 double Quantise(double value, double quantum) {
   return quantum > 0.0 ? std::round(value / quantum) * quantum : value;
-}
-
-absl::Status ValidateSerial(const std::string& serial) {
-  if (serial.empty()) return absl::InvalidArgumentError("serial is empty");
-  if (serial.size() > kMaxSerialLength) {
-    return absl::InvalidArgumentError(absl::StrCat("serial is ", serial.size(),
-                                                   " characters; at most ",
-                                                   kMaxSerialLength));
-  }
-  for (const char c : serial) {
-    if (c < 0x20 || c > 0x7e) {
-      return absl::InvalidArgumentError(
-          "serial contains a non-printable or non-ASCII character");
-    }
-  }
-  return absl::OkStatus();
 }
 
 bool InRange(double v, double lo, double hi) {

@@ -88,8 +88,8 @@ struct SimulatedRecord {
 // serial. Deterministic: equal arguments give bit-identical results.
 // t_s[n] = ScenarioStartS(scenario) + n * sample_period_s.
 //
-// INVALID_ARGUMENT for: a serial that is empty, longer than 128 characters or
-// not printable ASCII; a duration or option outside its documented range; a
+// INVALID_ARGUMENT for: a serial the registry would refuse (ValidateSerial,
+// core/base/serial.h); a duration or option outside its documented range; a
 // record of fewer than 32 or more than 10,000,000 samples; mode_hops set for a
 // scenario other than kModeHop or current_steps set for one other than
 // kCurrentStep; an event count outside [0, 20] or too many events for the
