@@ -229,23 +229,31 @@ absl::Status ValidateRecipe(const Recipe& r) {
   return absl::OkStatus();
 }
 
+absl::StatusOr<Recipe> RecipeWithOptions(
+    absl::string_view name,
+    const std::vector<std::pair<absl::string_view, absl::string_view>>& options) {
+  absl::StatusOr<Recipe> recipe = RecipeByName(name);
+  if (!recipe.ok()) return recipe.status();
+  for (const auto& [key, value] : options) {
+    if (absl::Status s = ApplyRecipeOption(*recipe, key, value); !s.ok()) return s;
+  }
+  if (absl::Status s = ValidateRecipe(*recipe); !s.ok()) return s;
+  return recipe;
+}
+
 absl::StatusOr<Recipe> RecipeFromSpec(absl::string_view spec) {
   const std::vector<absl::string_view> parts = absl::StrSplit(spec, ':');
-  absl::StatusOr<Recipe> recipe = RecipeByName(parts[0]);
-  if (!recipe.ok()) return recipe.status();
+  std::vector<std::pair<absl::string_view, absl::string_view>> options;
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const std::size_t eq = parts[i].find('=');
     if (eq == absl::string_view::npos) {
       return absl::InvalidArgumentError(absl::StrCat(
           "recipe spec '", spec, "': part '", parts[i], "' is not key=value"));
     }
-    if (absl::Status s = ApplyRecipeOption(*recipe, parts[i].substr(0, eq),
-                                           parts[i].substr(eq + 1));
-        !s.ok()) {
-      return s;
-    }
+    options.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
   }
-  if (absl::Status s = ValidateRecipe(*recipe); !s.ok()) return s;
+  absl::StatusOr<Recipe> recipe = RecipeWithOptions(parts[0], options);
+  if (!recipe.ok()) return recipe.status();
   recipe->name = std::string(spec);
   return recipe;
 }

@@ -2,6 +2,8 @@
 #define GYROCOMP_CORE_TRAIN_RECIPE_OPTIONS_H_
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
@@ -29,6 +31,15 @@ absl::Status ApplyRecipeOption(Recipe& recipe, absl::string_view key,
 absl::Status ValidateRecipe(const Recipe& recipe);
 
 absl::string_view TrainerName(TrainerKind kind);
+
+// The preset `name` with `options` applied in order (ApplyRecipeOption),
+// then checked (ValidateRecipe); the recipe keeps the preset's name. This is
+// how a TrainSpec's recipe name and options become a recipe. NOT_FOUND for
+// an unknown preset; INVALID_ARGUMENT as ApplyRecipeOption and
+// ValidateRecipe return it.
+absl::StatusOr<Recipe> RecipeWithOptions(
+    absl::string_view name,
+    const std::vector<std::pair<absl::string_view, absl::string_view>>& options);
 
 // A preset with overrides in one string, for experiments and sweeps:
 // "NAME" or "NAME:key=value:key=value..." (hidden=2,3 keeps its comma). The
