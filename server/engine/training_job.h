@@ -18,7 +18,7 @@
 
 namespace gyrocomp {
 
-// What a Train call asked for, already validated by Engine::StartTraining.
+// What a Train call asked for, already validated by TrainingQueue::Start.
 struct TrainingSpec {
   std::string serial;
   std::string recipe_name;                          // empty: default recipe

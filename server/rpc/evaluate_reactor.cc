@@ -48,7 +48,7 @@ absl::Status EvaluateReactor::HandleRequest() {
           FromProto(header.selector(), header.has_selector());
       if (!selection.ok()) return selection.status();
       absl::StatusOr<ResolvedModel> model =
-          services_.engine->LoadModel(header.serial(), *selection);
+          services_.engine->models().LoadModel(header.serial(), *selection);
       if (!model.ok()) return model.status();
       model_ = *std::move(model);
       serial_ = header.serial();
@@ -74,7 +74,7 @@ absl::Status EvaluateReactor::StartScoring() {
       std::move(assembler_).Finish(kMinScoredSamplesPerRecord);
   if (!records.ok()) return records.status();
   auto shared = std::make_shared<std::vector<Record>>(*std::move(records));
-  return services_.engine->RunEvaluation([this, shared] {
+  return services_.engine->evaluations().Run([this, shared] {
     absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model_.model, *shared);
     if (evaluation.ok()) {
       response_->set_serial(serial_);

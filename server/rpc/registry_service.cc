@@ -31,7 +31,7 @@ grpc::ServerUnaryReactor* RegistryService::ListGyros(grpc::CallbackServerContext
                                                      v1::ListGyrosResponse* response) {
   return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
     absl::StatusOr<Page<GyroInfo>> page =
-        services_.engine->registry().ListGyros(FromProto(request->page()));
+        services_.engine->models().ListGyros(FromProto(request->page()));
     if (!page.ok()) return page.status();
     for (const GyroInfo& g : page->items) ToProto(g, response->add_gyros());
     response->set_next_page_token(page->next_page_token);
@@ -45,7 +45,7 @@ grpc::ServerUnaryReactor* RegistryService::ListModels(grpc::CallbackServerContex
   return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
     if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
     absl::StatusOr<Page<ModelVersionInfo>> page =
-        services_.engine->registry().ListModels(request->serial(), FromProto(request->page()));
+        services_.engine->models().ListModels(request->serial(), FromProto(request->page()));
     if (!page.ok()) return page.status();
     for (const ModelVersionInfo& m : page->items) ToProto(m, response->add_models());
     response->set_next_page_token(page->next_page_token);
@@ -60,18 +60,18 @@ grpc::ServerUnaryReactor* RegistryService::GetModel(grpc::CallbackServerContext*
     absl::StatusOr<VersionSelection> selection =
         FromProto(request->selector(), request->has_selector());
     if (!selection.ok()) return selection.status();
-    Engine& engine = *services_.engine;
+    ModelStore& models = services_.engine->models();
     std::string resolved_from;
     absl::StatusOr<std::int64_t> version =
-        engine.ResolveVersion(request->serial(), *selection, &resolved_from);
+        models.ResolveVersion(request->serial(), *selection, &resolved_from);
     if (!version.ok()) return version.status();
     // Through the model cache: versions are immutable, so only the
     // resolution and the aliases are read from the registry each time.
     absl::StatusOr<std::shared_ptr<const StoredModel>> stored =
-        engine.StoredVersion(request->serial(), *version);
+        models.StoredVersion(request->serial(), *version);
     if (!stored.ok()) return stored.status();
     absl::StatusOr<std::vector<AliasInfo>> aliases =
-        engine.registry().ListAliases(request->serial());
+        models.ListAliases(request->serial());
     if (!aliases.ok()) return aliases.status();
     ToProto((*stored)->info, response->mutable_info());
     if (request->include_model()) response->set_model((*stored)->model_bytes);
@@ -90,7 +90,7 @@ grpc::ServerUnaryReactor* RegistryService::SetAlias(grpc::CallbackServerContext*
     if (absl::Status s = ValidateAlias(request->alias()); !s.ok()) return s;
     std::optional<std::int64_t> expected;
     if (request->has_expected_version()) expected = request->expected_version().value();
-    absl::StatusOr<AliasEvent> event = services_.engine->registry().SetAlias(
+    absl::StatusOr<AliasEvent> event = services_.engine->models().SetAlias(
         request->serial(), request->alias(), request->version(), expected, caller.name);
     if (!event.ok()) return event.status();
     spdlog::info("{}", LogEvent("alias.set")
@@ -111,7 +111,7 @@ grpc::ServerUnaryReactor* RegistryService::ListAliases(grpc::CallbackServerConte
   return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
     if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
     absl::StatusOr<std::vector<AliasInfo>> aliases =
-        services_.engine->registry().ListAliases(request->serial());
+        services_.engine->models().ListAliases(request->serial());
     if (!aliases.ok()) return aliases.status();
     for (const AliasInfo& a : *aliases) ToProto(a, response->add_aliases());
     return absl::OkStatus();
@@ -127,7 +127,7 @@ grpc::ServerUnaryReactor* RegistryService::AliasHistory(grpc::CallbackServerCont
       if (absl::Status s = ValidateAlias(request->alias()); !s.ok()) return s;
     }
     absl::StatusOr<std::vector<AliasEvent>> events =
-        services_.engine->registry().AliasHistory(request->serial(), request->alias());
+        services_.engine->models().AliasHistory(request->serial(), request->alias());
     if (!events.ok()) return events.status();
     for (const AliasEvent& e : *events) ToProto(e, response->add_events());
     return absl::OkStatus();
@@ -138,7 +138,8 @@ grpc::ServerUnaryReactor* RegistryService::DeleteModel(grpc::CallbackServerConte
                                                        const v1::DeleteModelRequest* request,
                                                        v1::DeleteModelResponse* /*response*/) {
   return Handle(context, services_, Permission::kDelete, [&](const Caller& caller) {
-    absl::Status s = services_.engine->DeleteVersion(request->serial(), request->version());
+    absl::Status s =
+        services_.engine->models().DeleteVersion(request->serial(), request->version());
     if (s.ok()) {
       spdlog::info("{}", LogEvent("model.deleted")
                              .With("serial", request->serial())
@@ -159,10 +160,10 @@ grpc::ServerUnaryReactor* RegistryService::ExportModel(grpc::CallbackServerConte
         FromProto(request->selector(), request->has_selector());
     if (!selection.ok()) return selection.status();
     absl::StatusOr<ExportedModel> exported =
-        services_.engine->Export(request->serial(), *selection);
+        ExportVersion(services_.engine->models(), request->serial(), *selection);
     if (!exported.ok()) return exported.status();
     absl::StatusOr<StoredModel> stored =
-        services_.engine->registry().GetVersion(exported->serial, exported->version, false);
+        services_.engine->models().GetVersion(exported->serial, exported->version, false);
     if (!stored.ok()) return stored.status();
     ToProto(stored->info, response->mutable_info());
     response->set_file_name(ExportFileName(exported->serial, exported->version));
@@ -175,8 +176,9 @@ grpc::ServerUnaryReactor* RegistryService::ImportModel(grpc::CallbackServerConte
                                                        const v1::ImportModelRequest* request,
                                                        v1::ImportModelResponse* response) {
   return Handle(context, services_, Permission::kImport, [&](const Caller& caller) {
-    absl::StatusOr<Engine::Imported> imported = services_.engine->Import(
-        request->serial(), request->file(), request->set_alias(), caller.name);
+    absl::StatusOr<ImportedModel> imported = ImportExportFile(
+        services_.engine->models(), request->serial(), request->file(), request->set_alias(),
+        caller.name);
     if (!imported.ok()) return imported.status();
     spdlog::info("{}", LogEvent("model.imported")
                            .With("serial", imported->info.serial)

@@ -50,7 +50,7 @@ absl::Status TrainReactor::HandleRequest() {
             absl::StrCat("token \"", caller_.name, "\" has role ", RoleName(caller_.role),
                          ", which may not set the alias production"));
       }
-      if (absl::Status s = services_.engine->CheckTrainingSpec(spec_); !s.ok()) return s;
+      if (absl::Status s = services_.engine->training().CheckSpec(spec_); !s.ok()) return s;
       have_spec_ = true;
       return absl::OkStatus();
     }
@@ -104,7 +104,7 @@ absl::Status TrainReactor::StartJob() {
                          .With("peer", context_->peer())
                          .line());
   absl::StatusOr<std::shared_ptr<TrainingJob>> job =
-      services_.engine->StartTraining(spec_, *std::move(records));
+      services_.engine->training().Start(spec_, *std::move(records));
   if (!job.ok()) return job.status();
   job_ = *std::move(job);
   return absl::OkStatus();
