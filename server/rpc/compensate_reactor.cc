@@ -1,10 +1,9 @@
 #include "server/rpc/compensate_reactor.h"
 
 #include "core/base/status_macros.h"
-#include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
-#include "server/rpc/status_mapping.h"
+#include "server/rpc/stream_call.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -14,25 +13,15 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
     : context_(context),
       services_(services),
       open_stream_(services.metrics, ServerMetrics::Stream::kCompensate) {
-  absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kCompensate);
+  absl::StatusOr<Caller> caller = AdmitStream(services_, *context_, Permission::kCompensate, &slot_);
   if (!caller.ok()) {
     End(caller.status());
     return;
   }
-  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
-  if (!slot.ok()) {
-    End(slot.status());
-    return;
-  }
-  slot_ = *std::move(slot);
   StartRead(&request_);
 }
 
-void CompensateReactor::End(const absl::Status& status) {
-  // The client may open its next stream as soon as it sees this one end.
-  slot_.Release();
-  Finish(ToGrpcStatus(status));
-}
+void CompensateReactor::End(const absl::Status& status) { EndStream(*this, slot_, status); }
 
 absl::Status CompensateReactor::HandleRequest() {
   switch (request_.kind_case()) {

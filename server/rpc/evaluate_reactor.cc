@@ -1,8 +1,7 @@
 #include "server/rpc/evaluate_reactor.h"
 
-#include "server/rpc/client_identity.h"
 #include "server/rpc/proto_convert.h"
-#include "server/rpc/status_mapping.h"
+#include "server/rpc/stream_call.h"
 
 namespace gyrocomp {
 namespace {
@@ -19,25 +18,15 @@ EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
       open_stream_(services.metrics, ServerMetrics::Stream::kEvaluate),
       response_(response),
       assembler_(services.engine->options().limits) {
-  absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kEvaluate);
+  absl::StatusOr<Caller> caller = AdmitStream(services_, *context_, Permission::kEvaluate, &slot_);
   if (!caller.ok()) {
     End(caller.status());
     return;
   }
-  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
-  if (!slot.ok()) {
-    End(slot.status());
-    return;
-  }
-  slot_ = *std::move(slot);
   StartRead(&request_);
 }
 
-void EvaluateReactor::End(const absl::Status& status) {
-  // The client may open its next stream as soon as it sees this one end.
-  slot_.Release();
-  Finish(ToGrpcStatus(status));
-}
+void EvaluateReactor::End(const absl::Status& status) { EndStream(*this, slot_, status); }
 
 absl::Status EvaluateReactor::HandleRequest() {
   switch (request_.kind_case()) {

@@ -3,10 +3,9 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
-#include "server/rpc/status_mapping.h"
+#include "server/rpc/stream_call.h"
 #include "spdlog/spdlog.h"
 
 namespace gyrocomp {
@@ -23,19 +22,12 @@ TrainReactor::TrainReactor(grpc::CallbackServerContext* context, const ServiceCo
       services_(services),
       open_stream_(services.metrics, ServerMetrics::Stream::kTrain),
       assembler_(services.engine->options().limits) {
-  absl::StatusOr<Caller> caller = services_.authorizer->Check(*context_, Permission::kTrain);
+  absl::StatusOr<Caller> caller = AdmitStream(services_, *context_, Permission::kTrain, &slot_);
   if (!caller.ok()) {
     std::lock_guard<std::mutex> lock(mu_);
     FinishLocked(caller.status());
     return;
   }
-  absl::StatusOr<ClientStreamQuota::Slot> slot = AcquireStreamSlot(services_, *context_, *caller);
-  if (!slot.ok()) {
-    std::lock_guard<std::mutex> lock(mu_);
-    FinishLocked(slot.status());
-    return;
-  }
-  slot_ = *std::move(slot);
   caller_ = *std::move(caller);
   StartRead(&request_);
 }
@@ -203,9 +195,7 @@ void TrainReactor::OnCancel() {
 void TrainReactor::FinishLocked(const absl::Status& status) {
   if (finished_) return;
   finished_ = true;
-  // The client may open its next stream as soon as it sees this one end.
-  slot_.Release();
-  Finish(ToGrpcStatus(status));
+  EndStream(*this, slot_, status);
 }
 
 void TrainReactor::OnDone() {
