@@ -10,18 +10,6 @@
 
 namespace gyrocomp::testing {
 
-TempDir::TempDir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "gyrocomp-test-XXXXXX").string();
-  char* made = mkdtemp(pattern.data());
-  if (made == nullptr) std::abort();
-  path_ = made;
-}
-
-TempDir::~TempDir() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
-
 void WriteTokensFile(const std::string& path, const std::string& text) {
   { std::ofstream(path) << text; }
   std::filesystem::permissions(

@@ -17,22 +17,9 @@
 #include "gyrocomp/v1/registry.grpc.pb.h"
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/server_options.h"
+#include "tests/testutil/temp_dir.h"
 
 namespace gyrocomp::testing {
-
-// A fresh directory under the system temp dir, removed with its contents.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-  std::string File(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 // Writes a tokens file (lines "TOKEN ROLE NAME") with mode 0600, as the
 // server requires.

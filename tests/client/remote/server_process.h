@@ -11,22 +11,9 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "tests/testutil/temp_dir.h"
 
 namespace gyrocomp::testing {
-
-// A fresh temporary directory, removed with its contents on destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-  std::string File(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 // A port on 127.0.0.1 nobody listens on right now (bound, read, closed).
 int UnusedLoopbackPort();
