@@ -66,19 +66,16 @@ Recipe DriftRecipe() {
   return r;
 }
 
-// Output-error ensemble (docs/METHOD.md): every member is trained for the
-// compensated residual itself, not for the one-step targets. 12 members of
-// 3x20x1 with anchored steps; each member's hidden layer is spread over the
-// scales of the intensity rate and its output layer solved in closed form on
-// the drift objective (output_error_start.h), records weighted by their raw
-// variance^-1/4 (drift_refine.h). All members are averaged: on simulated
-// benches, averaging all beat keeping the best by the leave-one-record-out
-// ratio. 12 members score as 30 did on the tuning seeds (within 0.3 points
-// per scenario, docs/REPRODUCTION.md#members) at 2.5x less compensation and
-// training work; fewer lose on current steps. Records are held out whole for the reported held-out figures, so no
-// tail is split off. Mode hops are tracked (hop_fit.h): without it a
-// memoryless network cannot tell the modes apart and mode-hop records stay
-// near 50 % (docs/REPRODUCTION.md#mode-hops).
+// Output-error ensemble, the default (docs/METHOD.md): every member is
+// trained for the compensated residual itself, not for the one-step targets.
+// 12 members of 3x20x1 with anchored steps; each member's hidden layer is
+// spread over the scales of the intensity rate and its output layer solved
+// in closed form on the drift objective (output_error_start.h), records
+// weighted by their raw variance^-1/4 (drift_refine.h). All members are
+// averaged. No validation tail is split off: records are held out whole for
+// the reported held-out figures. Mode hops are tracked (hop_fit.h), since a
+// memoryless network cannot tell the modes apart. Why these values:
+// docs/REPRODUCTION.md (#members, #mode-hops).
 Recipe OutputErrorRecipe() {
   Recipe r;
   r.name = "oe";
