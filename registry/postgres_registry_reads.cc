@@ -122,12 +122,8 @@ absl::StatusOr<Page<GyroInfo>> PostgresRegistry::ListGyros(
 
 absl::StatusOr<Page<ModelVersionInfo>> PostgresRegistry::ListModels(
     const std::string& serial, const PageRequest& page) {
-  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  absl::StatusOr<int> size = EffectivePageSize(page);
-  if (!size.ok()) return size.status();
-  absl::StatusOr<std::int64_t> before =
-      DecodeModelPageToken(page.page_token, serial);
-  if (!before.ok()) return before.status();
+  absl::StatusOr<ModelPageQuery> query = CheckListModels(serial, page);
+  if (!query.ok()) return query.status();
   constexpr absl::string_view kWhat = "list models";
   return Read(
       kWhat, [&](PgConnection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
@@ -136,11 +132,11 @@ absl::StatusOr<Page<ModelVersionInfo>> PostgresRegistry::ListModels(
         }
         absl::StatusOr<PgResult> r = c.Run(
             pg::kListModels,
-            PgParams().Bytes(serial).Int64(*before).Int64(*size + 1), kWhat);
+            PgParams().Bytes(serial).Int64(query->before).Int64(query->size + 1), kWhat);
         if (!r.ok()) return r.status();
         Page<ModelVersionInfo> result;
         for (int row = 0; row < r->rows(); ++row) {
-          if (static_cast<int>(result.items.size()) == *size) {
+          if (static_cast<int>(result.items.size()) == query->size) {
             result.next_page_token =
                 EncodeModelPageToken(serial, result.items.back().version);
             break;

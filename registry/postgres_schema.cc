@@ -5,17 +5,13 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "registry/schema_migration.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
 
-struct Migration {
-  int to_version;
-  const char* sql;
-};
-
-// Append-only: released steps never change; a schema change is a new step.
-constexpr Migration kMigrations[] = {
+// SchemaMigration steps, append-only (registry/schema_migration.h).
+constexpr SchemaMigration kMigrations[] = {
     {1, R"sql(
 CREATE TABLE gyrocomp_meta (
   key    text COLLATE "C" NOT NULL PRIMARY KEY,
@@ -131,7 +127,7 @@ absl::Status MigrateLocked(PgConnection& c) {
   absl::StatusOr<int> version = ReadSchemaVersion(c);
   if (!version.ok()) return version.status();
   if (*version == kPostgresSchemaVersion) return absl::OkStatus();
-  for (const Migration& step : kMigrations) {
+  for (const SchemaMigration& step : kMigrations) {
     if (step.to_version <= *version) continue;
     if (absl::StatusOr<PgResult> done = c.Exec(
             step.sql, absl::StrCat("migrate to schema ", step.to_version));

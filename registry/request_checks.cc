@@ -8,6 +8,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "registry/page_token.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
@@ -161,6 +162,16 @@ absl::Status VersionIsAliased(const std::string& serial, std::int64_t version,
   return absl::FailedPreconditionError(absl::StrCat(
       "version ", version, " of gyro \"", serial, "\" is the target of alias ",
       aliases, "; move the alias to another version first"));
+}
+
+absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial,
+                                               const PageRequest& page) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  absl::StatusOr<int> size = EffectivePageSize(page);
+  if (!size.ok()) return size.status();
+  absl::StatusOr<std::int64_t> before = DecodeModelPageToken(page.page_token, serial);
+  if (!before.ok()) return before.status();
+  return ModelPageQuery{*size, *before};
 }
 
 }  // namespace gyrocomp::registry_internal

@@ -32,6 +32,15 @@ absl::Status ValidateSetAlias(const std::string& serial,
                               const std::string& alias, std::int64_t version,
                               std::optional<std::int64_t> expected_version);
 
+// ListModels' argument checks: serial, page size and page token. The rows
+// to read: at most `size`, versions below `before`.
+struct ModelPageQuery {
+  int size = 0;
+  std::int64_t before = 0;
+};
+absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial,
+                                               const PageRequest& page);
+
 // A Resolve selector after its checks.
 struct Selector {
   enum class Kind { kNumber, kLatest, kAlias };

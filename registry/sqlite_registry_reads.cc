@@ -128,22 +128,18 @@ absl::StatusOr<Page<GyroInfo>> SqliteRegistry::ListGyros(
 
 absl::StatusOr<Page<ModelVersionInfo>> SqliteRegistry::ListModels(
     const std::string& serial, const PageRequest& page) {
-  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  absl::StatusOr<int> size = EffectivePageSize(page);
-  if (!size.ok()) return size.status();
-  absl::StatusOr<std::int64_t> before =
-      DecodeModelPageToken(page.page_token, serial);
-  if (!before.ok()) return before.status();
+  absl::StatusOr<ModelPageQuery> query = CheckListModels(serial, page);
+  if (!query.ok()) return query.status();
   return Read("list models",
               [&](Connection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
                 if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
                 Page<ModelVersionInfo> result;
                 ScopedStatement q(c.statements().list_models);
                 q->bind(1, serial);
-                q->bind(2, *before);
-                q->bind(3, *size + 1);
+                q->bind(2, query->before);
+                q->bind(3, query->size + 1);
                 while (q->executeStep()) {
-                  if (static_cast<int>(result.items.size()) == *size) {
+                  if (static_cast<int>(result.items.size()) == query->size) {
                     result.next_page_token = EncodeModelPageToken(
                         serial, result.items.back().version);
                     break;

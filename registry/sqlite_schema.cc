@@ -9,18 +9,14 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "registry/schema_migration.h"
 #include "registry/sqlite_error.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
 
-struct Migration {
-  int to_version;
-  const char* sql;
-};
-
-// Append-only: released steps never change; a schema change is a new step.
-constexpr Migration kMigrations[] = {
+// SchemaMigration steps, append-only (registry/schema_migration.h).
+constexpr SchemaMigration kMigrations[] = {
     {1, R"sql(
 CREATE TABLE gyros (
   serial        TEXT    NOT NULL PRIMARY KEY,
@@ -138,7 +134,7 @@ absl::Status CheckAndMigrate(SQLite::Database& db, const std::string& path) {
         if (id.application_id == 0) {
           db.exec(absl::StrCat("PRAGMA application_id = ", kApplicationId));
         }
-        for (const Migration& step : kMigrations) {
+        for (const SchemaMigration& step : kMigrations) {
           if (step.to_version <= id.user_version) continue;
           db.exec(step.sql);
           // Constant text: the number comes from the table above.
