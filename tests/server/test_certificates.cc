@@ -1,8 +1,8 @@
 #include "tests/server/test_certificates.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+
+#include "core/base/file_io.h"
 
 namespace gyrocomp::testing {
 
@@ -36,11 +36,6 @@ bool MakeCertificates(const TempDir& dir) {
   return std::system(cmd.c_str()) == 0;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string ReadText(const std::string& path) { return ReadFile(path).value_or(""); }
 
 }  // namespace gyrocomp::testing

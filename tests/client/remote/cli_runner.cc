@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/file_io.h"
 #include "tests/client/remote/server_process.h"
 
 extern char** environ;
@@ -17,12 +18,7 @@ extern char** environ;
 namespace gyrocomp::testing {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string Slurp(const std::string& path) { return ReadFile(path).value_or(""); }
 
 std::string TempPath(const char* tag) {
   std::string pattern = (std::filesystem::temp_directory_path() /
