@@ -1,6 +1,6 @@
 // libFuzzer target: the import path. An export file (core/model/export_file.h) is
 // decoded and, when its framing and checksum pass, its model bytes go
-// through the model decoder, as Engine::Import does.
+// through the model decoder, as ImportExportFile (server/engine/model_transfer.h) does.
 //
 // Each input is decoded as it is and with its checksum recomputed
 // (tests/fuzz/digest_fixup.h).
