@@ -75,14 +75,7 @@ absl::Status ChecksumTarget(SQLite::Database& target, const Table& t, TableCopy*
   TableChecksum sum;
   SQLite::Statement rows(target, SelectSql(t));
   while (rows.executeStep()) HashSqliteRow(rows, t, &sum);
-  copy->target_sha256 = sum.FinishHex();
-  if (sum.rows() != copy->rows || copy->target_sha256 != copy->source_sha256) {
-    return absl::DataLossError(absl::StrCat(t.name, " differs after the copy: source ", copy->rows,
-                                            " rows sha256 ", copy->source_sha256, ", target ",
-                                            sum.rows(), " rows sha256 ", copy->target_sha256,
-                                            "; nothing was committed"));
-  }
-  return absl::OkStatus();
+  return FinishTargetChecksum(sum, copy);
 }
 
 // The database must already be a gyrocomp registry (opening it would

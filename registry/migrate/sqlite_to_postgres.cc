@@ -83,14 +83,7 @@ absl::Status ChecksumTarget(PgConnection& target, const Table& t, TableCopy* cop
         return absl::OkStatus();
       });
   if (!scanned.ok()) return scanned;
-  copy->target_sha256 = sum.FinishHex();
-  if (sum.rows() != copy->rows || copy->target_sha256 != copy->source_sha256) {
-    return absl::DataLossError(absl::StrCat(t.name, " differs after the copy: source ", copy->rows,
-                                            " rows sha256 ", copy->source_sha256, ", target ",
-                                            sum.rows(), " rows sha256 ", copy->target_sha256,
-                                            "; nothing was committed"));
-  }
-  return absl::OkStatus();
+  return FinishTargetChecksum(sum, copy);
 }
 
 absl::Status CheckSource(const std::string& sqlite_path) {

@@ -6,18 +6,9 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "registry/migrate/table_checksum.h"
 
 namespace gyrocomp::registry_migrate {
-
-// One copied table: its row count and the SHA-256 of its rows
-// (registry/migrate/table_checksum.h) as read from the source and as read
-// back from the target.
-struct TableCopy {
-  std::string table;
-  std::int64_t rows = 0;
-  std::string source_sha256;
-  std::string target_sha256;
-};
 
 struct MigrationReport {
   std::vector<TableCopy>

@@ -53,4 +53,15 @@ std::string TableChecksum::FinishHex() {
       absl::string_view(reinterpret_cast<const char*>(out), size));
 }
 
+absl::Status FinishTargetChecksum(TableChecksum& sum, TableCopy* copy) {
+  copy->target_sha256 = sum.FinishHex();
+  if (sum.rows() != copy->rows || copy->target_sha256 != copy->source_sha256) {
+    return absl::DataLossError(absl::StrCat(
+        copy->table, " differs after the copy: source ", copy->rows, " rows sha256 ",
+        copy->source_sha256, ", target ", sum.rows(), " rows sha256 ", copy->target_sha256,
+        "; nothing was committed"));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace gyrocomp::registry_migrate

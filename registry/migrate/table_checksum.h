@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "absl/status/status.h"
 #include "absl/strings/string_view.h"
 
 namespace gyrocomp::registry_migrate {
@@ -41,6 +42,21 @@ class TableChecksum {
   std::unique_ptr<Digest> digest_;
   std::int64_t rows_ = 0;
 };
+
+// One copied table: its row count and the SHA-256 of its rows
+// (TableChecksum) as read from the source and as read
+// back from the target.
+struct TableCopy {
+  std::string table;
+  std::int64_t rows = 0;
+  std::string source_sha256;
+  std::string target_sha256;
+};
+
+// Ends the target side of a copy: sets copy->target_sha256 from `sum`
+// (read back from the target), then DATA_LOSS naming the table, both row
+// counts and both digests unless they equal the source's in *copy.
+absl::Status FinishTargetChecksum(TableChecksum& sum, TableCopy* copy);
 
 }  // namespace gyrocomp::registry_migrate
 
