@@ -9,11 +9,6 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-endif()
-
 option(GYROCOMP_BUILD_TESTS "Build the test suite" ON)
 option(GYROCOMP_BUILD_BENCH "Build the benchmarks" ON)
 option(GYROCOMP_FUZZ "Build the libFuzzer targets (clang; scripts/sanitize)" OFF)
@@ -21,6 +16,10 @@ option(GYROCOMP_WERROR "Warnings are errors in project code" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GyrocompHelpers)
+# ccache, the linker and precompiled headers (cmake/GyrocompBuildSpeed.cmake).
+include(GyrocompBuildSpeed)
+gyrocomp_use_ccache()
+gyrocomp_use_fast_linker()
 
 find_package(Threads REQUIRED)
 find_package(absl CONFIG REQUIRED)
@@ -55,3 +54,6 @@ if(GYROCOMP_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Last, once every target exists: test flags and precompiled headers.
+gyrocomp_finish_targets()

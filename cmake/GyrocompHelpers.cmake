@@ -29,12 +29,38 @@ function(gyrocomp_library name)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+# A build that runs only some test suites (the TSan tree, scripts/sanitize)
+# compiles only the test files that define or instantiate them:
+# -DGYROCOMP_TEST_SUITES="SuiteA|Prefix/SuiteB|..." (ctest name prefixes).
+set(GYROCOMP_TEST_SUITES "" CACHE STRING
+    "Only test files of these suites (A|B|Prefix/C); empty: every test file")
+
+# gyrocomp_test_sources(VAR): drops from the list VAR the test files that
+# neither define (TEST, TEST_F, TEST_P) nor instantiate a suite of
+# GYROCOMP_TEST_SUITES; with it empty, VAR stays as it is.
+function(gyrocomp_test_sources var)
+  if(GYROCOMP_TEST_SUITES STREQUAL "")
+    return()
+  endif()
+  string(REGEX REPLACE "[A-Za-z0-9_]+/" "" suites "${GYROCOMP_TEST_SUITES}")
+  set(kept)
+  foreach(src ${${var}})
+    file(STRINGS ${src} hits REGEX
+         "(TEST(_F|_P)? *\\( *(${suites}) *,)|(_SUITE(_P)? *\\((.*, *)?(${suites}) *[,)])")
+    if(hits)
+      list(APPEND kept ${src})
+    endif()
+  endforeach()
+  set(${var} ${kept} PARENT_SCOPE)
+endfunction()
+
 # gyrocomp_test(NAME [DEPS libs...])
 # One GoogleTest executable from every *_test.cc in the calling folder; each
 # test case is registered with CTest.
 function(gyrocomp_test name)
   cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  gyrocomp_test_sources(srcs)
   if(NOT srcs)
     return()
   endif()

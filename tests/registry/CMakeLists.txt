@@ -5,6 +5,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+gyrocomp_test_sources(srcs)  # all of them, unless GYROCOMP_TEST_SUITES
 add_executable(registry_tests ${srcs})
 target_link_libraries(registry_tests PRIVATE gyrocomp_registry gyrocomp_registry_migrate SQLiteCpp
   PkgConfig::LIBPQ absl::strings absl::str_format Threads::Threads

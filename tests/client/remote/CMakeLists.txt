@@ -13,7 +13,9 @@ target_compile_definitions(client_remote_testutil PRIVATE
   GYROCOMP_CLI_PATH="$<TARGET_FILE:gyrocomp>")
 
 gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_export gyrocomp_sim client_remote_testutil)
-add_dependencies(client_remote_tests gyrocomp-server gyrocomp)
+if(TARGET client_remote_tests)  # not in a build of only some suites
+  add_dependencies(client_remote_tests gyrocomp-server gyrocomp)
+endif()
 
 # The installed package: cmake --install into a temp prefix, build
 # client/examples against it, run them (client/examples/README.md).
