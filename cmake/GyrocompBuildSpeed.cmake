@@ -16,9 +16,10 @@ set(GYROCOMP_PCH_MIN_SOURCES 3 CACHE STRING
 set(GYROCOMP_LINKER auto CACHE STRING "Linker: auto (mold, else lld, else default), mold, lld, default")
 # Compile options for the test code only: the targets defined under tests/
 # except the fuzz targets (tests/fuzz), after the tree's own flags. The ASan
-# tree passes -O0 (scripts/sanitize): its test files compile in about two
-# thirds of the time; the code under test keeps -O1, and ASan/UBSan check
-# unoptimised code as fully.
+# tree passes -O0 and drops the fuzzers' coverage instrumentation, which no
+# fuzz target links (scripts/sanitize): its test files compile in about two
+# thirds of the time; the code under test keeps -O1 and its coverage, and
+# ASan/UBSan check unoptimised code as fully.
 set(GYROCOMP_TEST_CXX_FLAGS "" CACHE STRING "Extra compile options of the test code (tests/, not tests/fuzz)")
 
 # ccache: run the compiler through it with the sloppiness its manual asks for
