@@ -12,6 +12,7 @@ if(TARGET gyrocomp_rpc)
 endif()
 add_subdirectory(client)
 add_subdirectory(fleet)
+add_subdirectory(prometheus)  # the alerting rules, through promtool
 if(GYROCOMP_FUZZ)
   add_subdirectory(fuzz)
 endif()
