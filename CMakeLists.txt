@@ -33,6 +33,7 @@ find_package(spdlog CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 
+add_subdirectory(version)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(experiments)

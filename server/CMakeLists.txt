@@ -6,6 +6,6 @@ add_subdirectory(engine)  # gyrocomp_engine
 add_subdirectory(rpc)     # gyrocomp_rpc
 
 add_executable(gyrocomp-server gyrocomp_server_main.cc)
-target_link_libraries(gyrocomp-server PRIVATE gyrocomp_rpc spdlog::spdlog)
+target_link_libraries(gyrocomp-server PRIVATE gyrocomp_rpc spdlog::spdlog absl::status)
 target_include_directories(gyrocomp-server PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(gyrocomp-server PRIVATE ${GYROCOMP_WARNINGS})

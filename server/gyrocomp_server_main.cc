@@ -1,4 +1,5 @@
-// gyrocomp-server: see server/README.md.
+// gyrocomp-server: see server/README.md (exit codes:
+// server/rpc/server_exit_codes.h).
 
 #include <pthread.h>
 #include <signal.h>
@@ -6,9 +7,14 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <string>
 
+#include "absl/status/status.h"
+#include "server/rpc/event_log.h"
 #include "server/rpc/gyrocomp_server.h"
+#include "server/rpc/log_setup.h"
+#include "server/rpc/server_exit_codes.h"
 #include "server/rpc/server_options.h"
 #include "spdlog/spdlog.h"
 
@@ -24,10 +30,14 @@ bool WritePortFile(const std::string& path, int port) {
     out << port << "\n";
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    spdlog::critical("cannot write port file {}", path);
+    spdlog::critical("{}", gyrocomp::LogEvent("server.port_file_failed").With("file", path).line());
     return false;
   }
   return true;
+}
+
+std::chrono::milliseconds Milliseconds(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
 }
 
 }  // namespace
@@ -44,24 +54,34 @@ int main(int argc, char** argv) {
   gyrocomp::ParsedCommandLine parsed = gyrocomp::ParseCommandLine(argc, argv);
   if (parsed.exit_now) return parsed.exit_code;
   const gyrocomp::ServerOptions& options = parsed.options;
-  spdlog::set_level(spdlog::level::from_str(options.log_level));
+  if (absl::Status s = gyrocomp::ConfigureLogging(options.log_level, options.log_format); !s.ok()) {
+    std::cerr << "gyrocomp-server: " << s.message() << "\n";
+    return gyrocomp::kServerExitConfig;
+  }
 
   absl::StatusOr<std::unique_ptr<gyrocomp::GyrocompServer>> server =
       gyrocomp::GyrocompServer::Start(options);
   if (!server.ok()) {
-    spdlog::critical("cannot start: {}", server.status().ToString());
-    return 1;
+    const gyrocomp::ServerExitCode code = gyrocomp::ServerExitCodeFor(server.status());
+    spdlog::critical("{}", gyrocomp::LogEvent("server.start_failed")
+                               .With("code", absl::StatusCodeToString(server.status().code()))
+                               .With("message", std::string(server.status().message()))
+                               .With("exit_code", static_cast<std::int64_t>(code))
+                               .line());
+    return code;
   }
   if (!WritePortFile(options.port_file, (*server)->port()) ||
       !WritePortFile(options.metrics_port_file, (*server)->metrics_port())) {
-    return 1;
+    return gyrocomp::kServerExitInternal;
   }
 
   int signal_number = 0;
   sigwait(&signals, &signal_number);
-  spdlog::info("signal {} received", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
-  (*server)->Shutdown(
-      std::chrono::milliseconds(static_cast<long long>(options.shutdown_grace_s * 1000.0)));
+  spdlog::info("{}", gyrocomp::LogEvent("server.signal")
+                         .With("signal", signal_number == SIGINT ? "SIGINT" : "SIGTERM")
+                         .line());
+  (*server)->Drain(Milliseconds(options.drain_s));
+  (*server)->Shutdown(Milliseconds(options.shutdown_grace_s));
   server->reset();
-  return 0;
+  return gyrocomp::kServerExitOk;
 }

@@ -6,7 +6,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "server/metrics/text_exposition.h"
+#include "server/metrics/metric_families.h"
 
 namespace gyrocomp {
 namespace {
@@ -34,7 +34,7 @@ absl::StatusOr<std::unique_ptr<MetricsHttpServer>> MetricsHttpServer::Start(
   server->http_ = std::make_unique<httplib::Server>();
   server->http_->new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
   server->http_->Get("/metrics", [render](const httplib::Request&, httplib::Response& response) {
-    response.set_content(render(), TextExposition::ContentType());
+    response.set_content(render(), kPrometheusTextContentType);
   });
   const int bound = port == 0 ? server->http_->bind_to_any_port(host)
                               : (server->http_->bind_to_port(host, port) ? port : -1);

@@ -3,4 +3,5 @@
 gyrocomp_library(gyrocomp_rpc
   DEPS gyrocomp_engine gyrocomp_server_metrics gyrocomp_proto gRPC::grpc++ gRPC::grpc++_reflection
        absl::status absl::statusor
-  PRIVATE_DEPS CLI11::CLI11 spdlog::spdlog OpenSSL::Crypto absl::strings absl::time)
+  PRIVATE_DEPS gyrocomp_version CLI11::CLI11 spdlog::spdlog OpenSSL::Crypto absl::strings absl::time
+               nlohmann_json::nlohmann_json)

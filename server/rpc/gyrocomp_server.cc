@@ -5,13 +5,18 @@
 
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
 #include "registry/registry_factory.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/metrics_interceptor.h"
 #include "server/rpc/private_file.h"
+#include "server/rpc/server_exit_codes.h"
+#include "server/rpc/server_info_service.h"
 #include "spdlog/spdlog.h"
+#include "version/version.h"
 
 namespace gyrocomp {
 namespace {
@@ -71,39 +76,47 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
 
 absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
     const ServerOptions& options) {
-  if (absl::Status s = ValidateServerOptions(options); !s.ok()) return s;
+  using Stage = StartStage;
+  if (absl::Status s = ValidateServerOptions(options); !s.ok()) {
+    return WithStartStage(s, Stage::kConfig);
+  }
   std::unique_ptr<GyrocompServer> server(new GyrocompServer());
 
   if (options.tokens_path.empty()) {
     if (!IsLoopbackAddress(options.listen)) {
-      return absl::FailedPreconditionError(
-          absl::StrCat("refusing to listen on ", options.listen,
-                       " without a tokens file: without one every call is "
-                       "allowed, which is only done "
-                       "on a loopback address (give --tokens)"));
+      return WithStartStage(absl::FailedPreconditionError(
+                                absl::StrCat("refusing to listen on ", options.listen,
+                                             " without a tokens file: without one every call is "
+                                             "allowed, which is only done "
+                                             "on a loopback address (give --tokens)")),
+                            Stage::kConfig);
     }
-    spdlog::warn("no tokens file: every call is allowed (listening on loopback {} only)",
-                 options.listen);
+    spdlog::warn("{}", LogEvent("tokens.none")
+                           .With("message", "no tokens file: every call is allowed")
+                           .With("listen", options.listen)
+                           .line());
     server->authorizer_ = std::make_unique<Authorizer>(Authorizer::Open());
   } else {
     if (absl::Status mode = AcceptFileMode(CheckTokensFileMode(options.tokens_path),
                                            options.allow_readable_tokens_file, "tokens.readable",
                                            "--allow-readable-tokens-file");
         !mode.ok()) {
-      return mode;
+      return WithStartStage(mode, Stage::kConfig);
     }
     absl::StatusOr<Authorizer> authorizer = Authorizer::FromTokensFile(options.tokens_path);
-    if (!authorizer.ok()) return authorizer.status();
-    spdlog::info("{} bearer tokens loaded from {}", authorizer->num_tokens(), options.tokens_path);
+    if (!authorizer.ok()) return WithStartStage(authorizer.status(), Stage::kConfig);
+    spdlog::info("{}", LogEvent("tokens.loaded")
+                           .With("tokens", static_cast<std::int64_t>(authorizer->num_tokens()))
+                           .With("file", options.tokens_path)
+                           .line());
     server->authorizer_ = std::make_unique<Authorizer>(*std::move(authorizer));
   }
 
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeCredentials(options);
-  if (!credentials.ok()) return credentials.status();
+  if (!credentials.ok()) return WithStartStage(credentials.status(), Stage::kConfig);
 
-  absl::StatusOr<std::unique_ptr<ModelRegistry>> registry =
-      OpenRegistry(options.registry_path);
-  if (!registry.ok()) return registry.status();
+  absl::StatusOr<std::unique_ptr<ModelRegistry>> registry = OpenRegistry(options.registry_path);
+  if (!registry.ok()) return WithStartStage(registry.status(), Stage::kRegistry);
   server->engine_ = std::make_unique<Engine>(*std::move(registry), options.engine);
 
   ServiceContext services;
@@ -114,6 +127,8 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   services.stream_quota = server->stream_quota_.get();
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
+  server->server_info_ = std::make_unique<ServerInfoService>(server->authorizer_.get(),
+                                                             options.registry_path, absl::Now());
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -130,43 +145,64 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   // user on this port would then silently take a share of its clients. Off,
   // a port in use makes Start fail instead.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  ModelRegistry* registry_ptr = &server->engine_->registry();
+  const std::string location = options.registry_path;
+  server->health_ = std::make_unique<RegistryHealth>(
+      [registry_ptr, location] { return ProbeRegistry(*registry_ptr, location); },
+      std::vector<std::string>(std::begin(kServiceNames), std::end(kServiceNames)),
+      std::chrono::milliseconds(static_cast<long long>(options.health_check_interval_s * 1000.0)));
+  RegistryHealth* health_monitor = server->health_.get();
+  server->metrics_.SetRegistryUp([health_monitor] { return health_monitor->registry_up(); });
   std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
-  interceptors.push_back(std::make_unique<MetricsInterceptorFactory>(&server->metrics_));
+  interceptors.push_back(std::make_unique<MetricsInterceptorFactory>(
+      &server->metrics_, [health_monitor] { health_monitor->ProbeSoon(); }));
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.RegisterService(server->compensation_.get());
   builder.RegisterService(server->registry_service_.get());
+  builder.RegisterService(server->server_info_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
     server->engine_.reset();
-    return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen));
+    return WithStartStage(absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen)),
+                          Stage::kListen);
   }
   if (!options.metrics_listen.empty()) {
     GyrocompServer* self = server.get();
     absl::StatusOr<std::unique_ptr<MetricsHttpServer>> http = MetricsHttpServer::Start(
         options.metrics_listen,
         [self] { return self->metrics_.Render(*self->engine_, self->engine_->registry()); });
-    if (!http.ok()) return http.status();
+    if (!http.ok()) {
+      return WithStartStage(
+          http.status(), absl::IsInvalidArgument(http.status()) ? Stage::kConfig : Stage::kListen);
+    }
     server->metrics_http_ = *std::move(http);
     spdlog::info("{}", LogEvent("metrics.listening")
                            .With("address", options.metrics_listen)
                            .With("port", static_cast<std::int64_t>(server->metrics_http_->port()))
                            .line());
   }
-  grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService();
-  if (health != nullptr) {
-    health->SetServingStatus(true);
-    for (const char* name : kServiceNames) health->SetServingStatus(name, true);
-  }
-  spdlog::info("gyrocomp-server listening on {} (port {}, {}), registry {}", options.listen,
-               server->port_,
-               options.tls_cert_path.empty()        ? "plaintext"
-               : options.tls_client_ca_path.empty() ? "TLS"
-                                                    : "mutual TLS",
-               RedactRegistryLocation(options.registry_path));
+  server->health_->Start(server->server_->GetHealthCheckService());
+  spdlog::info("{}", LogEvent("server.listening")
+                         .With("listen", options.listen)
+                         .With("port", static_cast<std::int64_t>(server->port_))
+                         .With("transport", options.tls_cert_path.empty()        ? "plaintext"
+                                            : options.tls_client_ca_path.empty() ? "TLS"
+                                                                                 : "mutual TLS")
+                         .With("registry", RedactRegistryLocation(options.registry_path))
+                         .With("version", VersionLine("gyrocomp-server"))
+                         .line());
   return server;
 }
 
 GyrocompServer::~GyrocompServer() { Shutdown(std::chrono::milliseconds(0)); }
+
+void GyrocompServer::Drain(std::chrono::milliseconds drain) {
+  if (health_ != nullptr) health_->Drain();
+  spdlog::info("{}", LogEvent("server.draining")
+                         .With("drain_s", static_cast<double>(drain.count()) / 1000.0)
+                         .line());
+  std::this_thread::sleep_for(drain);
+}
 
 void GyrocompServer::Shutdown(std::chrono::milliseconds grace) {
   std::lock_guard<std::mutex> lock(shutdown_mu_);
@@ -174,19 +210,20 @@ void GyrocompServer::Shutdown(std::chrono::milliseconds grace) {
   shut_down_ = true;
   // The endpoint reads the engine: it goes before the engine does.
   if (metrics_http_ != nullptr) metrics_http_->Stop();
+  // NOT_SERVING before the listener closes; the probe thread ends here.
+  if (health_ != nullptr) health_->Drain();
   if (server_ != nullptr) {
-    if (grpc::HealthCheckServiceInterface* health = server_->GetHealthCheckService()) {
-      health->SetServingStatus(false);
-    }
     // New trainings are refused from now on; running ones may finish
     // within the grace period.
-    spdlog::info("shutting down: in-flight calls have {} ms", grace.count());
+    spdlog::info("{}", LogEvent("server.shutting_down")
+                           .With("grace_s", static_cast<double>(grace.count()) / 1000.0)
+                           .line());
     server_->Shutdown(std::chrono::system_clock::now() + grace);
   }
   if (engine_ != nullptr) engine_->Shutdown();
   server_.reset();
   engine_.reset();  // joins the workers, then closes the registry
-  spdlog::info("shut down; registry closed");
+  spdlog::info("{}", LogEvent("server.stopped").With("message", "registry closed").line());
 }
 
 }  // namespace gyrocomp

@@ -13,14 +13,17 @@
 #include "server/metrics/metrics_http_server.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/compensation_service.h"
+#include "server/rpc/registry_health.h"
 #include "server/rpc/registry_service.h"
+#include "server/rpc/server_info_service.h"
 #include "server/rpc/server_metrics.h"
 #include "server/rpc/server_options.h"
 
 namespace gyrocomp {
 
-// A running gyrocomp server: the registry, the engine, the Compensation and
-// Registry services, the standard grpc.health.v1 health service and server
+// A running gyrocomp server: the registry, the engine, the Compensation,
+// Registry and ServerInfo services, the standard grpc.health.v1 health
+// service (following the registry: server/rpc/registry_health.h) and server
 // reflection, on one listening port (plaintext or TLS / mutual TLS).
 //
 // Thread-safe.
@@ -32,7 +35,12 @@ class GyrocompServer {
   // address is not loopback, or when group or others may read the tokens
   // file or the TLS key (unless the matching allow_readable_* option is
   // set: then a warning line); UNAVAILABLE when the address cannot be bound;
-  // the registry's error when it cannot be opened.
+  // the registry's error when it cannot be opened. Each error carries its
+  // StartStage (server/rpc/server_exit_codes.h) for the exit code.
+  //
+  // The health service follows the registry from then on
+  // (server/rpc/registry_health.h), probing it every
+  // options.health_check_interval_s.
   static absl::StatusOr<std::unique_ptr<GyrocompServer>> Start(const ServerOptions& options);
 
   // Shutdown(0) if it was not called.
@@ -45,7 +53,12 @@ class GyrocompServer {
   const ServerMetrics& metrics() const { return metrics_; }
   Engine& engine() { return *engine_; }
 
-  // Stops accepting calls, lets in-flight calls run up to `grace`, cancels
+  // Health says NOT_SERVING from now on (for good), and the listener still
+  // takes calls for `drain`, so load balancers see the server leave before
+  // it stops accepting. Then call Shutdown.
+  void Drain(std::chrono::milliseconds drain);
+
+  // Health says NOT_SERVING; stops accepting calls, lets in-flight calls run up to `grace`, cancels
   // the rest (trainings stop and store nothing), waits for the workers and
   // closes the registry. Idempotent.
   void Shutdown(std::chrono::milliseconds grace);
@@ -62,7 +75,9 @@ class GyrocompServer {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;
+  std::unique_ptr<ServerInfoService> server_info_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<RegistryHealth> health_;
   std::unique_ptr<MetricsHttpServer> metrics_http_;
 };
 

@@ -13,19 +13,38 @@ namespace gyrocomp {
 namespace {
 
 using grpc::experimental::InterceptionHookPoints;
+using grpc::experimental::ServerRpcInfo;
+
+// go-grpc-prometheus' names of the call types.
+const char* TypeName(ServerRpcInfo::Type type) {
+  switch (type) {
+    case ServerRpcInfo::Type::UNARY:
+      return "unary";
+    case ServerRpcInfo::Type::CLIENT_STREAMING:
+      return "client_stream";
+    case ServerRpcInfo::Type::SERVER_STREAMING:
+      return "server_stream";
+    case ServerRpcInfo::Type::BIDI_STREAMING:
+      return "bidi_stream";
+  }
+  return "unknown";
+}
 
 class MetricsInterceptor : public grpc::experimental::Interceptor {
  public:
-  explicit MetricsInterceptor(grpc::experimental::ServerRpcInfo* info, ServerMetrics* metrics)
+  MetricsInterceptor(ServerRpcInfo* info, ServerMetrics* metrics,
+                     const std::function<void()>* on_server_error)
       : info_(info),
-        method_(metrics->ForMethod(info->method())),
+        method_(metrics->ForMethod(info->method(), TypeName(info->type()))),
+        on_server_error_(on_server_error),
         start_(std::chrono::steady_clock::now()) {
-    method_.in_flight.fetch_add(1, std::memory_order_relaxed);
+    method_.Started();
+    method_.in_flight().Increment();
   }
 
   ~MetricsInterceptor() override {
     if (!recorded_) Record(static_cast<int>(grpc::StatusCode::CANCELLED));
-    method_.in_flight.fetch_sub(1, std::memory_order_relaxed);
+    method_.in_flight().Decrement();
   }
 
   void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
@@ -40,8 +59,12 @@ class MetricsInterceptor : public grpc::experimental::Interceptor {
     recorded_ = true;
     const double elapsed_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    method_.calls.Add(code);
-    method_.latency_s.Observe(elapsed_s);
+    method_.Handled(code, elapsed_s);
+    if ((code == static_cast<int>(grpc::StatusCode::UNAVAILABLE) ||
+         code == static_cast<int>(grpc::StatusCode::INTERNAL)) &&
+        *on_server_error_) {
+      (*on_server_error_)();
+    }
     const bool unary = info_->type() == grpc::experimental::ServerRpcInfo::Type::UNARY;
     const spdlog::level::level_enum level =
         unary && code == 0 ? spdlog::level::debug : spdlog::level::info;
@@ -56,8 +79,9 @@ class MetricsInterceptor : public grpc::experimental::Interceptor {
     spdlog::log(level, "{}", line);
   }
 
-  grpc::experimental::ServerRpcInfo* const info_;
+  ServerRpcInfo* const info_;
   ServerMetrics::Method& method_;
+  const std::function<void()>* const on_server_error_;
   const std::chrono::steady_clock::time_point start_;
   bool recorded_ = false;
 };
@@ -66,7 +90,7 @@ class MetricsInterceptor : public grpc::experimental::Interceptor {
 
 grpc::experimental::Interceptor* MetricsInterceptorFactory::CreateServerInterceptor(
     grpc::experimental::ServerRpcInfo* info) {
-  return new MetricsInterceptor(info, metrics_);
+  return new MetricsInterceptor(info, metrics_, &on_server_error_);
 }
 
 }  // namespace gyrocomp

@@ -1,46 +1,99 @@
 #include "server/rpc/server_metrics.h"
 
-#include <unistd.h>
-
-#include <fstream>
-
 #include "absl/status/status.h"
-#include "server/metrics/text_exposition.h"
+#include "absl/strings/str_cat.h"
+#include "server/metrics/histogram.h"
+#include "server/metrics/metric_families.h"
+#include "server/metrics/process_metrics.h"
+#include "version/version.h"
 
 namespace gyrocomp {
 namespace {
 
-using Type = TextExposition::Type;
-
 constexpr const char* kStreamNames[] = {"Train", "Compensate", "Evaluate"};
 
-// "/gyrocomp.v1.Compensation/Compensate" -> service and method labels.
-TextExposition::Labels MethodLabels(const std::string& full_name) {
+// "/gyrocomp.v1.Compensation/Compensate" -> grpc_service and grpc_method.
+std::map<std::string, std::string> MethodLabels(const std::string& full_name,
+                                                const std::string& grpc_type) {
   const std::size_t slash = full_name.rfind('/');
-  if (slash == std::string::npos) return {{"service", ""}, {"method", full_name}};
+  if (slash == std::string::npos) {
+    return {{"grpc_type", grpc_type}, {"grpc_service", ""}, {"grpc_method", full_name}};
+  }
   const std::size_t start = full_name.empty() || full_name[0] != '/' ? 0 : 1;
-  return {{"service", full_name.substr(start, slash - start)},
-          {"method", full_name.substr(slash + 1)}};
+  return {{"grpc_type", grpc_type},
+          {"grpc_service", full_name.substr(start, slash - start)},
+          {"grpc_method", full_name.substr(slash + 1)}};
 }
 
 std::string CodeName(int code) {
   return absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
 }
 
-// Resident set size from /proc/self/statm (pages), bytes; 0 if unreadable.
-double ResidentBytes() {
-  std::ifstream statm("/proc/self/statm");
-  long long total_pages = 0, resident_pages = 0;
-  if (!(statm >> total_pages >> resident_pages)) return 0.0;
-  return static_cast<double>(resident_pages) * static_cast<double>(sysconf(_SC_PAGESIZE));
-}
+// grpc_code values as gRPC dashboards expect them (grpc-go's
+// codes.Code.String(), which go-grpc-prometheus writes).
+constexpr const char* kGrpcCodeNames[StatusCodeCounts::kNumCodes] = {
+    "OK",       "Canceled",       "Unknown",          "InvalidArgument",   "DeadlineExceeded",
+    "NotFound", "AlreadyExists",  "PermissionDenied", "ResourceExhausted", "FailedPrecondition",
+    "Aborted",  "OutOfRange",     "Unimplemented",    "Internal",          "Unavailable",
+    "DataLoss", "Unauthenticated"};
 
 }  // namespace
 
-ServerMetrics::Method& ServerMetrics::ForMethod(const std::string& full_name) {
+ServerMetrics::ServerMetrics()
+    : registry_(std::make_shared<prometheus::Registry>()),
+      started_family_(prometheus::BuildCounter()
+                          .Name("grpc_server_started_total")
+                          .Help("Total number of RPCs started on the server.")
+                          .Register(*registry_)),
+      handled_family_(prometheus::BuildCounter()
+                          .Name("grpc_server_handled_total")
+                          .Help("Total number of RPCs completed on the server, regardless of "
+                                "success or failure.")
+                          .Register(*registry_)),
+      errors_family_(prometheus::BuildCounter()
+                         .Name("gyrocomp_rpc_errors_total")
+                         .Help("Finished calls whose status code is not OK.")
+                         .Register(*registry_)),
+      handling_family_(prometheus::BuildHistogram()
+                           .Name("grpc_server_handling_seconds")
+                           .Help("Histogram of response latency (seconds) of gRPC that had been "
+                                 "application-level handled by the server.")
+                           .Register(*registry_)),
+      in_flight_family_(prometheus::BuildGauge()
+                            .Name("gyrocomp_rpc_in_flight")
+                            .Help("Calls started and not yet finished.")
+                            .Register(*registry_)) {}
+
+void ServerMetrics::Method::Handled(int code, double duration_s) {
+  if (code < 0 || code >= StatusCodeCounts::kNumCodes) {
+    code = static_cast<int>(absl::StatusCode::kUnknown);
+  }
+  std::atomic<prometheus::Counter*>& slot = handled_[static_cast<std::size_t>(code)];
+  prometheus::Counter* counter = slot.load(std::memory_order_acquire);
+  if (counter == nullptr) {
+    std::map<std::string, std::string> labels = labels_;
+    labels.emplace("grpc_code", kGrpcCodeNames[code]);
+    counter = &metrics_->handled_family_.Add(labels);
+    slot.store(counter, std::memory_order_release);
+  }
+  counter->Increment();
+  if (code != 0) errors_->Increment();
+  handling_s_->Observe(duration_s);
+}
+
+ServerMetrics::Method& ServerMetrics::ForMethod(const std::string& full_name,
+                                                const std::string& grpc_type) {
   std::lock_guard<std::mutex> lock(methods_mu_);
-  std::unique_ptr<Method>& method = methods_[full_name];
-  if (method == nullptr) method = std::make_unique<Method>();
+  std::unique_ptr<Method>& method = methods_[grpc_type + " " + full_name];
+  if (method == nullptr) {
+    method = std::make_unique<Method>();
+    method->metrics_ = this;
+    method->labels_ = MethodLabels(full_name, grpc_type);
+    method->started_ = &started_family_.Add(method->labels_);
+    method->errors_ = &errors_family_.Add(method->labels_);
+    method->in_flight_ = &in_flight_family_.Add(method->labels_);
+    method->handling_s_ = &handling_family_.Add(method->labels_, Histogram::LatencyBoundsS());
+  }
   return *method;
 }
 
@@ -56,98 +109,74 @@ std::int64_t ServerMetrics::open_streams(Stream kind) const {
 }
 
 std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry) const {
-  TextExposition out;
-  {
-    std::lock_guard<std::mutex> lock(methods_mu_);
-    out.Family("gyrocomp_rpc_calls_total", Type::kCounter,
-               "Finished calls by service, method and status code.");
-    for (const auto& [name, method] : methods_) {
-      for (int code = 0; code < StatusCodeCounts::kNumCodes; ++code) {
-        const std::uint64_t n = method->calls.count(code);
-        if (n == 0) continue;
-        TextExposition::Labels labels = MethodLabels(name);
-        labels.emplace_back("code", CodeName(code));
-        out.Sample("gyrocomp_rpc_calls_total", labels, static_cast<double>(n));
-      }
-    }
-    out.Family("gyrocomp_rpc_errors_total", Type::kCounter,
-               "Finished calls whose status code is not OK, by service and method.");
-    for (const auto& [name, method] : methods_) {
-      std::uint64_t errors = 0;
-      for (int code = 1; code < StatusCodeCounts::kNumCodes; ++code) {
-        errors += method->calls.count(code);
-      }
-      out.Sample("gyrocomp_rpc_errors_total", MethodLabels(name), static_cast<double>(errors));
-    }
-    out.Family("gyrocomp_rpc_duration_seconds", Type::kHistogram,
-               "Call duration from arrival to status, by service and method.");
-    for (const auto& [name, method] : methods_) {
-      out.HistogramSeries("gyrocomp_rpc_duration_seconds", MethodLabels(name),
-                          method->latency_s.snapshot());
-    }
-    out.Family("gyrocomp_rpc_in_flight", Type::kGauge,
-               "Calls started and not yet finished, by service and method.");
-    for (const auto& [name, method] : methods_) {
-      out.Sample("gyrocomp_rpc_in_flight", MethodLabels(name),
-                 static_cast<double>(method->in_flight.load(std::memory_order_relaxed)));
-    }
-  }
+  std::vector<prometheus::MetricFamily> families = registry_->Collect();
+  MetricFamilies out;
 
-  out.Family("gyrocomp_open_streams", Type::kGauge,
-             "Train, Compensate and Evaluate streams whose server side still exists.");
+  out.Gauge("gyrocomp_build_info",
+            "Always 1; the labels name the build: version (CMake project version), "
+            "revision (git describe) and build type.")
+      .Sample(
+          {{"version", ProjectVersion()}, {"revision", GitRevision()}, {"build_type", BuildType()}},
+          1);
+
+  out.Gauge("gyrocomp_open_streams",
+            "Train, Compensate and Evaluate streams whose server side still exists.");
   for (int kind = 0; kind < 3; ++kind) {
-    out.Sample("gyrocomp_open_streams", {{"kind", kStreamNames[kind]}},
+    out.Sample({{"kind", kStreamNames[kind]}},
                static_cast<double>(open_streams_[kind].load(std::memory_order_relaxed)));
   }
-  out.Family("gyrocomp_samples_compensated_total", Type::kCounter,
-             "Samples answered by Compensate streams.");
-  out.Sample("gyrocomp_samples_compensated_total", {},
-             static_cast<double>(samples_compensated_.load(std::memory_order_relaxed)));
+  out.Counter("gyrocomp_samples_compensated_total", "Samples answered by Compensate streams.")
+      .Sample({}, static_cast<double>(samples_compensated_.load(std::memory_order_relaxed)));
 
-  out.Family("gyrocomp_training_queue_depth", Type::kGauge, "Trainings waiting for a worker.");
-  out.Sample("gyrocomp_training_queue_depth", {}, static_cast<double>(engine.trainings_queued()));
-  out.Family("gyrocomp_trainings_running", Type::kGauge, "Trainings running on a worker now.");
-  out.Sample("gyrocomp_trainings_running", {}, static_cast<double>(engine.trainings_running()));
+  out.Gauge("gyrocomp_training_queue_depth", "Trainings waiting for a worker.")
+      .Sample({}, static_cast<double>(engine.trainings_queued()));
+  out.Gauge("gyrocomp_training_queue_capacity",
+            "Trainings that may wait (--training-queue); one more is RESOURCE_EXHAUSTED.")
+      .Sample({}, static_cast<double>(engine.options().training_queue));
+  out.Gauge("gyrocomp_trainings_running", "Trainings running on a worker now.")
+      .Sample({}, static_cast<double>(engine.trainings_running()));
   const TrainingStats& training = engine.training_stats();
-  out.Family("gyrocomp_trainings_total", Type::kCounter, "Finished trainings by status code.");
+  out.Counter("gyrocomp_trainings_total", "Finished trainings by status code.");
   for (int code = 0; code < StatusCodeCounts::kNumCodes; ++code) {
     const std::uint64_t n = training.outcomes.count(code);
-    if (n > 0)
-      out.Sample("gyrocomp_trainings_total", {{"code", CodeName(code)}}, static_cast<double>(n));
+    if (n > 0) out.Sample({{"code", CodeName(code)}}, static_cast<double>(n));
   }
-  out.Family("gyrocomp_training_duration_seconds", Type::kHistogram,
-             "Training duration from queueing to its end.");
-  out.HistogramSeries("gyrocomp_training_duration_seconds", {}, training.duration_s.snapshot());
+  out.Histogram("gyrocomp_training_duration_seconds", "Training duration from queueing to its end.")
+      .Series({}, training.duration_s.snapshot());
 
   const ModelCache::Stats cache = engine.cache_stats();
-  out.Family("gyrocomp_model_cache_hits_total", Type::kCounter,
-             "Model loads answered from the decoded-model cache.");
-  out.Sample("gyrocomp_model_cache_hits_total", {}, static_cast<double>(cache.hits));
-  out.Family("gyrocomp_model_cache_misses_total", Type::kCounter,
-             "Model loads that read and decoded the registry's bytes.");
-  out.Sample("gyrocomp_model_cache_misses_total", {}, static_cast<double>(cache.misses));
-  out.Family("gyrocomp_model_cache_entries", Type::kGauge, "Decoded models held in the cache.");
-  out.Sample("gyrocomp_model_cache_entries", {}, static_cast<double>(cache.size));
+  out.Counter("gyrocomp_model_cache_hits_total",
+              "Model loads answered from the decoded-model cache.")
+      .Sample({}, static_cast<double>(cache.hits));
+  out.Counter("gyrocomp_model_cache_misses_total",
+              "Model loads that read and decoded the registry's bytes.")
+      .Sample({}, static_cast<double>(cache.misses));
+  out.Gauge("gyrocomp_model_cache_entries", "Decoded models held in the cache.")
+      .Sample({}, static_cast<double>(cache.size));
 
+  out.Gauge("gyrocomp_registry_up",
+            "1 while the registry answers the server's health probe, 0 while it cannot be "
+            "reached (the health service then says NOT_SERVING).");
+  if (registry_up_) out.Sample({}, registry_up_() ? 1 : 0);
   // A registry that cannot answer now leaves its families without samples.
   const absl::StatusOr<RegistrySize> size = registry.Size();
-  out.Family("gyrocomp_registry_size_bytes", Type::kGauge,
-             "Bytes the registry occupies: the SQLite database file (db) and its write-ahead "
-             "log (wal), or the registry tables on PostgreSQL (db).");
+  out.Gauge("gyrocomp_registry_size_bytes",
+            "Bytes the registry occupies: the SQLite database file (db) and its write-ahead "
+            "log (wal), or the registry tables on PostgreSQL (db).");
   if (size.ok()) {
     for (const auto& [part, bytes] : size->bytes) {
-      out.Sample("gyrocomp_registry_size_bytes", {{"file", part}}, static_cast<double>(bytes));
+      out.Sample({{"file", part}}, static_cast<double>(bytes));
     }
   }
-  out.Family("gyrocomp_registry_gyros", Type::kGauge, "Gyros in the registry.");
-  if (size.ok()) out.Sample("gyrocomp_registry_gyros", {}, static_cast<double>(size->gyros));
-  out.Family("gyrocomp_registry_versions", Type::kGauge,
-             "Model versions in the registry (not counting deleted ones).");
-  if (size.ok()) out.Sample("gyrocomp_registry_versions", {}, static_cast<double>(size->versions));
+  out.Gauge("gyrocomp_registry_gyros", "Gyros in the registry.");
+  if (size.ok()) out.Sample({}, static_cast<double>(size->gyros));
+  out.Gauge("gyrocomp_registry_versions",
+            "Model versions in the registry (not counting deleted ones).");
+  if (size.ok()) out.Sample({}, static_cast<double>(size->versions));
 
-  out.Family("process_resident_memory_bytes", Type::kGauge, "Resident memory size in bytes.");
-  out.Sample("process_resident_memory_bytes", {}, ResidentBytes());
-  return out.text();
+  AppendProcessMetrics(out);
+  out.AppendTo(&families);
+  return SerializeText(families);
 }
 
 }  // namespace gyrocomp

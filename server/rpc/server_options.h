@@ -47,8 +47,22 @@ struct ServerOptions {
   // On SIGINT/SIGTERM: seconds in-flight calls may still run before they
   // are cancelled.
   double shutdown_grace_s = 10.0;
-  // trace, debug, info, warn, error, critical, off.
+  // trace, debug, info, warn, error, critical, off (any case; parsed to
+  // lower case; another name is a usage error naming these).
   std::string log_level = "info";
+  // "text" (one line per event: UTC RFC 3339 time, level, logfmt fields) or
+  // "json" (one JSON object per line); both go to stderr
+  // (server/rpc/log_setup.h).
+  std::string log_format = "text";
+  // Seconds between two registry probes that keep grpc.health.v1 in step
+  // with the registry (server/rpc/registry_health.h); a call that fails
+  // with UNAVAILABLE or INTERNAL probes at once.
+  double health_check_interval_s = 5.0;
+  // On SIGINT/SIGTERM: seconds the health service reports NOT_SERVING
+  // while the listener still takes calls, so load balancers take the
+  // server out of rotation before it stops accepting (then
+  // shutdown_grace_s).
+  double drain_s = 0.0;
   // host:port of the Prometheus metrics endpoint (GET /metrics over HTTP);
   // empty: none. Port 0 picks a free one (see metrics_port_file).
   std::string metrics_listen;
@@ -59,8 +73,9 @@ struct ServerOptions {
   std::string port_file;
 };
 
-// Result of parsing the command line: options, or "exit now" after --help
-// or a usage error (the message is already printed).
+// Result of parsing the command line: options, or "exit now" after --help,
+// --version (exit_code 0) or a usage error (the message is already printed;
+// exit_code kServerExitConfig, server/rpc/server_exit_codes.h).
 struct ParsedCommandLine {
   ServerOptions options;
   bool exit_now = false;
@@ -73,7 +88,8 @@ struct ParsedCommandLine {
 // '#' starts a comment). Every setting but --config can also come from an
 // environment variable (ServerEnvName: GYROCOMP_LISTEN, GYROCOMP_TLS_CERT,
 // ...; an empty value counts as unset). Precedence: command line, then the
-// config file, then the environment, then the default.
+// environment, then the config file, then the default (so `docker run -e`
+// overrides a mounted config file).
 ParsedCommandLine ParseCommandLine(int argc, const char* const* argv);
 
 // The environment variable of the long flag `flag` (without dashes):

@@ -36,7 +36,8 @@ namespace {
 const char* const kHosts[] = {"127.0.0.1", "127.0.0.2", "127.0.0.3"};
 constexpr int kReplicas = 3;
 const std::string kListGyros =
-    "gyrocomp_rpc_calls_total{service=\"gyrocomp.v1.Registry\",method=\"ListGyros\",code=\"OK\"}";
+    "grpc_server_handled_total{grpc_code=\"OK\",grpc_method=\"ListGyros\","
+    "grpc_service=\"gyrocomp.v1.Registry\",grpc_type=\"unary\"}";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

@@ -117,8 +117,9 @@ def main():
             for _ in range(100):
                 text = scrape(metrics_port)
                 open_streams = sample(text, 'gyrocomp_open_streams{kind="Compensate"}')
-                in_flight = sample(text, 'gyrocomp_rpc_in_flight{service="gyrocomp.v1.'
-                                         'Compensation",method="Compensate"}')
+                in_flight = sample(text, 'gyrocomp_rpc_in_flight{grpc_method="Compensate",'
+                                         'grpc_service="gyrocomp.v1.Compensation",'
+                                         'grpc_type="bidi_stream"}')
                 if open_streams == 0 and in_flight == 0:
                     break
                 time.sleep(0.1)

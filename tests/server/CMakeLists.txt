@@ -7,7 +7,7 @@ target_include_directories(gyrocomp_server_testutil PUBLIC ${PROJECT_SOURCE_DIR}
 target_compile_options(gyrocomp_server_testutil PRIVATE ${GYROCOMP_WARNINGS})
 
 gyrocomp_test(server_tests DEPS gyrocomp_server_testutil gyrocomp_rpc gyrocomp_engine
-              gyrocomp_export gyrocomp_sim gyrocomp_proto)
+              gyrocomp_export gyrocomp_sim gyrocomp_proto gyrocomp_version nlohmann_json::nlohmann_json)
 # The restart test runs the real binary.
 if(TARGET server_tests)
   add_dependencies(server_tests gyrocomp-server)

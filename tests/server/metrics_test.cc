@@ -1,19 +1,25 @@
-// The Prometheus endpoint: the histogram and text-format primitives, then a
-// real server with --metrics-listen scraped over HTTP after real calls, its
-// output checked by Debian's `promtool check metrics`.
+// The Prometheus endpoint: the histogram and scrape-time family primitives,
+// then a real server with --metrics-listen scraped over HTTP after real
+// calls (gRPC metrics under go-grpc-prometheus' names and labels, the domain
+// metrics, build info, process_*), its output checked by Debian's
+// `promtool check metrics`.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <thread>
 
 #include "server/metrics/histogram.h"
-#include "server/metrics/text_exposition.h"
+#include "server/metrics/metric_families.h"
+#include "server/metrics/process_metrics.h"
 #include "tests/server/test_server.h"
+#include "version/version.h"
 
 // Last: it pulls in <resolv.h>, whose _res macro breaks Eigen's headers.
 #include <httplib.h>
@@ -46,29 +52,43 @@ TEST(HistogramTest, ConcurrentObservationsAreAllCounted) {
   EXPECT_NEAR(s.sum, 40.0, 1e-9);
 }
 
-TEST(TextExpositionTest, WritesFamiliesSamplesAndEscapes) {
-  TextExposition out;
-  out.Family("x_total", TextExposition::Type::kCounter, "Help with \\ and\nnewline.");
-  out.Sample("x_total", {{"serial", "a\"b\\c\nd"}}, 3);
-  out.Family("y", TextExposition::Type::kGauge, "A gauge.");
-  out.Sample("y", {}, 0.25);
+TEST(MetricFamiliesTest, SerializesCountersGaugesHistogramsAndEscapes) {
+  MetricFamilies out;
+  out.Counter("x_total", "Help.").Sample({{"serial", "a\"b\\c\nd"}}, 3);
+  out.Gauge("y", "A gauge.").Sample({}, 0.25);
   Histogram h({0.5});
   h.Observe(0.1);
-  out.Family("z_seconds", TextExposition::Type::kHistogram, "A histogram.");
-  out.HistogramSeries("z_seconds", {{"method", "M"}}, h.snapshot());
-  EXPECT_EQ(out.text(),
-            "# HELP x_total Help with \\\\ and\\nnewline.\n"
-            "# TYPE x_total counter\n"
-            "x_total{serial=\"a\\\"b\\\\c\\nd\"} 3\n"
-            "# HELP y A gauge.\n"
-            "# TYPE y gauge\n"
-            "y 0.25\n"
-            "# HELP z_seconds A histogram.\n"
-            "# TYPE z_seconds histogram\n"
-            "z_seconds_bucket{method=\"M\",le=\"0.5\"} 1\n"
-            "z_seconds_bucket{method=\"M\",le=\"+Inf\"} 1\n"
-            "z_seconds_sum{method=\"M\"} 0.10000000000000001\n"
-            "z_seconds_count{method=\"M\"} 1\n");
+  out.Histogram("z_seconds", "A histogram.").Series({{"method", "M"}}, h.snapshot());
+  std::vector<prometheus::MetricFamily> families;
+  out.AppendTo(&families);
+  const std::string text = SerializeText(families);
+  EXPECT_THAT(text, HasSubstr("# TYPE x_total counter\nx_total{serial=\"a\\\"b\\\\c\\nd\"} 3\n"));
+  EXPECT_THAT(text, HasSubstr("# TYPE y gauge\ny 0.25\n"));
+  EXPECT_THAT(text, HasSubstr("z_seconds_bucket{method=\"M\",le=\"0.5\"} 1\n"));
+  EXPECT_THAT(text, HasSubstr("z_seconds_bucket{method=\"M\",le=\"+Inf\"} 1\n"));
+  EXPECT_THAT(text, HasSubstr("z_seconds_count{method=\"M\"} 1\n"));
+}
+
+TEST(ProcessMetricsTest, ReadsThisProcess) {
+  MetricFamilies out;
+  AppendProcessMetrics(out);
+  std::vector<prometheus::MetricFamily> families;
+  out.AppendTo(&families);
+  std::map<std::string, double> value;
+  for (const prometheus::MetricFamily& f : families) {
+    ASSERT_EQ(f.metric.size(), 1u) << f.name << " has no sample";
+    value[f.name] = f.type == prometheus::MetricType::Counter ? f.metric[0].counter.value
+                                                              : f.metric[0].gauge.value;
+  }
+  EXPECT_GT(value["process_resident_memory_bytes"], 1e6);
+  EXPECT_GE(value["process_virtual_memory_bytes"], value["process_resident_memory_bytes"]);
+  EXPECT_GE(value["process_open_fds"], 3);  // stdin, stdout, stderr
+  EXPECT_GT(value["process_max_fds"], value["process_open_fds"]);
+  EXPECT_GE(value["process_cpu_seconds_total"], 0);
+  EXPECT_GE(value["process_threads"], 1);
+  // Started after 2020 and not in the future.
+  EXPECT_GT(value["process_start_time_seconds"], 1.5e9);
+  EXPECT_LE(value["process_start_time_seconds"], static_cast<double>(std::time(nullptr)) + 1);
 }
 
 // GET /metrics from the server's endpoint.
@@ -131,23 +151,30 @@ TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
   // The server side of a finished stream goes away shortly after the
   // client has its status (a Train reactor at its next poll, the metrics
   // interceptor's hook after the status is sent); wait (bounded) for it.
-  const std::string compensate = "service=\"gyrocomp.v1.Compensation\",method=\"Compensate\"";
+  const std::string compensate =
+      "grpc_method=\"Compensate\",grpc_service=\"gyrocomp.v1.Compensation\","
+      "grpc_type=\"bidi_stream\"";
   std::string text;
   for (int i = 0; i < 100; ++i) {
     text = Scrape(server_->server().metrics_port());
     if (Value(text, "gyrocomp_open_streams{kind=\"Compensate\"}") == 0 &&
         Value(text, "gyrocomp_open_streams{kind=\"Train\"}") == 0 &&
         Value(text, "gyrocomp_rpc_in_flight{" + compensate + "}") == 0 &&
-        Value(text, "gyrocomp_rpc_duration_seconds_count{" + compensate + "}") == 3 &&
+        Value(text, "grpc_server_handling_seconds_count{" + compensate + "}") == 3 &&
         Value(text, "gyrocomp_trainings_total{code=\"OK\"}") == 1) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  EXPECT_EQ(Value(text, "gyrocomp_rpc_calls_total{" + compensate + ",code=\"OK\"}"), 2);
-  EXPECT_EQ(Value(text, "gyrocomp_rpc_calls_total{" + compensate + ",code=\"NOT_FOUND\"}"), 1);
+  EXPECT_EQ(Value(text, "grpc_server_started_total{" + compensate + "}"), 3);
+  EXPECT_EQ(Value(text, "grpc_server_handled_total{grpc_code=\"OK\"," + compensate + "}"), 2);
+  EXPECT_EQ(Value(text, "grpc_server_handled_total{grpc_code=\"NotFound\"," + compensate + "}"), 1);
   EXPECT_EQ(Value(text, "gyrocomp_rpc_errors_total{" + compensate + "}"), 1);
-  EXPECT_EQ(Value(text, "gyrocomp_rpc_duration_seconds_count{" + compensate + "}"), 3);
+  EXPECT_EQ(Value(text, "grpc_server_handling_seconds_count{" + compensate + "}"), 3);
+  EXPECT_EQ(Value(text,
+                  "grpc_server_started_total{grpc_method=\"Train\","
+                  "grpc_service=\"gyrocomp.v1.Compensation\",grpc_type=\"bidi_stream\"}"),
+            1);
   EXPECT_EQ(Value(text, "gyrocomp_rpc_in_flight{" + compensate + "}"), 0);
   EXPECT_EQ(Value(text, "gyrocomp_samples_compensated_total"), static_cast<double>(2 * samples));
   EXPECT_EQ(Value(text, "gyrocomp_open_streams{kind=\"Compensate\"}"), 0);
@@ -163,6 +190,14 @@ TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
   EXPECT_EQ(Value(text, "gyrocomp_registry_gyros"), 1);
   EXPECT_EQ(Value(text, "gyrocomp_registry_versions"), 1);
   EXPECT_GT(Value(text, "process_resident_memory_bytes"), 0);
+  EXPECT_GT(Value(text, "process_start_time_seconds"), 0);
+  EXPECT_GT(Value(text, "process_open_fds"), 0);
+  EXPECT_EQ(Value(text, "gyrocomp_registry_up"), 1);
+  EXPECT_EQ(Value(text, "gyrocomp_training_queue_capacity"), 16);
+  EXPECT_EQ(Value(text, std::string("gyrocomp_build_info{build_type=\"") + BuildType() +
+                            "\",revision=\"" + GitRevision() + "\",version=\"" + ProjectVersion() +
+                            "\"}"),
+            1);
 }
 
 TEST_F(MetricsEndpointTest, OutputPassesPromtool) {

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "server/rpc/server_exit_codes.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
 
@@ -100,21 +102,74 @@ TEST(ServerOptionsTest, EnvironmentSetsEverySetting) {
   EXPECT_EQ(parsed.options.port_file, "");
 }
 
-TEST(ServerOptionsTest, FlagsAndConfigFileWinOverEnvironment) {
+// The precedence table of server/README.md: flag > environment > config
+// file > default, one setting per row.
+TEST(ServerOptionsTest, FlagWinsOverEnvironmentWhichWinsOverConfigFile) {
   testing::TempDir dir;
   const std::string config = dir.File("server.conf");
-  std::ofstream(config) << "registry = /srv/gyro/registry.db\n";
+  std::ofstream(config) << "listen = 0.0.0.0:5000\n"
+                        << "registry = /srv/gyro/registry.db\n"
+                        << "training-threads = 3\n"
+                        << "model-cache = 7\n"
+                        << "allow-readable-tls-key = false\n";
   ScopedEnv listen("GYROCOMP_LISTEN", "0.0.0.0:6100");
   ScopedEnv registry("GYROCOMP_REGISTRY", "/var/lib/gyrocomp/registry.db");
-  ScopedEnv threads("GYROCOMP_TRAINING_THREADS", "5");
+  ScopedEnv readable("GYROCOMP_ALLOW_READABLE_TLS_KEY", "true");
+  ScopedEnv grace("GYROCOMP_SHUTDOWN_GRACE_S", "4");
   const std::string config_flag = "--config=" + config;
-  const char* argv[] = {"gyrocomp-server", config_flag.c_str(), "--listen",
-                        "127.0.0.1:7000"};
+  const char* argv[] = {"gyrocomp-server", config_flag.c_str(), "--listen", "127.0.0.1:7000"};
   ParsedCommandLine parsed = ParseCommandLine(4, argv);
   ASSERT_FALSE(parsed.exit_now);
+  // flag, environment and file: the flag.
   EXPECT_EQ(parsed.options.listen, "127.0.0.1:7000");
-  EXPECT_EQ(parsed.options.registry_path, "/srv/gyro/registry.db");
-  EXPECT_EQ(parsed.options.engine.training_threads, 5);
+  // environment and file: the environment (also for a flag-type setting).
+  EXPECT_EQ(parsed.options.registry_path, "/var/lib/gyrocomp/registry.db");
+  EXPECT_TRUE(parsed.options.allow_readable_tls_key);
+  // file only: the file.
+  EXPECT_EQ(parsed.options.engine.training_threads, 3);
+  EXPECT_EQ(parsed.options.engine.model_cache_capacity, 7u);
+  // environment only: the environment.
+  EXPECT_DOUBLE_EQ(parsed.options.shutdown_grace_s, 4.0);
+  // none: the default.
+  EXPECT_EQ(parsed.options.engine.training_queue, 16u);
+  // A flag given as --name=value counts as given.
+  const char* argv2[] = {"gyrocomp-server", "--registry=/tmp/x.db"};
+  EXPECT_EQ(ParseCommandLine(2, argv2).options.registry_path, "/tmp/x.db");
+}
+
+TEST(ServerOptionsTest, LogLevelInAnyCaseFromFlagEnvironmentOrFile) {
+  const char* flag_argv[] = {"gyrocomp-server", "--log-level", "DEBUG", "--log-format", "JSON"};
+  ParsedCommandLine flag = ParseCommandLine(5, flag_argv);
+  ASSERT_FALSE(flag.exit_now);
+  EXPECT_EQ(flag.options.log_level, "debug");
+  EXPECT_EQ(flag.options.log_format, "json");
+  {
+    ScopedEnv level("GYROCOMP_LOG_LEVEL", "INFO");
+    const char* argv[] = {"gyrocomp-server"};
+    ParsedCommandLine env = ParseCommandLine(1, argv);
+    ASSERT_FALSE(env.exit_now);
+    EXPECT_EQ(env.options.log_level, "info");
+  }
+  testing::TempDir dir;
+  std::ofstream(dir.File("server.conf")) << "log-level = Warn\n";
+  const std::string config_flag = "--config=" + dir.File("server.conf");
+  const char* file_argv[] = {"gyrocomp-server", config_flag.c_str()};
+  EXPECT_EQ(ParseCommandLine(2, file_argv).options.log_level, "warn");
+}
+
+// The exit code ParseCommandLine asks for, or -1 when it does not exit.
+int ExitCodeOf(std::vector<const char*> argv) {
+  ParsedCommandLine parsed = ParseCommandLine(static_cast<int>(argv.size()), argv.data());
+  return parsed.exit_now ? parsed.exit_code : -1;
+}
+
+TEST(ServerOptionsTest, UnknownLogLevelOrFormatIsAConfigError) {
+  EXPECT_EQ(ExitCodeOf({"gyrocomp-server", "--log-level", "loud"}), kServerExitConfig);
+  EXPECT_EQ(ExitCodeOf({"gyrocomp-server", "--log-format", "xml"}), kServerExitConfig);
+}
+
+TEST(ServerOptionsTest, VersionExitsZero) {
+  EXPECT_EQ(ExitCodeOf({"gyrocomp-server", "--version"}), kServerExitOk);
 }
 
 TEST(ServerOptionsTest, SecuritySettingsFromFlagsConfigFileAndEnvironment) {
@@ -159,17 +214,11 @@ TEST(ServerOptionsTest, SecuritySettingsFromFlagsConfigFileAndEnvironment) {
 
 TEST(ServerOptionsTest, BadEnvironmentValueExits) {
   ScopedEnv threads("GYROCOMP_TRAINING_THREADS", "many");
-  const char* argv[] = {"gyrocomp-server"};
-  ParsedCommandLine parsed = ParseCommandLine(1, argv);
-  EXPECT_TRUE(parsed.exit_now);
-  EXPECT_NE(parsed.exit_code, 0);
+  EXPECT_EQ(ExitCodeOf({"gyrocomp-server"}), kServerExitConfig);
 }
 
 TEST(ServerOptionsTest, UnknownFlagExits) {
-  const char* argv[] = {"gyrocomp-server", "--no-such-flag"};
-  ParsedCommandLine parsed = ParseCommandLine(2, argv);
-  EXPECT_TRUE(parsed.exit_now);
-  EXPECT_NE(parsed.exit_code, 0);
+  EXPECT_EQ(ExitCodeOf({"gyrocomp-server", "--no-such-flag"}), kServerExitConfig);
 }
 
 TEST(ServerOptionsTest, Loopback) {

@@ -13,7 +13,9 @@
 //     rolls the transaction back.
 //
 // Each Arm() breaks the next matching connection once; the others are
-// forwarded untouched. Understands the startup packets (SSLRequest,
+// forwarded untouched. SetDown(true) is an outage: every open connection is
+// closed (within 0.1 s) and new ones are closed as soon as they arrive,
+// until SetDown(false). Understands the startup packets (SSLRequest,
 // GSSENCRequest, StartupMessage) and then typed messages (one type byte and
 // a 32-bit big-endian length that counts itself).
 
@@ -70,6 +72,8 @@ class PgFaultProxy {
     faults_done_ = 0;
     fault_ = fault;
   }
+  // An outage (above) while `down`.
+  void SetDown(bool down) { down_ = down; }
   // How many connections were broken since the last Arm().
   int faults_done() const { return faults_done_; }
 
@@ -100,6 +104,10 @@ class PgFaultProxy {
     while (!stopping_) {
       const int client = ::accept(listen_fd_, nullptr, nullptr);
       if (client < 0) return;
+      if (down_) {
+        ::close(client);
+        continue;
+      }
       const int server = ::socket(AF_INET, SOCK_STREAM, 0);
       sockaddr_in addr = Loopback(upstream_port_);
       if (::connect(server, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0) {
@@ -160,7 +168,7 @@ class PgFaultProxy {
     Connection c{client, server, false, false, false, std::string()};
     char buf[16384];
     bool open = true;
-    while (open && !stopping_) {
+    while (open && !stopping_ && !down_) {
       pollfd fds[2] = {{client, POLLIN, 0}, {server, POLLIN, 0}};
       if (::poll(fds, 2, 100) < 0) break;
       if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
@@ -189,6 +197,7 @@ class PgFaultProxy {
   int listen_fd_ = -1;
   int port_ = 0;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> down_{false};
   std::atomic<Fault> fault_{Fault::kNone};
   std::atomic<int> faults_done_{0};
   std::thread acceptor_;
