@@ -10,6 +10,7 @@ RUN apt-get update \
       libgrpc++-dev libgrpc-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler \
       libabsl-dev libeigen3-dev libsqlite3-dev libsqlitecpp-dev \
       libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev libpq-dev libcpp-httplib-dev \
+      prometheus-cpp-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
@@ -23,6 +24,9 @@ COPY . .
 ARG CCACHE_DIR=/ccache
 ARG LANG=C.UTF-8
 ARG LC_ALL=
+# .git stays out of the build context: the revision comes in as an argument
+# (docker/test passes `git describe --tags --always --dirty`).
+ARG GYROCOMP_GIT_DESCRIBE=unknown
 RUN --mount=type=cache,target=/ccache \
     if [ -z "${LANG}" ]; then unset LANG; fi \
  && if [ -z "${LC_ALL}" ]; then unset LC_ALL; fi \
@@ -30,6 +34,7 @@ RUN --mount=type=cache,target=/ccache \
       CCACHE_STATSLOG=/tmp/ccache-stats.log \
  && cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DGYROCOMP_BUILD_TESTS=OFF -DGYROCOMP_BUILD_BENCH=OFF \
+      "-DGYROCOMP_GIT_DESCRIBE=${GYROCOMP_GIT_DESCRIBE}" \
  && cmake --build build --target gyrocomp-server gyrocomp \
  && { ccache --show-log-stats | grep -E 'Hits|Misses' || true; } \
  && install -D -m 0755 build/server/gyrocomp-server /out/usr/local/bin/gyrocomp-server \
@@ -48,6 +53,7 @@ FROM debian:bookworm
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libgrpc++1.51 libprotobuf32 libspdlog1.10 libsqlite3-0 libpq5 libcpp-httplib0.11 \
+      libprometheus-cpp-core1.0 \
  && rm -rf /var/lib/apt/lists/*
 RUN groupadd --system --gid 10001 gyrocomp \
  && useradd --system --uid 10001 --gid gyrocomp --home-dir /var/lib/gyrocomp \
@@ -57,8 +63,8 @@ RUN groupadd --system --gid 10001 gyrocomp \
 COPY --from=build /out/ /
 
 # Settings come from GYROCOMP_* variables (one per server flag, e.g.
-# GYROCOMP_TOKENS, GYROCOMP_TLS_CERT); flags and a --config file win over
-# them.
+# GYROCOMP_TOKENS, GYROCOMP_TLS_CERT); flags win over them, and they win
+# over a --config file.
 ENV GYROCOMP_LISTEN=0.0.0.0:50051 \
     GYROCOMP_REGISTRY=/var/lib/gyrocomp/registry.db
 VOLUME ["/var/lib/gyrocomp"]
@@ -70,4 +76,11 @@ HEALTHCHECK --interval=10s --timeout=5s --start-period=5s --retries=3 \
   CMD ["gyrocomp-healthcheck"]
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["gyrocomp-server"]
+# The version `gyrocomp-server --version` reports (docker/test checks that
+# they agree).
+ARG GYROCOMP_VERSION=unknown
+ARG GYROCOMP_GIT_DESCRIBE=unknown
+LABEL org.opencontainers.image.title=gyrocomp-server \
+      org.opencontainers.image.version=${GYROCOMP_VERSION} \
+      org.opencontainers.image.revision=${GYROCOMP_GIT_DESCRIBE}
 LABEL org.gyrocomp.image=gyrocomp-server

@@ -4,7 +4,11 @@
 #   GYROCOMP_TOKEN=<admin token> docker compose -f docker/compose.yaml \
 #     --profile demo run --rm demo-bench
 # With TLS add -f docker/compose.tls.yaml. podman-compose reads the same
-# files.
+# files. The "monitoring" profile adds Prometheus (Debian's package, with
+# the alerting rules of docker/prometheus/rules.yml) scraping the server:
+#   docker compose -f docker/compose.yaml --profile monitoring up -d
+# (its UI and API on 127.0.0.1:9090 unless GYROCOMP_PROMETHEUS_PUBLISH says
+# otherwise).
 #
 # Needs docker/tokens (lines "TOKEN ROLE NAME", readable by uid 10001; or
 # GYROCOMP_TOKENS_FILE=FILE): the server refuses to listen beyond loopback
@@ -23,6 +27,11 @@ services:
       GYROCOMP_ALLOW_READABLE_TOKENS_FILE: ${GYROCOMP_ALLOW_READABLE_TOKENS_FILE:-false}
       GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
+      GYROCOMP_LOG_FORMAT: ${GYROCOMP_LOG_FORMAT:-text}
+      # Prometheus metrics on the compose network only (not published).
+      GYROCOMP_METRICS_LISTEN: 0.0.0.0:9464
+      # On stop: 3 s of NOT_SERVING for load balancers, then the grace.
+      GYROCOMP_DRAIN_S: ${GYROCOMP_DRAIN_S:-3}
     volumes:
       - registry:/var/lib/gyrocomp
       - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
@@ -30,8 +39,24 @@ services:
       # Host side: loopback only unless told otherwise (e.g. 0.0.0.0:50051).
       - "${GYROCOMP_PUBLISH:-127.0.0.1:50051}:50051"
     restart: unless-stopped
-    # In-flight calls get the server's 10 s shutdown grace before SIGKILL.
-    stop_grace_period: 15s
+    # The drain and in-flight calls' 10 s shutdown grace before SIGKILL.
+    stop_grace_period: 20s
+
+  # The "monitoring" profile: Prometheus scraping server:9464 with the
+  # alerting rules (docker/prometheus/).
+  prometheus:
+    image: ${GYROCOMP_PROMETHEUS_IMAGE:-localhost/gyrocomp-prometheus:latest}
+    profiles: ["monitoring"]
+    build:
+      context: prometheus
+      dockerfile: Dockerfile
+    depends_on:
+      - server
+    volumes:
+      - prometheus:/var/lib/prometheus
+    ports:
+      - "${GYROCOMP_PROMETHEUS_PUBLISH:-127.0.0.1:9090}:9090"
+    restart: unless-stopped
 
   # The demo bench (scripts/demo-bench): two simulated gyros trained,
   # evaluated and compensated through the server, over the compose network
@@ -87,6 +112,9 @@ services:
       PGPASSFILE: /etc/gyrocomp/pgpass
       GYROCOMP_TRAINING_THREADS: ${GYROCOMP_TRAINING_THREADS:-2}
       GYROCOMP_LOG_LEVEL: ${GYROCOMP_LOG_LEVEL:-info}
+      GYROCOMP_LOG_FORMAT: ${GYROCOMP_LOG_FORMAT:-text}
+      GYROCOMP_METRICS_LISTEN: 0.0.0.0:9464
+      GYROCOMP_DRAIN_S: ${GYROCOMP_DRAIN_S:-3}
     volumes:
       - ${GYROCOMP_TOKENS_FILE:-./tokens}:/etc/gyrocomp/tokens:ro
       - ${GYROCOMP_PGPASS_FILE:-./registry-pgpass}:/etc/gyrocomp/pgpass:ro
@@ -107,3 +135,4 @@ services:
 volumes:
   registry:
   registry-db:
+  prometheus:
