@@ -4,6 +4,7 @@ add_subdirectory(nn)       # gyrocomp_nn: the fully-connected network
 add_subdirectory(metrics)  # gyrocomp_metrics: std, Allan deviation, stability
 add_subdirectory(model)    # gyrocomp_model: Model, compensator, codec
 add_subdirectory(train)    # gyrocomp_train: trainers, recipes, fit, sweep
+add_subdirectory(plot)     # gyrocomp_plot: SVG figures for reports
 
 add_library(gyrocomp_core INTERFACE)
 target_link_libraries(gyrocomp_core INTERFACE

@@ -13,6 +13,7 @@ void AddOfflineCommands(CLI::App& app, int* exit_code) {
   AddSweepCommand(app, exit_code);
   AddReproduceCommand(app, exit_code);
   AddTokensCommand(app, exit_code);
+  AddPlotCommand(app, exit_code);
 }
 
 }  // namespace gyrocomp::cli

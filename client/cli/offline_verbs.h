@@ -14,6 +14,8 @@ void AddSweepCommand(CLI::App& app, int* exit_code);
 void AddReproduceCommand(CLI::App& app, int* exit_code);
 // tokens add: writes the server's tokens file (client/cli/tokens_file.h).
 void AddTokensCommand(CLI::App& app, int* exit_code);
+// plot: SVG/PNG report figures (core/plot).
+void AddPlotCommand(CLI::App& app, int* exit_code);
 
 }  // namespace gyrocomp::cli
 

@@ -17,7 +17,10 @@ RecordScore ScoreRecord(const Model& model, const Record& record,
                            model.sample_period_s);
 }
 
-absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records) {
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records,
+                                         std::vector<RecordTrace>* traces) {
+  if (traces != nullptr) traces->clear();
+  std::vector<RecordTrace> kept;
   Evaluation out;
   std::vector<RecordScore> scores;
   for (const Record& raw : records) {
@@ -45,8 +48,15 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<R
     ev.glitches_replaced = report.bias_replaced + report.intensity_replaced;
     scores.push_back(ev.score);
     out.records.push_back(std::move(ev));
+    if (traces != nullptr) {
+      kept.push_back(RecordTrace{.t_s = std::move(rec.t_s),
+                                 .bias_hz = std::move(rec.bias_hz),
+                                 .compensated_bias_hz = comp.compensated_bias_hz,
+                                 .predicted_drift_hz = comp.predicted_drift_hz});
+    }
   }
   out.overall = AggregateScores(scores);
+  if (traces != nullptr) *traces = std::move(kept);
   return out;
 }
 

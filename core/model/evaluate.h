@@ -24,15 +24,27 @@ struct Evaluation {
   OverallScore overall;
 };
 
+// What one record looked like after preprocessing and compensation (for
+// plots): the samples scored, with the model's outputs. Every vector has
+// the preprocessed record's length.
+struct RecordTrace {
+  std::vector<double> t_s;
+  std::vector<double> bias_hz;
+  std::vector<double> compensated_bias_hz;
+  std::vector<double> predicted_drift_hz;
+};
+
 // Replays the model's preprocessing on each record, compensates it and
 // scores it (what `gyrocomp score` and the Evaluate RPC report).
 // INVALID_ARGUMENT naming the record and sample for a bad record, one too
 // short to score (fewer than 3 samples after preprocessing), or one whose
 // median sample period after preprocessing differs from the model's by more
 // than kPeriodTolerance (relative).
+// With `traces` set, it also receives one RecordTrace per record, in order
+// (cleared first; left empty on error).
 inline constexpr double kPeriodTolerance = 0.01;
-absl::StatusOr<Evaluation> EvaluateModel(const Model& model,
-                                         const std::vector<Record>& records);
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records,
+                                         std::vector<RecordTrace>* traces = nullptr);
 
 // Scores an already-preprocessed record against its compensation, with the
 // model's sample period.

@@ -145,5 +145,85 @@ TEST_F(OfflineCliTest, BadRecipeOptionAndUsageErrors) {
   EXPECT_EQ(Gyro("simulate --serial X --scenario nope --out x.csv").exit_code, 2);
 }
 
+// The structure of an SVG written by `gyrocomp plot`, read with Python's
+// XML parser (which also proves it is well-formed XML): chart key, series
+// keys with their point counts, axis scales and the text of the labels.
+nlohmann::json SvgStructure(const fs::path& svg) {
+  const std::string script =
+      "import json,sys,xml.etree.ElementTree as E\n"
+      "n='{http://www.w3.org/2000/svg}'\n"
+      "r=E.parse(sys.argv[1]).getroot()\n"
+      "print(json.dumps({'root':r.tag,'chart':r.get('data-chart'),"
+      "'series':{g.get('data-series'):int(g.get('data-points')) for g in r.iter(n+'g') "
+      "if g.get('data-series')},"
+      "'axes':{g.get('data-axis'):g.get('data-scale') for g in r.iter(n+'g') if g.get('data-axis')},"
+      "'labels':[t.text for t in r.iter(n+'text') if t.get('class')=='label']}))\n";
+  const std::string cmd = "/usr/bin/python3 -c \"$(cat <<'PY'\n" + script + "PY\n)\" '" +
+                          svg.string() + "'";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  if (pclose(pipe) != 0) return nullptr;
+  return nlohmann::json::parse(out);
+}
+
+TEST_F(OfflineCliTest, PlotWritesBiasDriftAndAllanFigures) {
+  Simulate("current", 1, "train.csv");
+  Simulate("current", 1001, "test.csv");
+  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=1 --out m.gcm train.csv").exit_code,
+            0);
+  const CliRun plot = Gyro("plot --model m.gcm test.csv --out-dir figs", false);
+  ASSERT_EQ(plot.exit_code, 0) << plot.out;
+  EXPECT_THAT(plot.out, HasSubstr("figs/test.csv-bias.svg"));
+
+  const nlohmann::json bias = SvgStructure(dir_ / "figs" / "test.csv-bias.svg");
+  ASSERT_FALSE(bias.is_null());
+  EXPECT_EQ(bias["root"], "{http://www.w3.org/2000/svg}svg");
+  EXPECT_EQ(bias["chart"], "bias");
+  ASSERT_TRUE(bias["series"].contains("raw"));
+  ASSERT_TRUE(bias["series"].contains("compensated"));
+  EXPECT_GT(bias["series"]["raw"].get<int>(), 100);
+  EXPECT_EQ(bias["series"]["raw"], bias["series"]["compensated"]);
+  EXPECT_EQ(bias["axes"], nlohmann::json({{"x", "linear"}, {"y", "linear"}}));
+  EXPECT_EQ(bias["labels"], nlohmann::json({"time t (s)", "bias (Hz)"}));
+
+  const nlohmann::json drift = SvgStructure(dir_ / "figs" / "test.csv-drift.svg");
+  EXPECT_TRUE(drift["series"].contains("drift"));
+  EXPECT_TRUE(drift["series"].contains("raw-offset"));
+
+  const nlohmann::json allan = SvgStructure(dir_ / "figs" / "test.csv-allan.svg");
+  EXPECT_EQ(allan["axes"], nlohmann::json({{"x", "log"}, {"y", "log"}}));
+  EXPECT_EQ(allan["labels"], nlohmann::json({"averaging time tau (s)", "Allan deviation (Hz)"}));
+  EXPECT_GT(allan["series"]["before"].get<int>(), 3);
+  EXPECT_EQ(allan["series"]["before"], allan["series"]["after"]);
+
+  // The same figures from an `apply --out` file, without the model.
+  ASSERT_EQ(Gyro("apply --model m.gcm test.csv --out out.csv").exit_code, 0);
+  const CliRun again = Gyro("plot out.csv --out-dir figs2", false);
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  const nlohmann::json bias2 = SvgStructure(dir_ / "figs2" / "out.csv-bias.svg");
+  EXPECT_EQ(bias2["series"], bias["series"]);
+
+  // A CSV without the compensated columns and no model is bad input.
+  const CliRun bad = Gyro("plot test.csv");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.out, HasSubstr("compensated_bias_hz"));
+}
+
+TEST_F(OfflineCliTest, PlotReadsEvaluateJson) {
+  std::ofstream(dir_ / "eval.json") << R"({"serial":"S","version":1,
+    "records":[{"name":"r1.csv","allan":[{"tau_s":1,"adev_before_hz":0.1,"adev_after_hz":0.01},
+                                        {"tau_s":2,"adev_before_hz":0.08,"adev_after_hz":0.009}]}],
+    "overall":{"name":"overall","allan":[{"tau_s":1,"adev_before_hz":0.1,"adev_after_hz":0.01}]}})";
+  const CliRun plot = Gyro("plot --evaluate-json eval.json --out-dir f", false);
+  ASSERT_EQ(plot.exit_code, 0) << plot.out;
+  const nlohmann::json r1 = SvgStructure(dir_ / "f" / "r1.csv-allan.svg");
+  EXPECT_EQ(r1["series"], nlohmann::json({{"after", 2}, {"before", 2}}));
+  EXPECT_FALSE(SvgStructure(dir_ / "f" / "overall-allan.svg").is_null());
+  std::ofstream(dir_ / "bad.json") << "{\"records\": 3}";
+  EXPECT_EQ(Gyro("plot --evaluate-json bad.json").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace gyrocomp

@@ -1,0 +1,1 @@
+gyrocomp_test(core_plot_tests DEPS gyrocomp_plot)
