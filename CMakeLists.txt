@@ -41,6 +41,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
   add_subdirectory(proto)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
+  add_subdirectory(web)  # gyrocomp_web_assets: the console, compiled in
   add_subdirectory(server)
 endif()
 add_subdirectory(client)

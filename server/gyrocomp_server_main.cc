@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "server/http/console_http_server.h"
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/server_options.h"
 #include "spdlog/spdlog.h"
@@ -56,10 +57,22 @@ int main(int argc, char** argv) {
       !WritePortFile(options.metrics_port_file, (*server)->metrics_port())) {
     return 1;
   }
+  std::unique_ptr<gyrocomp::ConsoleHttpServer> console;
+  if (!options.http_listen.empty()) {
+    absl::StatusOr<std::unique_ptr<gyrocomp::ConsoleHttpServer>> started =
+        gyrocomp::ConsoleHttpServer::Start(options, **server);
+    if (!started.ok()) {
+      spdlog::critical("cannot start the console: {}", started.status().ToString());
+      return 1;
+    }
+    console = *std::move(started);
+    if (!WritePortFile(options.http_port_file, console->port())) return 1;
+  }
 
   int signal_number = 0;
   sigwait(&signals, &signal_number);
   spdlog::info("signal {} received", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+  if (console != nullptr) console->Stop();  // it reads the engine
   (*server)->Shutdown(
       std::chrono::milliseconds(static_cast<long long>(options.shutdown_grace_s * 1000.0)));
   server->reset();

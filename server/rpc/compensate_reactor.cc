@@ -25,12 +25,14 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
     return;
   }
   slot_ = *std::move(slot);
+  client_ = ClientIdentity(*context_, *caller, !services_.authorizer->open());
   StartRead(&request_);
 }
 
 void CompensateReactor::End(const absl::Status& status) {
   // The client may open its next stream as soon as it sees this one end.
   slot_.Release();
+  tap_ = OpenStreams::Handle();
   Finish(ToGrpcStatus(status));
 }
 
@@ -48,6 +50,9 @@ absl::Status CompensateReactor::HandleRequest() {
           services_.engine->OpenCompensation(header.serial(), *selection);
       if (!session.ok()) return session.status();
       session_ = *std::move(session);
+      if (services_.open_streams != nullptr) {
+        tap_ = services_.open_streams->Open(session_->serial(), session_->version(), client_);
+      }
       spdlog::info("{}", LogEvent("compensate.open")
                              .With("serial", session_->serial())
                              .With("version", session_->version())
@@ -79,6 +84,7 @@ absl::Status CompensateReactor::HandleRequest() {
           session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
                             {out->mutable_predicted_drift_hz()->mutable_data(), size}));
       services_.metrics->AddSamplesCompensated(n);
+      if (tap_) tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
       return absl::OkStatus();
     }
     case v1::CompensateRequest::KIND_NOT_SET:

@@ -112,6 +112,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   services.metrics = &server->metrics_;
   server->stream_quota_ = std::make_unique<ClientStreamQuota>(options.max_streams_per_client);
   services.stream_quota = server->stream_quota_.get();
+  services.open_streams = server->open_streams_.get();
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
 

@@ -10,6 +10,7 @@
 #include "absl/status/statusor.h"
 #include "server/engine/client_stream_quota.h"
 #include "server/engine/engine.h"
+#include "server/engine/open_streams.h"
 #include "server/metrics/metrics_http_server.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/compensation_service.h"
@@ -44,6 +45,9 @@ class GyrocompServer {
   int metrics_port() const { return metrics_http_ == nullptr ? 0 : metrics_http_->port(); }
   const ServerMetrics& metrics() const { return metrics_; }
   Engine& engine() { return *engine_; }
+  const Authorizer& authorizer() const { return *authorizer_; }
+  // The Compensate streams open now (the console's Live page reads them).
+  OpenStreams& open_streams() { return *open_streams_; }
 
   // Stops accepting calls, lets in-flight calls run up to `grace`, cancels
   // the rest (trainings stop and store nothing), waits for the workers and
@@ -59,6 +63,7 @@ class GyrocompServer {
   ServerMetrics metrics_;
   std::unique_ptr<Authorizer> authorizer_;
   std::unique_ptr<ClientStreamQuota> stream_quota_;
+  std::unique_ptr<OpenStreams> open_streams_ = std::make_unique<OpenStreams>();
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;

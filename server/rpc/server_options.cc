@@ -56,6 +56,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--metrics-listen", o.metrics_listen,
                  "host:port of the Prometheus endpoint (HTTP GET /metrics); empty: none");
   app.add_option("--metrics-port-file", o.metrics_port_file, "write the metrics port to this file");
+  app.add_option("--http-listen", o.http_listen,
+                 "host:port of the web console and its JSON API (docs/CONSOLE.md); empty: none");
+  app.add_option("--http-port-file", o.http_port_file, "write the console's port to this file");
   for (CLI::Option* option : app.get_options()) {
     const std::string env = ServerEnvName(option->get_single_name());
     if (!env.empty()) option->envname(env);

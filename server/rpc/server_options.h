@@ -54,6 +54,13 @@ struct ServerOptions {
   std::string metrics_listen;
   // When set, the metrics port is written there once it listens.
   std::string metrics_port_file;
+  // host:port of the web console and its JSON API (server/http/); empty:
+  // none. It speaks TLS with the same certificate as the gRPC port when one
+  // is set and takes the same bearer tokens. Port 0 picks a free one (see
+  // http_port_file).
+  std::string http_listen;
+  // When set, the console's port is written there once it listens.
+  std::string http_port_file;
   // When set, the selected port is written there (decimal, newline) once
   // the server listens.
   std::string port_file;

@@ -5,6 +5,7 @@
 
 #include "server/engine/client_stream_quota.h"
 #include "server/engine/engine.h"
+#include "server/engine/open_streams.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/server_metrics.h"
 
@@ -19,6 +20,9 @@ struct ServiceContext {
   ServerMetrics* metrics = nullptr;
   // Streams open per client (Train, Compensate, Evaluate together).
   ClientStreamQuota* stream_quota = nullptr;
+  // Compensate streams register here for the console's Live page; may be
+  // null (no tap).
+  OpenStreams* open_streams = nullptr;
   // How often a Train stream looks at its job (progress goes out at least
   // every progress_interval).
   std::chrono::milliseconds poll_interval{100};

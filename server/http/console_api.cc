@@ -1,0 +1,341 @@
+#include "server/http/console_api.h"
+
+#include <algorithm>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
+#include "core/data/csv.h"
+#include "core/model/evaluate.h"
+#include "core/plot/report_figures.h"
+#include "nlohmann/json.hpp"
+#include "registry/page_token.h"
+
+namespace gyrocomp {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kDefaultGyroPage = 50;
+constexpr std::size_t kMaxSerialBytes = 64;  // registry/model_registry.h ValidateSerial
+
+std::string TimeText(absl::Time t) {
+  return absl::FormatTime("%Y-%m-%dT%H:%M:%E6SZ", t, absl::UTCTimeZone());
+}
+
+json Nullable(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
+json Nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+// The held-out ratio a training report names (FitReport::validation_ratio),
+// or null for a report without one (an imported model's may be empty).
+json HeldoutRatio(const std::string& report_json) {
+  const json report = json::parse(report_json, nullptr, false);
+  if (report.is_object() && report.contains("validation_ratio") &&
+      report["validation_ratio"].is_number()) {
+    return report["validation_ratio"];
+  }
+  return nullptr;
+}
+
+json VersionJson(const ModelVersionInfo& m) {
+  return {{"serial", m.serial},
+          {"version", m.version},
+          {"recipe", m.recipe},
+          {"parent_version", Nullable(m.parent_version)},
+          {"station", m.station},
+          {"notes", m.notes},
+          {"data_fingerprint", m.data_fingerprint},
+          {"trained_at", TimeText(m.created_at)},
+          {"model_size_bytes", m.model_size_bytes},
+          {"heldout_ratio", HeldoutRatio(m.report_json)}};
+}
+
+json EventJson(const AliasEvent& e) {
+  return {{"id", e.id},
+          {"alias", e.alias},
+          {"from_version", Nullable(e.from_version)},
+          {"to_version", Nullable(e.to_version)},
+          {"actor", e.actor},
+          {"at", TimeText(e.at)}};
+}
+
+json AliasesJson(const std::vector<AliasInfo>& aliases) {
+  json out = json::array();
+  for (const AliasInfo& a : aliases) {
+    out.push_back(
+        {{"alias", a.alias}, {"version", a.version}, {"updated_at", TimeText(a.updated_at)}});
+  }
+  return out;
+}
+
+json ScoreJson(const std::string& name, const RecordScore& s) {
+  json allan = json::array();
+  for (std::size_t i = 0; i < s.adev_before.size() && i < s.adev_after.size(); ++i) {
+    allan.push_back({{"tau_s", s.adev_before[i].tau_s},
+                     {"adev_before_hz", s.adev_before[i].adev_hz},
+                     {"adev_after_hz", s.adev_after[i].adev_hz}});
+  }
+  return {{"name", name},
+          {"num_samples", s.num_samples},
+          {"sample_period_s", s.sample_period_s},
+          {"std_before_hz", s.std_before_hz},
+          {"std_after_hz", s.std_after_hz},
+          {"ratio", s.ratio},
+          {"step_rmse_hz", s.step_rmse_hz},
+          {"stability_10s_before_hz", Nullable(s.stability_10s_before_hz)},
+          {"stability_10s_after_hz", Nullable(s.stability_10s_after_hz)},
+          {"allan", allan}};
+}
+
+// "latest", a decimal version, or an alias name.
+absl::StatusOr<VersionSelection> ParseSelector(const std::string& selector) {
+  if (selector.empty() || selector == "latest") return VersionSelection::Latest();
+  std::int64_t version = 0;
+  if (absl::SimpleAtoi(selector, &version)) {
+    if (version < 1) return absl::InvalidArgumentError("version must be at least 1");
+    return VersionSelection::Version(version);
+  }
+  if (absl::Status s = ValidateAlias(selector); !s.ok()) return s;
+  return VersionSelection::Alias(selector);
+}
+
+}  // namespace
+
+json ConsoleApi::Session(const Caller& caller) const {
+  return {{"caller", caller.name},
+          {"role", RoleName(caller.role)},
+          {"can_write", RoleAllows(caller.role, Permission::kSetAlias)}};
+}
+
+absl::StatusOr<json> ConsoleApi::Gyros(const std::string& prefix, const std::string& page_token,
+                                       int page_size) {
+  if (page_size < 0 || page_size > 1000) {
+    return absl::InvalidArgumentError("page_size must be 1..1000");
+  }
+  if (page_size == 0) page_size = kDefaultGyroPage;
+  if (!prefix.empty()) {
+    if (absl::Status s = ValidateSerial(prefix); !s.ok()) return s;
+  }
+  // A prefix search starts just below the prefix: ListGyros returns the
+  // serials after the token's key (a serial). With P' the prefix whose last
+  // byte is one less, P' followed by '~' (0x7E, the largest serial byte) up
+  // to the 64-byte serial limit is the largest serial below every serial
+  // starting with the prefix. A last byte '!' (the smallest) has no P': the
+  // prefix without it is the key then.
+  std::string token = page_token;
+  if (token.empty() && !prefix.empty()) {
+    std::string key = prefix;
+    if (key.back() == '!') {
+      key.pop_back();
+    } else {
+      key.back() = static_cast<char>(key.back() - 1);
+      key.resize(kMaxSerialBytes, '~');
+    }
+    if (!key.empty()) token = registry_internal::EncodeGyroPageToken(key);
+  }
+  ModelRegistry& registry = engine_->registry();
+  absl::StatusOr<Page<GyroInfo>> page =
+      registry.ListGyros({.page_size = page_size, .page_token = token});
+  if (!page.ok()) return page.status();
+  json gyros = json::array();
+  bool past_prefix = false;
+  for (const GyroInfo& g : page->items) {
+    if (!prefix.empty() && g.serial.compare(0, prefix.size(), prefix) != 0) {
+      past_prefix = true;
+      break;
+    }
+    json row = {{"serial", g.serial},
+                {"num_versions", g.num_versions},
+                {"latest_version", g.latest_version},
+                {"created_at", TimeText(g.created_at)},
+                {"latest", nullptr}};
+    absl::StatusOr<std::vector<AliasInfo>> aliases = registry.ListAliases(g.serial);
+    if (!aliases.ok()) return aliases.status();
+    row["aliases"] = AliasesJson(*aliases);
+    if (g.latest_version > 0) {
+      absl::StatusOr<Page<ModelVersionInfo>> newest =
+          registry.ListModels(g.serial, {.page_size = 1, .page_token = ""});
+      if (!newest.ok()) return newest.status();
+      if (!newest->items.empty()) row["latest"] = VersionJson(newest->items.front());
+    }
+    gyros.push_back(std::move(row));
+  }
+  return json{{"gyros", gyros},
+              {"next_page_token", past_prefix ? std::string() : page->next_page_token}};
+}
+
+absl::StatusOr<json> ConsoleApi::Gyro(const std::string& serial) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  ModelRegistry& registry = engine_->registry();
+  json versions = json::array();
+  std::string token;
+  do {
+    absl::StatusOr<Page<ModelVersionInfo>> page =
+        registry.ListModels(serial, {.page_size = 1000, .page_token = token});
+    if (!page.ok()) return page.status();
+    for (const ModelVersionInfo& m : page->items) versions.push_back(VersionJson(m));
+    token = page->next_page_token;
+  } while (!token.empty());
+  absl::StatusOr<std::vector<AliasInfo>> aliases = registry.ListAliases(serial);
+  if (!aliases.ok()) return aliases.status();
+  absl::StatusOr<std::vector<AliasEvent>> history = registry.AliasHistory(serial, "");
+  if (!history.ok()) return history.status();
+  json events = json::array();
+  for (const AliasEvent& e : *history) events.push_back(EventJson(e));
+  return json{{"serial", serial},
+              {"versions", versions},
+              {"aliases", AliasesJson(*aliases)},
+              {"history", events}};
+}
+
+absl::StatusOr<json> ConsoleApi::Model(const std::string& serial, std::int64_t version) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  if (version < 1) return absl::InvalidArgumentError("version must be at least 1");
+  absl::StatusOr<std::shared_ptr<const StoredModel>> stored =
+      engine_->StoredVersion(serial, version);
+  if (!stored.ok()) return stored.status();
+  absl::StatusOr<std::vector<AliasInfo>> aliases = engine_->registry().ListAliases(serial);
+  if (!aliases.ok()) return aliases.status();
+  json at = json::array();
+  for (const AliasInfo& a : *aliases) {
+    if (a.version == version) at.push_back(a.alias);
+  }
+  const ModelVersionInfo& info = (*stored)->info;
+  json report = json::parse(info.report_json, nullptr, false);
+  if (report.is_discarded()) report = nullptr;
+  return json{{"info", VersionJson(info)}, {"aliases", at}, {"report", report}};
+}
+
+absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::string& serial,
+                                          const std::string& alias, std::int64_t version,
+                                          std::optional<std::int64_t> expected_version) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
+  absl::StatusOr<AliasEvent> event =
+      engine_->registry().SetAlias(serial, alias, version, expected_version, caller.name);
+  if (!event.ok()) return event.status();
+  return EventJson(*event);
+}
+
+absl::StatusOr<json> ConsoleApi::DeleteVersion(const Caller&, const std::string& serial,
+                                               std::int64_t version) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  if (absl::Status s = engine_->DeleteVersion(serial, version); !s.ok()) return s;
+  return json{{"serial", serial}, {"deleted_version", version}};
+}
+
+absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::string& selector,
+                                          const json& files) {
+  if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
+  absl::StatusOr<VersionSelection> selection = ParseSelector(selector);
+  if (!selection.ok()) return selection.status();
+  if (!files.is_array() || files.empty()) {
+    return absl::InvalidArgumentError("records: give at least one {name, csv}");
+  }
+  const StreamLimits& limits = engine_->options().limits;
+  std::vector<Record> records;
+  std::int64_t samples = 0;
+  for (const json& file : files) {
+    if (!file.is_object() || !file.contains("csv") || !file["csv"].is_string()) {
+      return absl::InvalidArgumentError("records: every entry needs a csv text");
+    }
+    const std::string name = file.value("name", std::string("upload.csv"));
+    absl::StatusOr<std::vector<Record>> parsed = ParseCsv(file["csv"].get<std::string>(), name);
+    if (!parsed.ok()) return parsed.status();
+    for (Record& r : *parsed) {
+      samples += static_cast<std::int64_t>(r.size());
+      records.push_back(std::move(r));
+    }
+  }
+  if (static_cast<std::int64_t>(records.size()) > limits.max_records ||
+      samples > limits.max_samples) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "evaluate: ", records.size(), " records, ", samples, " samples; the limits are ",
+        limits.max_records, " records and ", limits.max_samples, " samples per call"));
+  }
+  absl::StatusOr<ResolvedModel> resolved = engine_->LoadModel(serial, *selection);
+  if (!resolved.ok()) return resolved.status();
+  std::vector<RecordTrace> traces;
+  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*resolved->model, records, &traces);
+  if (!evaluation.ok()) return evaluation.status();
+  json out_records = json::array();
+  for (std::size_t i = 0; i < evaluation->records.size(); ++i) {
+    const RecordEvaluation& r = evaluation->records[i];
+    const RecordTrace& t = traces[i];
+    json row = ScoreJson(r.name, r.score);
+    const std::string n = std::to_string(i);
+    row["figures"] = {{"bias", BiasFigureSvg("bias-" + n, "Bias: " + r.name, t.t_s, t.bias_hz,
+                                             t.compensated_bias_hz)},
+                      {"drift", DriftFigureSvg("drift-" + n, "Predicted drift: " + r.name, t.t_s,
+                                               t.bias_hz, t.predicted_drift_hz)},
+                      {"allan", AllanFigureSvg("allan-" + n, "Allan deviation: " + r.name,
+                                               r.score.adev_before, r.score.adev_after)}};
+    out_records.push_back(std::move(row));
+  }
+  const OverallScore& o = evaluation->overall;
+  return json{{"serial", serial},
+              {"version", resolved->version},
+              {"resolved_from", resolved->resolved_from},
+              {"records", out_records},
+              {"overall",
+               {{"num_records", o.num_records},
+                {"num_samples", o.num_samples},
+                {"std_before_hz", o.std_before_hz},
+                {"std_after_hz", o.std_after_hz},
+                {"ratio", o.ratio},
+                {"step_rmse_hz", o.step_rmse_hz}}},
+              {"overall_allan", AllanFigureSvg("allan-overall", "Allan deviation: all records",
+                                               o.adev_before, o.adev_after)}};
+}
+
+json ConsoleApi::Streams() const {
+  json out = json::array();
+  for (const OpenStreams::Info& s : streams_->List()) {
+    out.push_back({{"id", s.id},
+                   {"serial", s.serial},
+                   {"version", s.version},
+                   {"client", s.client},
+                   {"opened_at", TimeText(s.opened_at)},
+                   {"samples", s.samples},
+                   {"samples_per_s", s.samples_per_s}});
+  }
+  return json{{"streams", out}};
+}
+
+absl::StatusOr<json> ConsoleApi::LiveUpdate(std::int64_t id, double window_s) const {
+  std::shared_ptr<const OpenStreams::Stream> stream = streams_->Find(id);
+  if (stream == nullptr) {
+    return absl::NotFoundError(absl::StrCat("no open Compensate stream ", id));
+  }
+  const OpenStreams::Info info = stream->info();
+  const std::vector<OpenStreams::Bin> bins = stream->Bins();
+  std::vector<double> t, raw, compensated;
+  for (const OpenStreams::Bin& b : bins) {
+    if (b.count == 0) continue;
+    t.push_back(b.t_s);
+    raw.push_back(b.raw_mean_hz);
+    compensated.push_back(b.compensated_mean_hz);
+  }
+  std::size_t first = bins.size();
+  while (first > 0 && !bins.empty() && bins[first - 1].t_s >= bins.back().t_s - window_s) --first;
+  const RollingStd rolling = CombineBins(std::span<const OpenStreams::Bin>(bins).subspan(first));
+  return json{
+      {"id", info.id},
+      {"serial", info.serial},
+      {"version", info.version},
+      {"client", info.client},
+      {"samples", info.samples},
+      {"samples_per_s", info.samples_per_s},
+      {"window_s", window_s},
+      {"window_samples", rolling.samples},
+      {"rolling_std_raw_hz", rolling.raw_hz},
+      {"rolling_std_compensated_hz", rolling.compensated_hz},
+      {"stream_time_s", t.empty() ? 0.0 : t.back()},
+      {"figure",
+       BiasFigureSvg("live",
+                     "Live: " + info.serial + " v" + std::to_string(info.version) + " (means of " +
+                         std::to_string(static_cast<int>(OpenStreams::kBinS * 1000)) + " ms bins)",
+                     t, raw, compensated)}};
+}
+
+}  // namespace gyrocomp
