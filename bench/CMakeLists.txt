@@ -15,3 +15,7 @@ if(TARGET gyrocomp_proto)
   add_subdirectory(fleet)  # gyrocomp-seed-registry
 endif()
 add_subdirectory(peers)  # gyrocomp-peer-data, gyrocomp-peer-train
+# The Live tap lives in the server's engine.
+if(TARGET open_streams_bench AND TARGET gyrocomp_engine)
+  target_link_libraries(open_streams_bench PRIVATE gyrocomp_engine)
+endif()

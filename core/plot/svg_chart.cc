@@ -16,7 +16,7 @@ namespace {
 // Plot area inside the drawing, CSS pixels.
 constexpr double kLeft = 88.0;
 constexpr double kRight = 24.0;
-constexpr double kTop = 44.0;
+constexpr double kTop = 64.0;  // title, then the legend row
 constexpr double kBottom = 64.0;
 constexpr int kFontPx = 14;
 // More points than this per horizontal pixel are drawn as min/max columns.
@@ -298,26 +298,24 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
     absl::StrAppend(&svg, "</g>\n");
   }
 
-  // Legend, top right inside the plot area.
+  // Legend: one row between the title and the plot area, right-aligned, so
+  // it never hides data. ~7.5 px per character at the 14 px font.
   if (!series.empty()) {
-    std::size_t longest = 0;
-    for (const PlotSeries& s : series) longest = std::max(longest, s.name.size());
-    const double box_w = 40.0 + 8.0 * static_cast<double>(longest);
-    const double box_h = 8.0 + 20.0 * static_cast<double>(series.size());
-    const double bx = plot_right - box_w - 8;
-    const double by = kTop + 8;
-    absl::StrAppend(
-        &svg, absl::StrFormat(
-                  "<g class=\"legend\"><rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
-                  "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n",
-                  bx, by, box_w, box_h));
+    double x_pos = plot_right;
+    std::vector<double> starts(series.size());
+    for (std::size_t i = series.size(); i-- > 0;) {
+      x_pos -= 34.0 + 7.5 * static_cast<double>(series[i].name.size()) + 16.0;
+      starts[i] = x_pos;
+    }
+    const double ly = kTop - 10;
+    absl::StrAppend(&svg, "<g class=\"legend\">\n");
     for (std::size_t i = 0; i < series.size(); ++i) {
-      const double ly = by + 18 + 20.0 * static_cast<double>(i);
+      const double bx = std::max(kLeft, starts[i]);
       absl::StrAppend(
           &svg,
           absl::StrFormat("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
                           "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
-                          bx + 8, ly - 5, bx + 30, ly - 5, Escape(series[i].color), bx + 36, ly,
+                          bx, ly - 5, bx + 26, ly - 5, Escape(series[i].color), bx + 32, ly,
                           Escape(series[i].name)));
     }
     absl::StrAppend(&svg, "</g>\n");

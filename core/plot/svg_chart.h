@@ -32,7 +32,8 @@ struct ChartSpec {
 
 // A complete standalone SVG document (XML declaration, xmlns) of the chart:
 // frame, axis ticks with labels, axis titles, one <path> per series inside
-// <g class="series" data-series="KEY" data-points="N">, and a legend.
+// <g class="series" data-series="KEY" data-points="N">, and a legend
+// row between the title and the plot area.
 // Non-finite points (and, on a log axis, non-positive ones) break the line
 // instead of being drawn. A series with more points than 4 per horizontal
 // pixel is drawn from the minimum and maximum of each pixel column, which

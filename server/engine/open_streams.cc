@@ -11,27 +11,29 @@ void OpenStreams::Stream::Publish(std::span<const double> t_s, std::span<const d
                                   std::span<const double> compensated_bias_hz) {
   if (t_s.empty()) return;
   std::lock_guard<std::mutex> lock(mu_);
+  Sums* bin = filled_ == 0 ? nullptr : &ring_[(next_ + kBins - 1) % kBins];
+  double bin_end_s = bin == nullptr ? 0.0 : bin->t_s + kBinS;
   for (std::size_t i = 0; i < t_s.size(); ++i) {
     if (started_ && t_s[i] < last_t_s_) offset_s_ += last_t_s_ - t_s[i] + kBinS;
+    started_ = true;
     last_t_s_ = t_s[i];
     const double t = t_s[i] + offset_s_;
-    Bin* bin = filled_ == 0 ? nullptr : &ring_[(next_ + kBins - 1) % kBins];
-    if (bin == nullptr || t >= bin->t_s + kBinS) {
+    if (bin == nullptr || t >= bin_end_s) {
       bin = &ring_[next_];
-      *bin = Bin{.t_s = std::floor(t / kBinS) * kBinS};
+      *bin = Sums{.t_s = std::floor(t / kBinS) * kBinS,
+                  .raw_ref = bias_hz[i],
+                  .comp_ref = compensated_bias_hz[i]};
+      bin_end_s = bin->t_s + kBinS;
       next_ = (next_ + 1) % kBins;
       filled_ = std::min(filled_ + 1, kBins);
     }
-    started_ = true;
-    // Welford: mean += d / n, M2 += d (x - mean').
     ++bin->count;
-    const double n = static_cast<double>(bin->count);
-    const double dr = bias_hz[i] - bin->raw_mean_hz;
-    bin->raw_mean_hz += dr / n;
-    bin->raw_m2_hz2 += dr * (bias_hz[i] - bin->raw_mean_hz);
-    const double dc = compensated_bias_hz[i] - bin->compensated_mean_hz;
-    bin->compensated_mean_hz += dc / n;
-    bin->compensated_m2_hz2 += dc * (compensated_bias_hz[i] - bin->compensated_mean_hz);
+    const double dr = bias_hz[i] - bin->raw_ref;
+    bin->raw_sum += dr;
+    bin->raw_sum2 += dr * dr;
+    const double dc = compensated_bias_hz[i] - bin->comp_ref;
+    bin->comp_sum += dc;
+    bin->comp_sum2 += dc * dc;
   }
   samples_.fetch_add(static_cast<std::int64_t>(t_s.size()), std::memory_order_relaxed);
 }
@@ -41,7 +43,17 @@ std::vector<OpenStreams::Bin> OpenStreams::Stream::Bins() const {
   std::vector<Bin> out;
   out.reserve(filled_);
   const std::size_t first = (next_ + kBins - filled_) % kBins;
-  for (std::size_t i = 0; i < filled_; ++i) out.push_back(ring_[(first + i) % kBins]);
+  for (std::size_t i = 0; i < filled_; ++i) {
+    const Sums& s = ring_[(first + i) % kBins];
+    const double n = static_cast<double>(s.count);
+    out.push_back(
+        Bin{.t_s = s.t_s,
+            .count = s.count,
+            .raw_mean_hz = s.raw_ref + s.raw_sum / n,
+            .raw_m2_hz2 = std::max(0.0, s.raw_sum2 - s.raw_sum * s.raw_sum / n),
+            .compensated_mean_hz = s.comp_ref + s.comp_sum / n,
+            .compensated_m2_hz2 = std::max(0.0, s.comp_sum2 - s.comp_sum * s.comp_sum / n)});
+  }
   return out;
 }
 

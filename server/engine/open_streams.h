@@ -20,10 +20,12 @@ namespace gyrocomp {
 // A stream's samples are gathered into bins of kBinS seconds of stream time
 // (t_s; when a new record starts again at a smaller t_s the time axis is
 // moved on, so it never goes back), each bin keeping the count, mean and
-// sum of squared deviations of both biases (Welford). The last kBins bins
-// are kept. Publish() is called once per batch: it takes the stream's own
-// mutex once and allocates nothing, so the tap costs a few additions per
-// sample and nothing between streams.
+// sum of squared deviations of both biases. The last kBins bins are kept.
+// Publish() is called once per batch: it takes the stream's own mutex once
+// and allocates nothing; per sample it does a comparison and, per bias, two
+// additions and a multiplication (sums of the deviations from the bin's
+// first value, which keeps the variance exact to rounding without a
+// division per sample).
 //
 // Thread-safe.
 class OpenStreams {
@@ -63,11 +65,20 @@ class OpenStreams {
     friend class OpenStreams;
     Stream(Info info) : info_(std::move(info)) {}
 
+    // A bin being summed: deviations d = x - ref from the bin's first
+    // values, Σd and Σd^2 (mean = ref + Σd/n, M2 = Σd^2 - (Σd)^2/n).
+    struct Sums {
+      double t_s = 0.0;
+      std::int64_t count = 0;
+      double raw_ref = 0.0, raw_sum = 0.0, raw_sum2 = 0.0;
+      double comp_ref = 0.0, comp_sum = 0.0, comp_sum2 = 0.0;
+    };
+
     const Info info_;  // samples and samples_per_s are filled by info()
     std::atomic<std::int64_t> samples_{0};
     mutable std::mutex mu_;
-    std::vector<Bin> ring_ = std::vector<Bin>(kBins);  // guarded by mu_
-    std::size_t next_ = 0;                             // slots used: min(filled_, kBins)
+    std::vector<Sums> ring_ = std::vector<Sums>(kBins);  // guarded by mu_
+    std::size_t next_ = 0;                               // slots used: min(filled_, kBins)
     std::size_t filled_ = 0;
     double last_t_s_ = 0.0;  // last sample's t_s as received
     double offset_s_ = 0.0;  // added to t_s so the axis never goes back

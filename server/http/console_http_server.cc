@@ -156,6 +156,9 @@ absl::StatusOr<std::unique_ptr<ConsoleHttpServer>> ConsoleHttpServer::Start(
   }
   console->http_->new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
   console->http_->set_payload_max_length(kMaxBodyBytes);
+  // Headers and body go out in separate writes: without TCP_NODELAY, Nagle
+  // holds the body until the client's delayed ACK, 40 ms per response.
+  console->http_->set_tcp_nodelay(true);
   console->Route(server.authorizer(), tls);
 
   const auto& [host, port] = *address;

@@ -140,6 +140,7 @@ class Console:
         # The whole page: grow the window to the document's height first.
         height = self.b.execute_script("return document.documentElement.scrollHeight")
         self.b.set_window_size(1400, min(max(height + 40, 700), 4000))
+        self.b.execute_script("window.scrollTo(0, 0)")
         self.b.save_screenshot(os.path.join(self.screenshots, name + ".png"))
         self.b.set_window_size(1400, 1000)
 

@@ -98,3 +98,11 @@ async function startPage(current) {
   }
   return session;
 }
+
+// Marks the page as drawn: data-loaded names it (the browser tests wait for
+// it) and data-loaded-ms says when, in ms since navigation started
+// (docs/PERFORMANCE.md "Web console").
+function markLoaded(name) {
+  document.body.dataset.loadedMs = performance.now().toFixed(1);
+  document.body.dataset.loaded = name;
+}

@@ -12,5 +12,5 @@ startPage('Evaluate').then(() => {
       document.getElementById('files'), document.getElementById('scores'),
       document.getElementById('figures')).catch((x) => status(x.message));
   });
-  document.body.dataset.loaded = 'evaluate';
+  markLoaded('evaluate');
 }).catch(() => {});

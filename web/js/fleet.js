@@ -39,25 +39,25 @@ async function showPage() {
   document.getElementById('prev').disabled = pageTokens.length < 2;
   document.getElementById('page-info').textContent = 'page ' + pageTokens.length + ' · ' +
     rows.length + ' gyros · ' + Math.round(performance.now() - started) + ' ms';
-  document.body.dataset.loaded = 'fleet';
+  markLoaded('fleet');
 }
 
 function run(fn) { fn().catch((e) => status(e.message)); }
 
-startPage('Fleet').then(() => {
-  document.getElementById('prefix').value = param('prefix');
-  document.getElementById('search').addEventListener('submit', (e) => {
-    e.preventDefault();
-    pageTokens = [''];
-    run(showPage);
-  });
-  document.getElementById('next').addEventListener('click', (e) => {
-    pageTokens.push(e.target.dataset.token);
-    run(showPage);
-  });
-  document.getElementById('prev').addEventListener('click', () => {
-    pageTokens.pop();
-    run(showPage);
-  });
+// The header's session call and the first page's data go out together.
+document.getElementById('prefix').value = param('prefix');
+startPage('Fleet').catch(() => {});
+document.getElementById('search').addEventListener('submit', (e) => {
+  e.preventDefault();
+  pageTokens = [''];
   run(showPage);
-}).catch(() => {});
+});
+document.getElementById('next').addEventListener('click', (e) => {
+  pageTokens.push(e.target.dataset.token);
+  run(showPage);
+});
+document.getElementById('prev').addEventListener('click', () => {
+  pageTokens.pop();
+  run(showPage);
+});
+run(showPage);

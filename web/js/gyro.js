@@ -82,7 +82,7 @@ function render() {
   form.hidden = !session.can_write;
   const select = document.getElementById('promote-version');
   select.replaceChildren(...gyro.versions.map((v) => el('option', { value: v.version }, 'v' + v.version)));
-  document.body.dataset.loaded = 'gyro';
+  markLoaded('gyro');
 }
 
 async function load() {
@@ -90,12 +90,16 @@ async function load() {
   render();
 }
 
-startPage('').then(() => {
-  document.getElementById('promote').addEventListener('submit', (e) => {
-    e.preventDefault();
-    const alias = document.getElementById('promote-alias').value.trim();
-    const version = Number(document.getElementById('promote-version').value);
-    run(() => moveAlias(alias, version, currentVersion(alias)));
-  });
-  return run(load);
-}).catch(() => {});
+document.getElementById('promote').addEventListener('submit', (e) => {
+  e.preventDefault();
+  const alias = document.getElementById('promote-alias').value.trim();
+  const version = Number(document.getElementById('promote-version').value);
+  run(() => moveAlias(alias, version, currentVersion(alias)));
+});
+// The session (for the write controls) and the gyro are fetched together.
+run(async () => {
+  const [, data] = await Promise.all([startPage(''),
+    api('/api/v1/gyro?serial=' + encodeURIComponent(serial))]);
+  gyro = data;
+  render();
+});

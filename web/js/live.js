@@ -18,7 +18,7 @@ async function listStreams() {
     ? table('stream-table', ['id', 'serial', 'version', 'station / peer', 'samples', 'samples/s',
                              'since', ''], rows)
     : el('p', { class: 'muted' }, 'No Compensate stream is open.'));
-  document.body.dataset.loaded = 'live';
+  markLoaded('live');
 }
 
 function showUpdate(u) {

@@ -42,14 +42,15 @@ function show(card) {
         cols.map((c) => el('td', { class: 'num' }, Array.isArray(row[c]) ? row[c].join('-') : num(row[c])))))),
       el('p', { class: 'muted' }, 'picked: row ' + (report.sweep_picked || '–')));
   }
-  document.body.dataset.loaded = 'model';
+  markLoaded('model');
 }
 
-startPage('').then(async () => {
-  document.getElementById('plot-form').addEventListener('submit', (e) => {
-    e.preventDefault();
-    evaluateFiles(serial, String(version), document.getElementById('files'),
-      document.getElementById('scores'), document.getElementById('figures')).catch((x) => status(x.message));
-  });
-  show(await api('/api/v1/model?serial=' + encodeURIComponent(serial) + '&version=' + version));
-}).catch((e) => status(e.message));
+document.getElementById('plot-form').addEventListener('submit', (e) => {
+  e.preventDefault();
+  evaluateFiles(serial, String(version), document.getElementById('files'),
+    document.getElementById('scores'), document.getElementById('figures')).catch((x) => status(x.message));
+});
+// The header's session call and the card go out together.
+Promise.all([startPage(''),
+  api('/api/v1/model?serial=' + encodeURIComponent(serial) + '&version=' + version)])
+  .then(([, card]) => show(card)).catch((e) => status(e.message));
