@@ -11,6 +11,7 @@
 #include <string>
 
 #include "absl/status/status.h"
+#include "server/http/console_http_server.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/log_setup.h"
@@ -74,6 +75,24 @@ int main(int argc, char** argv) {
       !WritePortFile(options.metrics_port_file, (*server)->metrics_port())) {
     return gyrocomp::kServerExitInternal;
   }
+  std::unique_ptr<gyrocomp::ConsoleHttpServer> console;
+  if (!options.http_listen.empty()) {
+    absl::StatusOr<std::unique_ptr<gyrocomp::ConsoleHttpServer>> started =
+        gyrocomp::ConsoleHttpServer::Start(options, **server);
+    if (!started.ok()) {
+      const gyrocomp::ServerExitCode code = gyrocomp::ServerExitCodeFor(started.status());
+      spdlog::critical("{}", gyrocomp::LogEvent("console.start_failed")
+                                 .With("code", absl::StatusCodeToString(started.status().code()))
+                                 .With("message", std::string(started.status().message()))
+                                 .With("exit_code", static_cast<std::int64_t>(code))
+                                 .line());
+      return code;
+    }
+    console = *std::move(started);
+    if (!WritePortFile(options.http_port_file, console->port())) {
+      return gyrocomp::kServerExitInternal;
+    }
+  }
 
   int signal_number = 0;
   sigwait(&signals, &signal_number);
@@ -81,6 +100,7 @@ int main(int argc, char** argv) {
                          .With("signal", signal_number == SIGINT ? "SIGINT" : "SIGTERM")
                          .line());
   (*server)->Drain(Milliseconds(options.drain_s));
+  if (console != nullptr) console->Stop();  // it reads the engine
   (*server)->Shutdown(Milliseconds(options.shutdown_grace_s));
   server->reset();
   return gyrocomp::kServerExitOk;

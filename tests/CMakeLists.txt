@@ -13,6 +13,9 @@ endif()
 add_subdirectory(client)
 add_subdirectory(fleet)
 add_subdirectory(prometheus)  # the alerting rules, through promtool
+if(TARGET gyrocomp_http)
+  add_subdirectory(web)  # the console in headless Chromium
+endif()
 if(GYROCOMP_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -112,6 +112,9 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const* argv) {
   app.add_option("--metrics-listen", o.metrics_listen,
                  "host:port of the Prometheus endpoint (HTTP GET /metrics); empty: none");
   app.add_option("--metrics-port-file", o.metrics_port_file, "write the metrics port to this file");
+  app.add_option("--http-listen", o.http_listen,
+                 "host:port of the web console and its JSON API (docs/CONSOLE.md); empty: none");
+  app.add_option("--http-port-file", o.http_port_file, "write the console's port to this file");
   // (The environment names also show in --help; CLI11 itself never reads
   // them, as every one that is set is on the command line by then.)
   for (CLI::Option* option : app.get_options()) {
