@@ -3,11 +3,13 @@
 //
 //   build/bench/compensator_bench
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "core/live/live_compensator.h"
 #include "core/model/compensator.h"
 #include "core/train/recipe_options.h"
 #include "tests/testutil/models.h"
@@ -117,6 +119,38 @@ void BM_HopModelBatch1000(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
 }
 BENCHMARK(BM_HopModelBatch1000)->ArgNames({"blockwise"})->Arg(0)->Arg(1);
+
+// The same model, record and batches through the live path
+// (core/live/live_compensator.h: checks done by the caller, intensity guard,
+// gap test, then the compensator's block path): what a Compensate stream
+// runs now. Compare with BM_HopModelBatch1000/blockwise:1 of the same run.
+void BM_LiveHopModelBatch1000(benchmark::State& state) {
+  const Recipe oe = RecipeFromSpec("oe").value();
+  Model m = testing::HopModel(oe.hidden, oe.ensemble, 3);
+  m.anchored = oe.anchored;
+  auto model = std::make_shared<const Model>(std::move(m));
+  const Record rec = testing::HoppingRecord(10000);
+  std::vector<double> comp(rec.size()), drift(rec.size());
+  std::vector<std::uint32_t> flags(rec.size());
+  auto live = std::make_unique<LiveCompensator>(model);
+  constexpr std::size_t kBatch = 1000;
+  std::size_t t = 0;
+  for (auto _ : state) {
+    live->StepBatch(std::span(rec.t_s).subspan(t, kBatch), std::span(rec.bias_hz).subspan(t, kBatch),
+                    std::span(rec.intensity_v).subspan(t, kBatch),
+                    std::span(comp).subspan(t, kBatch), std::span(drift).subspan(t, kBatch),
+                    std::span(flags).subspan(t, kBatch));
+    benchmark::DoNotOptimize(comp.data());
+    benchmark::DoNotOptimize(drift.data());
+    t += kBatch;
+    if (t == rec.size()) {
+      t = 0;
+      live->StartRecord();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
+}
+BENCHMARK(BM_LiveHopModelBatch1000);
 
 }  // namespace
 }  // namespace gyrocomp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "core/live/live_score.h"
 #include "core/model/model_codec.h"
 #include "server/export/export_file.h"
 
@@ -28,11 +29,6 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
   if (in.bad())
     return absl::DataLossError(absl::StrCat("error reading '", path, "'"));
   return bytes.str();
-}
-
-std::string Label(std::int64_t index, const std::string& name) {
-  if (name.empty()) return absl::StrCat("record ", index);
-  return absl::StrCat("record ", index, " ('", name, "')");
 }
 
 }  // namespace
@@ -84,87 +80,67 @@ absl::StatusOr<Compensation> LocalCompensator::CompensateRecord(
     const Record& record) const {
   absl::Status valid = ValidateRecord(record);
   if (!valid.ok()) return valid;
-  return gyrocomp::CompensateRecord(*model_, record);
+  return RunLive(*model_, record).compensation;
 }
 
-void LocalCompensator::Stream::StartRecord() { compensator_.StartRecord(); }
+namespace {
 
-absl::Status LocalCompensator::Stream::Check(const SampleBatch& batch) const {
-  const std::int64_t index = batch.record_index;
-  const bool starts = index == record_index_ + 1;
-  if (!starts && index != record_index_) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "batch has record_index ", index, " but the stream is at record ",
-        record_index_ < 0 ? 0 : record_index_,
-        record_index_ < 0 ? "" : " (or the next one)"));
-  }
-  const std::string label =
-      Label(index, starts ? batch.record_name : record_name_);
-  const std::int64_t first = starts ? 0 : record_samples_;
-  const std::size_t n = batch.t_s.size();
-  if (n == 0)
-    return absl::InvalidArgumentError(absl::StrCat(label, ": empty batch"));
-  if (batch.bias_hz.size() != n || batch.intensity_v.size() != n ||
-      (!batch.temperature_c.empty() && batch.temperature_c.size() != n) ||
-      (!batch.current_ma.empty() && batch.current_ma.size() != n)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        label, ", sample ", first, ": batch columns differ in length (t_s ", n,
-        ", bias_hz ", batch.bias_hz.size(), ", intensity_v ",
-        batch.intensity_v.size(), ")"));
-  }
-  double last_t = starts ? -INFINITY : last_t_s_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto sample = first + static_cast<std::int64_t>(i);
-    struct Channel {
-      const char* name;
-      const std::vector<double>* values;
-    };
-    for (const Channel& c :
-         {Channel{"t_s", &batch.t_s}, Channel{"bias_hz", &batch.bias_hz},
-          Channel{"intensity_v", &batch.intensity_v},
-          Channel{"temperature_c", &batch.temperature_c},
-          Channel{"current_ma", &batch.current_ma}}) {
-      if (c.values->empty()) continue;
-      const double v = (*c.values)[i];
-      if (!std::isfinite(v)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat(label, ", sample ", sample, ": ", c.name, " is ",
-                         std::isnan(v) ? "NaN" : "infinite"));
-      }
-    }
-    if (!(batch.t_s[i] > last_t)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(label, ", sample ", sample, ": t_s ", batch.t_s[i],
-                       " does not increase (previous ", last_t, ")"));
-    }
-    last_t = batch.t_s[i];
-  }
-  return absl::OkStatus();
+LiveOptions StreamOptions(bool allow_period_mismatch) {
+  LiveOptions o;
+  o.bridge_gaps = !allow_period_mismatch;
+  return o;
+}
+
+PeriodCheck ModelPeriod(const Model& model, bool allow_period_mismatch) {
+  PeriodCheck p;
+  p.model_period_s = model.sample_period_s;
+  p.allow_mismatch = allow_period_mismatch;
+  p.model_label = absl::StrCat("model ", model.serial);
+  return p;
+}
+
+}  // namespace
+
+LocalCompensator::Stream::Stream(std::shared_ptr<const Model> model,
+                                 bool allow_period_mismatch)
+    : live_(std::make_unique<LiveCompensator>(model, StreamOptions(allow_period_mismatch))),
+      cursor_(ModelPeriod(*model, allow_period_mismatch)) {}
+
+void LocalCompensator::Stream::StartRecord() { live_->StartRecord(); }
+
+StreamingCompensator::Output LocalCompensator::Stream::Step(double t_s, double bias_hz,
+                                                            double intensity_v,
+                                                            std::uint32_t* flags) {
+  StreamingCompensator::Output o;
+  std::uint32_t f = 0;
+  live_->StepBatch({&t_s, 1}, {&bias_hz, 1}, {&intensity_v, 1}, {&o.compensated_bias_hz, 1},
+                   {&o.predicted_drift_hz, 1}, {&f, 1});
+  if (flags != nullptr) *flags = f;
+  return o;
 }
 
 absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch,
                                                CompensatedBatch* out) {
-  absl::Status valid = Check(batch);
-  if (!valid.ok()) return valid;
-  if (static_cast<std::int64_t>(batch.record_index) != record_index_) {
-    record_index_ = batch.record_index;
-    record_samples_ = 0;
-    record_name_ = batch.record_name;
-    compensator_.StartRecord();
-  }
+  BatchView view;
+  view.record_index = batch.record_index;
+  view.record_name = batch.record_name;
+  view.t_s = batch.t_s;
+  view.bias_hz = batch.bias_hz;
+  view.intensity_v = batch.intensity_v;
+  view.temperature_c = batch.temperature_c;
+  view.current_ma = batch.current_ma;
+  RecordCursor::Step step;
+  if (absl::Status s = cursor_.Accept(view, &step); !s.ok()) return s;
+  if (step.starts_record) live_->StartRecord();
+  record_index_ = batch.record_index;
   const std::size_t n = batch.size();
   out->record_index = batch.record_index;
   out->t_s.assign(batch.t_s.begin(), batch.t_s.end());
   out->compensated_bias_hz.resize(n);
   out->predicted_drift_hz.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const StreamingCompensator::Output o =
-        compensator_.Step(batch.bias_hz[i], batch.intensity_v[i]);
-    out->compensated_bias_hz[i] = o.compensated_bias_hz;
-    out->predicted_drift_hz[i] = o.predicted_drift_hz;
-  }
-  record_samples_ += static_cast<std::int64_t>(n);
-  last_t_s_ = batch.t_s.back();
+  out->flags.resize(n);
+  live_->StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, out->compensated_bias_hz,
+                   out->predicted_drift_hz, out->flags);
   return absl::OkStatus();
 }
 

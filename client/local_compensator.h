@@ -11,6 +11,8 @@
 #include "client/registry_types.h"
 #include "client/sample_batch.h"
 #include "core/data/record.h"
+#include "core/live/live_compensator.h"
+#include "core/live/record_cursor.h"
 #include "core/model/compensator.h"
 #include "core/model/model.h"
 
@@ -22,9 +24,11 @@ namespace gyrocomp {
 // Client::GetModel(..., include_model = true), then compensate records or
 // live sample streams.
 //
-// It runs the same core code as gyrocomp-server's Compensate stream
-// (core/model/compensator.h StreamingCompensator, no preprocessing), so for
-// the same model and samples its output is bit-identical to the server's;
+// It runs the same core code as gyrocomp-server's Compensate stream (the
+// live path, core/live/live_compensator.h: intensity glitch and stuck-value
+// guard, gap bridging, compensation; the batch checks of
+// core/live/record_cursor.h), so for the same model and samples its output
+// is bit-identical to the server's and to `gyrocomp score`'s;
 // CompensateRecord() equals the stream fed the whole record.
 //
 // Thread safety: a LocalCompensator is immutable and may be shared by any
@@ -70,34 +74,35 @@ class LocalCompensator {
     // INVALID_ARGUMENT naming record and sample for a record index that is
     // neither the current nor the next one, an empty batch, columns of
     // different lengths, NaN/Inf, or t_s not strictly increasing within the
-    // record (across batches too).
+    // record (across batches too); FAILED_PRECONDITION for a record at
+    // another sample period than the model's (unless the stream was opened
+    // with allow_period_mismatch).
     absl::Status Process(const SampleBatch& batch, CompensatedBatch* out);
     absl::StatusOr<CompensatedBatch> Process(const SampleBatch& batch);
 
     // The per-sample path for callers that check their own samples: starts
-    // a new record, or compensates the next sample of the current one.
-    // Never fails, never allocates.
+    // a new record, or compensates the next sample of the current one (the
+    // live path, so t_s is needed for gaps). Never fails, never allocates.
+    // REQUIRES: values finite, t_s increasing within the record.
     void StartRecord();
-    StreamingCompensator::Output Step(double bias_hz, double intensity_v) {
-      return compensator_.Step(bias_hz, intensity_v);
-    }
+    StreamingCompensator::Output Step(double t_s, double bias_hz, double intensity_v,
+                                      std::uint32_t* flags = nullptr);
 
     // Index of the current record, -1 before the first batch.
     std::int64_t record_index() const { return record_index_; }
 
    private:
     friend class LocalCompensator;
-    explicit Stream(std::shared_ptr<const Model> model)
-        : compensator_(std::move(model)) {}
-    absl::Status Check(const SampleBatch& batch) const;
+    Stream(std::shared_ptr<const Model> model, bool allow_period_mismatch);
 
-    StreamingCompensator compensator_;
+    std::unique_ptr<LiveCompensator> live_;  // large fixed buffers
+    RecordCursor cursor_;
     std::int64_t record_index_ = -1;
-    std::int64_t record_samples_ = 0;
-    double last_t_s_ = 0.0;
-    std::string record_name_;
   };
-  Stream OpenStream() const { return Stream(model_); }
+  // allow_period_mismatch: as the Compensate header's field.
+  Stream OpenStream(bool allow_period_mismatch = false) const {
+    return Stream(model_, allow_period_mismatch);
+  }
 
  private:
   LocalCompensator(std::shared_ptr<const Model> model, ModelInfo info)

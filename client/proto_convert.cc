@@ -88,6 +88,7 @@ CompensatedBatch FromProto(const v1::CompensatedBatch& batch) {
   out.t_s = Doubles(batch.t_s());
   out.compensated_bias_hz = Doubles(batch.compensated_bias_hz());
   out.predicted_drift_hz = Doubles(batch.predicted_drift_hz());
+  out.flags.assign(batch.flags().begin(), batch.flags().end());
   return out;
 }
 

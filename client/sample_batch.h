@@ -18,7 +18,9 @@ namespace gyrocomp {
 // value finite, t_s strictly increasing within the record (across batches
 // too); temperature_c and current_ma empty or of length n. The server and
 // LocalCompensator reject anything else with INVALID_ARGUMENT naming the
-// record and sample.
+// record and sample (core/live/record_cursor.h, one set of messages), and a
+// record at another sample period than the model's with
+// FAILED_PRECONDITION.
 struct SampleBatch {
   std::uint32_t record_index = 0;  // 0-based record in stream order
   std::string record_name;         // optional; read from a record's first batch
@@ -38,6 +40,9 @@ struct CompensatedBatch {
   std::vector<double>
       compensated_bias_hz;  // measured bias - predicted drift, Hz
   std::vector<double> predicted_drift_hz;  // drift since the record began, Hz
+  // Per sample, what the live path did (core/live/sample_flags.h bits:
+  // held, glitch bridged, stuck, gap bridged, ...).
+  std::vector<std::uint32_t> flags;
 
   std::size_t size() const { return t_s.size(); }
 };

@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
-#include "core/data/preprocess.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
+#include "core/live/live_score.h"
+#include "core/metrics/pooled.h"
 #include "core/status_macros.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
@@ -35,17 +36,14 @@ absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial,
   return out;
 }
 
-// Accumulates pooled variances like AggregateScores does.
+// Pools scenario figures over serials (pooled.h, as AggregateScores pools
+// records).
 struct Pool {
-  double dof = 0.0, before = 0.0, after = 0.0, steps = 0.0, step_sq = 0.0;
+  PooledRatio stds;
+  PooledRms steps;
   void Add(const OverallScore& s) {
-    const double d = static_cast<double>(s.num_samples - s.num_records);
-    dof += d;
-    before += d * s.std_before_hz * s.std_before_hz;
-    after += d * s.std_after_hz * s.std_after_hz;
-    steps += static_cast<double>(s.num_steps);
-    step_sq +=
-        static_cast<double>(s.num_steps) * s.step_rmse_hz * s.step_rmse_hz;
+    stds.Add(s.std_before_hz, s.std_after_hz, static_cast<double>(s.num_samples - s.num_records));
+    steps.AddRms(s.step_rmse_hz, s.num_steps);
   }
 };
 
@@ -73,15 +71,16 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
                             sim::Simulate(serial, scenario,
                                           options.first_test_seed +
                                               static_cast<std::uint64_t>(k)));
-      // Deglitched as the recipes' test records are (EvaluateModel replays
-      // the default preprocessing): a bias glitch is not drift.
-      GYRO_ASSIGN_OR_RETURN(const Record clean, Preprocess(s.record, PreprocessOptions{}));
-      std::vector<double> compensated(clean.size());
+      // Scored as the recipes' test records are (EvaluateModel: the raw
+      // record, the causal scoring deglitch): a bias glitch is not drift.
+      const Record& raw = s.record;
+      std::vector<double> compensated(raw.size());
       for (std::size_t t = 0; t < compensated.size(); ++t) {
-        compensated[t] = clean.bias_hz[t] - s.truth.drift_hz[t];
+        compensated[t] = raw.bias_hz[t] - s.truth.drift_hz[t];
       }
+      const ScoringSeries scored = DeglitchForScoring(raw.bias_hz, compensated);
       serial_scores.push_back(
-          ScoreCompensation(clean.t_s, clean.bias_hz, compensated, 0.0));
+          ScoreCompensation(raw.t_s, scored.bias_hz, scored.compensated_bias_hz, 0.0));
       scores.push_back(serial_scores.back());
     }
     row.serial_ratios.push_back(AggregateScores(serial_scores).ratio);
@@ -138,11 +137,11 @@ absl::StatusOr<ReproductionResult> RunReproduction(
       ReproductionRow row;
       row.recipe = recipe_name;
       row.scenario = kScenarios[s];
-      row.std_before_hz = std::sqrt(pools[s].before / pools[s].dof);
-      row.std_after_hz = std::sqrt(pools[s].after / pools[s].dof);
-      row.ratio = row.std_after_hz / row.std_before_hz;
+      row.std_before_hz = pools[s].stds.before();
+      row.std_after_hz = pools[s].stds.after();
+      row.ratio = pools[s].stds.Ratio();
       row.serial_ratios = serial_ratios[s];
-      row.step_rmse_hz = std::sqrt(pools[s].step_sq / pools[s].steps);
+      row.step_rmse_hz = pools[s].steps.Value();
       result.rows.push_back(std::move(row));
     }
   }

@@ -3,7 +3,8 @@
 #include "client/cli/exit_codes.h"
 #include "client/cli/offline_verbs.h"
 #include "core/data/csv.h"
-#include "core/model/compensator.h"
+#include "core/live/live_score.h"
+#include "core/live/record_cursor.h"
 #include "core/model/model_file.h"
 
 namespace gyrocomp::cli {
@@ -13,6 +14,7 @@ struct ApplyArgs {
   std::string model;
   std::string input;
   std::string out;
+  bool allow_period_mismatch = false;
 };
 
 int RunApply(const ApplyArgs& a) {
@@ -26,14 +28,34 @@ int RunApply(const ApplyArgs& a) {
         " records; apply writes one record per file"));
   }
   const Record& rec = records->front();
-  const Compensation c = CompensateRecord(*model, rec);
+  // The Compensate stream's checks and live path, the record as one batch.
+  PeriodCheck period;
+  period.model_period_s = model->sample_period_s;
+  period.allow_mismatch = a.allow_period_mismatch;
+  period.model_label = "model " + model->serial;
+  RecordCursor cursor(period);
+  BatchView view;
+  view.record_name = rec.name;
+  view.t_s = rec.t_s;
+  view.bias_hz = rec.bias_hz;
+  view.intensity_v = rec.intensity_v;
+  if (absl::Status s = cursor.Accept(view, nullptr); !s.ok()) return Fail(s);
+  LiveOptions options;
+  options.bridge_gaps = !a.allow_period_mismatch;
+  const LiveRun run = RunLive(*model, rec, options);
+  const Compensation& c = run.compensation;
+  const std::vector<double> flags(run.flags.begin(), run.flags.end());
   if (absl::Status s = WriteCsvFile(a.out, rec,
                                     {{"compensated_bias_hz", &c.compensated_bias_hz},
-                                     {"predicted_drift_hz", &c.predicted_drift_hz}});
+                                     {"predicted_drift_hz", &c.predicted_drift_hz},
+                                     {"live_flags", &flags}});
       !s.ok()) {
     return Fail(s);
   }
-  std::cerr << "compensated " << rec.size() << " samples into " << a.out << '\n';
+  std::cerr << "compensated " << rec.size() << " samples into " << a.out << " ("
+            << run.counts.glitch_samples << " intensity glitch samples and "
+            << run.counts.stuck_samples << " stuck samples bridged, " << run.counts.gaps
+            << " gaps bridged, " << run.counts.gap_resets << " over the limit)\n";
   return kExitOk;
 }
 
@@ -42,10 +64,14 @@ int RunApply(const ApplyArgs& a) {
 void AddApplyCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "apply", "compensate a CSV record with a model (adds compensated_bias_hz, predicted_drift_hz)");
+      "apply",
+      "compensate a CSV record with a model as a live stream does (adds compensated_bias_hz, "
+      "predicted_drift_hz, live_flags)");
   cmd->add_option("--model", args->model, "model file")->required();
   cmd->add_option("input", args->input, "input CSV")->required();
   cmd->add_option("--out", args->out, "output CSV")->required();
+  cmd->add_flag("--allow-period-mismatch", args->allow_period_mismatch,
+                "compensate a record at another sample period than the model's");
   cmd->callback([args, exit_code] { *exit_code = RunApply(*args); });
 }
 

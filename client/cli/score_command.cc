@@ -4,7 +4,7 @@
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/score_output.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model_file.h"
 
 namespace gyrocomp::cli {
@@ -14,6 +14,7 @@ struct ScoreArgs {
   std::string model;
   std::vector<std::string> inputs;
   bool json = false;
+  bool offline_hampel = false;
 };
 
 int RunScore(const ScoreArgs& a) {
@@ -21,7 +22,9 @@ int RunScore(const ScoreArgs& a) {
   if (!model.ok()) return Fail(model.status());
   auto records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
-  auto evaluation = EvaluateModel(*model, *records);
+  EvaluateOptions options;
+  options.offline_hampel = a.offline_hampel;
+  auto evaluation = EvaluateModel(*model, *records, options);
   if (!evaluation.ok()) return Fail(evaluation.status());
   if (a.json) {
     std::cout << EvaluationJson(*evaluation).dump(2) << '\n';
@@ -39,6 +42,9 @@ void AddScoreCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--model", args->model, "model file")->required();
   cmd->add_option("inputs", args->inputs, "test CSV files")->required();
   cmd->add_flag("--json", args->json, "JSON output");
+  cmd->add_flag("--offline-hampel", args->offline_hampel,
+                "offline only: the centred Hampel filter (15 samples of look-ahead) on the raw "
+                "records first; not what a stream does");
   cmd->callback([args, exit_code] { *exit_code = RunScore(*args); });
 }
 

@@ -3,7 +3,7 @@
 
 #include <ostream>
 
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "nlohmann/json.hpp"
 
 namespace gyrocomp::cli {

@@ -11,7 +11,7 @@ include(CMakePackageConfigHelpers)
 
 set(gyrocomp_sdk_targets
   gyrocomp_client gyrocomp_proto gyrocomp_export
-  gyrocomp_core gyrocomp_data gyrocomp_nn gyrocomp_metrics gyrocomp_model gyrocomp_train)
+  gyrocomp_core gyrocomp_data gyrocomp_nn gyrocomp_metrics gyrocomp_model gyrocomp_train gyrocomp_live)
 
 # gyrocomp_proto publishes its generated-code directory as a plain build
 # path; an installed target may not carry one, so keep it build-only (the

@@ -35,7 +35,7 @@ absl::Status ValidateRecord(const Record& record, std::size_t min_samples = 1);
 
 // The record's sample period: the median spacing of t_s, so a dropped
 // sample or a gap does not move it (the mean would). Training stores it in
-// the model and scoring compares against it (core/model/evaluate.h).
+// the model and scoring compares against it (core/live/evaluate.h).
 // REQUIRES: record.size() >= 2.
 double MedianSamplePeriod(const Record& record);
 

@@ -11,16 +11,12 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "core/metrics/allan.h"
+#include "core/metrics/pooled.h"
 #include "core/metrics/stability.h"
 #include "core/metrics/statistics.h"
 
 namespace gyrocomp {
 namespace {
-
-double Ratio(double after, double before) {
-  if (before > 0.0) return after / before;
-  return after == 0.0 ? 1.0 : std::numeric_limits<double>::infinity();
-}
 
 // Stability at `averaging_s`, or nullopt when the record is too short or
 // sampled more slowly than the averaging.
@@ -59,28 +55,8 @@ absl::Status CheckFinite(const std::vector<double>& values, const char* name) {
   return absl::OkStatus();
 }
 
-// Accumulates Σ w s^2 and Σ w for a pooled standard deviation.
-struct Pool {
-  double weighted_sq = 0.0;
-  double weight = 0.0;
-  bool any = false;
-
-  void Add(double value, double w) {
-    weighted_sq += w * value * value;
-    weight += w;
-    any = true;
-  }
-  double Value() const {
-    return weight > 0.0 ? std::sqrt(weighted_sq / weight) : 0.0;
-  }
-  std::optional<double> OptionalValue() const {
-    if (!any) return std::nullopt;
-    return Value();
-  }
-};
-
 void PoolOptional(const std::optional<double>& value, std::int64_t blocks,
-                  Pool* pool) {
+                  PooledStd* pool) {
   if (value.has_value()) pool->Add(*value, static_cast<double>(blocks - 1));
 }
 
@@ -134,7 +110,7 @@ RecordScore ScoreCompensation(const std::vector<double>& t_s,
 
   score.std_before_hz = StdDev(bias_hz);
   score.std_after_hz = StdDev(compensated_bias_hz);
-  score.ratio = Ratio(score.std_after_hz, score.std_before_hz);
+  score.ratio = StdRatio(score.std_after_hz, score.std_before_hz);
 
   // Δc_t for t = 2 .. n-1.
   double sum_sq = 0.0;
@@ -194,18 +170,16 @@ absl::Status ValidateScoreInputs(const std::vector<double>& t_s,
 
 OverallScore AggregateScores(const std::vector<RecordScore>& records) {
   OverallScore overall;
-  Pool before, after, s10_before, s10_after, s100_before, s100_after;
-  double step_sum_sq = 0.0;
+  PooledRatio stds;
+  PooledStd s10_before, s10_after, s100_before, s100_after;
+  PooledRms steps;
   AllanPool adev_before, adev_after;
   for (const RecordScore& r : records) {
     ++overall.num_records;
     overall.num_samples += r.num_samples;
     const auto dof = static_cast<double>(r.num_samples - 1);
-    before.Add(r.std_before_hz, dof);
-    after.Add(r.std_after_hz, dof);
-    overall.num_steps += r.num_steps;
-    step_sum_sq +=
-        static_cast<double>(r.num_steps) * r.step_rmse_hz * r.step_rmse_hz;
+    stds.Add(r.std_before_hz, r.std_after_hz, dof);
+    steps.AddRms(r.step_rmse_hz, r.num_steps);
     PoolOptional(r.stability_10s_before_hz, r.stability_10s_blocks,
                  &s10_before);
     PoolOptional(r.stability_10s_after_hz, r.stability_10s_blocks, &s10_after);
@@ -216,13 +190,11 @@ OverallScore AggregateScores(const std::vector<RecordScore>& records) {
     adev_before.Add(r.adev_before);
     adev_after.Add(r.adev_after);
   }
-  overall.std_before_hz = before.Value();
-  overall.std_after_hz = after.Value();
-  overall.ratio = Ratio(overall.std_after_hz, overall.std_before_hz);
-  overall.step_rmse_hz =
-      overall.num_steps > 0
-          ? std::sqrt(step_sum_sq / static_cast<double>(overall.num_steps))
-          : 0.0;
+  overall.std_before_hz = stds.before();
+  overall.std_after_hz = stds.after();
+  overall.ratio = stds.Ratio();
+  overall.num_steps = steps.count();
+  overall.step_rmse_hz = steps.Value();
   overall.stability_10s_before_hz = s10_before.OptionalValue();
   overall.stability_10s_after_hz = s10_after.OptionalValue();
   overall.stability_100s_before_hz = s100_before.OptionalValue();

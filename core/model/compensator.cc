@@ -46,8 +46,13 @@ void StreamingCompensator::StartRecord() {
   mode_level_ = 0.0;
 }
 
-StreamingCompensator::Output StreamingCompensator::StepWithHops(double bias_hz,
-                                                                double intensity_v) {
+void StreamingCompensator::RestartFeatures() {
+  const double drift_hz = drift_hz_;
+  StartRecord();
+  drift_hz_ = drift_hz;
+}
+
+double StreamingCompensator::AdvanceWithHops(double intensity_v) {
   const Normaliser& norm = model_->normaliser;
   HopSample decided[2];
   const int count = hop_filter_.Push(norm.NormaliseIntensity(intensity_v), decided);
@@ -59,11 +64,16 @@ StreamingCompensator::Output StreamingCompensator::StepWithHops(double bias_hz,
     drift_hz_ += norm.bias_span_hz() * step;
   }
   ++index_;
-  return {bias_hz - drift_hz_, drift_hz_};
+  return drift_hz_;
 }
 
 StreamingCompensator::Output StreamingCompensator::Step(double bias_hz, double intensity_v) {
-  if (model_->hops.enabled()) return StepWithHops(bias_hz, intensity_v);
+  const double drift_hz = Advance(intensity_v);
+  return {bias_hz - drift_hz, drift_hz};
+}
+
+double StreamingCompensator::Advance(double intensity_v) {
+  if (model_->hops.enabled()) return AdvanceWithHops(intensity_v);
   const Normaliser& norm = model_->normaliser;
   const double i = norm.NormaliseIntensity(intensity_v);
   if (index_ == 0) {
@@ -81,32 +91,35 @@ StreamingCompensator::Output StreamingCompensator::Step(double bias_hz, double i
     prev_di_ = di;
   }
   ++index_;
-  return {bias_hz - drift_hz_, drift_hz_};
+  return drift_hz_;
 }
 
 void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
                                      std::span<const double> intensity_v,
                                      std::span<double> compensated_bias_hz,
                                      std::span<double> predicted_drift_hz) {
+  AdvanceBatch(intensity_v, predicted_drift_hz);
+  for (std::size_t t = 0; t < bias_hz.size(); ++t) {
+    compensated_bias_hz[t] = bias_hz[t] - predicted_drift_hz[t];
+  }
+}
+
+void StreamingCompensator::AdvanceBatch(std::span<const double> intensity_v,
+                                        std::span<double> drift_after_hz) {
   // A block costs about as much as kBlock / 2.5 single Forward() calls
   // (nn_bench: 39 M samples/s batched, 16 M/s one by one), so runs shorter
   // than half a block go through Step(); the numbers are the same.
   constexpr std::size_t kMinBlock = kBlock / 2;
-  const std::size_t n = bias_hz.size();
+  const std::size_t n = intensity_v.size();
   std::size_t t = 0;
   const auto step_scalar = [&](std::size_t end) {
-    for (; t < end; ++t) {
-      const Output o = Step(bias_hz[t], intensity_v[t]);
-      compensated_bias_hz[t] = o.compensated_bias_hz;
-      predicted_drift_hz[t] = o.predicted_drift_hz;
-    }
+    for (; t < end; ++t) drift_after_hz[t] = Advance(intensity_v[t]);
   };
   // The first samples of a record carry no features, so no network runs.
   while (t < n && index_ < kFirstFeatureSample) step_scalar(t + 1);
 
   if (model_->hops.enabled()) {
-    t = StepBlocksWithHops(t, kMinBlock, bias_hz, intensity_v, compensated_bias_hz,
-                           predicted_drift_hz);
+    t = StepBlocksWithHops(t, kMinBlock, intensity_v, drift_after_hz);
     step_scalar(n);
     return;
   }
@@ -128,8 +141,7 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
     // D_t = D_{t-1} + (b_max - b_min) * mean step.
     for (int j = 0; j < count; ++j, ++t) {
       drift_hz_ += norm.bias_span_hz() * step[j];
-      compensated_bias_hz[t] = bias_hz[t] - drift_hz_;
-      predicted_drift_hz[t] = drift_hz_;
+      drift_after_hz[t] = drift_hz_;
     }
     index_ += count;
   }
@@ -162,12 +174,10 @@ void StreamingCompensator::BlockSteps(int count, double* step) {
 }
 
 std::size_t StreamingCompensator::StepBlocksWithHops(std::size_t t, std::size_t min_block,
-                                                     std::span<const double> bias_hz,
                                                      std::span<const double> intensity_v,
-                                                     std::span<double> compensated_bias_hz,
-                                                     std::span<double> predicted_drift_hz) {
+                                                     std::span<double> drift_after_hz) {
   const Normaliser& norm = model_->normaliser;
-  const std::size_t n = bias_hz.size();
+  const std::size_t n = intensity_v.size();
   HopSample decided[kBlock];    // the block's columns
   int columns_through[kBlock];  // columns emitted up to and including sample j
   double step[kBlock];
@@ -196,8 +206,7 @@ std::size_t StreamingCompensator::StepBlocksWithHops(std::size_t t, std::size_t 
         drift_hz_ += norm.bias_span_hz() * (step[c] + (level - mode_level_));
         mode_level_ = level;
       }
-      compensated_bias_hz[t] = bias_hz[t] - drift_hz_;
-      predicted_drift_hz[t] = drift_hz_;
+      drift_after_hz[t] = drift_hz_;
     }
     index_ += samples;
   }

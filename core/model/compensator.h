@@ -42,6 +42,10 @@ class StreamingCompensator {
 
   // Forget the current record's state; the next Step() is sample 0.
   void StartRecord();
+  // As StartRecord() but the drift carries on from its current value: the
+  // features (and the hop state) start afresh, the compensated output does
+  // not jump. For a record whose intensity history was lost (a long gap).
+  void RestartFeatures();
 
   struct Output {
     double compensated_bias_hz;
@@ -58,6 +62,17 @@ class StreamingCompensator {
   void StepBatch(std::span<const double> bias_hz, std::span<const double> intensity_v,
                  std::span<double> compensated_bias_hz, std::span<double> predicted_drift_hz);
 
+  // The drift part of Step() / StepBatch() alone: feeds the next intensity
+  // sample(s) of the record and returns (writes) the drift D after each,
+  // bit-identical to the predicted_drift_hz those would give. For callers
+  // that decide the intensity sequence themselves (core/live).
+  // REQUIRES (AdvanceBatch): both spans have the same size.
+  double Advance(double intensity_v);
+  void AdvanceBatch(std::span<const double> intensity_v, std::span<double> drift_after_hz);
+
+  // D after the last sample fed (0 at a record's start).
+  double drift_hz() const { return drift_hz_; }
+
   const Model& model() const { return *model_; }
   long samples_in_record() const { return index_; }
 
@@ -67,7 +82,7 @@ class StreamingCompensator {
   // Step() of a model with hop tracking: the features come from the
   // HopFilter, each decided sample adds its ensemble step and the change of
   // the mode level (Model::ModeLevel).
-  Output StepWithHops(double bias_hz, double intensity_v);
+  double AdvanceWithHops(double intensity_v);
 
   // StepBatch() of a model with hop tracking from sample t on: the HopFilter
   // fills a block with the decided samples' features (in order, up to
@@ -77,10 +92,8 @@ class StreamingCompensator {
   // Returns the first sample not processed (runs shorter than
   // `min_block` are left to Step()).
   std::size_t StepBlocksWithHops(std::size_t t, std::size_t min_block,
-                                 std::span<const double> bias_hz,
                                  std::span<const double> intensity_v,
-                                 std::span<double> compensated_bias_hz,
-                                 std::span<double> predicted_drift_hz);
+                                 std::span<double> drift_after_hz);
 
   // The ensemble's mean step (Model::PredictStep's operations, lane by
   // lane) for columns [0, count) of block_x_, into step[0..count).

@@ -1,1 +1,1 @@
-gyrocomp_library(gyrocomp_train DEPS gyrocomp_data gyrocomp_nn gyrocomp_metrics gyrocomp_model absl::status absl::statusor)
+gyrocomp_library(gyrocomp_train DEPS gyrocomp_data gyrocomp_nn gyrocomp_metrics gyrocomp_model gyrocomp_live absl::status absl::statusor)

@@ -7,7 +7,8 @@
 #include "absl/strings/str_cat.h"
 #include "core/data/features.h"
 #include "core/data/preprocess.h"
-#include "core/metrics/statistics.h"
+#include "core/live/live_score.h"
+#include "core/metrics/pooled.h"
 #include "core/model/compensator.h"
 #include "core/status_macros.h"
 #include "core/train/drift_refine.h"
@@ -64,20 +65,15 @@ HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
 }
 
 // Pooled (degrees-of-freedom weighted) std ratio of a model over records,
-// each compensated on its own: the figure that selects models.
+// each run through the live path and scored as `gyrocomp score` scores it:
+// the figure that selects models.
 double CompensatedRatio(const Model& model, const std::vector<Record>& records) {
-  double before = 0.0;
-  double after = 0.0;
+  PooledRatio pooled;
   for (const Record& r : records) {
-    const Compensation c = CompensateRecord(model, r);
-    const double dof = static_cast<double>(r.size()) - 1.0;
-    const double sb = StdDev(r.bias_hz);
-    const double sa = StdDev(c.compensated_bias_hz);
-    before += dof * sb * sb;
-    after += dof * sa * sa;
+    const RecordScore score = ScoreLiveRun(model, r, RunLive(model, r));
+    pooled.Add(score.std_before_hz, score.std_after_hz, static_cast<double>(r.size()) - 1.0);
   }
-  if (before <= 0.0) return after <= 0.0 ? 1.0 : INFINITY;
-  return std::sqrt(after / before);
+  return pooled.Ratio();
 }
 
 // The members' networks and, with hop tracking, the mean of their mode
@@ -101,30 +97,27 @@ void SetMembers(const std::vector<const Candidate*>& members, Model& model) {
 }
 
 // Root mean squared error of the compensated bias steps b_t - b_{t-1}
-// against the predicted drift steps, t >= 2, over records, in Hz.
+// against the predicted drift steps, t >= 2, over records, in Hz (the live
+// path's output).
 double CompensatedStepRmse(const Model& model, const std::vector<Record>& records) {
-  double sum = 0.0;
-  long steps = 0;
+  PooledRms rms;
   for (const Record& r : records) {
-    const Compensation c = CompensateRecord(model, r);
+    const Compensation c = RunLive(model, r).compensation;
     for (std::size_t t = kFirstFeatureSample; t < r.size(); ++t) {
-      const double e = c.compensated_bias_hz[t] - c.compensated_bias_hz[t - 1];
-      sum += e * e;
-      ++steps;
+      rms.AddSquare(c.compensated_bias_hz[t] - c.compensated_bias_hz[t - 1]);
     }
   }
-  return steps > 0 ? std::sqrt(sum / static_cast<double>(steps)) : 0.0;
+  return rms.Value();
 }
 
 // Mean squared per-step error of the model on features, normalised units.
 double FeatureMse(const Model& model, const FeatureSet& f) {
-  if (f.num_samples() == 0) return 0.0;
-  double sum = 0.0;
+  PooledRms rms;
   for (int i = 0; i < f.num_samples(); ++i) {
-    const double e = f.y[static_cast<std::size_t>(i)] - model.PredictStep(&f.x[3 * static_cast<std::size_t>(i)]);
-    sum += e * e;
+    rms.AddSquare(f.y[static_cast<std::size_t>(i)] -
+                  model.PredictStep(&f.x[3 * static_cast<std::size_t>(i)]));
   }
-  return sum / f.num_samples();
+  return rms.MeanSquare();
 }
 
 std::uint64_t MemberSeed(std::uint64_t recipe_seed, int restart) {

@@ -1,6 +1,6 @@
 #include "core/train/sweep.h"
 
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/status_macros.h"
 #include "core/train/recipe_options.h"
 

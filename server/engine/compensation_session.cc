@@ -2,27 +2,48 @@
 
 #include <utility>
 
-namespace gyrocomp {
+#include "absl/strings/str_cat.h"
 
-CompensationSession::CompensationSession(std::string serial,
-                                         std::int64_t version,
+namespace gyrocomp {
+namespace {
+
+LiveOptions StreamOptions(bool allow_period_mismatch) {
+  LiveOptions o;
+  o.bridge_gaps = !allow_period_mismatch;
+  return o;
+}
+
+PeriodCheck ModelPeriod(const std::string& serial, std::int64_t version, const Model& model,
+                        bool allow_period_mismatch) {
+  PeriodCheck p;
+  p.model_period_s = model.sample_period_s;
+  p.allow_mismatch = allow_period_mismatch;
+  p.model_label = absl::StrCat("model ", serial, " version ", version);
+  return p;
+}
+
+}  // namespace
+
+CompensationSession::CompensationSession(std::string serial, std::int64_t version,
                                          std::string resolved_from,
                                          std::shared_ptr<const Model> model,
-                                         const StreamLimits& limits)
+                                         const StreamLimits& limits, bool allow_period_mismatch)
     : serial_(std::move(serial)),
       version_(version),
       resolved_from_(std::move(resolved_from)),
-      compensator_(std::move(model)),
-      cursor_(limits, /*limit_total_samples=*/false) {}
+      live_(model, StreamOptions(allow_period_mismatch)),
+      cursor_(limits, /*limit_total_samples=*/false,
+              ModelPeriod(serial_, version_, *model, allow_period_mismatch)) {}
 
-absl::Status CompensationSession::Process(
-    const SampleBatchView& batch, std::span<double> compensated_bias_hz,
-    std::span<double> predicted_drift_hz) {
+absl::Status CompensationSession::Process(const SampleBatchView& batch,
+                                          std::span<double> compensated_bias_hz,
+                                          std::span<double> predicted_drift_hz,
+                                          std::span<std::uint32_t> flags) {
   StreamCursor::Step step;
   if (absl::Status s = cursor_.Accept(batch, &step); !s.ok()) return s;
-  if (step.starts_record) compensator_.StartRecord();
-  compensator_.StepBatch(batch.bias_hz, batch.intensity_v, compensated_bias_hz,
-                         predicted_drift_hz);
+  if (step.starts_record) live_.StartRecord();
+  live_.StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, compensated_bias_hz,
+                  predicted_drift_hz, flags);
   return absl::OkStatus();
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "absl/status/status.h"
-#include "core/model/compensator.h"
+#include "core/live/live_compensator.h"
 #include "core/model/model.h"
 #include "server/engine/sample_batch.h"
 #include "server/engine/stream_cursor.h"
@@ -17,35 +17,42 @@ namespace gyrocomp {
 
 // The state of one Compensate stream: the model version chosen when the
 // stream opened (kept for the stream's life, whatever aliases do meanwhile),
-// a StreamingCompensator and a StreamCursor. A batch that starts a new
-// record resets the compensation state, so the numbers equal
-// CompensateRecord() on each record exactly.
+// the live path (core/live/live_compensator.h: intensity guard, gap
+// bridging, compensation) and a StreamCursor that checks every batch,
+// including the records' sample period against the model's. A batch that
+// starts a new record resets the state, so the numbers equal RunLive() on
+// each record exactly (what `gyrocomp score` and Evaluate score).
 //
 // Process() neither locks nor allocates. Not thread-safe: one per stream.
 class CompensationSession {
  public:
+  // allow_period_mismatch: the header's; records at another period are then
+  // compensated one model step per sample, without gap bridging.
   CompensationSession(std::string serial, std::int64_t version, std::string resolved_from,
-                      std::shared_ptr<const Model> model, const StreamLimits& limits);
+                      std::shared_ptr<const Model> model, const StreamLimits& limits,
+                      bool allow_period_mismatch = false);
 
   // Checks `batch` (StreamCursor errors: INVALID_ARGUMENT naming record and
-  // sample, RESOURCE_EXHAUSTED for a batch over the limit) and writes one
-  // output per sample. On error nothing is written and the state is
-  // unchanged. REQUIRES: both outputs have batch.size() entries.
+  // sample, FAILED_PRECONDITION for a record at another sample period,
+  // RESOURCE_EXHAUSTED for a batch over the limit) and writes one output
+  // and one flag word (core/live/sample_flags.h) per sample. On error
+  // nothing is written and the state is unchanged.
+  // REQUIRES: the outputs have batch.size() entries (flags may be empty).
   absl::Status Process(const SampleBatchView& batch, std::span<double> compensated_bias_hz,
-                       std::span<double> predicted_drift_hz);
+                       std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags = {});
 
   const std::string& serial() const { return serial_; }
   std::int64_t version() const { return version_; }
   // "alias production", "version 3" or "latest".
   const std::string& resolved_from() const { return resolved_from_; }
-  const Model& model() const { return compensator_.model(); }
+  const Model& model() const { return live_.model(); }
   std::int64_t samples_processed() const { return cursor_.total_samples(); }
 
  private:
   std::string serial_;
   std::int64_t version_;
   std::string resolved_from_;
-  StreamingCompensator compensator_;
+  LiveCompensator live_;
   StreamCursor cursor_;
 };
 

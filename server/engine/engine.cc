@@ -102,12 +102,12 @@ absl::StatusOr<ResolvedModel> Engine::LoadModel(const std::string& serial,
 }
 
 absl::StatusOr<std::unique_ptr<CompensationSession>> Engine::OpenCompensation(
-    const std::string& serial, const VersionSelection& selection) {
+    const std::string& serial, const VersionSelection& selection, bool allow_period_mismatch) {
   absl::StatusOr<ResolvedModel> resolved = LoadModel(serial, selection);
   if (!resolved.ok()) return resolved.status();
-  return std::make_unique<CompensationSession>(serial, resolved->version,
-                                               std::move(resolved->resolved_from),
-                                               std::move(resolved->model), options_.limits);
+  return std::make_unique<CompensationSession>(
+      serial, resolved->version, std::move(resolved->resolved_from), std::move(resolved->model),
+      options_.limits, allow_period_mismatch);
 }
 
 absl::Status Engine::CheckTrainingSpec(const TrainingSpec& spec) {

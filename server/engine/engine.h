@@ -12,7 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/data/record.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model.h"
 #include "registry/model_registry.h"
 #include "server/engine/compensation_session.h"
@@ -92,8 +92,11 @@ class Engine {
     return cache_.GetStored(serial, version);
   }
 
+  // A Compensate stream's session; allow_period_mismatch as the header's
+  // (CompensationSession).
   absl::StatusOr<std::unique_ptr<CompensationSession>> OpenCompensation(
-      const std::string& serial, const VersionSelection& selection);
+      const std::string& serial, const VersionSelection& selection,
+      bool allow_period_mismatch = false);
 
   // Checks the spec (serial, alias, notes and station sizes, recipe and
   // its options, parent version), then queues a job on the worker pool.

@@ -45,7 +45,8 @@ absl::Status CompensateReactor::HandleRequest() {
           FromProto(header.selector(), header.has_selector());
       if (!selection.ok()) return selection.status();
       absl::StatusOr<std::unique_ptr<CompensationSession>> session =
-          services_.engine->OpenCompensation(header.serial(), *selection);
+          services_.engine->OpenCompensation(header.serial(), *selection,
+                                             header.allow_period_mismatch());
       if (!session.ok()) return session.status();
       session_ = *std::move(session);
       spdlog::info("{}", LogEvent("compensate.open")
@@ -74,10 +75,12 @@ absl::Status CompensateReactor::HandleRequest() {
       out->mutable_t_s()->CopyFrom(in.t_s());
       out->mutable_compensated_bias_hz()->Resize(n, 0.0);
       out->mutable_predicted_drift_hz()->Resize(n, 0.0);
+      out->mutable_flags()->Resize(n, 0);
       const auto size = static_cast<std::size_t>(n);
       GYRO_RETURN_IF_ERROR(
           session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
-                            {out->mutable_predicted_drift_hz()->mutable_data(), size}));
+                            {out->mutable_predicted_drift_hz()->mutable_data(), size},
+                            {out->mutable_flags()->mutable_data(), size}));
       services_.metrics->AddSamplesCompensated(n);
       return absl::OkStatus();
     }

@@ -11,7 +11,7 @@
 #include "gyrocomp/v1/samples.pb.h"
 #include "registry/model_registry.h"
 #include "server/engine/engine.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "server/engine/sample_batch.h"
 #include "server/engine/training_job.h"
 #include "server/engine/version_selection.h"

@@ -7,6 +7,7 @@
 #include <set>
 #include <thread>
 
+#include "core/live/live_score.h"
 #include "core/model/compensator.h"
 #include "core/model/model_codec.h"
 #include "tests/server/test_server.h"
@@ -85,7 +86,7 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
     ASSERT_TRUE(call.status.ok()) << call.status.error_message();
     EXPECT_EQ(call.opened.version(), 1);
     const std::size_t g = s % served.size();
-    const Compensation expected = CompensateRecord(served_models[g], served_data[g][0]);
+    const Compensation expected = RunLive(served_models[g], served_data[g][0]).compensation;
     std::size_t i = 0;
     for (const v1::CompensatedBatch& b : call.batches) {
       for (double c : b.compensated_bias_hz()) {

@@ -4,8 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/live/live_score.h"
 #include "core/model/compensator.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model_codec.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
@@ -91,7 +92,7 @@ TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
   const Model model = StoredModel(serial, 1);
   std::size_t b = 0;
   for (std::size_t k = 0; k < test.size(); ++k) {
-    const Compensation expected = CompensateRecord(model, test[k]);
+    const Compensation expected = RunLive(model, test[k]).compensation;
     std::size_t i = 0;
     while (i < test[k].size()) {
       const v1::CompensatedBatch& got = comp.batches[b++];
@@ -160,7 +161,7 @@ TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
 
   const std::vector<v1::SampleBatch> batches = ToBatches({data[0]}, 200);
   const Model v1_model = StoredModel(serial, 1);
-  const Compensation expected = CompensateRecord(v1_model, data[0]);
+  const Compensation expected = RunLive(v1_model, data[0]).compensation;
   int i = 0;
   for (std::size_t b = 0; b < batches.size(); ++b) {
     if (b == 1) {

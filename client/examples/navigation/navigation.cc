@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   for (const gyrocomp::Record& record : *records) {
     stream.StartRecord();  // a new power-on: drift starts from zero
     for (std::size_t i = 0; i < record.size(); ++i) {
-      const auto o = stream.Step(record.bias_hz[i], record.intensity_v[i]);
+      const auto o = stream.Step(record.t_s[i], record.bias_hz[i], record.intensity_v[i]);
       std::string line;
       gyrocomp::AppendDouble(record.t_s[i], &line);
       line += ',';

@@ -12,6 +12,7 @@
 #include "client/local_compensator.h"
 #include "client/model_selector.h"
 #include "client/sample_batch.h"
+#include "core/live/live_score.h"
 #include "core/model/compensator.h"
 #include "core/model/model_codec.h"
 #include "gmock/gmock.h"
@@ -189,7 +190,7 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
   EXPECT_EQ(local.info().created_at, absl::FromUnixSeconds(1700000000));
 
   const Record r = testing::SmoothRecord(500);
-  const Compensation expected = CompensateRecord(model, r);
+  const Compensation expected = RunLive(model, r).compensation;
   GYRO_ASSERT_OK_AND_ASSIGN(Compensation whole, local.CompensateRecord(r));
   ExpectBitIdentical(whole.compensated_bias_hz, expected.compensated_bias_hz);
   ExpectBitIdentical(whole.predicted_drift_hz, expected.predicted_drift_hz);
@@ -209,7 +210,7 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
   // So does the per-sample path.
   stream.StartRecord();
   for (std::size_t i = 0; i < r.size(); ++i) {
-    const auto o = stream.Step(r.bias_hz[i], r.intensity_v[i]);
+    const auto o = stream.Step(r.t_s[i], r.bias_hz[i], r.intensity_v[i]);
     ASSERT_EQ(std::bit_cast<std::uint64_t>(o.predicted_drift_hz),
               std::bit_cast<std::uint64_t>(expected.predicted_drift_hz[i]));
   }

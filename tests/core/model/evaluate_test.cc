@@ -1,4 +1,4 @@
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model_codec.h"
 #include "core/train/recipe.h"
 #include "core/train/recipe_options.h"

@@ -1,6 +1,5 @@
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -11,38 +10,41 @@
 
 namespace gyrocomp {
 
-RecordScore ScoreRecord(const Model& model, const Record& record,
-                        const Compensation& compensation) {
-  return ScoreCompensation(record.t_s, record.bias_hz, compensation.compensated_bias_hz,
-                           model.sample_period_s);
-}
-
-absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records) {
+absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<Record>& records,
+                                         const EvaluateOptions& options) {
   Evaluation out;
   std::vector<RecordScore> scores;
+  PreprocessOptions offline;
+  offline.deglitch = options.offline_hampel;
+  offline.hampel_half_window = model.preprocess.hampel_half_window;
+  offline.hampel_threshold = model.preprocess.hampel_threshold;
+  offline.average_factor = model.preprocess.average_factor;
   for (const Record& raw : records) {
     GYRO_RETURN_IF_ERROR(ValidateRecord(raw, 3));
     PreprocessReport report;
-    GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, model.preprocess, &report));
+    GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, offline, &report));
     if (rec.size() < 3) {
       return absl::InvalidArgumentError(
           absl::StrCat("record '", raw.name, "': ", rec.size(),
-                       " samples after preprocessing, at least 3 are needed to score"));
+                       " samples after averaging, at least 3 are needed to score"));
     }
     // The features are differences per sample: at another period the model
     // would compensate wrongly without any error.
     const double period = MedianSamplePeriod(rec);
     if (std::fabs(period - model.sample_period_s) > kPeriodTolerance * model.sample_period_s) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "record '", raw.name, "': sample period ", period, " s after preprocessing, but model ",
+          "record '", raw.name, "': sample period ", period, " s after averaging, but model ",
           model.serial, " was trained at ", model.sample_period_s,
           " s; resample the record or train a model at this period"));
     }
-    const Compensation comp = CompensateRecord(model, rec);
+    const LiveRun run = RunLive(model, rec);
     RecordEvaluation ev;
     ev.name = raw.name;
-    ev.score = ScoreRecord(model, rec, comp);
-    ev.glitches_replaced = report.bias_replaced + report.intensity_replaced;
+    ev.score = ScoreLiveRun(model, rec, run, &ev.bias_deglitched);
+    ev.live = run.counts;
+    ev.glitches_replaced =
+        static_cast<int>(report.bias_replaced + report.intensity_replaced +
+                         run.counts.glitch_samples + run.counts.stuck_samples + ev.bias_deglitched);
     scores.push_back(ev.score);
     out.records.push_back(std::move(ev));
   }

@@ -1,0 +1,149 @@
+#include "core/live/live_compensator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/data/features.h"
+#include "core/live/sample_flags.h"
+
+namespace gyrocomp {
+namespace {
+
+std::uint32_t DecisionFlags(SpikeGuard::Decision decision) {
+  using D = SpikeGuard::Decision;
+  switch (decision) {
+    case D::kNone:
+      return 0;
+    case D::kHeld:
+      return sample_flags::kIntensityHeld;
+    case D::kGlitch:
+      return sample_flags::kGlitchBridged;
+    case D::kEvent:
+      return sample_flags::kEventAccepted;
+    case D::kStuckHeld:
+      return sample_flags::kStuck | sample_flags::kIntensityHeld;
+    case D::kStuckBridged:
+      return sample_flags::kStuckBridged;
+    case D::kStuck:
+      return sample_flags::kStuck;
+  }
+  return 0;
+}
+
+}  // namespace
+
+LiveCompensator::LiveCompensator(std::shared_ptr<const Model> model, const LiveOptions& options)
+    : model_(std::move(model)),
+      options_(options),
+      compensator_(model_),
+      guard_(options.intensity),
+      max_gap_samples_(options.max_bridged_gap_s / model_->sample_period_s) {}
+
+void LiveCompensator::StartRecord() {
+  compensator_.StartRecord();
+  guard_.Reset();
+  counts_ = {};
+  samples_ = 0;
+  last_t_s_ = 0.0;
+}
+
+LiveCounts LiveCompensator::record_counts() const {
+  LiveCounts c = counts_;
+  c.glitch_samples += guard_.glitch_samples();
+  c.stuck_samples += guard_.stuck_samples();
+  return c;
+}
+
+void LiveCompensator::AdvanceDecided(std::size_t count) {
+  compensator_.AdvanceBatch(std::span<const double>(decided_.data(), count),
+                            std::span<double>(drift_after_.data(), count));
+}
+
+std::uint32_t LiveCompensator::HandleGap(double t_s, double intensity_v, bool* accepted) {
+  const double period = model_->sample_period_s;
+  const double missing = std::round((t_s - last_t_s_) / period) - 1.0;
+  // A held run is as good as it gets: pass it on as measured.
+  AdvanceDecided(static_cast<std::size_t>(guard_.Flush(decided_.data())));
+  if (missing > max_gap_samples_) {
+    counts_.glitch_samples += guard_.glitch_samples();
+    counts_.stuck_samples += guard_.stuck_samples();
+    ++counts_.gap_resets;
+    compensator_.RestartFeatures();
+    guard_.Reset();
+    *accepted = false;
+    return sample_flags::kGapReset;
+  }
+  // The missing samples' intensity on the straight line
+  //   x_v = x_a + v / (m + 1) * (x - x_a),  v = 1 .. m,
+  // x_a the last decided value: the drift steps they stand for are added.
+  const auto m = static_cast<long>(missing);
+  const double base = guard_.last_value();
+  long v = 1;
+  while (v <= m) {
+    const std::size_t count =
+        std::min<std::size_t>(decided_.size(), static_cast<std::size_t>(m - v + 1));
+    for (std::size_t j = 0; j < count; ++j, ++v) {
+      decided_[j] =
+          base + static_cast<double>(v) / static_cast<double>(m + 1) * (intensity_v - base);
+    }
+    AdvanceDecided(count);
+  }
+  ++counts_.gaps;
+  counts_.missing_samples += m;
+  guard_.AcceptAfterGap(intensity_v, m);
+  *accepted = true;
+  return sample_flags::kGapBridged;
+}
+
+void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const double> bias_hz,
+                                std::span<const double> intensity_v,
+                                std::span<double> compensated_bias_hz,
+                                std::span<double> predicted_drift_hz,
+                                std::span<std::uint32_t> flags) {
+  const std::size_t n = t_s.size();
+  const double gap_s = options_.gap_factor * model_->sample_period_s;
+  const std::int64_t warm_up =
+      std::max<std::int64_t>(kFirstFeatureSample, options_.intensity.warm_up);
+  const auto max_emit = static_cast<std::size_t>(guard_.max_emit());
+  std::size_t i = 0;
+  while (i < n) {
+    std::size_t count = 0;  // decided values this pass
+    std::size_t k = 0;      // raw samples this pass
+    double drift_before = compensator_.drift_hz();
+    while (i + k < n && k < kChunk && count + max_emit <= decided_.size()) {
+      const std::size_t s = i + k;
+      std::uint32_t f = 0;
+      bool accepted = false;
+      if (samples_ > 0 && options_.bridge_gaps && t_s[s] - last_t_s_ > gap_s) {
+        if (k > 0) break;  // decide this pass first; the gap starts the next one
+        f |= HandleGap(t_s[s], intensity_v[s], &accepted);
+        drift_before = compensator_.drift_hz();
+        if (accepted) decided_[count++] = intensity_v[s];
+      }
+      if (!accepted) {
+        SpikeGuard::Decision decision;
+        count += static_cast<std::size_t>(
+            guard_.Push(intensity_v[s], decided_.data() + count, &decision));
+        f |= DecisionFlags(decision);
+      }
+      through_[k] = static_cast<std::uint32_t>(count);
+      if (samples_ < warm_up) f |= sample_flags::kWarmUp;
+      if (!flags.empty()) flags[s] = f;
+      last_t_s_ = t_s[s];
+      ++samples_;
+      ++k;
+    }
+    AdvanceDecided(count);
+    // Sample j is answered with the drift after the values decided through
+    // it (the drift before this pass if none yet).
+    for (std::size_t j = 0; j < k; ++j) {
+      const double d = through_[j] > 0 ? drift_after_[through_[j] - 1] : drift_before;
+      compensated_bias_hz[i + j] = bias_hz[i + j] - d;
+      predicted_drift_hz[i + j] = d;
+    }
+    i += k;
+  }
+}
+
+}  // namespace gyrocomp

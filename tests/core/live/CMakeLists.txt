@@ -1,0 +1,1 @@
+gyrocomp_test(core_live_tests DEPS gyrocomp_core gyrocomp_sim)
