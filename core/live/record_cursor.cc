@@ -111,7 +111,7 @@ absl::Status RecordCursor::Accept(const BatchView& batch, Step* step) {
 
   if (n == 0) {
     return absl::InvalidArgumentError(absl::StrCat(
-        label, ", sample ", first, ": batch has no samples", starts ? " (an empty record)" : ""));
+        label, ", sample ", first, ": empty batch (no samples)", starts ? " (an empty record)" : ""));
   }
   auto length_error = [&](absl::string_view field, std::size_t got) {
     return absl::InvalidArgumentError(absl::StrCat(label, ", sample ", first, ": ", field, " has ",
