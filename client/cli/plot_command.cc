@@ -16,7 +16,7 @@
 #include "client/cli/offline_verbs.h"
 #include "core/data/csv.h"
 #include "core/metrics/score.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model_file.h"
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
@@ -98,7 +98,7 @@ absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a) {
     for (Record& rec : *r) records.push_back(std::move(rec));
   }
   std::vector<RecordTrace> traces;
-  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model, records, &traces);
+  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model, records, {}, &traces);
   if (!evaluation.ok()) return evaluation.status();
   std::vector<Figures> out;
   for (std::size_t i = 0; i < traces.size(); ++i) {

@@ -21,12 +21,12 @@ void Engine::Shutdown() {
 }
 
 absl::StatusOr<std::unique_ptr<CompensationSession>> Engine::OpenCompensation(
-    const std::string& serial, const VersionSelection& selection) {
+    const std::string& serial, const VersionSelection& selection, bool allow_period_mismatch) {
   absl::StatusOr<ResolvedModel> resolved = models_.LoadModel(serial, selection);
   if (!resolved.ok()) return resolved.status();
-  return std::make_unique<CompensationSession>(serial, resolved->version,
-                                               std::move(resolved->resolved_from),
-                                               std::move(resolved->model), options_.limits);
+  return std::make_unique<CompensationSession>(
+      serial, resolved->version, std::move(resolved->resolved_from), std::move(resolved->model),
+      options_.limits, allow_period_mismatch);
 }
 
 }  // namespace gyrocomp

@@ -9,7 +9,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/data/record.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/export_file.h"
 #include "core/model/model.h"
 #include "registry/model_registry.h"
@@ -64,10 +64,12 @@ class Engine {
   TrainingQueue& training() { return training_; }
   EvaluationQueue& evaluations() { return evaluations_; }
 
-  // A session over the selected model with options().limits. Errors as
-  // ModelStore::LoadModel.
+  // A Compensate stream's session over the selected model with
+  // options().limits; allow_period_mismatch as the header's
+  // (CompensationSession). Errors as ModelStore::LoadModel.
   absl::StatusOr<std::unique_ptr<CompensationSession>> OpenCompensation(
-      const std::string& serial, const VersionSelection& selection);
+      const std::string& serial, const VersionSelection& selection,
+      bool allow_period_mismatch = false);
 
   // Stops taking trainings and evaluations and cancels the running and
   // queued trainings.

@@ -6,7 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "core/data/csv.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
@@ -256,7 +256,7 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
   absl::StatusOr<ResolvedModel> resolved = engine_->LoadModel(serial, *selection);
   if (!resolved.ok()) return resolved.status();
   std::vector<RecordTrace> traces;
-  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*resolved->model, records, &traces);
+  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*resolved->model, records, {}, &traces);
   if (!evaluation.ok()) return evaluation.status();
   json out_records = json::array();
   for (std::size_t i = 0; i < evaluation->records.size(); ++i) {
