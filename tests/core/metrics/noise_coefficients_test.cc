@@ -1,0 +1,239 @@
+#include "core/metrics/noise_coefficients.h"
+
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/metrics/allan.h"
+#include "gtest/gtest.h"
+#include "tests/testutil/noise_synth.h"
+
+namespace gyrocomp {
+namespace {
+
+using ::gyrocomp::testing::AddFlicker;
+using ::gyrocomp::testing::AddRamp;
+using ::gyrocomp::testing::AddRandomWalk;
+using ::gyrocomp::testing::AddWhite;
+using ::gyrocomp::testing::FlickerExpectedAvar;
+
+NoiseCoefficients Fit(const std::vector<double>& y, double tau0_s) {
+  return FitNoiseCoefficients(OverlappingAllanCurve(y, tau0_s));
+}
+
+double RelativeError(double value, double truth) { return std::fabs(value / truth - 1.0); }
+
+// White rate noise of σ per sample at f_s = 1/τ0: N = σ/√f_s.
+TEST(NoiseCoefficientsTest, WhiteNoiseGivesAngleRandomWalk) {
+  const double tau0_s = 0.01;  // 100 Hz
+  const double sigma_hz = 0.05;
+  std::mt19937_64 rng(21);
+  std::vector<double> y(1 << 17, 0.0);
+  AddWhite(sigma_hz, rng, &y);
+  const NoiseCoefficients c = Fit(y, tau0_s);
+  const double truth = sigma_hz * std::sqrt(tau0_s);
+  ASSERT_TRUE(c.angle_random_walk.identified);
+  EXPECT_LT(RelativeError(c.angle_random_walk.value, truth), 0.05);
+  EXPECT_LT(c.angle_random_walk.relative_uncertainty, 0.01);
+  EXPECT_DOUBLE_EQ(c.angle_random_walk.tau_min_s, tau0_s);
+  EXPECT_GT(c.angle_random_walk.tau_max_s, 100.0);
+  EXPECT_FALSE(c.bias_instability.identified);
+  EXPECT_FALSE(c.rate_random_walk.identified);
+  EXPECT_FALSE(c.rate_ramp.identified);
+}
+
+// A rate random walk of step s per sample: K = s/√τ0 (the discrete walk's
+// extra white part s²τ0/6 goes to N).
+TEST(NoiseCoefficientsTest, RandomWalkGivesRateRandomWalk) {
+  const double tau0_s = 0.1;
+  const double step_hz = 1e-4;
+  std::mt19937_64 rng(22);
+  std::vector<double> y(1 << 18, 0.0);
+  AddRandomWalk(step_hz, rng, &y);
+  AddWhite(1e-4, rng, &y);
+  const NoiseCoefficients c = Fit(y, tau0_s);
+  const double truth = step_hz / std::sqrt(tau0_s);
+  ASSERT_TRUE(c.rate_random_walk.identified);
+  EXPECT_LT(RelativeError(c.rate_random_walk.value, truth), 0.05);
+  EXPECT_FALSE(c.bias_instability.identified);
+}
+
+// The synthesised flicker's exact expected AVAR sits on the IEEE 952 floor
+// 2 ln 2 h = (0.664 B)² with B = √(π h), away from the first few taus and
+// the record length.
+TEST(NoiseCoefficientsTest, FlickerSynthesisHasTheIeeeFloor) {
+  const double b_hz = 0.01;
+  const double h = b_hz * b_hz / std::numbers::pi;
+  const double floor = kFlickerFloorFactor * kFlickerFloorFactor * b_hz * b_hz;
+  EXPECT_NEAR(2.0 * std::numbers::ln2 * h, floor, 1e-12 * floor);
+  const std::size_t n = 1 << 16;
+  for (int m = 16; m <= static_cast<int>(n / 64); m *= 2) {
+    EXPECT_NEAR(FlickerExpectedAvar(h, n, m) / floor, 1.0, 0.01) << "m " << m;
+  }
+  // The first points of sampled flicker lie above the floor.
+  EXPECT_GT(FlickerExpectedAvar(h, n, 1) / floor, 1.15);
+}
+
+TEST(NoiseCoefficientsTest, FlickerGivesBiasInstability) {
+  const double b_hz = 0.01;
+  std::mt19937_64 rng(23);
+  std::vector<double> y(1 << 18, 0.0);
+  AddFlicker(b_hz * b_hz / std::numbers::pi, rng, &y);
+  AddWhite(0.002, rng, &y);
+  const NoiseCoefficients c = Fit(y, 0.1);
+  ASSERT_TRUE(c.bias_instability.identified);
+  EXPECT_LT(RelativeError(c.bias_instability.value, b_hz), 0.10);
+  EXPECT_FALSE(c.rate_random_walk.identified);
+}
+
+TEST(NoiseCoefficientsTest, LinearDriftGivesRateRamp) {
+  const double tau0_s = 0.1;
+  const double ramp_hz_per_s = 1e-4;
+  std::mt19937_64 rng(24);
+  std::vector<double> y(1 << 16, 0.0);
+  AddRamp(ramp_hz_per_s, tau0_s, &y);
+  AddWhite(0.01, rng, &y);
+  const NoiseCoefficients c = Fit(y, tau0_s);
+  ASSERT_TRUE(c.rate_ramp.identified);
+  EXPECT_LT(RelativeError(c.rate_ramp.value, ramp_hz_per_s), 0.05);
+  ASSERT_TRUE(c.angle_random_walk.identified);
+  EXPECT_LT(RelativeError(c.angle_random_walk.value, 0.01 * std::sqrt(tau0_s)), 0.05);
+  // Each term is read where it dominates: white first, the ramp later.
+  EXPECT_LT(c.angle_random_walk.tau_max_s, c.rate_ramp.tau_min_s);
+}
+
+// White, flicker and random walk together, in separate tau ranges: each is
+// read on its own range, in increasing tau.
+TEST(NoiseCoefficientsTest, ThreeTermsAreSeparated) {
+  const double tau0_s = 0.1;
+  const double sigma_hz = 0.05, b_hz = 0.003, step_hz = 2e-5;
+  std::mt19937_64 rng(25);
+  std::vector<double> y(1 << 20, 0.0);
+  AddWhite(sigma_hz, rng, &y);
+  AddFlicker(b_hz * b_hz / std::numbers::pi, rng, &y);
+  AddRandomWalk(step_hz, rng, &y);
+  const NoiseCoefficients c = Fit(y, tau0_s);
+  ASSERT_TRUE(c.angle_random_walk.identified);
+  ASSERT_TRUE(c.bias_instability.identified);
+  ASSERT_TRUE(c.rate_random_walk.identified);
+  EXPECT_LT(RelativeError(c.angle_random_walk.value, sigma_hz * std::sqrt(tau0_s)), 0.05);
+  EXPECT_LT(RelativeError(c.bias_instability.value, b_hz), 0.10);
+  // K rests on the last octaves of the record: looser.
+  EXPECT_LT(RelativeError(c.rate_random_walk.value, step_hz / std::sqrt(tau0_s)),
+            3.0 * c.rate_random_walk.relative_uncertainty);
+  EXPECT_LT(c.angle_random_walk.tau_max_s, c.bias_instability.tau_min_s);
+  EXPECT_LT(c.bias_instability.tau_max_s, c.rate_random_walk.tau_min_s);
+}
+
+TEST(NoiseCoefficientsTest, ShortRecordIdentifiesOnlyWhiteNoise) {
+  std::mt19937_64 rng(26);
+  std::vector<double> y(64, 0.0);
+  AddWhite(0.02, rng, &y);
+  AddRandomWalk(1e-4, rng, &y);
+  const NoiseCoefficients c = Fit(y, 1.0);
+  EXPECT_TRUE(c.angle_random_walk.identified);
+  EXPECT_FALSE(c.bias_instability.identified);
+  EXPECT_FALSE(c.rate_random_walk.identified);
+  EXPECT_FALSE(c.rate_ramp.identified);
+  EXPECT_EQ(c.rate_ramp.relative_uncertainty, 0.0);
+  EXPECT_EQ(c.rate_ramp.num_points, 0);
+}
+
+TEST(NoiseCoefficientsTest, NothingToFit) {
+  const NoiseCoefficients empty = FitNoiseCoefficients({});
+  EXPECT_FALSE(empty.angle_random_walk.identified);
+  EXPECT_EQ(empty.angle_random_walk.value, 0.0);
+  const std::vector<double> constant(100, 3.0);
+  const NoiseCoefficients flat = Fit(constant, 1.0);
+  EXPECT_FALSE(flat.angle_random_walk.identified);
+  EXPECT_FALSE(flat.bias_instability.identified);
+}
+
+TEST(NoiseCoefficientsTest, IndependentClustersOfOneRecordAreNOverM) {
+  AllanPoint p;
+  p.averaging_factor = 8;
+  p.num_terms = 1000 - 2 * 8 + 1;
+  EXPECT_DOUBLE_EQ(IndependentClusters(p), 1000.0 / 8.0);
+}
+
+TEST(NoiseCoefficientsTest, ModelDeviationAddsTheTerms) {
+  NoiseCoefficients c;
+  c.angle_random_walk.value = 2.0;
+  c.bias_instability.value = 0.5;
+  c.rate_random_walk.value = 0.1;
+  c.rate_ramp.value = 0.01;
+  const double tau = 4.0;
+  const double avar = 4.0 / tau + std::pow(kFlickerFloorFactor * 0.5, 2) + 0.01 * tau / 3.0 +
+                      1e-4 * tau * tau / 2.0;
+  EXPECT_NEAR(ModelAllanDeviation(c, tau), std::sqrt(avar), 1e-15);
+}
+
+// Over many seeds the 1σ intervals cover the truth at about their rate or
+// more (conservative for the red noises; the measured rates are in
+// docs/METRICS.md).
+struct CoverageCase {
+  const char* name;
+  int kind;  // 0 white (N), 1 flicker (B), 2 random walk (K)
+};
+
+class NoiseCoverageTest : public ::testing::TestWithParam<CoverageCase> {};
+
+TEST_P(NoiseCoverageTest, IntervalsCoverTheTruth) {
+  constexpr int kSeeds = 200;
+  int identified = 0, covered = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937_64 rng(5000 + seed);
+    std::vector<double> y(1 << 12, 0.0);
+    double truth = 0.0;
+    const NoiseTerm* term = nullptr;
+    NoiseCoefficients c;
+    switch (GetParam().kind) {
+      case 0:
+        AddWhite(1.0, rng, &y);
+        truth = 1.0;
+        c = Fit(y, 1.0);
+        term = &c.angle_random_walk;
+        break;
+      case 1:
+        AddFlicker(1.0 / std::numbers::pi, rng, &y);
+        AddWhite(0.3, rng, &y);
+        truth = 1.0;
+        c = Fit(y, 1.0);
+        term = &c.bias_instability;
+        break;
+      default:
+        AddRandomWalk(0.01, rng, &y);
+        AddWhite(0.03, rng, &y);
+        truth = 0.01;
+        c = Fit(y, 1.0);
+        term = &c.rate_random_walk;
+        break;
+    }
+    if (!term->identified) continue;
+    ++identified;
+    if (RelativeError(term->value, truth) <= term->relative_uncertainty) {
+      ++covered;
+    }
+  }
+  ASSERT_GT(identified, kSeeds * 9 / 10);
+  const double rate = static_cast<double>(covered) / identified;
+  RecordProperty("coverage", std::to_string(rate));
+  // A 1σ interval covers 68 %; 200 seeds give ±3.3 % of sampling spread.
+  EXPECT_GT(rate, 0.58) << GetParam().name;
+  EXPECT_LT(rate, 0.99) << GetParam().name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Terms, NoiseCoverageTest,
+                         ::testing::Values(CoverageCase{"white N", 0}, CoverageCase{"flicker B", 1},
+                                           CoverageCase{"random walk K", 2}),
+                         [](const auto& info) {
+                           return std::string(info.param.kind == 0   ? "N"
+                                              : info.param.kind == 1 ? "B"
+                                                                     : "K");
+                         });
+
+}  // namespace
+}  // namespace gyrocomp
