@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "core/metrics/allan.h"
+#include "core/metrics/noise_coefficients.h"
 #include "core/metrics/stability.h"
 #include "core/metrics/statistics.h"
 
@@ -155,6 +156,8 @@ RecordScore ScoreCompensation(const std::vector<double>& t_s,
   score.adev_before = OverlappingAllanCurve(bias_hz, score.sample_period_s);
   score.adev_after =
       OverlappingAllanCurve(compensated_bias_hz, score.sample_period_s);
+  score.noise_before = FitNoiseCoefficients(score.adev_before);
+  score.noise_after = FitNoiseCoefficients(score.adev_after);
   return score;
 }
 
@@ -229,6 +232,8 @@ OverallScore AggregateScores(const std::vector<RecordScore>& records) {
   overall.stability_100s_after_hz = s100_after.OptionalValue();
   overall.adev_before = adev_before.Curve();
   overall.adev_after = adev_after.Curve();
+  overall.noise_before = FitNoiseCoefficients(overall.adev_before);
+  overall.noise_after = FitNoiseCoefficients(overall.adev_after);
   return overall;
 }
 

@@ -7,6 +7,7 @@
 
 #include "absl/status/status.h"
 #include "core/metrics/allan.h"
+#include "core/metrics/noise_coefficients.h"
 
 namespace gyrocomp {
 
@@ -49,6 +50,11 @@ struct RecordScore {
   // same taus before and after.
   std::vector<AllanPoint> adev_before;
   std::vector<AllanPoint> adev_after;
+
+  // IEEE Std 952 noise coefficients fitted to adev_before / adev_after
+  // (FitNoiseCoefficients).
+  NoiseCoefficients noise_before;
+  NoiseCoefficients noise_after;
 };
 
 // Scores one record. sample_period_s <= 0 means "estimate it from t_s" as the
@@ -83,7 +89,8 @@ absl::Status ValidateScoreInputs(const std::vector<double>& t_s,
 //    weights (blocks_r - 1); absent when no record has it;
 //  - adev_*: at each tau_s present in any record, pooled AVAR
 //      Σ_r terms_r adev_r^2 / Σ_r terms_r, then sqrt; num_terms is the sum.
-//    Records with different sample periods contribute at different taus.
+//    Records with different sample periods contribute at different taus;
+//  - noise_*: fitted to the pooled adev_* curves.
 struct OverallScore {
   int num_records = 0;
   std::int64_t num_samples = 0;
@@ -98,6 +105,8 @@ struct OverallScore {
   std::optional<double> stability_100s_after_hz;
   std::vector<AllanPoint> adev_before;  // increasing tau
   std::vector<AllanPoint> adev_after;
+  NoiseCoefficients noise_before;
+  NoiseCoefficients noise_after;
 };
 
 // An empty input gives num_records 0, zero figures, ratio 1 and no

@@ -37,6 +37,25 @@ absl::StatusOr<ScaleFactor> ScaleFactor::FromArcsecPerPulse(double arcsec_per_pu
   return ScaleFactor(s_hz);
 }
 
+absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(
+    double hz_per_deg_per_h, double arcsec_per_pulse) {
+  if (hz_per_deg_per_h != 0.0 && arcsec_per_pulse != 0.0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "scale factor given twice (", hz_per_deg_per_h, " Hz per deg/h and ",
+        arcsec_per_pulse, " arcsec per pulse); give one of the two"));
+  }
+  absl::StatusOr<ScaleFactor> s;
+  if (hz_per_deg_per_h != 0.0) {
+    s = ScaleFactor::FromHzPerDegPerHour(hz_per_deg_per_h);
+  } else if (arcsec_per_pulse != 0.0) {
+    s = ScaleFactor::FromArcsecPerPulse(arcsec_per_pulse);
+  } else {
+    return std::optional<ScaleFactor>();
+  }
+  if (!s.ok()) return s.status();
+  return std::optional<ScaleFactor>(*s);
+}
+
 double ScaleFactor::ArwDegPerSqrtHour(double n_hz_sqrt_s) const {
   return n_hz_sqrt_s / (kSqrtSecondsPerHour * hz_per_deg_per_h_);
 }

@@ -1,6 +1,8 @@
 #ifndef GYROCOMP_CORE_METRICS_UNITS_H_
 #define GYROCOMP_CORE_METRICS_UNITS_H_
 
+#include <optional>
+
 #include "absl/status/statusor.h"
 
 namespace gyrocomp {
@@ -50,6 +52,14 @@ class ScaleFactor {
   explicit ScaleFactor(double hz_per_deg_per_h) : hz_per_deg_per_h_(hz_per_deg_per_h) {}
   double hz_per_deg_per_h_;
 };
+
+// A scale factor given in at most one of its two forms, 0 meaning "not
+// given" (as in the protocol's TrainSpec and SetScaleFactorRequest):
+// nullopt when both are 0, the scale factor when exactly one is set.
+// INVALID_ARGUMENT when both are set (naming both) or the one set is not
+// finite and > 0.
+absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(
+    double hz_per_deg_per_h, double arcsec_per_pulse);
 
 // Seconds per hour and √(s per h).
 inline constexpr double kSecondsPerHour = 3600.0;
