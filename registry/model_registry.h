@@ -49,6 +49,10 @@ struct NewModelVersion {
   // When set, this alias is pointed at the new version in the same
   // transaction (and the move is recorded in the history).
   std::optional<std::string> set_alias;
+  // When set, the gyro's scale factor (Hz of beat frequency per deg/h) is
+  // set to it in the same transaction; a history row is appended when that
+  // changes the stored value.
+  std::optional<double> set_scale_factor_hz_per_deg_per_h;
   std::string actor;  // who asked (token name or station); for history
 };
 
@@ -66,6 +70,17 @@ struct AliasEvent {
   std::string alias;
   std::optional<std::int64_t> from_version;
   std::optional<std::int64_t> to_version;
+  std::string actor;
+  absl::Time at;
+};
+
+// One change of a gyro's scale factor (Hz of beat frequency per deg/h).
+// from is nullopt when the gyro had none; to is nullopt when it was cleared.
+struct ScaleFactorEvent {
+  std::int64_t id = 0;  // monotonically increasing per registry
+  std::string serial;
+  std::optional<double> from_hz_per_deg_per_h;
+  std::optional<double> to_hz_per_deg_per_h;
   std::string actor;
   absl::Time at;
 };
@@ -171,6 +186,23 @@ class ModelRegistry {
   // history.
   virtual absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
       const std::string& serial, const std::string& alias) = 0;
+
+  // Sets (a value) or clears (nullopt) the gyro's scale factor, Hz of beat
+  // frequency per deg/h, and appends one history row in the same
+  // transaction (also when the value does not change); returns it. Values
+  // are stored exactly (bit for bit). INVALID_ARGUMENT for a malformed
+  // serial or a value that is not finite and > 0; NOT_FOUND for an unknown
+  // serial (a gyro exists once its first version is written).
+  virtual absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
+      const std::string& serial, std::optional<double> hz_per_deg_per_h,
+      const std::string& actor) = 0;
+  // The gyro's scale factor; nullopt when it has none. NOT_FOUND for an
+  // unknown serial.
+  virtual absl::StatusOr<std::optional<double>> GetScaleFactor(
+      const std::string& serial) = 0;
+  // Every change of it, oldest first. NOT_FOUND for an unknown serial.
+  virtual absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
+      const std::string& serial) = 0;
 
   // Deletes a version. FAILED_PRECONDITION (naming the aliases) while any
   // alias points at it; NOT_FOUND names the serial or version. Version

@@ -56,6 +56,13 @@ class PostgresRegistry final : public ModelRegistry {
       const std::string& serial) override;
   absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
       const std::string& serial, const std::string& alias) override;
+  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
+      const std::string& serial, std::optional<double> hz_per_deg_per_h,
+      const std::string& actor) override;
+  absl::StatusOr<std::optional<double>> GetScaleFactor(
+      const std::string& serial) override;
+  absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
+      const std::string& serial) override;
   absl::Status DeleteVersion(const std::string& serial,
                              std::int64_t version) override;
   absl::Status CheckIntegrity() override;
@@ -93,6 +100,19 @@ absl::Status PgGyroExists(PgConnection& c, const std::string& serial,
 // gyro) or the version otherwise.
 absl::Status PgVersionExists(PgConnection& c, const std::string& serial,
                              std::int64_t version, absl::string_view what);
+
+// Inside a write transaction: locks the gyro's row. NOT_FOUND when the
+// gyro does not exist (postgres_registry_writes.cc).
+absl::Status LockGyro(PgConnection& c, const std::string& serial,
+                      absl::string_view what);
+// Inside a write transaction that holds the gyro's row lock: sets its scale
+// factor to `to` and appends a history row, returning it; with
+// only_if_changed an unchanged value writes nothing and returns nullopt
+// (postgres_scale_factor.cc).
+absl::StatusOr<std::optional<ScaleFactorEvent>> PgChangeScaleFactor(
+    PgConnection& c, const std::string& serial, std::optional<double> to,
+    const std::string& actor, std::int64_t now_us, bool only_if_changed,
+    absl::string_view what);
 
 inline const absl::Status& PgStatusOf(const absl::Status& s) { return s; }
 template <typename T>

@@ -1,4 +1,5 @@
 // PostgresRegistry's writes: PutVersion, SetAlias, DeleteVersion.
+// (SetScaleFactor is in postgres_scale_factor.cc.)
 
 #include <cstdint>
 #include <optional>
@@ -73,8 +74,8 @@ absl::StatusOr<AliasEvent> MoveAlias(
                    now_us);
 }
 
-// Inside a write transaction: locks the gyro's row. NOT_FOUND when the
-// gyro does not exist.
+}  // namespace
+
 absl::Status LockGyro(PgConnection& c, const std::string& serial,
                       absl::string_view what) {
   absl::StatusOr<PgResult> locked =
@@ -83,8 +84,6 @@ absl::Status LockGyro(PgConnection& c, const std::string& serial,
   if (locked->rows() == 0) return NoSuchGyro(serial);
   return absl::OkStatus();
 }
-
-}  // namespace
 
 absl::StatusOr<ModelVersionInfo> PostgresRegistry::PutVersion(
     const NewModelVersion& v) {
@@ -130,6 +129,13 @@ absl::StatusOr<ModelVersionInfo> PostgresRegistry::PutVersion(
         RegistryChange added{RegistryChange::Kind::kVersionAdded, v.serial, "",
                              info.version};
         if (absl::Status s = Notify(c, added, &made, kWhat); !s.ok()) return s;
+        if (v.set_scale_factor_hz_per_deg_per_h.has_value()) {
+          absl::StatusOr<std::optional<ScaleFactorEvent>> changed =
+              PgChangeScaleFactor(c, v.serial,
+                                  v.set_scale_factor_hz_per_deg_per_h, v.actor,
+                                  now_us, /*only_if_changed=*/true, kWhat);
+          if (!changed.ok()) return changed.status();
+        }
         if (v.set_alias.has_value()) {
           absl::StatusOr<AliasEvent> moved =
               MoveAlias(c, v.serial, *v.set_alias, info.version, std::nullopt,

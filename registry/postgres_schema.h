@@ -6,7 +6,8 @@
 //
 // Same tables as the SQLite schema (registry/sqlite_schema.h), in the
 // connection's current schema (search_path): gyros, model_versions, aliases,
-// alias_history, plus gyrocomp_meta(key, value) holding
+// alias_history, scale_factor_history (schema 2, with gyros.scale_factor),
+// plus gyrocomp_meta(key, value) holding
 //   application = kPostgresApplication  (what SQLite's application_id says)
 //   schema_version = N                  (what SQLite's user_version says)
 // Serials and aliases are text COLLATE "C" (byte order, as in SQLite); the
@@ -22,7 +23,7 @@ namespace gyrocomp::registry_internal {
 
 inline constexpr char kPostgresApplication[] = "gyrocomp-registry";
 // The newest schema this build knows (= number of migration steps).
-inline constexpr int kPostgresSchemaVersion = 1;
+inline constexpr int kPostgresSchemaVersion = 2;
 // NOTIFY channel of registry changes (registry/registry_change.h).
 inline constexpr char kChangeChannel[] = "gyrocomp_registry";
 

@@ -1,6 +1,7 @@
 #include "registry/postgres_statements.h"
 
 #include "absl/time/time.h"
+#include "registry/scale_factor_text.h"
 
 namespace gyrocomp::registry_internal::pg {
 namespace {
@@ -80,6 +81,20 @@ const std::vector<PgStatement>& RegistryStatements() {
       // Delivered to every listener when (and only if) the transaction
       // commits.
       {kNotify, "SELECT pg_notify('gyrocomp_registry', $1::text)"},
+      // (serial) -> scale_factor text ('' for none). Writers lock the gyro
+      // row first (kLockGyro) so that read and update do not interleave.
+      {kSelectScaleFactor,
+       "SELECT scale_factor FROM gyros WHERE serial = $1::text"},
+      {kUpdateScaleFactor,
+       "UPDATE gyros SET scale_factor = $2::text WHERE serial = $1::text"},
+      {kInsertScaleFactorHistory,
+       "INSERT INTO scale_factor_history "
+       "(serial, from_scale_factor, to_scale_factor, actor, at) "
+       "VALUES ($1::text, $2::text, $3::text, $4::bytea, $5::bigint) "
+       "RETURNING id"},
+      {kScaleFactorHistory,
+       "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
+       "FROM scale_factor_history WHERE serial = $1::text ORDER BY id"},
   };
   return *statements;
 }
@@ -109,6 +124,19 @@ AliasEvent AliasEventFromRow(const PgResult& r, int row) {
   event.actor = r.Bytes(row, 5);
   event.at = absl::FromUnixMicros(r.Int64(row, 6));
   return event;
+}
+
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& r,
+                                                         int row) {
+  const std::string serial = r.Bytes(row, 1);
+  absl::StatusOr<std::optional<double>> from =
+      DecodeScaleFactor(r.Bytes(row, 2), serial);
+  if (!from.ok()) return from.status();
+  absl::StatusOr<std::optional<double>> to =
+      DecodeScaleFactor(r.Bytes(row, 3), serial);
+  if (!to.ok()) return to.status();
+  return ScaleFactorChange(r.Int64(row, 0), serial, *from, *to,
+                           r.Bytes(row, 4), r.Int64(row, 5));
 }
 
 }  // namespace gyrocomp::registry_internal::pg

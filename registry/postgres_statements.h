@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "absl/status/statusor.h"
+
 #include "registry/model_registry.h"
 #include "registry/postgres_connection.h"
 
@@ -32,6 +34,11 @@ inline constexpr char kInsertHistory[] = "insert_history";
 inline constexpr char kHistoryOfSerial[] = "history_of_serial";
 inline constexpr char kHistoryOfAlias[] = "history_of_alias";
 inline constexpr char kNotify[] = "notify";
+inline constexpr char kSelectScaleFactor[] = "select_scale_factor";
+inline constexpr char kUpdateScaleFactor[] = "update_scale_factor";
+inline constexpr char kInsertScaleFactorHistory[] =
+    "insert_scale_factor_history";
+inline constexpr char kScaleFactorHistory[] = "scale_factor_history";
 
 // Every statement above.
 const std::vector<PgStatement>& RegistryStatements();
@@ -42,6 +49,9 @@ ModelVersionInfo VersionInfoFromRow(const PgResult& result, int row);
 inline constexpr int kModelColumn = 10;
 // Rows of history_of_serial / history_of_alias.
 AliasEvent AliasEventFromRow(const PgResult& result, int row);
+// Rows of scale_factor_history; DATA_LOSS for a corrupt value.
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
+    const PgResult& result, int row);
 
 }  // namespace gyrocomp::registry_internal::pg
 

@@ -8,6 +8,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "registry/scale_factor_text.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
@@ -45,6 +46,10 @@ absl::Status ValidateNewVersion(const NewModelVersion& v) {
   if (v.parent_version.has_value() && *v.parent_version < 1) {
     return absl::InvalidArgumentError(absl::StrCat(
         "parent_version is ", *v.parent_version, "; versions start at 1"));
+  }
+  if (absl::Status s = ValidateScaleFactor(v.set_scale_factor_hz_per_deg_per_h);
+      !s.ok()) {
+    return s;
   }
   if (v.set_alias.has_value()) return ValidateAlias(*v.set_alias);
   return absl::OkStatus();

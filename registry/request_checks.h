@@ -23,7 +23,8 @@ inline constexpr std::size_t kMaxModelBytes = 1000 * 1000 * 1000;
 absl::Status ValidateVersionNumber(std::int64_t version);
 
 // PutVersion's argument checks: serial, non-empty model of at most
-// kMaxModelBytes, parent_version >= 1 when set, a valid set_alias.
+// kMaxModelBytes, parent_version >= 1 when set, a valid set_alias and
+// set_scale_factor_hz_per_deg_per_h.
 absl::Status ValidateNewVersion(const NewModelVersion& v);
 
 // SetAlias's argument checks: serial, alias, version >= 1 and

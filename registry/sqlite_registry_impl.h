@@ -54,6 +54,13 @@ class SqliteRegistry final : public ModelRegistry {
       const std::string& serial) override;
   absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
       const std::string& serial, const std::string& alias) override;
+  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
+      const std::string& serial, std::optional<double> hz_per_deg_per_h,
+      const std::string& actor) override;
+  absl::StatusOr<std::optional<double>> GetScaleFactor(
+      const std::string& serial) override;
+  absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
+      const std::string& serial) override;
   absl::Status DeleteVersion(const std::string& serial,
                              std::int64_t version) override;
   absl::Status CheckIntegrity() override;
@@ -88,6 +95,14 @@ absl::Status GyroExists(Connection& c, const std::string& serial);
 // True when (serial, version) exists.
 bool VersionExists(Connection& c, const std::string& serial,
                    std::int64_t version);
+
+// Inside a write transaction: sets the gyro's scale factor to `to` and
+// appends a history row, returning it; with only_if_changed, an unchanged
+// value writes nothing and returns nullopt. NOT_FOUND for an unknown gyro
+// (sqlite_scale_factor.cc).
+absl::StatusOr<std::optional<ScaleFactorEvent>> ChangeScaleFactor(
+    Connection& c, const std::string& serial, std::optional<double> to,
+    const std::string& actor, std::int64_t now_us, bool only_if_changed);
 
 inline const absl::Status& StatusOf(const absl::Status& s) { return s; }
 template <typename T>

@@ -117,6 +117,12 @@ absl::StatusOr<ModelVersionInfo> SqliteRegistry::PutVersion(
                         static_cast<int>(v.model_bytes.size()));
           q->exec();
         }
+        if (v.set_scale_factor_hz_per_deg_per_h.has_value()) {
+          absl::StatusOr<std::optional<ScaleFactorEvent>> changed =
+              ChangeScaleFactor(c, v.serial, v.set_scale_factor_hz_per_deg_per_h,
+                                v.actor, now_us, /*only_if_changed=*/true);
+          if (!changed.ok()) return changed.status();
+        }
         if (v.set_alias.has_value()) {
           absl::StatusOr<AliasEvent> moved =
               MoveAlias(c, v.serial, *v.set_alias, info.version, std::nullopt,

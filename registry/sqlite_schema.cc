@@ -62,6 +62,21 @@ CREATE TABLE alias_history (
 );
 CREATE INDEX alias_history_by_alias ON alias_history (serial, alias, id);
 )sql"},
+    // The gyro's scale factor (Hz per deg/h) as decimal text, '' for none
+    // (registry/scale_factor_text.h), and its audit history.
+    {2, R"sql(
+ALTER TABLE gyros ADD COLUMN scale_factor TEXT NOT NULL DEFAULT '';
+CREATE TABLE scale_factor_history (
+  id      INTEGER PRIMARY KEY AUTOINCREMENT,
+  serial  TEXT    NOT NULL REFERENCES gyros (serial),
+  from_scale_factor  TEXT NOT NULL,
+  to_scale_factor    TEXT NOT NULL,
+  actor   TEXT    NOT NULL,
+  at      INTEGER NOT NULL
+);
+CREATE INDEX scale_factor_history_by_serial
+  ON scale_factor_history (serial, id);
+)sql"},
 };
 static_assert(std::size(kMigrations) == kSchemaVersion,
               "kSchemaVersion must equal the number of migration steps");

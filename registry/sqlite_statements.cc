@@ -6,6 +6,7 @@
 #include "SQLiteCpp/Column.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "registry/scale_factor_text.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
@@ -98,6 +99,19 @@ Statements::Statements(SQLite::Database& db)
                                         " FROM alias_history "
                                         "WHERE serial = ?1 AND alias = ?2 "
                                         "ORDER BY id")),
+      select_scale_factor(db,
+                          "SELECT scale_factor FROM gyros WHERE serial = ?1"),
+      update_scale_factor(
+          db, "UPDATE gyros SET scale_factor = ?2 WHERE serial = ?1"),
+      insert_scale_factor_history(
+          db,
+          "INSERT INTO scale_factor_history "
+          "(serial, from_scale_factor, to_scale_factor, actor, at) "
+          "VALUES (?1, ?2, ?3, ?4, ?5)"),
+      scale_factor_history(
+          db,
+          "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
+          "FROM scale_factor_history WHERE serial = ?1 ORDER BY id"),
       integrity_check(db, "PRAGMA integrity_check"),
       foreign_key_check(db, "PRAGMA foreign_key_check") {}
 
@@ -143,6 +157,20 @@ AliasEvent AliasEventFromRow(const SQLite::Statement& row) {
   event.actor = Bytes(row.getColumn(5));
   event.at = absl::FromUnixMicros(row.getColumn(6).getInt64());
   return event;
+}
+
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
+    const SQLite::Statement& row) {
+  const std::string serial = Bytes(row.getColumn(1));
+  absl::StatusOr<std::optional<double>> from =
+      DecodeScaleFactor(Bytes(row.getColumn(2)), serial);
+  if (!from.ok()) return from.status();
+  absl::StatusOr<std::optional<double>> to =
+      DecodeScaleFactor(Bytes(row.getColumn(3)), serial);
+  if (!to.ok()) return to.status();
+  return ScaleFactorChange(row.getColumn(0).getInt64(), serial, *from, *to,
+                           Bytes(row.getColumn(4)),
+                           row.getColumn(5).getInt64());
 }
 
 }  // namespace gyrocomp::registry_internal

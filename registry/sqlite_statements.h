@@ -7,6 +7,7 @@
 
 #include "SQLiteCpp/Database.h"
 #include "SQLiteCpp/Statement.h"
+#include "absl/status/statusor.h"
 #include "registry/model_registry.h"
 
 namespace gyrocomp::registry_internal {
@@ -58,6 +59,15 @@ struct Statements {
   // (serial, alias) -> history columns, oldest first.
   SQLite::Statement history_of_alias;
 
+  // (serial) -> scale_factor text ('' for none); no row for no gyro.
+  SQLite::Statement select_scale_factor;
+  // (serial, scale_factor text).
+  SQLite::Statement update_scale_factor;
+  // (serial, from text, to text, actor, at).
+  SQLite::Statement insert_scale_factor_history;
+  // (serial) -> id, serial, from, to, actor, at; oldest first.
+  SQLite::Statement scale_factor_history;
+
   // -> one row per problem, or the single row "ok".
   SQLite::Statement integrity_check;
   // -> table, rowid, parent table, fk index: one row per violation.
@@ -86,6 +96,9 @@ ModelVersionInfo VersionInfoFromRow(const SQLite::Statement& row);
 // The model column of select_version_with_model.
 std::string ModelBytesFromRow(const SQLite::Statement& row);
 AliasEvent AliasEventFromRow(const SQLite::Statement& row);
+// A scale_factor_history row; DATA_LOSS for a corrupt value.
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
+    const SQLite::Statement& row);
 
 }  // namespace gyrocomp::registry_internal
 

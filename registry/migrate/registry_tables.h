@@ -23,7 +23,7 @@ struct Table {
   const char* order_by;
 };
 
-// gyros, model_versions, aliases, alias_history.
+// gyros, model_versions, aliases, alias_history, scale_factor_history.
 const std::vector<Table>& Tables();
 
 // "a, b, c"

@@ -120,8 +120,8 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   if (!tx.ok()) return tx.status();
   // Replicas may already run against the target: keep their writes out.
   if (absl::StatusOr<PgResult> r =
-          (*pg)->Exec("LOCK TABLE gyros, model_versions, aliases, alias_history "
-                      "IN SHARE ROW EXCLUSIVE MODE",
+          (*pg)->Exec("LOCK TABLE gyros, model_versions, aliases, alias_history, "
+                      "scale_factor_history IN SHARE ROW EXCLUSIVE MODE",
                       "migrate");
       !r.ok()) {
     return r.status();
@@ -152,12 +152,14 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   });
   if (!copied.ok()) return copied;
   // New history rows continue after the copied ids.
-  if (absl::StatusOr<PgResult> r =
-          (*pg)->Exec("SELECT setval(pg_get_serial_sequence('alias_history', 'id'), "
-                      "COALESCE(MAX(id), 0) + 1, false) FROM alias_history",
-                      "migrate");
-      !r.ok()) {
-    return r.status();
+  for (const char* sql :
+       {"SELECT setval(pg_get_serial_sequence('alias_history', 'id'), "
+        "COALESCE(MAX(id), 0) + 1, false) FROM alias_history",
+        "SELECT setval(pg_get_serial_sequence('scale_factor_history', 'id'), "
+        "COALESCE(MAX(id), 0) + 1, false) FROM scale_factor_history"}) {
+    if (absl::StatusOr<PgResult> r = (*pg)->Exec(sql, "migrate"); !r.ok()) {
+      return r.status();
+    }
   }
   for (std::size_t i = 0; i < Tables().size(); ++i) {
     if (absl::Status s = ChecksumTarget(**pg, Tables()[i], &report.tables[i]); !s.ok()) {

@@ -80,6 +80,7 @@ class PostgresMigrateCliTest : public ::testing::Test {
     ASSERT_THAT(r->SetAlias("MIG-1", "production", 1, 0, "alice"), IsOk());
     ASSERT_THAT(r->SetAlias("MIG-1", "production", 2, 1, "bob"), IsOk());
     ASSERT_THAT(r->DeleteVersion("MIG-1", 3), IsOk());
+    ASSERT_THAT(r->SetScaleFactor("MIG-1", 1.0 / 1.6, "carol"), IsOk());
   }
 
   std::string PgCount(const std::string& uri, const std::string& table) {
@@ -98,7 +99,7 @@ TEST_F(PostgresMigrateCliTest, SqliteToPostgresAndBackKeepsTheChecksums) {
   FillSqlite(source);
   const MigrateRun there = Migrate({"--from", source, "--to", pg_});
   ASSERT_EQ(there.exit_code, 0) << there.err;
-  EXPECT_EQ(there.checksums.size(), 4u) << there.out;
+  EXPECT_EQ(there.checksums.size(), 5u) << there.out;
   EXPECT_THAT(there.out, HasSubstr("migrated "));
 
   const std::string back = scratch_.File("back.db");

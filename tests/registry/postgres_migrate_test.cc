@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "registry/migrate/sqlite_to_postgres.h"
@@ -53,6 +55,19 @@ std::string Dump(ModelRegistry& r) {
                       e.to_version.value_or(0), " ", e.actor, " ",
                       absl::ToUnixMicros(e.at), "\n");
     }
+    auto scale = r.GetScaleFactor(g.serial);
+    EXPECT_THAT(scale, IsOk());
+    absl::StrAppend(&out, " scale factor ",
+                    absl::StrFormat("%.17g", scale->value_or(0.0)), "\n");
+    auto changes = r.ScaleFactorHistory(g.serial);
+    EXPECT_THAT(changes, IsOk());
+    for (const ScaleFactorEvent& e : *changes) {
+      absl::StrAppend(&out, " scale change ", e.id, " ",
+                      absl::StrFormat("%.17g", e.from_hz_per_deg_per_h.value_or(0.0)),
+                      "->",
+                      absl::StrFormat("%.17g", e.to_hz_per_deg_per_h.value_or(0.0)),
+                      " ", e.actor, " ", absl::ToUnixMicros(e.at), "\n");
+    }
   }
   return out;
 }
@@ -83,6 +98,8 @@ class PostgresMigrateTest : public ::testing::Test {
     ASSERT_THAT(source_->DeleteVersion("G4-0001", 4), IsOk());  // counter at 5
     ASSERT_THAT(source_->SetAlias("G4-0002", "production", 1, 0, "dave"),
                 IsOk());
+    ASSERT_THAT(source_->SetScaleFactor("G4-0001", 0.1 + 0.2, "erin"), IsOk());
+    ASSERT_THAT(source_->SetScaleFactor("G4-0001", 1.0 / 3.0, "erin"), IsOk());
   }
 
   ScratchDir scratch_;
@@ -95,11 +112,11 @@ TEST_F(PostgresMigrateTest, CopiesEveryRowWithMatchingChecksums) {
   Fill();
   GYRO_ASSERT_OK_AND_ASSIGN(MigrationReport report,
                             MigrateSqliteToPostgres(sqlite_path_, target_uri_));
-  ASSERT_EQ(report.tables.size(), 4u);
+  ASSERT_EQ(report.tables.size(), 5u);
   const std::vector<std::int64_t> rows = {
       report.tables[0].rows, report.tables[1].rows, report.tables[2].rows,
-      report.tables[3].rows};
-  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4}));
+      report.tables[3].rows, report.tables[4].rows};
+  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2}));
   for (const auto& t : report.tables) {
     SCOPED_TRACE(t.table);
     EXPECT_EQ(t.source_sha256.size(), 64u);

@@ -19,6 +19,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "registry/model_registry.h"
+#include "registry/postgres_schema.h"
 #include "registry/registry_change.h"
 #include "tests/registry/registry_test_util.h"
 #include "tests/testutil/postgres_cluster.h"
@@ -83,7 +84,7 @@ TEST(PostgresOpenTest, CreatesTheSchemaAndIdentifiesIt) {
       PostgresCluster::QueryText(db,
                                  "SELECT value FROM gyrocomp_meta WHERE key = "
                                  "'schema_version'"),
-      IsOkAndHolds(std::string("1")));
+      IsOkAndHolds(std::to_string(registry_internal::kPostgresSchemaVersion)));
 }
 
 TEST(PostgresOpenTest, TablesOfAnotherApplicationAreRefusedAndUntouched) {
@@ -103,12 +104,14 @@ TEST(PostgresOpenTest, ForeignMetaAndNewerSchemaAreRefused) {
     GYRO_ASSERT_OK_AND_ASSIGN(auto registry, OpenPostgresRegistry(db));
     ASSERT_THAT(registry->PutVersion(MakeVersion("G1")), IsOk());
   }
-  ASSERT_THAT(PostgresCluster::Exec(db,
-                                    "UPDATE gyrocomp_meta SET value = '2' "
-                                    "WHERE key = 'schema_version'"),
+  const std::string newer =
+      std::to_string(registry_internal::kPostgresSchemaVersion + 1);
+  ASSERT_THAT(PostgresCluster::Exec(db, "UPDATE gyrocomp_meta SET value = '" +
+                                            newer +
+                                            "' WHERE key = 'schema_version'"),
               IsOk());
   EXPECT_THAT(OpenPostgresRegistry(db),
-              StatusIs(kPrecondition, HasSubstr("schema version 2")));
+              StatusIs(kPrecondition, HasSubstr("schema version " + newer)));
   ASSERT_THAT(PostgresCluster::Exec(db,
                                     "UPDATE gyrocomp_meta SET value = 'x' "
                                     "WHERE key = 'application'"),

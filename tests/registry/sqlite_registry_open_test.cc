@@ -133,7 +133,9 @@ TEST(SqliteRegistryOpenTest, NewerSchemaVersionIsRefused) {
     raw.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion + 1));
   }
   EXPECT_THAT(OpenSqliteRegistry(path),
-              StatusIs(kPrecondition, HasSubstr("schema version 2")));
+              StatusIs(kPrecondition,
+                       HasSubstr("schema version " +
+                                 std::to_string(kSchemaVersion + 1))));
 }
 
 TEST(SqliteRegistryOpenTest, TwoOpenersOfOneFileMigrateOnce) {
