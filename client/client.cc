@@ -174,6 +174,38 @@ absl::StatusOr<std::vector<AliasMove>> Client::AliasHistory(
   return out;
 }
 
+absl::StatusOr<ScaleFactorChange> Client::SetScaleFactor(
+    const std::string& serial, double hz_per_deg_per_h,
+    double arcsec_per_pulse, bool clear) {
+  v1::SetScaleFactorRequest request;
+  request.set_serial(serial);
+  request.set_hz_per_deg_per_h(hz_per_deg_per_h);
+  request.set_arcsec_per_pulse(arcsec_per_pulse);
+  request.set_clear(clear);
+  v1::SetScaleFactorResponse response;
+  absl::Status s = CallRegistry(*runner_, false, &RegistryStub::SetScaleFactor,
+                                request, &response);
+  if (!s.ok()) return s;
+  return FromProto(response.event());
+}
+
+absl::StatusOr<GyroScaleFactor> Client::GetScaleFactor(
+    const std::string& serial) {
+  v1::GetScaleFactorRequest request;
+  request.set_serial(serial);
+  v1::GetScaleFactorResponse response;
+  absl::Status s = CallRegistry(*runner_, true, &RegistryStub::GetScaleFactor,
+                                request, &response);
+  if (!s.ok()) return s;
+  GyroScaleFactor out;
+  out.hz_per_deg_per_h = response.hz_per_deg_per_h();
+  out.arcsec_per_pulse = response.arcsec_per_pulse();
+  for (const v1::ScaleFactorEvent& e : response.history()) {
+    out.history.push_back(FromProto(e));
+  }
+  return out;
+}
+
 absl::Status Client::DeleteModel(const std::string& serial,
                                  std::int64_t version) {
   v1::DeleteModelRequest request;

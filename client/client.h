@@ -37,8 +37,8 @@ class CallRunner;
 // Read-only calls (ListGyros, ListModels, GetModel, ListAliases,
 // AliasHistory, ExportModel, Evaluate, whole-record CompensateRecord,
 // opening a Compensate stream) retry on UNAVAILABLE with backoff across the
-// configured addresses (RetryPolicy); Train, SetAlias, DeleteModel and
-// ImportModel run once, after waiting up to connect_timeout for a reachable
+// configured addresses (RetryPolicy), and so does GetScaleFactor; Train,
+// SetAlias, SetScaleFactor, DeleteModel and ImportModel run once, after waiting up to connect_timeout for a reachable
 // server.
 //
 // Thread safety: a Client is safe to use from many threads at once; calls
@@ -119,6 +119,19 @@ class Client {
   absl::StatusOr<ImportResult> ImportModel(const std::string& serial,
                                            const std::string& file_bytes,
                                            const std::string& set_alias = "");
+
+  // Sets the gyro's scale factor (Hz of beat frequency per deg/h, or the
+  // reciprocal arcsec per pulse: give exactly one, the other 0), or clears
+  // it with both 0 and clear = true; the change is recorded in its history.
+  // INVALID_ARGUMENT for a bad value, NOT_FOUND for an unknown serial.
+  // Admin or station.
+  absl::StatusOr<ScaleFactorChange> SetScaleFactor(const std::string& serial,
+                                                   double hz_per_deg_per_h,
+                                                   double arcsec_per_pulse = 0.0,
+                                                   bool clear = false);
+  // The gyro's scale factor and its history. NOT_FOUND for an unknown
+  // serial.
+  absl::StatusOr<GyroScaleFactor> GetScaleFactor(const std::string& serial);
 
   // -------------------------------------------------------------- Health
 

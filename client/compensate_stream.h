@@ -20,6 +20,9 @@ struct CompensateStreamInfo {
   std::string recipe;
   double sample_period_s =
       0.0;  // the model's sample period after preprocessing
+  // The gyro's scale factor, Hz of beat frequency per deg/h; 0 when the
+  // registry has none.
+  double scale_factor_hz_per_deg_per_h = 0.0;
 };
 
 // An open Compensate stream to gyrocomp-server (Client::OpenCompensateStream):

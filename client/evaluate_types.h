@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/metrics/noise_coefficients.h"
+
 namespace gyrocomp {
 
 // Allan deviation at one averaging time, before and after compensation
@@ -35,6 +37,12 @@ struct EvaluatedRecord {
   std::optional<double> stability_100s_before_hz;  // std of 100 s averages, Hz
   std::optional<double> stability_100s_after_hz;
   std::vector<AllanComparison> allan;  // octave grid, increasing tau
+  // IEEE Std 952 noise coefficients of the raw / compensated bias, in Hz
+  // and seconds (core/metrics/noise_coefficients.h).
+  NoiseCoefficients noise_before;
+  NoiseCoefficients noise_after;
+  // The gyro's scale factor from the registry, Hz per deg/h; 0 when none.
+  double scale_factor_hz_per_deg_per_h = 0.0;
 };
 
 // Answer of Client::Evaluate (gyrocomp.v1.EvaluateResponse).

@@ -66,6 +66,8 @@ absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(
   info.created_at = exported->created_at;
   info.model_size_bytes =
       static_cast<std::int64_t>(exported->model_bytes.size());
+  info.scale_factor_hz_per_deg_per_h =
+      exported->scale_factor_hz_per_deg_per_h.value_or(0.0);
   return FromModelBytes(exported->model_bytes, std::move(info));
 }
 

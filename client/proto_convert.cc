@@ -80,6 +80,8 @@ void ToProto(const TrainSpec& spec, v1::TrainSpec* out) {
   out->set_notes(spec.notes);
   out->set_set_alias(spec.set_alias);
   out->set_parent_version(spec.parent_version);
+  out->set_scale_factor_hz_per_deg_per_h(spec.scale_factor_hz_per_deg_per_h);
+  out->set_arcsec_per_pulse(spec.arcsec_per_pulse);
 }
 
 CompensatedBatch FromProto(const v1::CompensatedBatch& batch) {
@@ -130,6 +132,27 @@ TrainResult FromProto(const v1::TrainResult& r) {
   out.modes_tracked = r.modes_tracked();
   out.alias_set = r.alias_set();
   out.elapsed_s = r.elapsed_s();
+  if (r.has_training_score()) out.training_score = FromProto(r.training_score());
+  return out;
+}
+
+NoiseTerm FromProto(const v1::NoiseTerm& t) {
+  NoiseTerm out;
+  out.identified = t.identified();
+  out.value = t.value();
+  out.relative_uncertainty = t.relative_uncertainty();
+  out.tau_min_s = t.tau_min_s();
+  out.tau_max_s = t.tau_max_s();
+  out.num_points = t.num_points();
+  return out;
+}
+
+NoiseCoefficients FromProto(const v1::NoiseCoefficients& c) {
+  NoiseCoefficients out;
+  out.angle_random_walk = FromProto(c.angle_random_walk());
+  out.bias_instability = FromProto(c.bias_instability());
+  out.rate_random_walk = FromProto(c.rate_random_walk());
+  out.rate_ramp = FromProto(c.rate_ramp());
   return out;
 }
 
@@ -157,6 +180,20 @@ EvaluatedRecord FromProto(const v1::RecordScore& s) {
     out.allan.push_back(
         {p.tau_s(), p.adev_before_hz(), p.adev_after_hz(), p.num_terms()});
   }
+  out.noise_before = FromProto(s.noise_before());
+  out.noise_after = FromProto(s.noise_after());
+  out.scale_factor_hz_per_deg_per_h = s.scale_factor_hz_per_deg_per_h();
+  return out;
+}
+
+ScaleFactorChange FromProto(const v1::ScaleFactorEvent& e) {
+  ScaleFactorChange out;
+  out.id = e.id();
+  out.serial = e.serial();
+  out.from_hz_per_deg_per_h = e.from_hz_per_deg_per_h();
+  out.to_hz_per_deg_per_h = e.to_hz_per_deg_per_h();
+  out.actor = e.actor();
+  out.at = FromTimestamp(e.at());
   return out;
 }
 

@@ -31,8 +31,11 @@ void RecordSliceToProto(const Record& record, std::uint32_t record_index,
 CompensatedBatch FromProto(const v1::CompensatedBatch& batch);
 TrainProgress FromProto(const v1::TrainProgress& progress);
 TrainResult FromProto(const v1::TrainResult& result);
+NoiseTerm FromProto(const v1::NoiseTerm& term);
+NoiseCoefficients FromProto(const v1::NoiseCoefficients& coefficients);
 EvaluatedRecord FromProto(const v1::RecordScore& score);
 EvaluateResult FromProto(const v1::EvaluateResponse& response);
+ScaleFactorChange FromProto(const v1::ScaleFactorEvent& event);
 ModelInfo FromProto(const v1::ModelInfo& info);
 GyroSummary FromProto(const v1::GyroSummary& gyro);
 AliasBinding FromProto(const v1::AliasInfo& alias);

@@ -24,6 +24,27 @@ struct ModelInfo {
   std::int64_t parent_version = 0;  // lineage; 0 when none
   absl::Time created_at = absl::UnixEpoch();
   std::int64_t model_size_bytes = 0;
+  // The gyro's scale factor, Hz of beat frequency per deg/h, as an export
+  // file carries it (core/metrics/units.h converts); 0 when unknown (and
+  // always 0 from ListModels / GetModel: see Client::GetScaleFactor).
+  double scale_factor_hz_per_deg_per_h = 0.0;
+};
+
+// One change of a gyro's scale factor (gyrocomp.v1.ScaleFactorEvent).
+struct ScaleFactorChange {
+  std::int64_t id = 0;
+  std::string serial;
+  double from_hz_per_deg_per_h = 0.0;  // 0 when the gyro had none
+  double to_hz_per_deg_per_h = 0.0;    // 0 when cleared
+  std::string actor;
+  absl::Time at = absl::UnixEpoch();
+};
+
+// A gyro's scale factor and its history (gyrocomp.v1.GetScaleFactorResponse).
+struct GyroScaleFactor {
+  double hz_per_deg_per_h = 0.0;  // 0 when none
+  double arcsec_per_pulse = 0.0;  // 1 / hz_per_deg_per_h; 0 when none
+  std::vector<ScaleFactorChange> history;  // oldest first
 };
 
 // One gyro in the registry (gyrocomp.v1.GyroSummary).

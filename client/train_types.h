@@ -4,9 +4,11 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "client/evaluate_types.h"
 #include "core/train/fit.h"
 
 namespace gyrocomp {
@@ -25,6 +27,10 @@ struct TrainSpec {
   // "production" needs the admin role.
   std::string set_alias;
   std::int64_t parent_version = 0;  // lineage only; 0 means none
+  // The gyro's scale factor, stored with the version: Hz of beat frequency
+  // per deg/h, or arcsec per pulse. At most one; 0 and 0 keep the gyro's.
+  double scale_factor_hz_per_deg_per_h = 0.0;
+  double arcsec_per_pulse = 0.0;
 };
 
 // Client-side upload progress, reported as batches are handed to gRPC.
@@ -70,6 +76,10 @@ struct TrainResult {
   int modes_tracked = 0;   // modes besides the start mode the model tracks
   std::string alias_set;   // empty when none
   double elapsed_s = 0.0;  // server-side training time, s
+  // The stored model scored on all its training records, pooled, with the
+  // noise coefficients and the gyro's scale factor (in-sample: the after
+  // figures are optimistic); absent when the server did not score them.
+  std::optional<EvaluatedRecord> training_score;
 };
 
 // Progress callbacks of Client::Train. Either may be empty. They are never

@@ -8,7 +8,10 @@
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
+#include "client/cli/noise_output.h"
+#include "client/cli/score_table.h"
 #include "client/cli/table.h"
+#include "client/cli/units_flags.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -18,20 +21,8 @@ struct EvaluateArgs {
   SelectorFlags selector;
   std::string serial;
   std::vector<std::string> inputs;
+  UnitsFlags units;
 };
-
-std::string OptionalSci(const std::optional<double>& v) {
-  return v.has_value() ? Sci(*v) : "-";
-}
-
-void AddScoreRow(Table& t, const EvaluatedRecord& r) {
-  t.AddRow({r.name, std::to_string(r.num_samples), Sci(r.std_before_hz),
-            Sci(r.std_after_hz), Percent(r.ratio), Sci(r.step_rmse_hz),
-            OptionalSci(r.stability_10s_before_hz),
-            OptionalSci(r.stability_10s_after_hz),
-            OptionalSci(r.stability_100s_before_hz),
-            OptionalSci(r.stability_100s_after_hz)});
-}
 
 int RunEvaluate(const EvaluateArgs& a) {
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
@@ -43,17 +34,23 @@ int RunEvaluate(const EvaluateArgs& a) {
   absl::StatusOr<EvaluateResult> result =
       (*client)->Evaluate(a.serial, *selector, *records);
   if (!result.ok()) return Fail(result.status());
+  absl::StatusOr<UnitsChoice> units =
+      ResolveUnits(a.units, result->overall.scale_factor_hz_per_deg_per_h);
+  if (!units.ok()) return Fail(units.status());
   if (a.remote.json) {
-    std::cout << ToJson(*result).dump(2) << '\n';
+    std::cout << ToJson(*result, *units).dump(2) << '\n';
     return kExitOk;
   }
   std::cout << result->serial << " version " << result->version << '\n';
-  Table t({"record", "samples", "std_before_hz", "std_after_hz", "after/before",
-           "step_rmse_hz", "stab10_before", "stab10_after", "stab100_before",
-           "stab100_after"});
-  for (const EvaluatedRecord& r : result->records) AddScoreRow(t, r);
-  AddScoreRow(t, result->overall);
+  Table t(ScoreHeader(*units));
+  for (const EvaluatedRecord& r : result->records) {
+    t.AddRow(ScoreRow(r.name, r, *units));
+  }
+  t.AddRow(ScoreRow(result->overall.name, result->overall, *units));
   t.Print(std::cout);
+  std::cout << '\n';
+  PrintNoiseTable(std::cout, "Noise coefficients, IEEE Std 952 (overall)",
+                  SummarizeNoise(result->overall), *units);
   return kExitOk;
 }
 
@@ -67,6 +64,7 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   AddSelectorFlags(cmd, &args->selector);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
   cmd->add_option("inputs", args->inputs, "test CSV files")->required();
+  AddUnitsFlags(cmd, &args->units);
   cmd->callback([args, exit_code] { *exit_code = RunEvaluate(*args); });
 }
 

@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include "client/cli/noise_output.h"
+
 namespace gyrocomp::cli {
 namespace {
 
@@ -44,15 +46,21 @@ nlohmann::json ToJson(const TrainResult& r) {
           {"elapsed_s", r.elapsed_s}};
 }
 
-nlohmann::json ToJson(const EvaluatedRecord& r) {
+nlohmann::json ToJson(const EvaluatedRecord& r, const UnitsChoice& units) {
+  const bool deg = units.deg_per_h && units.scale.has_value();
   nlohmann::json allan = nlohmann::json::array();
   for (const AllanComparison& p : r.allan) {
-    allan.push_back({{"tau_s", p.tau_s},
-                     {"adev_before_hz", p.adev_before_hz},
-                     {"adev_after_hz", p.adev_after_hz},
-                     {"num_terms", p.num_terms}});
+    nlohmann::json point = {{"tau_s", p.tau_s},
+                            {"adev_before_hz", p.adev_before_hz},
+                            {"adev_after_hz", p.adev_after_hz},
+                            {"num_terms", p.num_terms}};
+    if (deg) {
+      point["adev_before_deg_per_h"] = units.scale->DegPerHour(p.adev_before_hz);
+      point["adev_after_deg_per_h"] = units.scale->DegPerHour(p.adev_after_hz);
+    }
+    allan.push_back(std::move(point));
   }
-  return {{"name", r.name},
+  nlohmann::json j = {{"name", r.name},
           {"num_samples", r.num_samples},
           {"sample_period_s", r.sample_period_s},
           {"std_before_hz", r.std_before_hz},
@@ -65,15 +73,17 @@ nlohmann::json ToJson(const EvaluatedRecord& r) {
           {"stability_100s_before_hz", Optional(r.stability_100s_before_hz)},
           {"stability_100s_after_hz", Optional(r.stability_100s_after_hz)},
           {"allan", allan}};
+  AddNoiseJson(SummarizeNoise(r), units, &j);
+  return j;
 }
 
-nlohmann::json ToJson(const EvaluateResult& r) {
+nlohmann::json ToJson(const EvaluateResult& r, const UnitsChoice& units) {
   nlohmann::json records = nlohmann::json::array();
-  for (const EvaluatedRecord& rec : r.records) records.push_back(ToJson(rec));
+  for (const EvaluatedRecord& rec : r.records) records.push_back(ToJson(rec, units));
   return {{"serial", r.serial},
           {"version", r.version},
           {"records", records},
-          {"overall", ToJson(r.overall)}};
+          {"overall", ToJson(r.overall, units)}};
 }
 
 nlohmann::json ToJson(const ModelInfo& m) {

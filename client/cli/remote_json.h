@@ -9,6 +9,7 @@
 
 #include "absl/time/time.h"
 #include "client/compensate_stream.h"
+#include "client/cli/units_flags.h"
 #include "client/evaluate_types.h"
 #include "client/registry_types.h"
 #include "client/train_types.h"
@@ -19,8 +20,11 @@ namespace gyrocomp::cli {
 std::string TimeText(absl::Time t);
 
 nlohmann::json ToJson(const TrainResult& r);
-nlohmann::json ToJson(const EvaluatedRecord& r);
-nlohmann::json ToJson(const EvaluateResult& r);
+// With deg/h chosen, std_*_deg_per_h, step_rmse_deg_per_h and the Allan
+// points' adev_*_deg_per_h come beside the Hz keys; the noise coefficients
+// as AddNoiseJson (client/cli/noise_output.h) writes them.
+nlohmann::json ToJson(const EvaluatedRecord& r, const UnitsChoice& units = {});
+nlohmann::json ToJson(const EvaluateResult& r, const UnitsChoice& units = {});
 nlohmann::json ToJson(const ModelInfo& m);
 nlohmann::json ToJson(const GyroSummary& g);
 nlohmann::json ToJson(const AliasBinding& a);

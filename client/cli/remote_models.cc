@@ -321,6 +321,7 @@ void AddGyrosCommands(CLI::App& app, int* exit_code) {
   auto list = std::make_shared<ModelsArgs>();
   AddVerb(gyros, "list", "every gyro with at least one version", list,
           exit_code, RunGyrosList);
+  AddScaleFactorCommands(gyros, exit_code);
 }
 
 }  // namespace gyrocomp::cli

@@ -6,12 +6,14 @@
 #include "absl/strings/str_join.h"
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
+#include "client/cli/noise_output.h"
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_interrupt.h"
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_progress.h"
 #include "client/cli/remote_verbs.h"
 #include "client/cli/table.h"
+#include "client/cli/units_flags.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -25,10 +27,13 @@ struct TrainArgs {
   std::string notes;
   std::string alias;
   long long parent = 0;
+  double scale_factor = 0.0;
+  double arcsec_per_pulse = 0.0;
+  UnitsFlags units;
   std::vector<std::string> inputs;
 };
 
-void PrintResult(const TrainResult& r) {
+void PrintResult(const TrainResult& r, const UnitsChoice& units) {
   Table t({"serial", "version", "recipe", "architecture", "members", "epochs",
            "train_rmse_hz", "test_rmse_hz", "heldout_ratio", "records",
            "samples", "alias"});
@@ -48,6 +53,13 @@ void PrintResult(const TrainResult& r) {
     }
     s.Print(std::cout);
   }
+  if (r.training_score.has_value()) {
+    std::cout << '\n';
+    PrintNoiseTable(std::cout,
+                    "Noise coefficients, IEEE Std 952 (training records, "
+                    "in-sample)",
+                    SummarizeNoise(*r.training_score), units);
+  }
 }
 
 int RunTrain(const TrainArgs& a) {
@@ -66,6 +78,8 @@ int RunTrain(const TrainArgs& a) {
   spec.notes = a.notes;
   spec.set_alias = a.alias;
   spec.parent_version = a.parent;
+  spec.scale_factor_hz_per_deg_per_h = a.scale_factor;
+  spec.arcsec_per_pulse = a.arcsec_per_pulse;
 
   absl::StatusOr<std::vector<Record>> records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
@@ -86,10 +100,24 @@ int RunTrain(const TrainArgs& a) {
   absl::StatusOr<TrainResult> result =
       (*client)->Train(spec, *records, callbacks);
   if (!result.ok()) return Fail(result.status());
+  absl::StatusOr<UnitsChoice> units = ResolveUnits(
+      a.units, result->training_score.has_value()
+                   ? result->training_score->scale_factor_hz_per_deg_per_h
+                   : 0.0);
+  if (!units.ok()) {
+    // The version is stored: report it in Hz rather than fail the call.
+    std::cerr << "gyrocomp: warning: " << units.status().message()
+              << "; showing Hz\n";
+    units = UnitsChoice{};
+  }
   if (a.remote.json) {
-    std::cout << ToJson(*result).dump(2) << '\n';
+    nlohmann::json j = ToJson(*result);
+    if (result->training_score.has_value()) {
+      j["training_score"] = ToJson(*result->training_score, *units);
+    }
+    std::cout << j.dump(2) << '\n';
   } else {
-    PrintResult(*result);
+    PrintResult(*result, *units);
   }
   return kExitOk;
 }
@@ -114,6 +142,12 @@ void AddTrainCommand(CLI::App& app, int* exit_code) {
                   "alias to point at the new version, e.g. candidate");
   cmd->add_option("--parent", args->parent,
                   "version this one derives from (lineage)");
+  cmd->add_option("--scale-factor", args->scale_factor,
+                  "the gyro's scale factor, Hz of beat frequency per deg/h, "
+                  "stored with the version");
+  cmd->add_option("--arcsec-per-pulse", args->arcsec_per_pulse,
+                  "the same as arcsec per pulse (1 / Hz per deg/h)");
+  AddUnitsOption(cmd, &args->units);
   cmd->add_option("inputs", args->inputs, "training CSV files")->required();
   cmd->callback([args, exit_code] { *exit_code = RunTrain(*args); });
 }

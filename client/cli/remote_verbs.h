@@ -11,6 +11,8 @@ void AddCompensateCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
 void AddModelsCommands(CLI::App& app, int* exit_code);
 void AddGyrosCommands(CLI::App& app, int* exit_code);
+// gyros scale-factor / set-scale-factor, under the gyros group.
+void AddScaleFactorCommands(CLI::App* gyros, int* exit_code);
 void AddHealthCommand(CLI::App& app, int* exit_code);
 
 }  // namespace gyrocomp::cli

@@ -4,6 +4,7 @@
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/score_output.h"
+#include "client/cli/units_flags.h"
 #include "core/model/evaluate.h"
 #include "core/model/model_file.h"
 
@@ -14,9 +15,12 @@ struct ScoreArgs {
   std::string model;
   std::vector<std::string> inputs;
   bool json = false;
+  UnitsFlags units;
 };
 
 int RunScore(const ScoreArgs& a) {
+  absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
+  if (!units.ok()) return Fail(units.status());
   auto model = LoadModelFile(a.model);
   if (!model.ok()) return Fail(model.status());
   auto records = ReadRecords(a.inputs);
@@ -24,9 +28,9 @@ int RunScore(const ScoreArgs& a) {
   auto evaluation = EvaluateModel(*model, *records);
   if (!evaluation.ok()) return Fail(evaluation.status());
   if (a.json) {
-    std::cout << EvaluationJson(*evaluation).dump(2) << '\n';
+    std::cout << EvaluationJson(*evaluation, *units).dump(2) << '\n';
   } else {
-    PrintEvaluation(std::cout, *evaluation);
+    PrintEvaluation(std::cout, *evaluation, *units);
   }
   return kExitOk;
 }
@@ -39,6 +43,7 @@ void AddScoreCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--model", args->model, "model file")->required();
   cmd->add_option("inputs", args->inputs, "test CSV files")->required();
   cmd->add_flag("--json", args->json, "JSON output");
+  AddUnitsFlags(cmd, &args->units);
   cmd->callback([args, exit_code] { *exit_code = RunScore(*args); });
 }
 

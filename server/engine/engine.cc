@@ -4,6 +4,7 @@
 
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
+#include "core/metrics/units.h"
 #include "core/model/model_codec.h"
 #include "server/engine/recipe_overrides.h"
 
@@ -126,6 +127,12 @@ absl::Status Engine::CheckTrainingSpec(const TrainingSpec& spec) {
   }
   absl::StatusOr<Recipe> recipe = BuildRecipe(spec.recipe_name, spec.recipe_options);
   if (!recipe.ok()) return recipe.status();
+  if (absl::Status s = ScaleFactorFromEitherForm(spec.scale_factor_hz_per_deg_per_h,
+                                                 spec.arcsec_per_pulse)
+                           .status();
+      !s.ok()) {
+    return s;
+  }
   if (spec.parent_version.has_value()) {
     absl::StatusOr<StoredModel> parent =
         registry_->GetVersion(spec.serial, *spec.parent_version, false);
@@ -193,8 +200,17 @@ absl::StatusOr<ExportedModel> Engine::Export(const std::string& serial,
   out.notes = stored->info.notes;
   out.parent_version = stored->info.parent_version;
   out.created_at = stored->info.created_at;
+  absl::StatusOr<std::optional<double>> scale = registry_->GetScaleFactor(serial);
+  if (!scale.ok()) return scale.status();
+  out.scale_factor_hz_per_deg_per_h = *scale;
   out.model_bytes = std::move(stored->model_bytes);
   return out;
+}
+
+absl::StatusOr<double> Engine::ScaleFactorHzPerDegPerHour(const std::string& serial) {
+  absl::StatusOr<std::optional<double>> scale = registry_->GetScaleFactor(serial);
+  if (!scale.ok()) return scale.status();
+  return scale->value_or(0.0);
 }
 
 absl::StatusOr<Engine::Imported> Engine::Import(const std::string& serial, std::string_view file,
@@ -229,6 +245,7 @@ absl::StatusOr<Engine::Imported> Engine::Import(const std::string& serial, std::
   version.data_fingerprint = exported->data_fingerprint;
   version.station = exported->station;
   version.notes = exported->notes;
+  version.set_scale_factor_hz_per_deg_per_h = exported->scale_factor_hz_per_deg_per_h;
   if (!set_alias.empty()) version.set_alias = set_alias;
   version.actor = actor;
   absl::StatusOr<ModelVersionInfo> info = registry_->PutVersion(version);

@@ -114,11 +114,16 @@ class Engine {
   // shutting down.
   absl::Status RunEvaluation(std::function<void()> work);
 
-  // The selected version as an export file.
+  // The gyro's scale factor from the registry, Hz of beat frequency per
+  // deg/h; 0 when it has none. NOT_FOUND for an unknown serial.
+  absl::StatusOr<double> ScaleFactorHzPerDegPerHour(const std::string& serial);
+
+  // The selected version as an export file, with the gyro's scale factor.
   absl::StatusOr<ExportedModel> Export(const std::string& serial,
                                        const VersionSelection& selection);
 
-  // Stores an export file as the next version of `serial`. DATA_LOSS for a
+  // Stores an export file as the next version of `serial` (and the file's
+  // scale factor, when it has one, as the gyro's). DATA_LOSS for a
   // corrupt file (checksum, framing, or a model that does not decode);
   // INVALID_ARGUMENT when the file's serial (or its model's) differs from
   // `serial`; FAILED_PRECONDITION for an unknown format version.

@@ -6,6 +6,8 @@
 #include "core/model/model_codec.h"
 #include "core/train/record_split.h"
 #include "core/train/sweep.h"
+#include "core/metrics/units.h"
+#include "core/model/evaluate.h"
 #include "server/engine/report_json.h"
 
 namespace gyrocomp {
@@ -86,11 +88,24 @@ absl::StatusOr<TrainingOutcome> TrainingJob::RunFitAndStore() {
   version.notes = spec_.notes;
   version.parent_version = spec_.parent_version;
   if (!spec_.set_alias.empty()) version.set_alias = spec_.set_alias;
+  absl::StatusOr<std::optional<ScaleFactor>> scale =
+      ScaleFactorFromEitherForm(spec_.scale_factor_hz_per_deg_per_h, spec_.arcsec_per_pulse);
+  if (!scale.ok()) return scale.status();
+  if (scale->has_value()) version.set_scale_factor_hz_per_deg_per_h = (*scale)->hz_per_deg_per_h();
   version.actor = spec_.actor;
   absl::StatusOr<ModelVersionInfo> info = registry_->PutVersion(version);
   if (!info.ok()) return info.status();
 
   outcome.info = *std::move(info);
+  // The figures of the training report's noise table: a scoring failure
+  // does not undo a stored version.
+  if (absl::StatusOr<Evaluation> scored = EvaluateModel(fit->model, records_); scored.ok()) {
+    outcome.training_score = std::move(scored->overall);
+  }
+  if (absl::StatusOr<std::optional<double>> scale = registry_->GetScaleFactor(spec_.serial);
+      scale.ok()) {
+    outcome.scale_factor_hz_per_deg_per_h = scale->value_or(0.0);
+  }
   outcome.report = std::move(fit->report);
   outcome.alias_set = spec_.set_alias;
   outcome.elapsed_s =

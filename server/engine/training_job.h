@@ -12,6 +12,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/data/record.h"
+#include "core/metrics/score.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
 #include "registry/model_registry.h"
@@ -29,6 +30,10 @@ struct TrainingSpec {
   std::optional<std::int64_t> parent_version;
   std::string actor;                                // token name, for history
   bool sweep = false;  // architecture sweep first (TrainSpec.sweep)
+  // The gyro's scale factor to store with the version, in one of its two
+  // forms (TrainSpec); 0 and 0 keep the gyro's as it is.
+  double scale_factor_hz_per_deg_per_h = 0.0;
+  double arcsec_per_pulse = 0.0;
 };
 
 // A successful training: the stored version and how it was trained.
@@ -39,6 +44,11 @@ struct TrainingOutcome {
   double elapsed_s = 0.0;
   std::vector<SweepRow> sweep;  // empty unless a sweep ran
   int sweep_picked = 0;         // row whose architecture was stored
+  // The stored model scored on every training record (EvaluateModel's
+  // pooled score, noise coefficients included); unset if that failed.
+  std::optional<OverallScore> training_score;
+  // The gyro's scale factor after the store, Hz per deg/h; 0 when none.
+  double scale_factor_hz_per_deg_per_h = 0.0;
 };
 
 // One training run: fit, encode, store. Run() executes it on a worker

@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
@@ -99,6 +100,10 @@ std::string EncodeExportFile(const ExportedModel& model) {
       {"model_size_bytes", model.model_bytes.size()},
   };
   if (model.parent_version.has_value()) meta["parent_version"] = *model.parent_version;
+  // Written only when known, so files without one stay byte-identical.
+  if (model.scale_factor_hz_per_deg_per_h.has_value()) {
+    meta["scale_factor_hz_per_deg_per_h"] = *model.scale_factor_hz_per_deg_per_h;
+  }
   // Replacement of invalid UTF-8 keeps dump() from throwing on odd notes.
   const std::string meta_text =
       meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -169,6 +174,15 @@ absl::StatusOr<ExportedModel> DecodeExportFile(std::string_view bytes) {
     }
     if (meta.at("model_size_bytes").get<std::uint64_t>() != model_bytes.size()) {
       return Corrupt("model size does not match the metadata");
+    }
+    // Optional: files written before it existed have none.
+    if (auto it = meta.find("scale_factor_hz_per_deg_per_h");
+        it != meta.end() && !it->is_null()) {
+      const double s = it->get<double>();
+      if (!(std::isfinite(s) && s > 0.0)) {
+        return Corrupt(absl::StrCat("scale_factor_hz_per_deg_per_h is ", s));
+      }
+      out.scale_factor_hz_per_deg_per_h = s;
     }
   } catch (const nlohmann::json::exception& e) {
     return Corrupt(absl::StrCat("metadata: ", e.what()));

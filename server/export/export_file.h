@@ -26,8 +26,11 @@ namespace gyrocomp {
 // Metadata keys: "format" ("gyrocomp-model-export"), "serial", "version",
 // "recipe", "report_json", "data_fingerprint", "station", "notes",
 // "parent_version" (number or null), "created_at" (RFC 3339, UTC),
-// "model_sha256" (hex SHA-256 of the model bytes), "model_size_bytes".
-// Unknown keys are ignored, so later writers may add some.
+// "model_sha256" (hex SHA-256 of the model bytes), "model_size_bytes", and,
+// when the gyro has one, "scale_factor_hz_per_deg_per_h" (number; added
+// without a format change: older readers ignore it, and files without it
+// load with no scale factor). Unknown keys are ignored, so later writers may
+// add some.
 inline constexpr std::uint32_t kExportFormatVersion = 1;
 inline constexpr char kExportFileExtension[] = ".gyroexp";
 
@@ -41,6 +44,8 @@ struct ExportedModel {
   std::string notes;
   std::optional<std::int64_t> parent_version;
   absl::Time created_at = absl::UnixEpoch();
+  // The gyro's scale factor when exported, Hz per deg/h (units.h).
+  std::optional<double> scale_factor_hz_per_deg_per_h;
   std::string model_bytes;  // core model codec bytes
 };
 

@@ -40,7 +40,8 @@ bool RoleAllows(Role role, Permission permission) {
       return true;
     case Role::kStation:
       return permission == Permission::kTrain || permission == Permission::kCompensate ||
-             permission == Permission::kEvaluate || permission == Permission::kReadRegistry;
+             permission == Permission::kEvaluate || permission == Permission::kReadRegistry ||
+             permission == Permission::kSetScaleFactor;
     case Role::kNavigation:
       return permission == Permission::kCompensate || permission == Permission::kReadRegistry ||
              permission == Permission::kExport;
@@ -67,6 +68,7 @@ const char* PermissionName(Permission permission) {
     case Permission::kSetAlias: return "set aliases";
     case Permission::kDelete: return "delete models";
     case Permission::kImport: return "import models";
+    case Permission::kSetScaleFactor: return "set scale factors";
   }
   return "unknown";
 }

@@ -23,10 +23,12 @@ enum class Permission {
   kSetAlias,
   kDelete,
   kImport,
+  kSetScaleFactor,  // SetScaleFactor (GetScaleFactor is kReadRegistry)
 };
 
 // Roles of the tokens file:
-//   station     train, compensate, evaluate, read the registry
+//   station     train, compensate, evaluate, read the registry, set a
+//               gyro's scale factor
 //   navigation  compensate, read the registry, export models
 //   admin       everything (aliases, delete and import too)
 enum class Role { kStation, kNavigation, kAdmin };

@@ -47,6 +47,8 @@ absl::Status CompensateReactor::HandleRequest() {
       absl::StatusOr<std::unique_ptr<CompensationSession>> session =
           services_.engine->OpenCompensation(header.serial(), *selection);
       if (!session.ok()) return session.status();
+      absl::StatusOr<double> scale = services_.engine->ScaleFactorHzPerDegPerHour(header.serial());
+      if (!scale.ok()) return scale.status();
       session_ = *std::move(session);
       spdlog::info("{}", LogEvent("compensate.open")
                              .With("serial", session_->serial())
@@ -60,6 +62,7 @@ absl::Status CompensateReactor::HandleRequest() {
       opened->set_resolved_from(session_->resolved_from());
       opened->set_recipe(session_->model().recipe);
       opened->set_sample_period_s(session_->model().sample_period_s);
+      opened->set_scale_factor_hz_per_deg_per_h(*scale);
       return absl::OkStatus();
     }
     case v1::CompensateRequest::kBatch: {

@@ -51,6 +51,9 @@ absl::Status EvaluateReactor::HandleRequest() {
           services_.engine->LoadModel(header.serial(), *selection);
       if (!model.ok()) return model.status();
       model_ = *std::move(model);
+      absl::StatusOr<double> scale = services_.engine->ScaleFactorHzPerDegPerHour(header.serial());
+      if (!scale.ok()) return scale.status();
+      scale_factor_hz_per_deg_per_h_ = *scale;
       serial_ = header.serial();
       have_header_ = true;
       return absl::OkStatus();
@@ -79,7 +82,7 @@ absl::Status EvaluateReactor::StartScoring() {
     if (evaluation.ok()) {
       response_->set_serial(serial_);
       response_->set_version(model_.version);
-      ToProto(*evaluation, response_);
+      ToProto(*evaluation, scale_factor_hz_per_deg_per_h_, response_);
     }
     End(evaluation.status());  // this may be deleted from here on
   });

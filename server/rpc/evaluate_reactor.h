@@ -37,6 +37,7 @@ class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
   bool have_header_ = false;
   std::string serial_;
   ResolvedModel model_;
+  double scale_factor_hz_per_deg_per_h_ = 0.0;  // the gyro's; 0 when none
   RecordAssembler assembler_;
 };
 

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "absl/strings/str_join.h"
+#include "core/metrics/units.h"
 #include "absl/time/time.h"
 #include "google/protobuf/util/time_util.h"
 
@@ -25,6 +26,22 @@ void SetOptional(const std::optional<double>& value, google::protobuf::DoubleVal
   } else {
     (parent->*clear)();
   }
+}
+
+void NoiseTermToProto(const NoiseTerm& t, v1::NoiseTerm* out) {
+  out->set_identified(t.identified);
+  out->set_value(t.value);
+  out->set_relative_uncertainty(t.relative_uncertainty);
+  out->set_tau_min_s(t.tau_min_s);
+  out->set_tau_max_s(t.tau_max_s);
+  out->set_num_points(t.num_points);
+}
+
+void NoiseToProto(const NoiseCoefficients& c, v1::NoiseCoefficients* out) {
+  NoiseTermToProto(c.angle_random_walk, out->mutable_angle_random_walk());
+  NoiseTermToProto(c.bias_instability, out->mutable_bias_instability());
+  NoiseTermToProto(c.rate_random_walk, out->mutable_rate_random_walk());
+  NoiseTermToProto(c.rate_ramp, out->mutable_rate_ramp());
 }
 
 template <typename Score>
@@ -61,6 +78,8 @@ void ScoreToProto(const Score& s, const std::string& name, std::int64_t num_samp
     q.set_num_terms(p.num_terms);
   }
   for (auto& [tau, point] : by_tau) *out->add_allan() = std::move(point);
+  NoiseToProto(s.noise_before, out->mutable_noise_before());
+  NoiseToProto(s.noise_after, out->mutable_noise_after());
 }
 
 }  // namespace
@@ -107,6 +126,8 @@ TrainingSpec FromProto(const v1::TrainSpec& spec, const std::string& actor) {
   if (spec.parent_version() != 0) out.parent_version = spec.parent_version();
   out.actor = actor;
   out.sweep = spec.sweep();
+  out.scale_factor_hz_per_deg_per_h = spec.scale_factor_hz_per_deg_per_h();
+  out.arcsec_per_pulse = spec.arcsec_per_pulse();
   return out;
 }
 
@@ -147,16 +168,25 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
     r->set_heldout_ratio(row.heldout_ratio);
   }
   out->set_sweep_picked(outcome.sweep_picked);
+  if (outcome.training_score.has_value()) {
+    const OverallScore& score = *outcome.training_score;
+    v1::RecordScore* t = out->mutable_training_score();
+    ScoreToProto(score, "training records", score.num_samples, 0.0, t);
+    t->set_scale_factor_hz_per_deg_per_h(outcome.scale_factor_hz_per_deg_per_h);
+  }
 }
 
-void ToProto(const Evaluation& evaluation, v1::EvaluateResponse* out) {
+void ToProto(const Evaluation& evaluation, double scale_factor_hz_per_deg_per_h,
+             v1::EvaluateResponse* out) {
   for (const RecordEvaluation& r : evaluation.records) {
-    ScoreToProto(r.score, r.name, r.score.num_samples, r.score.sample_period_s,
-                 out->add_records());
+    v1::RecordScore* score = out->add_records();
+    ScoreToProto(r.score, r.name, r.score.num_samples, r.score.sample_period_s, score);
+    score->set_scale_factor_hz_per_deg_per_h(scale_factor_hz_per_deg_per_h);
   }
   // Pooled over records: there is no single sample period.
   ScoreToProto(evaluation.overall, "overall", evaluation.overall.num_samples, 0.0,
                out->mutable_overall());
+  out->mutable_overall()->set_scale_factor_hz_per_deg_per_h(scale_factor_hz_per_deg_per_h);
 }
 
 void ToProto(const ModelVersionInfo& info, v1::ModelInfo* out) {
@@ -193,6 +223,33 @@ void ToProto(const AliasInfo& info, v1::AliasInfo* out) {
   out->set_alias(info.alias);
   out->set_version(info.version);
   SetTime(info.updated_at, out->mutable_updated_at());
+}
+
+void ToProto(const ScaleFactorEvent& event, v1::ScaleFactorEvent* out) {
+  out->set_id(event.id);
+  out->set_serial(event.serial);
+  out->set_from_hz_per_deg_per_h(event.from_hz_per_deg_per_h.value_or(0.0));
+  out->set_to_hz_per_deg_per_h(event.to_hz_per_deg_per_h.value_or(0.0));
+  out->set_actor(event.actor);
+  SetTime(event.at, out->mutable_at());
+}
+
+absl::StatusOr<std::optional<double>> ScaleFactorFromProto(
+    const v1::SetScaleFactorRequest& request) {
+  if (request.clear()) {
+    if (request.hz_per_deg_per_h() != 0.0 || request.arcsec_per_pulse() != 0.0) {
+      return absl::InvalidArgumentError("clear and a scale factor value in one request; give one");
+    }
+    return std::optional<double>();
+  }
+  absl::StatusOr<std::optional<ScaleFactor>> scale =
+      ScaleFactorFromEitherForm(request.hz_per_deg_per_h(), request.arcsec_per_pulse());
+  if (!scale.ok()) return scale.status();
+  if (!scale->has_value()) {
+    return absl::InvalidArgumentError(
+        "no scale factor given: set hz_per_deg_per_h or arcsec_per_pulse, or clear");
+  }
+  return std::optional<double>((*scale)->hz_per_deg_per_h());
 }
 
 PageRequest FromProto(const v1::PageRequest& page) {

@@ -3,6 +3,7 @@
 
 // The one place where gyrocomp.v1 messages and engine/registry types meet.
 
+#include <optional>
 #include <string>
 
 #include "absl/status/statusor.h"
@@ -31,12 +32,22 @@ TrainingSpec FromProto(const v1::TrainSpec& spec, const std::string& actor);
 void ToProto(const TrainingJob::Snapshot& snapshot, v1::TrainProgress* out);
 void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out);
 
-void ToProto(const Evaluation& evaluation, v1::EvaluateResponse* out);
+// Every RecordScore carries the gyro's scale factor (Hz per deg/h; 0 when
+// it has none).
+void ToProto(const Evaluation& evaluation, double scale_factor_hz_per_deg_per_h,
+             v1::EvaluateResponse* out);
 
 void ToProto(const ModelVersionInfo& info, v1::ModelInfo* out);
 void ToProto(const GyroInfo& info, v1::GyroSummary* out);
 void ToProto(const AliasEvent& event, v1::AliasEvent* out);
 void ToProto(const AliasInfo& info, v1::AliasInfo* out);
+void ToProto(const ScaleFactorEvent& event, v1::ScaleFactorEvent* out);
+
+// The value a SetScaleFactorRequest asks for: Hz per deg/h, or nullopt for
+// clear. INVALID_ARGUMENT unless exactly one of its three is given, or for a
+// value that is not finite and > 0.
+absl::StatusOr<std::optional<double>> ScaleFactorFromProto(
+    const v1::SetScaleFactorRequest& request);
 
 PageRequest FromProto(const v1::PageRequest& page);
 

@@ -191,4 +191,45 @@ grpc::ServerUnaryReactor* RegistryService::ImportModel(grpc::CallbackServerConte
   });
 }
 
+grpc::ServerUnaryReactor* RegistryService::SetScaleFactor(
+    grpc::CallbackServerContext* context, const v1::SetScaleFactorRequest* request,
+    v1::SetScaleFactorResponse* response) {
+  return Handle(context, services_, Permission::kSetScaleFactor, [&](const Caller& caller) {
+    if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
+    absl::StatusOr<std::optional<double>> value = ScaleFactorFromProto(*request);
+    if (!value.ok()) return value.status();
+    absl::StatusOr<ScaleFactorEvent> event =
+        services_.engine->registry().SetScaleFactor(request->serial(), *value, caller.name);
+    if (!event.ok()) return event.status();
+    spdlog::info("{}", LogEvent("scale_factor.set")
+                           .With("serial", request->serial())
+                           .With("hz_per_deg_per_h", value->value_or(0.0))
+                           .With("caller", caller.name)
+                           .With("peer", context->peer())
+                           .line());
+    ToProto(*event, response->mutable_event());
+    return absl::OkStatus();
+  });
+}
+
+grpc::ServerUnaryReactor* RegistryService::GetScaleFactor(
+    grpc::CallbackServerContext* context, const v1::GetScaleFactorRequest* request,
+    v1::GetScaleFactorResponse* response) {
+  return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
+    if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
+    ModelRegistry& registry = services_.engine->registry();
+    absl::StatusOr<std::optional<double>> value = registry.GetScaleFactor(request->serial());
+    if (!value.ok()) return value.status();
+    absl::StatusOr<std::vector<ScaleFactorEvent>> history =
+        registry.ScaleFactorHistory(request->serial());
+    if (!history.ok()) return history.status();
+    if (value->has_value()) {
+      response->set_hz_per_deg_per_h(**value);
+      response->set_arcsec_per_pulse(1.0 / **value);
+    }
+    for (const ScaleFactorEvent& e : *history) ToProto(e, response->add_history());
+    return absl::OkStatus();
+  });
+}
+
 }  // namespace gyrocomp

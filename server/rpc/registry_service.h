@@ -41,6 +41,12 @@ class RegistryService final : public v1::Registry::CallbackService {
   grpc::ServerUnaryReactor* ImportModel(grpc::CallbackServerContext* context,
                                         const v1::ImportModelRequest* request,
                                         v1::ImportModelResponse* response) override;
+  grpc::ServerUnaryReactor* SetScaleFactor(grpc::CallbackServerContext* context,
+                                           const v1::SetScaleFactorRequest* request,
+                                           v1::SetScaleFactorResponse* response) override;
+  grpc::ServerUnaryReactor* GetScaleFactor(grpc::CallbackServerContext* context,
+                                           const v1::GetScaleFactorRequest* request,
+                                           v1::GetScaleFactorResponse* response) override;
 
  private:
   const ServiceContext services_;
