@@ -62,13 +62,15 @@ TEST(AuthTest, ChecksTokensAndRoles) {
 TEST(AuthTest, RoleMatrix) {
   const Permission all[] = {Permission::kTrain,   Permission::kCompensate, Permission::kEvaluate,
                             Permission::kReadRegistry, Permission::kExport, Permission::kSetAlias,
-                            Permission::kDelete,  Permission::kImport};
+                            Permission::kDelete,  Permission::kImport, Permission::kSetScaleFactor};
   for (Permission p : all) EXPECT_TRUE(RoleAllows(Role::kAdmin, p));
   EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kTrain));
   EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kEvaluate));
   EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kReadRegistry));
   EXPECT_FALSE(RoleAllows(Role::kStation, Permission::kExport));
   EXPECT_FALSE(RoleAllows(Role::kStation, Permission::kSetAlias));
+  EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kSetScaleFactor));
+  EXPECT_FALSE(RoleAllows(Role::kNavigation, Permission::kSetScaleFactor));
   EXPECT_TRUE(RoleAllows(Role::kNavigation, Permission::kCompensate));
   EXPECT_TRUE(RoleAllows(Role::kNavigation, Permission::kExport));
   EXPECT_FALSE(RoleAllows(Role::kNavigation, Permission::kTrain));

@@ -45,6 +45,28 @@ TEST(ExportFileTest, RoundTrip) {
   EXPECT_FALSE(orphan_back.parent_version.has_value());
 }
 
+// Files without a scale factor are what writers before it produced (the key
+// is left out), and load with none; a scale factor round-trips exactly.
+TEST(ExportFileTest, ScaleFactorIsOptionalAndExact) {
+  const ExportedModel plain = Sample();
+  const std::string old_style = EncodeExportFile(plain);
+  EXPECT_THAT(old_style, ::testing::Not(HasSubstr("scale_factor")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ExportedModel back, DecodeExportFile(old_style));
+  EXPECT_FALSE(back.scale_factor_hz_per_deg_per_h.has_value());
+
+  for (double s : {2.0, 1.0 / 3.0, 0.1 + 0.2, 6.25e-7}) {
+    ExportedModel with = Sample();
+    with.scale_factor_hz_per_deg_per_h = s;
+    GYRO_ASSERT_OK_AND_ASSIGN(ExportedModel got, DecodeExportFile(EncodeExportFile(with)));
+    ASSERT_TRUE(got.scale_factor_hz_per_deg_per_h.has_value());
+    EXPECT_EQ(*got.scale_factor_hz_per_deg_per_h, s);
+  }
+  ExportedModel bad = Sample();
+  bad.scale_factor_hz_per_deg_per_h = -1.0;
+  EXPECT_THAT(DecodeExportFile(EncodeExportFile(bad)),
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("scale_factor")));
+}
+
 TEST(ExportFileTest, IsSelfDescribing) {
   const std::string file = EncodeExportFile(Sample());
   EXPECT_EQ(file.substr(0, 7), "GYROEXP");

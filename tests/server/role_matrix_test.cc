@@ -126,6 +126,11 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
   v1::ImportModelRequest import_model;
   import_model.set_serial(kSerial);
   import_model.set_file(export_file_);
+  v1::SetScaleFactorRequest set_scale;
+  set_scale.set_serial(kSerial);
+  set_scale.set_arcsec_per_pulse(0.5);
+  v1::GetScaleFactorRequest get_scale;
+  get_scale.set_serial(kSerial);
 
   struct Row {
     const char* rpc;
@@ -195,6 +200,16 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
          return Unary(t, &v1::Registry::Stub::ImportModel, import_model);
        },
        {kUnauth, kUnauth, kDenied, kDenied, kOk}},
+      {"SetScaleFactor",
+       [&](const std::string& t) {
+         return Unary(t, &v1::Registry::Stub::SetScaleFactor, set_scale);
+       },
+       {kUnauth, kUnauth, kOk, kDenied, kOk}},
+      {"GetScaleFactor",
+       [&](const std::string& t) {
+         return Unary(t, &v1::Registry::Stub::GetScaleFactor, get_scale);
+       },
+       {kUnauth, kUnauth, kOk, kOk, kOk}},
   };
 
   int cells = 0;
