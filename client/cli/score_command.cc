@@ -4,6 +4,7 @@
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/score_output.h"
+#include "client/cli/units_flags.h"
 #include "core/live/evaluate.h"
 #include "core/model/model_file.h"
 
@@ -15,9 +16,12 @@ struct ScoreArgs {
   std::vector<std::string> inputs;
   bool json = false;
   bool offline_hampel = false;
+  UnitsFlags units;
 };
 
 int RunScore(const ScoreArgs& a) {
+  absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
+  if (!units.ok()) return Fail(units.status());
   auto model = LoadModelFile(a.model);
   if (!model.ok()) return Fail(model.status());
   auto records = ReadRecords(a.inputs);
@@ -27,9 +31,9 @@ int RunScore(const ScoreArgs& a) {
   auto evaluation = EvaluateModel(*model, *records, options);
   if (!evaluation.ok()) return Fail(evaluation.status());
   if (a.json) {
-    std::cout << EvaluationJson(*evaluation).dump(2) << '\n';
+    std::cout << EvaluationJson(*evaluation, *units).dump(2) << '\n';
   } else {
-    PrintEvaluation(std::cout, *evaluation);
+    PrintEvaluation(std::cout, *evaluation, *units);
   }
   return kExitOk;
 }
@@ -45,6 +49,7 @@ void AddScoreCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--offline-hampel", args->offline_hampel,
                 "offline only: the centred Hampel filter (15 samples of look-ahead) on the raw "
                 "records first; not what a stream does");
+  AddUnitsFlags(cmd, &args->units);
   cmd->callback([args, exit_code] { *exit_code = RunScore(*args); });
 }
 

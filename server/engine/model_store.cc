@@ -1,5 +1,6 @@
 #include "server/engine/model_store.h"
 
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -68,6 +69,12 @@ absl::Status ModelStore::DeleteVersion(const std::string& serial, std::int64_t v
   if (absl::Status s = registry_->DeleteVersion(serial, version); !s.ok()) return s;
   cache_.Erase(serial, version);
   return absl::OkStatus();
+}
+
+absl::StatusOr<double> ModelStore::ScaleFactorHzPerDegPerHour(const std::string& serial) {
+  absl::StatusOr<std::optional<double>> scale = registry_->GetScaleFactor(serial);
+  if (!scale.ok()) return scale.status();
+  return scale->value_or(0.0);
 }
 
 }  // namespace gyrocomp

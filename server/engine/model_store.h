@@ -43,6 +43,10 @@ class ModelStore {
 
   ModelRegistry& registry() { return *registry_; }
 
+  // The gyro's scale factor from the registry, Hz of beat frequency per
+  // deg/h; 0 when it has none. NOT_FOUND for an unknown serial.
+  absl::StatusOr<double> ScaleFactorHzPerDegPerHour(const std::string& serial);
+
   // The version a selector picks; *resolved_from says how ("alias
   // production", "version 3", "latest"). INVALID_ARGUMENT for a malformed
   // serial, alias or version number, NOT_FOUND for an unknown serial,

@@ -34,6 +34,9 @@ absl::StatusOr<ExportedModel> ExportVersion(ModelStore& store, const std::string
   out.notes = stored->info.notes;
   out.parent_version = stored->info.parent_version;
   out.created_at = stored->info.created_at;
+  absl::StatusOr<std::optional<double>> scale = store.registry().GetScaleFactor(serial);
+  if (!scale.ok()) return scale.status();
+  out.scale_factor_hz_per_deg_per_h = *scale;
   out.model_bytes = std::move(stored->model_bytes);
   return out;
 }
@@ -66,6 +69,7 @@ absl::StatusOr<ImportedModel> ImportExportFile(ModelStore& store, const std::str
   version.data_fingerprint = exported->data_fingerprint;
   version.station = exported->station;
   version.notes = exported->notes;
+  version.set_scale_factor_hz_per_deg_per_h = exported->scale_factor_hz_per_deg_per_h;
   if (!set_alias.empty()) version.set_alias = set_alias;
   version.actor = actor;
   absl::StatusOr<ModelVersionInfo> info = store.PutVersion(version);

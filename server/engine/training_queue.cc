@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/base/serial.h"
+#include "core/metrics/units.h"
 #include "core/train/recipe_options.h"
 
 namespace gyrocomp {
@@ -48,6 +49,12 @@ absl::StatusOr<Recipe> TrainingQueue::Admit(const TrainingSpec& spec) {
   absl::StatusOr<Recipe> recipe =
       RecipeWithOptions(spec.recipe_name.empty() ? DefaultRecipeName() : spec.recipe_name, options);
   if (!recipe.ok()) return recipe.status();
+  if (absl::Status s = ScaleFactorFromEitherForm(spec.scale_factor_hz_per_deg_per_h,
+                                                 spec.arcsec_per_pulse)
+                           .status();
+      !s.ok()) {
+    return s;
+  }
   if (spec.parent_version.has_value()) {
     absl::StatusOr<StoredModel> parent =
         store_->GetVersion(spec.serial, *spec.parent_version, false);

@@ -133,7 +133,7 @@ absl::StatusOr<json> ConsoleApi::Gyros(const std::string& prefix, const std::str
     }
     if (!key.empty()) token = registry_internal::EncodeGyroPageToken(key);
   }
-  ModelRegistry& registry = engine_->registry();
+  ModelRegistry& registry = engine_->models().registry();
   absl::StatusOr<Page<GyroInfo>> page =
       registry.ListGyros({.page_size = page_size, .page_token = token});
   if (!page.ok()) return page.status();
@@ -166,7 +166,7 @@ absl::StatusOr<json> ConsoleApi::Gyros(const std::string& prefix, const std::str
 
 absl::StatusOr<json> ConsoleApi::Gyro(const std::string& serial) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  ModelRegistry& registry = engine_->registry();
+  ModelRegistry& registry = engine_->models().registry();
   json versions = json::array();
   std::string token;
   do {
@@ -192,9 +192,9 @@ absl::StatusOr<json> ConsoleApi::Model(const std::string& serial, std::int64_t v
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (version < 1) return absl::InvalidArgumentError("version must be at least 1");
   absl::StatusOr<std::shared_ptr<const StoredModel>> stored =
-      engine_->StoredVersion(serial, version);
+      engine_->models().StoredVersion(serial, version);
   if (!stored.ok()) return stored.status();
-  absl::StatusOr<std::vector<AliasInfo>> aliases = engine_->registry().ListAliases(serial);
+  absl::StatusOr<std::vector<AliasInfo>> aliases = engine_->models().ListAliases(serial);
   if (!aliases.ok()) return aliases.status();
   json at = json::array();
   for (const AliasInfo& a : *aliases) {
@@ -212,7 +212,7 @@ absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::strin
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
   absl::StatusOr<AliasEvent> event =
-      engine_->registry().SetAlias(serial, alias, version, expected_version, caller.name);
+      engine_->models().SetAlias(serial, alias, version, expected_version, caller.name);
   if (!event.ok()) return event.status();
   return EventJson(*event);
 }
@@ -220,7 +220,7 @@ absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::strin
 absl::StatusOr<json> ConsoleApi::DeleteVersion(const Caller&, const std::string& serial,
                                                std::int64_t version) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  if (absl::Status s = engine_->DeleteVersion(serial, version); !s.ok()) return s;
+  if (absl::Status s = engine_->models().DeleteVersion(serial, version); !s.ok()) return s;
   return json{{"serial", serial}, {"deleted_version", version}};
 }
 
@@ -253,7 +253,7 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
         "evaluate: ", records.size(), " records, ", samples, " samples; the limits are ",
         limits.max_records, " records and ", limits.max_samples, " samples per call"));
   }
-  absl::StatusOr<ResolvedModel> resolved = engine_->LoadModel(serial, *selection);
+  absl::StatusOr<ResolvedModel> resolved = engine_->models().LoadModel(serial, *selection);
   if (!resolved.ok()) return resolved.status();
   std::vector<RecordTrace> traces;
   absl::StatusOr<Evaluation> evaluation = EvaluateModel(*resolved->model, records, {}, &traces);

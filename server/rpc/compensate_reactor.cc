@@ -41,6 +41,8 @@ absl::Status CompensateReactor::HandleRequest() {
           services_.engine->OpenCompensation(header.serial(), *selection,
                                              header.allow_period_mismatch());
       if (!session.ok()) return session.status();
+      absl::StatusOr<double> scale = services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
+      if (!scale.ok()) return scale.status();
       session_ = *std::move(session);
       if (services_.open_streams != nullptr) {
         tap_ = services_.open_streams->Open(session_->serial(), session_->version(), client_);
@@ -57,6 +59,7 @@ absl::Status CompensateReactor::HandleRequest() {
       opened->set_resolved_from(session_->resolved_from());
       opened->set_recipe(session_->model().recipe);
       opened->set_sample_period_s(session_->model().sample_period_s);
+      opened->set_scale_factor_hz_per_deg_per_h(*scale);
       return absl::OkStatus();
     }
     case v1::CompensateRequest::kBatch: {
