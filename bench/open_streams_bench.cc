@@ -12,7 +12,7 @@
 #include "benchmark/benchmark.h"
 #include "core/model/compensator.h"
 #include "server/engine/open_streams.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 
 namespace gyrocomp {
 namespace {

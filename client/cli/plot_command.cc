@@ -14,6 +14,7 @@
 #include "absl/strings/str_split.h"
 #include "client/cli/exit_codes.h"
 #include "client/cli/offline_verbs.h"
+#include "core/base/file_io.h"
 #include "core/data/csv.h"
 #include "core/metrics/score.h"
 #include "core/live/evaluate.h"
@@ -111,7 +112,7 @@ absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a) {
 absl::StatusOr<std::vector<Figures>> FromCompensatedCsv(const PlotArgs& a) {
   std::vector<Figures> out;
   for (const std::string& path : a.inputs) {
-    absl::StatusOr<std::string> text = ReadFileBytes(path);
+    absl::StatusOr<std::string> text = ReadFile(path);
     if (!text.ok()) return text.status();
     absl::StatusOr<std::vector<Record>> raw = ParseCsv(*text, path);
     if (!raw.ok()) return raw.status();
@@ -148,7 +149,7 @@ std::vector<AllanPoint> AllanFromJson(const nlohmann::json& allan, const char* f
 }
 
 absl::StatusOr<std::vector<Figures>> FromEvaluateJson(const PlotArgs& a) {
-  absl::StatusOr<std::string> text = ReadFileBytes(a.evaluate_json);
+  absl::StatusOr<std::string> text = ReadFile(a.evaluate_json);
   if (!text.ok()) return text.status();
   std::vector<Figures> out;
   try {

@@ -7,7 +7,7 @@
 #include "core/train/record_split.h"
 #include "core/train/sweep.h"
 #include "core/metrics/units.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "server/engine/report_json.h"
 
 namespace gyrocomp {

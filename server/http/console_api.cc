@@ -5,6 +5,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "core/base/serial.h"
 #include "core/data/csv.h"
 #include "core/live/evaluate.h"
 #include "core/plot/report_figures.h"
@@ -17,7 +18,6 @@ namespace {
 using nlohmann::json;
 
 constexpr int kDefaultGyroPage = 50;
-constexpr std::size_t kMaxSerialBytes = 64;  // registry/model_registry.h ValidateSerial
 
 std::string TimeText(absl::Time t) {
   return absl::FormatTime("%Y-%m-%dT%H:%M:%E6SZ", t, absl::UTCTimeZone());

@@ -1,6 +1,7 @@
 #include "server/rpc/compensate_reactor.h"
 
 #include "core/base/status_macros.h"
+#include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/proto_convert.h"
 #include "server/rpc/stream_call.h"

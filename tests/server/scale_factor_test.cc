@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "core/metrics/noise_coefficients.h"
-#include "core/model/evaluate.h"
+#include "core/live/evaluate.h"
 #include "core/model/model_codec.h"
-#include "server/export/export_file.h"
+#include "core/model/export_file.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
 

@@ -10,7 +10,7 @@
 #include "core/live/live_score.h"
 #include "core/live/sample_flags.h"
 #include "gtest/gtest.h"
-#include "tests/testutil/models.h"
+#include "sim/fixtures/models.h"
 
 namespace gyrocomp {
 namespace {
