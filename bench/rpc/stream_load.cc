@@ -27,6 +27,9 @@ absl::StatusOr<std::unique_ptr<StreamLoad>> StreamLoad::Start(
   load->rw_ = load->stub_->Compensate(load->context_.get());
   v1::CompensateRequest header;
   header.mutable_header()->set_serial(options.serial);
+  // The samples come at 1 kHz (WriteLoop) against a 1 s model: a transport
+  // benchmark, so the period check is waived.
+  header.mutable_header()->set_allow_period_mismatch(true);
   v1::CompensateResponse opened;
   if (!load->rw_->Write(header) || !load->rw_->Read(&opened) ||
       !opened.has_opened()) {
