@@ -145,7 +145,11 @@ class Console:
         self.b.set_window_size(1400, 1000)
 
     def texts(self, css):
-        return [e.text for e in self.b.find_elements(By.CSS_SELECTOR, css)]
+        """The rendered text of every element matching css, read in one script call, so a
+        table the page re-renders meanwhile cannot leave a stale element behind."""
+        return self.b.execute_script(
+            "return Array.from(document.querySelectorAll(arguments[0]), (e) => e.innerText.trim());",
+            css)
 
     def fetch(self, path, body, csrf=True, token=ADMIN):
         """A write from the page's own origin with fetch(); returns the HTTP status."""
