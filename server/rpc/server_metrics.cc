@@ -102,7 +102,11 @@ ServerMetrics::OpenStream::OpenStream(ServerMetrics* metrics, Stream kind)
   gauge_->fetch_add(1, std::memory_order_relaxed);
 }
 
-ServerMetrics::OpenStream::~OpenStream() { gauge_->fetch_sub(1, std::memory_order_relaxed); }
+void ServerMetrics::OpenStream::Close() {
+  if (gauge_ == nullptr) return;
+  gauge_->fetch_sub(1, std::memory_order_relaxed);
+  gauge_ = nullptr;
+}
 
 std::int64_t ServerMetrics::open_streams(Stream kind) const {
   return open_streams_[static_cast<int>(kind)].load(std::memory_order_relaxed);

@@ -78,12 +78,18 @@ class ServerMetrics {
   class OpenStream {
    public:
     OpenStream(ServerMetrics* metrics, Stream kind);
-    ~OpenStream();
+    ~OpenStream() { Close(); }
     OpenStream(const OpenStream&) = delete;
     OpenStream& operator=(const OpenStream&) = delete;
 
+    // Counts the stream as closed now (once; the destructor then does
+    // nothing). A reactor that outlives its call, e.g. until a pending
+    // timer fires, closes it when the call is done, while the server and
+    // its metrics surely still exist.
+    void Close();
+
    private:
-    std::atomic<std::int64_t>* gauge_;
+    std::atomic<std::int64_t>* gauge_;  // null once closed
   };
 
   void AddSamplesCompensated(std::int64_t n) {

@@ -202,6 +202,10 @@ void TrainReactor::OnDone() {
   std::unique_lock<std::mutex> lock(mu_);
   done_ = true;
   if (job_ != nullptr) job_->Cancel();  // no-op once it is done
+  // The server may be destroyed before a pending timer fires: nothing that
+  // points into it (the metrics, the engine's job) is kept past this call.
+  open_stream_.Close();
+  job_.reset();
   // A pending timer fires within poll_interval and deletes this then. It is
   // not cancelled here: its callback takes mu_, which is held.
   if (timer_pending_) return;

@@ -41,7 +41,7 @@ class TrainReactor : public grpc::ServerBidiReactor<v1::TrainRequest, v1::TrainR
 
   grpc::CallbackServerContext* const context_;
   const ServiceContext services_;
-  const ServerMetrics::OpenStream open_stream_;
+  ServerMetrics::OpenStream open_stream_;
   Caller caller_;
 
   // Read phase: touched only from OnReadDone (one read at a time).
