@@ -136,10 +136,10 @@ void BM_LiveHopModelBatch1000(benchmark::State& state) {
   constexpr std::size_t kBatch = 1000;
   std::size_t t = 0;
   for (auto _ : state) {
-    live->StepBatch(std::span(rec.t_s).subspan(t, kBatch), std::span(rec.bias_hz).subspan(t, kBatch),
-                    std::span(rec.intensity_v).subspan(t, kBatch),
-                    std::span(comp).subspan(t, kBatch), std::span(drift).subspan(t, kBatch),
-                    std::span(flags).subspan(t, kBatch));
+    live->StepBatch(
+        std::span(rec.t_s).subspan(t, kBatch), std::span(rec.bias_hz).subspan(t, kBatch),
+        std::span(rec.intensity_v).subspan(t, kBatch), std::span(comp).subspan(t, kBatch),
+        std::span(drift).subspan(t, kBatch), std::span(flags).subspan(t, kBatch));
     benchmark::DoNotOptimize(comp.data());
     benchmark::DoNotOptimize(drift.data());
     t += kBatch;

@@ -27,8 +27,7 @@ Record MakeRecord(int n) {
   for (int i = 0; i < n; ++i) {
     r.t_s.push_back(i);
     r.bias_hz.push_back(0.05 * std::exp(-i / 600.0) + 1e-3 * noise(rng));
-    r.intensity_v.push_back(3.0 - 0.1 * std::exp(-i / 600.0) +
-                            1e-4 * noise(rng));
+    r.intensity_v.push_back(3.0 - 0.1 * std::exp(-i / 600.0) + 1e-4 * noise(rng));
     r.temperature_c.push_back(20.0 + 10.0 * (1.0 - std::exp(-i / 900.0)));
   }
   return r;
@@ -43,8 +42,7 @@ void BM_ParseCsv(benchmark::State& state) {
     benchmark::DoNotOptimize(records);
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.SetBytesProcessed(state.iterations() *
-                          static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_ParseCsv)->Arg(100000);
 
@@ -86,8 +84,7 @@ void BM_ScoreCompensation(benchmark::State& state) {
     compensated[i] -= 0.05 * std::exp(-static_cast<double>(i) / 600.0);
   }
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        ScoreCompensation(record.t_s, record.bias_hz, compensated, 0.0));
+    benchmark::DoNotOptimize(ScoreCompensation(record.t_s, record.bias_hz, compensated, 0.0));
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }

@@ -19,9 +19,7 @@ namespace {
 
 // With --benchmark_repetitions=N, also report the fastest repetition: on a
 // shared machine the minimum is the least disturbed measurement.
-double Fastest(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
+double Fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 constexpr Eigen::Index kBatch = 10000;
 
@@ -32,8 +30,7 @@ std::vector<int> Shape(int which) {
 Eigen::MatrixXd Inputs(Eigen::Index n) {
   SplitMix64 random(1);
   Eigen::MatrixXd x(3, n);
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    x.data()[i] = random.NextSymmetricUnit();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = random.NextSymmetricUnit();
   return x;
 }
 
@@ -55,11 +52,7 @@ void BM_Forward(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Forward)
-    ->ArgName("shape")
-    ->Arg(0)
-    ->Arg(1)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_Forward)->ArgName("shape")->Arg(0)->Arg(1)->ComputeStatistics("min", Fastest);
 
 void BM_ForwardBatch(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -69,11 +62,7 @@ void BM_ForwardBatch(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_ForwardBatch)
-    ->ArgName("shape")
-    ->Arg(0)
-    ->Arg(1)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_ForwardBatch)->ArgName("shape")->Arg(0)->Arg(1)->ComputeStatistics("min", Fastest);
 
 void BM_MseGradient(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -85,11 +74,7 @@ void BM_MseGradient(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_MseGradient)
-    ->ArgName("shape")
-    ->Arg(0)
-    ->Arg(1)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_MseGradient)->ArgName("shape")->Arg(0)->Arg(1)->ComputeStatistics("min", Fastest);
 
 void BM_NormalEquations(benchmark::State& state) {
   const Network net = Network::CreateRandom(Shape(state.range(0)), 7).value();
@@ -102,11 +87,7 @@ void BM_NormalEquations(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
-BENCHMARK(BM_NormalEquations)
-    ->ArgName("shape")
-    ->Arg(0)
-    ->Arg(1)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_NormalEquations)->ArgName("shape")->Arg(0)->Arg(1)->ComputeStatistics("min", Fastest);
 
 }  // namespace
 }  // namespace gyrocomp

@@ -16,8 +16,7 @@ namespace gyrocomp::bench {
 inline constexpr Eigen::Index kSyntheticSamples = 10000;
 // Uniform noise of half-width 0.03: variance 0.03^2 / 3.
 inline constexpr double kSyntheticNoise = 0.03;
-inline constexpr double kSyntheticNoiseVariance =
-    kSyntheticNoise * kSyntheticNoise / 3.0;
+inline constexpr double kSyntheticNoiseVariance = kSyntheticNoise * kSyntheticNoise / 3.0;
 
 // x ~ U(-1, 1)^3 and y = 0.5 sin(2 x0) + 0.3 x1 x2 + noise, from a
 // generator seeded with 1 (the same samples on every platform).

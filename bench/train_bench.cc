@@ -22,9 +22,7 @@ namespace {
 
 // With --benchmark_repetitions=N, also report the fastest repetition: on a
 // shared machine the minimum is the least disturbed measurement.
-double Fastest(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
+double Fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 constexpr double kNoiseVariance = bench::kSyntheticNoiseVariance;
 
@@ -51,15 +49,12 @@ void BM_TrainGdx1000Epochs(benchmark::State& state) {
     Report(state, *r);
   }
 }
-BENCHMARK(BM_TrainGdx1000Epochs)
-    ->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_TrainGdx1000Epochs)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Fastest);
 
 // Seeds 1..4 reach the floor in 178, 186, 222 and 143 epochs on this data.
 void BM_TrainLmToNoiseFloor(benchmark::State& state) {
   const Dataset& train = TrainingSet();
-  const Network initial =
-      Network::CreateRandom({3, 5, 1}, state.range(0)).value();
+  const Network initial = Network::CreateRandom({3, 5, 1}, state.range(0)).value();
   LmOptions options;
   options.goal = 1.02 * kNoiseVariance;
   for (auto _ : state) {
@@ -91,9 +86,7 @@ void BM_TrainLm100Epochs(benchmark::State& state) {
     Report(state, *r);
   }
 }
-BENCHMARK(BM_TrainLm100Epochs)
-    ->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", Fastest);
+BENCHMARK(BM_TrainLm100Epochs)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Fastest);
 
 }  // namespace
 }  // namespace gyrocomp

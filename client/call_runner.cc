@@ -7,34 +7,27 @@
 
 namespace gyrocomp {
 
-absl::Duration RetryPause(const RetryPolicy& policy, int failed_attempt,
-                          std::mt19937_64& rng) {
-  const double growth =
-      std::pow(policy.multiplier, std::max(0, failed_attempt - 1));
+absl::Duration RetryPause(const RetryPolicy& policy, int failed_attempt, std::mt19937_64& rng) {
+  const double growth = std::pow(policy.multiplier, std::max(0, failed_attempt - 1));
   absl::Duration pause = policy.initial_backoff * growth;
   if (pause > policy.max_backoff) pause = policy.max_backoff;
   if (policy.jitter > 0.0) {
-    std::uniform_real_distribution<double> u(1.0 - policy.jitter,
-                                             1.0 + policy.jitter);
+    std::uniform_real_distribution<double> u(1.0 - policy.jitter, 1.0 + policy.jitter);
     pause = pause * u(rng);
   }
   return pause;
 }
 
-std::unique_ptr<grpc::ClientContext> CallRunner::NewContext(
-    absl::Time deadline) const {
+std::unique_ptr<grpc::ClientContext> CallRunner::NewContext(absl::Time deadline) const {
   auto context = std::make_unique<grpc::ClientContext>();
-  if (deadline != absl::InfiniteFuture())
-    context->set_deadline(absl::ToChronoTime(deadline));
+  if (deadline != absl::InfiniteFuture()) context->set_deadline(absl::ToChronoTime(deadline));
   if (!options_->token.empty()) {
-    context->AddMetadata("authorization",
-                         absl::StrCat("Bearer ", options_->token));
+    context->AddMetadata("authorization", absl::StrCat("Bearer ", options_->token));
   }
   return context;
 }
 
-absl::Status CallRunner::Idempotent(absl::Time deadline,
-                                    const CallAttempt& attempt) const {
+absl::Status CallRunner::Idempotent(absl::Time deadline, const CallAttempt& attempt) const {
   thread_local std::mt19937_64 rng{std::random_device{}()};
   const RetryPolicy& policy = options_->retry;
   absl::Status status;
@@ -55,22 +48,19 @@ absl::Status CallRunner::Idempotent(absl::Time deadline,
     if (policy.on_retry) policy.on_retry(attempts, status, pause);
     channels_->PauseWatchingPreferred(pause);
   }
-  return absl::UnavailableError(absl::StrCat(
-      "gyrocomp-server unavailable at ", channels_->Describe(), " (", attempts,
-      attempts == 1 ? " attempt" : " attempts", "): ", status.message()));
+  return absl::UnavailableError(
+      absl::StrCat("gyrocomp-server unavailable at ", channels_->Describe(), " (", attempts,
+                   attempts == 1 ? " attempt" : " attempts", "): ", status.message()));
 }
 
-absl::Status CallRunner::Once(absl::Time deadline,
-                              const CallAttempt& attempt) const {
+absl::Status CallRunner::Once(absl::Time deadline, const CallAttempt& attempt) const {
   const absl::Time call_start = absl::Now();
-  const absl::Time connect_by =
-      std::min(deadline, call_start + options_->connect_timeout);
+  const absl::Time connect_by = std::min(deadline, call_start + options_->connect_timeout);
   absl::StatusOr<Endpoint*> endpoint = channels_->WaitForReady(connect_by);
   if (!endpoint.ok()) {
-    return absl::UnavailableError(
-        absl::StrCat(endpoint.status().message(), " within ",
-                     absl::FormatDuration(std::min(options_->connect_timeout,
-                                                   connect_by - call_start))));
+    return absl::UnavailableError(absl::StrCat(
+        endpoint.status().message(), " within ",
+        absl::FormatDuration(std::min(options_->connect_timeout, connect_by - call_start))));
   }
   return attempt(**endpoint);
 }

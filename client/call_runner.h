@@ -23,8 +23,7 @@ using CallAttempt = std::function<absl::Status(Endpoint&)>;
 
 // Pause before attempt `failed_attempt` + 1 (RetryPolicy's formula), drawn
 // with `rng` for the jitter.
-absl::Duration RetryPause(const RetryPolicy& policy, int failed_attempt,
-                          std::mt19937_64& rng);
+absl::Duration RetryPause(const RetryPolicy& policy, int failed_attempt, std::mt19937_64& rng);
 
 class CallRunner {
  public:
@@ -39,8 +38,7 @@ class CallRunner {
   // out or `deadline` passes (RetryPolicy); each retry goes to the next
   // address. The last status is returned; when it is UNAVAILABLE its
   // message says which addresses were tried how often.
-  absl::Status Idempotent(absl::Time deadline,
-                          const CallAttempt& attempt) const;
+  absl::Status Idempotent(absl::Time deadline, const CallAttempt& attempt) const;
 
   // Waits up to connect_timeout (not past `deadline`) for a reachable
   // address, then runs `attempt` once there.

@@ -30,11 +30,9 @@ grpc::ChannelArguments MakeArguments(const ClientOptions& options) {
   // Reconnect attempts on the same schedule as call retries, so a server
   // that starts late is found by the next retry rather than after gRPC's own
   // default backoff (1 s growing to 120 s).
-  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS,
-              Millis(options.retry.initial_backoff));
+  args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, Millis(options.retry.initial_backoff));
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS,
-              Millis(std::max(options.retry.max_backoff,
-                              options.retry.initial_backoff)));
+              Millis(std::max(options.retry.max_backoff, options.retry.initial_backoff)));
   args.SetMaxReceiveMessageSize(options.max_receive_message_bytes);
   if (options.use_tls && !options.tls_server_name.empty()) {
     args.SetSslTargetNameOverride(options.tls_server_name);
@@ -65,9 +63,9 @@ bool IsIpv4HostPort(const std::string& address) {
 // connects first, so short-lived clients (a CLI run makes one call) would
 // otherwise all start on the first address.
 std::vector<std::string> Targets(const ClientOptions& options) {
-  const bool joinable = options.round_robin && options.addresses.size() > 1 &&
-                        std::all_of(options.addresses.begin(),
-                                    options.addresses.end(), IsIpv4HostPort);
+  const bool joinable =
+      options.round_robin && options.addresses.size() > 1 &&
+      std::all_of(options.addresses.begin(), options.addresses.end(), IsIpv4HostPort);
   if (!joinable) return options.addresses;
   std::vector<std::string> shuffled = options.addresses;
   std::mt19937 random{std::random_device{}()};
@@ -75,8 +73,7 @@ std::vector<std::string> Targets(const ClientOptions& options) {
   return {absl::StrCat("ipv4:", absl::StrJoin(shuffled, ","))};
 }
 
-std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(
-    const ClientOptions& options) {
+std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(const ClientOptions& options) {
   if (!options.use_tls) return grpc::InsecureChannelCredentials();
   grpc::SslCredentialsOptions ssl;
   ssl.pem_root_certs = options.tls_root_certs_pem;
@@ -87,21 +84,18 @@ std::shared_ptr<grpc::ChannelCredentials> MakeCredentials(
 
 }  // namespace
 
-absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(
-    const ClientOptions& options) {
+absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(const ClientOptions& options) {
   absl::Status valid = ValidateClientOptions(options);
   if (!valid.ok()) return valid;
   std::unique_ptr<ChannelSet> set(new ChannelSet());
   const grpc::ChannelArguments args = MakeArguments(options);
-  const std::shared_ptr<grpc::ChannelCredentials> creds =
-      MakeCredentials(options);
+  const std::shared_ptr<grpc::ChannelCredentials> creds = MakeCredentials(options);
   for (const std::string& address : Targets(options)) {
     auto e = std::make_unique<Endpoint>();
     e->address = address;
     e->channel = grpc::CreateCustomChannel(address, creds, args);
     if (e->channel == nullptr) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("cannot create a channel to '", address, "'"));
+      return absl::InvalidArgumentError(absl::StrCat("cannot create a channel to '", address, "'"));
     }
     e->compensation = v1::Compensation::NewStub(e->channel);
     e->registry = v1::Registry::NewStub(e->channel);
@@ -112,8 +106,7 @@ absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(
 }
 
 Endpoint& ChannelSet::FromPreferred(std::size_t k) {
-  const std::size_t i =
-      (preferred_.load(std::memory_order_relaxed) + k) % endpoints_.size();
+  const std::size_t i = (preferred_.load(std::memory_order_relaxed) + k) % endpoints_.size();
   return *endpoints_[i];
 }
 
@@ -129,14 +122,13 @@ void ChannelSet::Prefer(const Endpoint& endpoint) {
 absl::StatusOr<Endpoint*> ChannelSet::WaitForReady(absl::Time deadline) {
   // With one address gRPC's own wait is exact; with several, poll their
   // states in turn so the first one up wins.
-  const absl::Duration slice = endpoints_.size() == 1 ? absl::InfiniteDuration()
-                                                      : absl::Milliseconds(50);
+  const absl::Duration slice =
+      endpoints_.size() == 1 ? absl::InfiniteDuration() : absl::Milliseconds(50);
   while (true) {
     grpc_connectivity_state preferred_state = GRPC_CHANNEL_IDLE;
     for (std::size_t k = 0; k < endpoints_.size(); ++k) {
       Endpoint& e = FromPreferred(k);
-      const grpc_connectivity_state state =
-          e.channel->GetState(/*try_to_connect=*/true);
+      const grpc_connectivity_state state = e.channel->GetState(/*try_to_connect=*/true);
       if (state == GRPC_CHANNEL_READY) {
         Prefer(e);
         return &e;
@@ -148,19 +140,16 @@ absl::StatusOr<Endpoint*> ChannelSet::WaitForReady(absl::Time deadline) {
     // Wait for a change from the state just seen (asking again could see
     // READY already and then wait for READY to end).
     const absl::Time until = std::min(deadline, now + slice);
-    FromPreferred(0).channel->WaitForStateChange(preferred_state,
-                                                 absl::ToChronoTime(until));
+    FromPreferred(0).channel->WaitForStateChange(preferred_state, absl::ToChronoTime(until));
   }
-  return absl::UnavailableError(
-      absl::StrCat("cannot reach gyrocomp-server at ", Describe()));
+  return absl::UnavailableError(absl::StrCat("cannot reach gyrocomp-server at ", Describe()));
 }
 
 void ChannelSet::PauseWatchingPreferred(absl::Duration pause) {
   const absl::Time until = absl::Now() + pause;
   grpc::Channel& channel = *FromPreferred(0).channel;
   while (true) {
-    const grpc_connectivity_state state =
-        channel.GetState(/*try_to_connect=*/true);
+    const grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/true);
     if (state == GRPC_CHANNEL_READY) return;
     if (!channel.WaitForStateChange(state, absl::ToChronoTime(until))) return;
   }

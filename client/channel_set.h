@@ -36,8 +36,7 @@ struct Endpoint {
 class ChannelSet {
  public:
   // INVALID_ARGUMENT for options ValidateClientOptions rejects.
-  static absl::StatusOr<std::unique_ptr<ChannelSet>> Create(
-      const ClientOptions& options);
+  static absl::StatusOr<std::unique_ptr<ChannelSet>> Create(const ClientOptions& options);
 
   std::size_t size() const { return endpoints_.size(); }
   // The k-th endpoint counted from the preferred one (k = 0 is preferred).

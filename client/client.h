@@ -38,8 +38,8 @@ class CallRunner;
 // AliasHistory, ExportModel, Evaluate, whole-record CompensateRecord,
 // opening a Compensate stream) retry on UNAVAILABLE with backoff across the
 // configured addresses (RetryPolicy), and so does GetScaleFactor; Train,
-// SetAlias, SetScaleFactor, DeleteModel and ImportModel run once, after waiting up to connect_timeout for a reachable
-// server.
+// SetAlias, SetScaleFactor, DeleteModel and ImportModel run once, after waiting up to
+// connect_timeout for a reachable server.
 //
 // Thread safety: a Client is safe to use from many threads at once; calls
 // share the channels. Streams are per caller.
@@ -61,8 +61,7 @@ class Client {
   // recipe or parent), RESOURCE_EXHAUSTED (limits, queue full),
   // UNAUTHENTICATED / PERMISSION_DENIED, CANCELLED when a callback returned
   // false (the server then stores nothing), UNAVAILABLE.
-  absl::StatusOr<TrainResult> Train(const TrainSpec& spec,
-                                    const std::vector<Record>& records,
+  absl::StatusOr<TrainResult> Train(const TrainSpec& spec, const std::vector<Record>& records,
                                     const TrainCallbacks& callbacks = {});
 
   // Opens a Compensate stream on the selected version. NOT_FOUND for an
@@ -73,14 +72,13 @@ class Client {
   // Compensates one whole record over a stream of its own (a blocking
   // convenience around OpenCompensateStream). `info`, when given, receives
   // the version that served it. INVALID_ARGUMENT for a bad record.
-  absl::StatusOr<Compensation> CompensateRecord(
-      const std::string& serial, const ModelSelector& selector,
-      const Record& record, CompensateStreamInfo* info = nullptr);
+  absl::StatusOr<Compensation> CompensateRecord(const std::string& serial,
+                                                const ModelSelector& selector, const Record& record,
+                                                CompensateStreamInfo* info = nullptr);
 
   // Scores the selected version on `records` (each preprocessed with the
   // model's stored preprocessing, like `gyrocomp score`).
-  absl::StatusOr<EvaluateResult> Evaluate(const std::string& serial,
-                                          const ModelSelector& selector,
+  absl::StatusOr<EvaluateResult> Evaluate(const std::string& serial, const ModelSelector& selector,
                                           const std::vector<Record>& records);
 
   // ------------------------------------------------------------ Registry
@@ -89,10 +87,8 @@ class Client {
   // Every gyro, following pages.
   absl::StatusOr<std::vector<GyroSummary>> ListAllGyros();
   // Versions of one gyro, newest first. NOT_FOUND for an unknown serial.
-  absl::StatusOr<ModelPage> ListModels(const std::string& serial,
-                                       const PageOptions& page = {});
-  absl::StatusOr<std::vector<ModelInfo>> ListAllModels(
-      const std::string& serial);
+  absl::StatusOr<ModelPage> ListModels(const std::string& serial, const PageOptions& page = {});
+  absl::StatusOr<std::vector<ModelInfo>> ListAllModels(const std::string& serial);
   // One version's metadata and aliases; with include_model its encoded
   // model too (for LocalCompensator::FromModelBytes).
   absl::StatusOr<ModelDetails> GetModel(const std::string& serial,
@@ -101,23 +97,21 @@ class Client {
   // Points `alias` at `version`. With expected_version, only if the alias
   // currently points there (0: must not exist yet), else
   // FAILED_PRECONDITION. Admin only (PERMISSION_DENIED).
-  absl::StatusOr<AliasMove> SetAlias(
-      const std::string& serial, const std::string& alias, std::int64_t version,
-      std::optional<std::int64_t> expected_version = std::nullopt);
-  absl::StatusOr<std::vector<AliasBinding>> ListAliases(
-      const std::string& serial);
+  absl::StatusOr<AliasMove> SetAlias(const std::string& serial, const std::string& alias,
+                                     std::int64_t version,
+                                     std::optional<std::int64_t> expected_version = std::nullopt);
+  absl::StatusOr<std::vector<AliasBinding>> ListAliases(const std::string& serial);
   // Moves of `alias` (all aliases when empty), oldest first.
-  absl::StatusOr<std::vector<AliasMove>> AliasHistory(
-      const std::string& serial, const std::string& alias = "");
+  absl::StatusOr<std::vector<AliasMove>> AliasHistory(const std::string& serial,
+                                                      const std::string& alias = "");
   // FAILED_PRECONDITION while an alias points at the version. Admin only.
   absl::Status DeleteModel(const std::string& serial, std::int64_t version);
-  absl::StatusOr<ExportedModelFile> ExportModel(
-      const std::string& serial, const ModelSelector& selector = {});
+  absl::StatusOr<ExportedModelFile> ExportModel(const std::string& serial,
+                                                const ModelSelector& selector = {});
   // Stores an export file as the next version of `serial`. DATA_LOSS for a
   // corrupt file, INVALID_ARGUMENT when it belongs to another serial. Admin
   // only.
-  absl::StatusOr<ImportResult> ImportModel(const std::string& serial,
-                                           const std::string& file_bytes,
+  absl::StatusOr<ImportResult> ImportModel(const std::string& serial, const std::string& file_bytes,
                                            const std::string& set_alias = "");
 
   // Sets the gyro's scale factor (Hz of beat frequency per deg/h, or the
@@ -144,8 +138,8 @@ class Client {
 
   // GetModel(include_model) then LocalCompensator::FromModelBytes: fetch a
   // model once, compensate offline from then on.
-  absl::StatusOr<LocalCompensator> FetchLocalCompensator(
-      const std::string& serial, const ModelSelector& selector = {});
+  absl::StatusOr<LocalCompensator> FetchLocalCompensator(const std::string& serial,
+                                                         const ModelSelector& selector = {});
 
  private:
   Client(ClientOptions options, std::unique_ptr<ChannelSet> channels);

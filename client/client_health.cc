@@ -14,10 +14,8 @@ absl::StatusOr<ServingStatus> Client::CheckHealth(const std::string& service) {
   const absl::Time deadline = absl::Now() + options_.call_deadline;
   absl::Status s = runner_->Idempotent(deadline, [&](Endpoint& endpoint) {
     response.Clear();
-    std::unique_ptr<grpc::ClientContext> context =
-        runner_->NewContext(deadline);
-    return FromGrpcStatus(
-        endpoint.health->Check(context.get(), request, &response));
+    std::unique_ptr<grpc::ClientContext> context = runner_->NewContext(deadline);
+    return FromGrpcStatus(endpoint.health->Check(context.get(), request, &response));
   });
   if (!s.ok()) return s;
   switch (response.status()) {

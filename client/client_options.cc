@@ -15,8 +15,7 @@ absl::Status ReadPemFile(const std::string& path, std::string* out) {
   }
   *out = *std::move(text);
   if (out->find("-----BEGIN ") == std::string::npos) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("'", path, "' holds no PEM block"));
+    return absl::InvalidArgumentError(absl::StrCat("'", path, "' holds no PEM block"));
   }
   return absl::OkStatus();
 }
@@ -27,8 +26,7 @@ absl::Status Invalid(const std::string& message) {
 
 }  // namespace
 
-absl::Status LoadTlsFiles(const std::string& ca_path,
-                          const std::string& cert_path,
+absl::Status LoadTlsFiles(const std::string& ca_path, const std::string& cert_path,
                           const std::string& key_path, ClientOptions* options) {
   if (cert_path.empty() != key_path.empty()) {
     return absl::InvalidArgumentError(
@@ -67,32 +65,26 @@ absl::Status ValidateClientOptions(const ClientOptions& options) {
     return Invalid("connect_timeout must be positive");
   }
   const RetryPolicy& r = options.retry;
-  if (r.max_attempts < 1)
-    return Invalid("retry.max_attempts must be at least 1");
-  if (r.initial_backoff < absl::ZeroDuration() ||
-      r.max_backoff < absl::ZeroDuration()) {
+  if (r.max_attempts < 1) return Invalid("retry.max_attempts must be at least 1");
+  if (r.initial_backoff < absl::ZeroDuration() || r.max_backoff < absl::ZeroDuration()) {
     return Invalid("retry backoff must not be negative");
   }
-  if (!(r.multiplier >= 1.0))
-    return Invalid("retry.multiplier must be at least 1");
-  if (!(r.jitter >= 0.0 && r.jitter < 1.0))
-    return Invalid("retry.jitter must be in [0, 1)");
+  if (!(r.multiplier >= 1.0)) return Invalid("retry.multiplier must be at least 1");
+  if (!(r.jitter >= 0.0 && r.jitter < 1.0)) return Invalid("retry.jitter must be in [0, 1)");
   if (options.keepalive.time <= absl::ZeroDuration() ||
       options.keepalive.timeout <= absl::ZeroDuration()) {
     return Invalid("keepalive time and timeout must be positive");
   }
-  if (options.batch_samples < 1)
-    return Invalid("batch_samples must be at least 1");
+  if (options.batch_samples < 1) return Invalid("batch_samples must be at least 1");
   if (options.max_receive_message_bytes < 1) {
     return Invalid("max_receive_message_bytes must be positive");
   }
-  if (options.tls_client_cert_pem.empty() !=
-      options.tls_client_key_pem.empty()) {
+  if (options.tls_client_cert_pem.empty() != options.tls_client_key_pem.empty()) {
     return Invalid("tls_client_cert_pem and tls_client_key_pem go together");
   }
-  if (!options.use_tls && (!options.tls_root_certs_pem.empty() ||
-                           !options.tls_client_cert_pem.empty() ||
-                           !options.tls_server_name.empty())) {
+  if (!options.use_tls &&
+      (!options.tls_root_certs_pem.empty() || !options.tls_client_cert_pem.empty() ||
+       !options.tls_server_name.empty())) {
     return Invalid("TLS certificate fields are set but use_tls is false");
   }
   return absl::OkStatus();

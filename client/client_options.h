@@ -31,9 +31,7 @@ struct RetryPolicy {
   // Called before each pause with the attempt that failed (1-based), its
   // status and the pause; e.g. to print "server unavailable, retrying".
   // May be empty. Called on the calling thread.
-  std::function<void(int attempt, const absl::Status& status,
-                     absl::Duration pause)>
-      on_retry;
+  std::function<void(int attempt, const absl::Status& status, absl::Duration pause)> on_retry;
 };
 
 // HTTP/2 keepalive of the channel, for hours-long bench streams that may sit
@@ -123,8 +121,7 @@ struct ClientOptions {
 // the system roots). NOT_FOUND / PERMISSION_DENIED naming the file when it
 // cannot be read; INVALID_ARGUMENT when only one of cert_path and key_path
 // is given or a file holds no PEM block.
-absl::Status LoadTlsFiles(const std::string& ca_path,
-                          const std::string& cert_path,
+absl::Status LoadTlsFiles(const std::string& ca_path, const std::string& cert_path,
                           const std::string& key_path, ClientOptions* options);
 
 // INVALID_ARGUMENT naming the field for options Client::Create rejects: no

@@ -19,8 +19,7 @@ const absl::Status& FinishCall(CompensateStream::Call& call) {
     if (absl::IsUnavailable(call.final_status) && !call.address.empty()) {
       call.final_status = absl::UnavailableError(absl::StrCat(
           "the Compensate stream to gyrocomp-server ", call.address,
-          " broke (the server stopped or the connection was lost: ",
-          call.final_status.message(),
+          " broke (the server stopped or the connection was lost: ", call.final_status.message(),
           "); batches answered so far are valid, the unanswered ones were "
           "not compensated. Open a new stream (the client moves to another "
           "reachable server) and resume from the first record not answered "
@@ -33,9 +32,8 @@ const absl::Status& FinishCall(CompensateStream::Call& call) {
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
-    const CallRunner& runner, Endpoint& endpoint, absl::Time deadline,
-    const std::string& serial, const ModelSelector& selector,
-    CompensateStreamInfo* info) {
+    const CallRunner& runner, Endpoint& endpoint, absl::Time deadline, const std::string& serial,
+    const ModelSelector& selector, CompensateStreamInfo* info) {
   auto call = std::make_unique<CompensateStream::Call>();
   call->context = runner.NewContext(deadline);
   call->rw = endpoint.compensation->Compensate(call->context.get());
@@ -46,16 +44,13 @@ absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
   if (!call->rw->Write(header) || !call->rw->Read(&call->response)) {
     call->rw->WritesDone();
     absl::Status s = FinishCall(*call);
-    if (s.ok())
-      s = absl::InternalError(
-          "server closed the Compensate stream without opening it");
+    if (s.ok()) s = absl::InternalError("server closed the Compensate stream without opening it");
     return s;
   }
   if (!call->response.has_opened()) {
     call->context->TryCancel();
     FinishCall(*call);
-    return absl::InternalError(
-        "server answered the Compensate header with a batch");
+    return absl::InternalError("server answered the Compensate header with a batch");
   }
   const v1::StreamOpened& opened = call->response.opened();
   info->serial = opened.serial();
@@ -68,8 +63,7 @@ absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
   return call;
 }
 
-CompensateStream::CompensateStream(std::unique_ptr<Call> call,
-                                   CompensateStreamInfo info)
+CompensateStream::CompensateStream(std::unique_ptr<Call> call, CompensateStreamInfo info)
     : call_(std::move(call)), info_(std::move(info)) {}
 
 CompensateStream::~CompensateStream() {
@@ -81,8 +75,7 @@ CompensateStream::~CompensateStream() {
 
 absl::Status CompensateStream::Write(const SampleBatch& batch) {
   if (call_->writes_done) {
-    return absl::FailedPreconditionError(
-        "Write() after WritesDone() on a Compensate stream");
+    return absl::FailedPreconditionError("Write() after WritesDone() on a Compensate stream");
   }
   call_->request.Clear();
   ToProto(batch, call_->request.mutable_batch());
@@ -114,35 +107,28 @@ absl::StatusOr<CompensatedBatch> CompensateStream::Read() {
   if (!call_->response.has_batch()) {
     call_->context->TryCancel();
     FinishCall(*call_);
-    call_->final_status =
-        absl::InternalError("server sent a second StreamOpened");
+    call_->final_status = absl::InternalError("server sent a second StreamOpened");
     return call_->final_status;
   }
   return FromProto(call_->response.batch());
 }
 
-absl::StatusOr<CompensatedBatch> CompensateStream::Process(
-    const SampleBatch& batch) {
+absl::StatusOr<CompensatedBatch> CompensateStream::Process(const SampleBatch& batch) {
   absl::Status written = Write(batch);
-  if (!written.ok() && written.code() != absl::StatusCode::kAborted)
-    return written;
+  if (!written.ok() && written.code() != absl::StatusCode::kAborted) return written;
   if (!written.ok()) {
     // The server has closed the stream: drain what it sent and report why.
     absl::Status s = Finish();
-    if (s.ok())
-      s = absl::InternalError(
-          "the Compensate stream ended before answering a batch");
+    if (s.ok()) s = absl::InternalError("the Compensate stream ended before answering a batch");
     return s;
   }
   absl::StatusOr<CompensatedBatch> answer = Read();
   if (!answer.ok() && answer.status().code() == absl::StatusCode::kOutOfRange) {
-    return absl::InternalError(
-        "the Compensate stream ended before answering a batch");
+    return absl::InternalError("the Compensate stream ended before answering a batch");
   }
   if (answer.ok() && answer->size() != batch.size()) {
-    return absl::InternalError(absl::StrCat("server answered ", answer->size(),
-                                            " samples for a batch of ",
-                                            batch.size()));
+    return absl::InternalError(
+        absl::StrCat("server answered ", answer->size(), " samples for a batch of ", batch.size()));
   }
   return answer;
 }

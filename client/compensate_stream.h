@@ -18,8 +18,7 @@ struct CompensateStreamInfo {
   std::int64_t version = 0;
   std::string resolved_from;  // e.g. "alias production", "version 3"
   std::string recipe;
-  double sample_period_s =
-      0.0;  // the model's sample period after preprocessing
+  double sample_period_s = 0.0;  // the model's sample period after preprocessing
   // The gyro's scale factor, Hz of beat frequency per deg/h; 0 when the
   // registry has none.
   double scale_factor_hz_per_deg_per_h = 0.0;

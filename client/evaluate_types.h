@@ -24,14 +24,14 @@ struct AllanComparison {
 // Stability figures are absent when the record is too short for two blocks
 // of that averaging time.
 struct EvaluatedRecord {
-  std::string name;              // record name, "record N", or "overall"
-  std::int64_t num_samples = 0;  // after the model's preprocessing
-  double sample_period_s = 0.0;  // used for stability and tau, s
-  double std_before_hz = 0.0;    // sample std of the raw bias, Hz
-  double std_after_hz = 0.0;     // sample std of the compensated bias, Hz
-  double ratio = 0.0;            // std_after / std_before (lower is better)
-  std::int64_t num_steps = 0;    // steps scored (n - 2 per record)
-  double step_rmse_hz = 0.0;     // per-step prediction error, Hz
+  std::string name;                               // record name, "record N", or "overall"
+  std::int64_t num_samples = 0;                   // after the model's preprocessing
+  double sample_period_s = 0.0;                   // used for stability and tau, s
+  double std_before_hz = 0.0;                     // sample std of the raw bias, Hz
+  double std_after_hz = 0.0;                      // sample std of the compensated bias, Hz
+  double ratio = 0.0;                             // std_after / std_before (lower is better)
+  std::int64_t num_steps = 0;                     // steps scored (n - 2 per record)
+  double step_rmse_hz = 0.0;                      // per-step prediction error, Hz
   std::optional<double> stability_10s_before_hz;  // std of 10 s averages, Hz
   std::optional<double> stability_10s_after_hz;
   std::optional<double> stability_100s_before_hz;  // std of 100 s averages, Hz

@@ -5,26 +5,23 @@
 #include "absl/strings/str_cat.h"
 #include "core/base/file_io.h"
 #include "core/live/live_score.h"
-#include "core/model/model_codec.h"
 #include "core/model/export_file.h"
+#include "core/model/model_codec.h"
 
 namespace gyrocomp {
 
-absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(
-    const std::string& path) {
+absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(const std::string& path) {
   absl::StatusOr<std::string> bytes = ReadFile(path);
   if (!bytes.ok()) return bytes.status();
   absl::StatusOr<LocalCompensator> loaded = FromExportFile(*bytes);
   if (!loaded.ok()) {
-    return absl::Status(
-        loaded.status().code(),
-        absl::StrCat("'", path, "': ", loaded.status().message()));
+    return absl::Status(loaded.status().code(),
+                        absl::StrCat("'", path, "': ", loaded.status().message()));
   }
   return loaded;
 }
 
-absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(
-    std::string_view file_bytes) {
+absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_view file_bytes) {
   absl::StatusOr<ExportedModel> exported = DecodeExportFile(file_bytes);
   if (!exported.ok()) return exported.status();
   ModelInfo info;
@@ -37,26 +34,22 @@ absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(
   info.notes = exported->notes;
   info.parent_version = exported->parent_version.value_or(0);
   info.created_at = exported->created_at;
-  info.model_size_bytes =
-      static_cast<std::int64_t>(exported->model_bytes.size());
-  info.scale_factor_hz_per_deg_per_h =
-      exported->scale_factor_hz_per_deg_per_h.value_or(0.0);
+  info.model_size_bytes = static_cast<std::int64_t>(exported->model_bytes.size());
+  info.scale_factor_hz_per_deg_per_h = exported->scale_factor_hz_per_deg_per_h.value_or(0.0);
   return FromModelBytes(exported->model_bytes, std::move(info));
 }
 
-absl::StatusOr<LocalCompensator> LocalCompensator::FromModelBytes(
-    std::string_view model_bytes, ModelInfo info) {
+absl::StatusOr<LocalCompensator> LocalCompensator::FromModelBytes(std::string_view model_bytes,
+                                                                  ModelInfo info) {
   absl::StatusOr<Model> model = DecodeModel(model_bytes);
   if (!model.ok()) return model.status();
   if (info.serial.empty()) info.serial = model->serial;
   if (info.recipe.empty()) info.recipe = model->recipe;
   info.model_size_bytes = static_cast<std::int64_t>(model_bytes.size());
-  return LocalCompensator(std::make_shared<const Model>(*std::move(model)),
-                          std::move(info));
+  return LocalCompensator(std::make_shared<const Model>(*std::move(model)), std::move(info));
 }
 
-absl::StatusOr<Compensation> LocalCompensator::CompensateRecord(
-    const Record& record) const {
+absl::StatusOr<Compensation> LocalCompensator::CompensateRecord(const Record& record) const {
   absl::Status valid = ValidateRecord(record);
   if (!valid.ok()) return valid;
   return RunLive(*model_, record).compensation;
@@ -80,8 +73,7 @@ PeriodCheck ModelPeriod(const Model& model, bool allow_period_mismatch) {
 
 }  // namespace
 
-LocalCompensator::Stream::Stream(std::shared_ptr<const Model> model,
-                                 bool allow_period_mismatch)
+LocalCompensator::Stream::Stream(std::shared_ptr<const Model> model, bool allow_period_mismatch)
     : live_(std::make_unique<LiveCompensator>(model, StreamOptions(allow_period_mismatch))),
       cursor_(ModelPeriod(*model, allow_period_mismatch)) {}
 
@@ -98,8 +90,7 @@ StreamingCompensator::Output LocalCompensator::Stream::Step(double t_s, double b
   return o;
 }
 
-absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch,
-                                               CompensatedBatch* out) {
+absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, CompensatedBatch* out) {
   BatchView view;
   view.record_index = batch.record_index;
   view.record_name = batch.record_name;
@@ -123,8 +114,7 @@ absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch,
   return absl::OkStatus();
 }
 
-absl::StatusOr<CompensatedBatch> LocalCompensator::Stream::Process(
-    const SampleBatch& batch) {
+absl::StatusOr<CompensatedBatch> LocalCompensator::Stream::Process(const SampleBatch& batch) {
   CompensatedBatch out;
   absl::Status s = Process(batch, &out);
   if (!s.ok()) return s;

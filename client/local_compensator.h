@@ -41,16 +41,14 @@ class LocalCompensator {
   // a truncated or corrupt file (checksum, metadata, model digest, model
   // bytes); FAILED_PRECONDITION for a format version this build does not
   // know.
-  static absl::StatusOr<LocalCompensator> LoadExportFile(
-      const std::string& path);
+  static absl::StatusOr<LocalCompensator> LoadExportFile(const std::string& path);
   // The same from the file's bytes (e.g. ExportedModelFile::file_bytes).
-  static absl::StatusOr<LocalCompensator> FromExportFile(
-      std::string_view file_bytes);
+  static absl::StatusOr<LocalCompensator> FromExportFile(std::string_view file_bytes);
   // From encoded model bytes (core model codec) and the metadata that came
   // with them; DATA_LOSS / FAILED_PRECONDITION as DecodeModel. When
   // info.serial is empty it is taken from the model.
-  static absl::StatusOr<LocalCompensator> FromModelBytes(
-      std::string_view model_bytes, ModelInfo info = {});
+  static absl::StatusOr<LocalCompensator> FromModelBytes(std::string_view model_bytes,
+                                                         ModelInfo info = {});
 
   // Registry metadata of the loaded version (serial, version, recipe, ...).
   const ModelInfo& info() const { return info_; }

@@ -49,15 +49,13 @@ absl::StatusOr<ModelSelector> ParseModelSelector(const std::string& text) {
       absl::ascii_isdigit(static_cast<unsigned char>(digits[1]))) {
     digits.erase(0, 1);
   }
-  const bool numeric =
-      absl::ascii_isdigit(static_cast<unsigned char>(digits[0])) ||
-      digits[0] == '-' || digits[0] == '+';
+  const bool numeric = absl::ascii_isdigit(static_cast<unsigned char>(digits[0])) ||
+                       digits[0] == '-' || digits[0] == '+';
   if (!numeric) return ModelSelector::Alias(text);
   std::int64_t version = 0;
   if (!absl::SimpleAtoi(digits, &version)) {
     return absl::InvalidArgumentError(
-        absl::StrCat("model selector '", text,
-                     "' is neither a version number nor an alias"));
+        absl::StrCat("model selector '", text, "' is neither a version number nor an alias"));
   }
   if (version < 1) {
     return absl::InvalidArgumentError(

@@ -30,8 +30,7 @@ class ModelSelector {
   std::string ToString() const;
 
   friend bool operator==(const ModelSelector& a, const ModelSelector& b) {
-    return a.kind_ == b.kind_ && a.version_ == b.version_ &&
-           a.alias_ == b.alias_;
+    return a.kind_ == b.kind_ && a.version_ == b.version_ && a.alias_ == b.alias_;
   }
 
  private:

@@ -25,8 +25,8 @@ void Assign(const std::vector<double>& values, Repeated* out) {
 // values[begin, end), clamped to the vector (an optional channel may be
 // empty; a short one is the receiver's to report).
 template <typename Repeated>
-void AssignSlice(const std::vector<double>& values, std::size_t begin,
-                 std::size_t end, Repeated* out) {
+void AssignSlice(const std::vector<double>& values, std::size_t begin, std::size_t end,
+                 Repeated* out) {
   end = std::min(end, values.size());
   if (begin >= end) return;
   out->Assign(values.begin() + static_cast<std::ptrdiff_t>(begin),
@@ -59,9 +59,8 @@ void ToProto(const SampleBatch& batch, v1::SampleBatch* out) {
   Assign(batch.current_ma, out->mutable_current_ma());
 }
 
-void RecordSliceToProto(const Record& record, std::uint32_t record_index,
-                        std::size_t begin, std::size_t end,
-                        v1::SampleBatch* out) {
+void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
+                        std::size_t end, v1::SampleBatch* out) {
   out->set_record_index(record_index);
   if (begin == 0 && !record.name.empty()) out->set_record_name(record.name);
   AssignSlice(record.t_s, begin, end, out->mutable_t_s());
@@ -178,8 +177,7 @@ EvaluatedRecord FromProto(const v1::RecordScore& s) {
     out.stability_100s_after_hz = s.stability_100s_after_hz().value();
   }
   for (const v1::AllanPoint& p : s.allan()) {
-    out.allan.push_back(
-        {p.tau_s(), p.adev_before_hz(), p.adev_after_hz(), p.num_terms()});
+    out.allan.push_back({p.tau_s(), p.adev_before_hz(), p.adev_after_hz(), p.num_terms()});
   }
   out.noise_before = FromProto(s.noise_before());
   out.noise_after = FromProto(s.noise_after());
@@ -202,8 +200,7 @@ EvaluateResult FromProto(const v1::EvaluateResponse& r) {
   EvaluateResult out;
   out.serial = r.serial();
   out.version = r.version();
-  for (const v1::RecordScore& s : r.records())
-    out.records.push_back(FromProto(s));
+  for (const v1::RecordScore& s : r.records()) out.records.push_back(FromProto(s));
   out.overall = FromProto(r.overall());
   return out;
 }

@@ -42,8 +42,8 @@ struct ScaleFactorChange {
 
 // A gyro's scale factor and its history (gyrocomp.v1.GetScaleFactorResponse).
 struct GyroScaleFactor {
-  double hz_per_deg_per_h = 0.0;  // 0 when none
-  double arcsec_per_pulse = 0.0;  // 1 / hz_per_deg_per_h; 0 when none
+  double hz_per_deg_per_h = 0.0;           // 0 when none
+  double arcsec_per_pulse = 0.0;           // 1 / hz_per_deg_per_h; 0 when none
   std::vector<ScaleFactorChange> history;  // oldest first
 };
 

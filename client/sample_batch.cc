@@ -5,8 +5,7 @@
 namespace gyrocomp {
 namespace {
 
-std::vector<double> Slice(const std::vector<double>& v, std::size_t begin,
-                          std::size_t end) {
+std::vector<double> Slice(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   // Clamped, so a malformed record (a short optional channel) still splits;
   // the receiver then reports the length mismatch.
   end = std::min(end, v.size());
@@ -17,8 +16,7 @@ std::vector<double> Slice(const std::vector<double>& v, std::size_t begin,
 
 }  // namespace
 
-std::vector<SampleBatch> SplitRecord(const Record& record,
-                                     std::uint32_t record_index,
+std::vector<SampleBatch> SplitRecord(const Record& record, std::uint32_t record_index,
                                      int max_samples) {
   std::vector<SampleBatch> batches;
   const std::size_t n = record.size();

@@ -22,10 +22,10 @@ namespace gyrocomp {
 // record at another sample period than the model's with
 // FAILED_PRECONDITION.
 struct SampleBatch {
-  std::uint32_t record_index = 0;  // 0-based record in stream order
-  std::string record_name;         // optional; read from a record's first batch
-  std::vector<double> t_s;         // sample time, seconds
-  std::vector<double> bias_hz;     // measured bias, Hz
+  std::uint32_t record_index = 0;     // 0-based record in stream order
+  std::string record_name;            // optional; read from a record's first batch
+  std::vector<double> t_s;            // sample time, seconds
+  std::vector<double> bias_hz;        // measured bias, Hz
   std::vector<double> intensity_v;    // light-intensity monitor, V
   std::vector<double> temperature_c;  // optional block temperature, deg C
   std::vector<double> current_ma;     // optional discharge current, mA
@@ -36,10 +36,9 @@ struct SampleBatch {
 // The compensation of one SampleBatch: same length and order.
 struct CompensatedBatch {
   std::uint32_t record_index = 0;
-  std::vector<double> t_s;  // echoed sample times, s
-  std::vector<double>
-      compensated_bias_hz;  // measured bias - predicted drift, Hz
-  std::vector<double> predicted_drift_hz;  // drift since the record began, Hz
+  std::vector<double> t_s;                  // echoed sample times, s
+  std::vector<double> compensated_bias_hz;  // measured bias - predicted drift, Hz
+  std::vector<double> predicted_drift_hz;   // drift since the record began, Hz
   // Per sample, what the live path did (core/live/sample_flags.h bits:
   // held, glitch bridged, stuck, gap bridged, ...).
   std::vector<std::uint32_t> flags;
@@ -50,8 +49,7 @@ struct CompensatedBatch {
 // Splits `record` into batches of at most `max_samples` samples, all with
 // `record_index`, the first carrying the record's name. An empty record
 // gives no batches. REQUIRES: max_samples >= 1.
-std::vector<SampleBatch> SplitRecord(const Record& record,
-                                     std::uint32_t record_index,
+std::vector<SampleBatch> SplitRecord(const Record& record, std::uint32_t record_index,
                                      int max_samples);
 
 }  // namespace gyrocomp

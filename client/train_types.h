@@ -45,14 +45,12 @@ struct UploadProgress {
 // Server-side progress (gyrocomp.v1.TrainProgress), at least once a second
 // while the server trains.
 struct TrainProgress {
-  std::string
-      phase;  // "queued", "preprocess", "train", "select", "sweep", "store"
-  int restart = 0;             // restart or ensemble member training (0-based)
-  int epoch = 0;               // epoch of the current member
-  double train_rmse_hz = 0.0;  // per-step RMSE on training samples, Hz
-  double validation_rmse_hz =
-      0.0;                 // the same on held-out samples (0: none yet)
-  double elapsed_s = 0.0;  // since the server received the last record
+  std::string phase;                // "queued", "preprocess", "train", "select", "sweep", "store"
+  int restart = 0;                  // restart or ensemble member training (0-based)
+  int epoch = 0;                    // epoch of the current member
+  double train_rmse_hz = 0.0;       // per-step RMSE on training samples, Hz
+  double validation_rmse_hz = 0.0;  // the same on held-out samples (0: none yet)
+  double elapsed_s = 0.0;           // since the server received the last record
 };
 
 // The outcome of a successful training (gyrocomp.v1.TrainResult).

@@ -21,11 +21,11 @@ namespace gyrocomp {
 struct ModelVersionInfo {
   std::string serial;
   std::int64_t version = 0;
-  std::string recipe;            // recipe name that trained it
-  std::string report_json;       // training report (JSON text)
-  std::string data_fingerprint;  // hex SHA-256 of the training data
-  std::string station;           // station id that trained / imported it
-  std::string notes;             // free text, stored verbatim
+  std::string recipe;                          // recipe name that trained it
+  std::string report_json;                     // training report (JSON text)
+  std::string data_fingerprint;                // hex SHA-256 of the training data
+  std::string station;                         // station id that trained / imported it
+  std::string notes;                           // free text, stored verbatim
   std::optional<std::int64_t> parent_version;  // lineage, if any
   absl::Time created_at;
   std::int64_t model_size_bytes = 0;
@@ -143,13 +143,11 @@ class ModelRegistry {
   // imported models). With set_alias the alias moves unconditionally and one
   // history row is appended; a failure anywhere leaves nothing behind (no gyro,
   // version, alias or history, and the version number is not consumed).
-  virtual absl::StatusOr<ModelVersionInfo> PutVersion(
-      const NewModelVersion& version) = 0;
+  virtual absl::StatusOr<ModelVersionInfo> PutVersion(const NewModelVersion& version) = 0;
 
   // One version; model_bytes only when include_model. NOT_FOUND names the
   // serial (unknown gyro) or the version (deleted or never written).
-  virtual absl::StatusOr<StoredModel> GetVersion(const std::string& serial,
-                                                 std::int64_t version,
+  virtual absl::StatusOr<StoredModel> GetVersion(const std::string& serial, std::int64_t version,
                                                  bool include_model) = 0;
 
   // Resolves a selector: a decimal version number (must exist), "latest"
@@ -164,8 +162,8 @@ class ModelRegistry {
   virtual absl::StatusOr<Page<GyroInfo>> ListGyros(const PageRequest& page) = 0;
   // Newest version first. NOT_FOUND for an unknown serial; INVALID_ARGUMENT
   // for a page token of another serial's listing.
-  virtual absl::StatusOr<Page<ModelVersionInfo>> ListModels(
-      const std::string& serial, const PageRequest& page) = 0;
+  virtual absl::StatusOr<Page<ModelVersionInfo>> ListModels(const std::string& serial,
+                                                            const PageRequest& page) = 0;
 
   // Points `alias` at `version` (which must exist). When expected_version is
   // set, the move happens only if the alias currently points there
@@ -175,18 +173,17 @@ class ModelRegistry {
   // alias already pointed at `version`) and returns it.
   // NOT_FOUND names the serial or version; INVALID_ARGUMENT for version < 1
   // or expected_version < 0.
-  virtual absl::StatusOr<AliasEvent> SetAlias(
-      const std::string& serial, const std::string& alias, std::int64_t version,
-      std::optional<std::int64_t> expected_version,
-      const std::string& actor) = 0;
+  virtual absl::StatusOr<AliasEvent> SetAlias(const std::string& serial, const std::string& alias,
+                                              std::int64_t version,
+                                              std::optional<std::int64_t> expected_version,
+                                              const std::string& actor) = 0;
   // Sorted by alias name. NOT_FOUND for an unknown serial.
-  virtual absl::StatusOr<std::vector<AliasInfo>> ListAliases(
-      const std::string& serial) = 0;
+  virtual absl::StatusOr<std::vector<AliasInfo>> ListAliases(const std::string& serial) = 0;
   // Oldest first; alias empty means every alias of the serial. NOT_FOUND
   // for an unknown serial; an alias that never existed has an empty
   // history.
-  virtual absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
-      const std::string& serial, const std::string& alias) = 0;
+  virtual absl::StatusOr<std::vector<AliasEvent>> AliasHistory(const std::string& serial,
+                                                               const std::string& alias) = 0;
 
   // Sets (a value) or clears (nullopt) the gyro's scale factor, Hz of beat
   // frequency per deg/h, and appends one history row in the same
@@ -194,13 +191,12 @@ class ModelRegistry {
   // are stored exactly (bit for bit). INVALID_ARGUMENT for a malformed
   // serial or a value that is not finite and > 0; NOT_FOUND for an unknown
   // serial (a gyro exists once its first version is written).
-  virtual absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
-      const std::string& serial, std::optional<double> hz_per_deg_per_h,
-      const std::string& actor) = 0;
+  virtual absl::StatusOr<ScaleFactorEvent> SetScaleFactor(const std::string& serial,
+                                                          std::optional<double> hz_per_deg_per_h,
+                                                          const std::string& actor) = 0;
   // The gyro's scale factor; nullopt when it has none. NOT_FOUND for an
   // unknown serial.
-  virtual absl::StatusOr<std::optional<double>> GetScaleFactor(
-      const std::string& serial) = 0;
+  virtual absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) = 0;
   // Every change of it, oldest first. NOT_FOUND for an unknown serial.
   virtual absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) = 0;
@@ -208,8 +204,7 @@ class ModelRegistry {
   // Deletes a version. FAILED_PRECONDITION (naming the aliases) while any
   // alias points at it; NOT_FOUND names the serial or version. Version
   // numbers are never reused. The gyro itself stays.
-  virtual absl::Status DeleteVersion(const std::string& serial,
-                                     std::int64_t version) = 0;
+  virtual absl::Status DeleteVersion(const std::string& serial, std::int64_t version) = 0;
 
   // Runs the store's own consistency check (SQLite: PRAGMA integrity_check
   // and foreign_key_check). DATA_LOSS listing the problems when it fails.

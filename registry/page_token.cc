@@ -15,14 +15,12 @@ constexpr absl::string_view kGyroPrefix = "g1:";
 constexpr absl::string_view kModelPrefix = "m1:";
 
 absl::Status BadToken(absl::string_view why) {
-  return absl::InvalidArgumentError(
-      absl::StrCat("malformed page_token (", why,
-                   "); pass the next_page_token of the previous page"));
+  return absl::InvalidArgumentError(absl::StrCat(
+      "malformed page_token (", why, "); pass the next_page_token of the previous page"));
 }
 
 // The payload after `prefix`, or INVALID_ARGUMENT.
-absl::StatusOr<std::string> Unwrap(const std::string& token,
-                                   absl::string_view prefix) {
+absl::StatusOr<std::string> Unwrap(const std::string& token, absl::string_view prefix) {
   std::string payload;
   if (!absl::WebSafeBase64Unescape(token, &payload)) {
     return BadToken("not base64");
@@ -56,10 +54,8 @@ absl::StatusOr<std::string> DecodeGyroPageToken(const std::string& token) {
   return serial;
 }
 
-std::string EncodeModelPageToken(const std::string& serial,
-                                 std::int64_t last_version) {
-  return absl::WebSafeBase64Escape(
-      absl::StrCat(kModelPrefix, last_version, ":", serial));
+std::string EncodeModelPageToken(const std::string& serial, std::int64_t last_version) {
+  return absl::WebSafeBase64Escape(absl::StrCat(kModelPrefix, last_version, ":", serial));
 }
 
 absl::StatusOr<std::int64_t> DecodeModelPageToken(const std::string& token,
@@ -70,9 +66,7 @@ absl::StatusOr<std::int64_t> DecodeModelPageToken(const std::string& token,
   const std::size_t colon = payload->find(':');
   if (colon == std::string::npos) return BadToken("no version");
   std::int64_t version = 0;
-  if (!absl::SimpleAtoi(absl::string_view(*payload).substr(0, colon),
-                        &version) ||
-      version < 1) {
+  if (!absl::SimpleAtoi(absl::string_view(*payload).substr(0, colon), &version) || version < 1) {
     return BadToken("bad version");
   }
   if (payload->substr(colon + 1) != serial) {

@@ -28,8 +28,7 @@ std::string EncodeGyroPageToken(const std::string& last_serial);
 absl::StatusOr<std::string> DecodeGyroPageToken(const std::string& token);
 
 // ListModels: the key is (serial, last version of the page).
-std::string EncodeModelPageToken(const std::string& serial,
-                                 std::int64_t last_version);
+std::string EncodeModelPageToken(const std::string& serial, std::int64_t last_version);
 // The last version of the previous page, or INT64_MAX for an empty token.
 // INVALID_ARGUMENT for a malformed token or one of another serial's listing.
 absl::StatusOr<std::int64_t> DecodeModelPageToken(const std::string& token,

@@ -31,9 +31,7 @@ bool WaitForInput(PGconn* conn) {
 }  // namespace
 
 PgChangeFeed::PgChangeFeed(std::string conninfo, RegistryWatcher* watcher)
-    : conninfo_(std::move(conninfo)),
-      watcher_(watcher),
-      thread_([this] { Run(); }) {}
+    : conninfo_(std::move(conninfo)), watcher_(watcher), thread_([this] { Run(); }) {}
 
 PgChangeFeed::~PgChangeFeed() {
   stop_ = true;
@@ -44,8 +42,7 @@ void PgChangeFeed::Run() {
   auto backoff = std::chrono::milliseconds(100);
   bool reported_live = false;
   while (!stop_) {
-    absl::StatusOr<std::unique_ptr<PgConnection>> connection =
-        PgConnection::Connect(conninfo_, {});
+    absl::StatusOr<std::unique_ptr<PgConnection>> connection = PgConnection::Connect(conninfo_, {});
     if (connection.ok()) {
       const std::string listen = std::string("LISTEN ") + kChangeChannel;
       if ((*connection)->Exec(listen.c_str(), "listen").ok()) {
@@ -55,8 +52,7 @@ void PgChangeFeed::Run() {
         PGconn* conn = (*connection)->raw();
         while (!stop_ && WaitForInput(conn)) {
           while (PGnotify* note = PQnotifies(conn)) {
-            absl::StatusOr<RegistryChange> change =
-                DecodeRegistryChange(note->extra);
+            absl::StatusOr<RegistryChange> change = DecodeRegistryChange(note->extra);
             PQfreemem(note);
             if (change.ok()) watcher_->OnChange(*change);
           }

@@ -28,9 +28,7 @@ namespace gyrocomp::registry_internal {
 class PgResult {
  public:
   explicit PgResult(PGresult* result) : result_(result) {}
-  PgResult(PgResult&& other) noexcept : result_(other.result_) {
-    other.result_ = nullptr;
-  }
+  PgResult(PgResult&& other) noexcept : result_(other.result_) { other.result_ = nullptr; }
   PgResult& operator=(PgResult&& other) noexcept;
   ~PgResult();
 
@@ -97,8 +95,7 @@ class PgConnection {
   absl::StatusOr<PgResult> Run(const char* statement, const PgParams& params,
                                absl::string_view what);
   // Runs one-off SQL with parameters (unnamed statement); binary results.
-  absl::StatusOr<PgResult> RunSql(const char* sql, const PgParams& params,
-                                  absl::string_view what);
+  absl::StatusOr<PgResult> RunSql(const char* sql, const PgParams& params, absl::string_view what);
   // Prepares one more statement on this connection.
   absl::Status Prepare(const PgStatement& statement);
 
@@ -118,10 +115,8 @@ class PgConnection {
 class PgTransaction {
  public:
   // REQUIRES: `connection` outlives the transaction.
-  static absl::StatusOr<PgTransaction> Begin(PgConnection& connection,
-                                             absl::string_view what);
-  PgTransaction(PgTransaction&& other) noexcept
-      : connection_(other.connection_) {
+  static absl::StatusOr<PgTransaction> Begin(PgConnection& connection, absl::string_view what);
+  PgTransaction(PgTransaction&& other) noexcept : connection_(other.connection_) {
     other.connection_ = nullptr;
   }
   PgTransaction& operator=(PgTransaction&&) = delete;

@@ -13,14 +13,12 @@ absl::StatusCode CodeFor(absl::string_view state) {
   if (state == "23502" || state == "23514" || StartsWith(state, "22")) {
     return absl::StatusCode::kInvalidArgument;
   }
-  if (StartsWith(state, "08") || state == "57P01" || state == "57P02" ||
-      state == "57P03" || state == "40001" || state == "40P01" ||
-      state == "55P03" || state == "57014") {
+  if (StartsWith(state, "08") || state == "57P01" || state == "57P02" || state == "57P03" ||
+      state == "40001" || state == "40P01" || state == "55P03" || state == "57014") {
     return absl::StatusCode::kUnavailable;
   }
   if (StartsWith(state, "53")) return absl::StatusCode::kResourceExhausted;
-  if (StartsWith(state, "23") || state == "P0001" || state == "25006" ||
-      StartsWith(state, "42")) {
+  if (StartsWith(state, "23") || state == "P0001" || state == "25006" || StartsWith(state, "42")) {
     return absl::StatusCode::kFailedPrecondition;
   }
   if (state == "XX001" || state == "XX002") return absl::StatusCode::kDataLoss;
@@ -30,13 +28,10 @@ absl::StatusCode CodeFor(absl::string_view state) {
 
 }  // namespace
 
-absl::Status StatusFromSqlState(absl::string_view sqlstate,
-                                absl::string_view message,
+absl::Status StatusFromSqlState(absl::string_view sqlstate, absl::string_view message,
                                 absl::string_view what) {
-  return absl::Status(
-      CodeFor(sqlstate),
-      absl::StrCat(what, ": postgresql error ", sqlstate, ": ",
-                   absl::StripTrailingAsciiWhitespace(message)));
+  return absl::Status(CodeFor(sqlstate), absl::StrCat(what, ": postgresql error ", sqlstate, ": ",
+                                                      absl::StripTrailingAsciiWhitespace(message)));
 }
 
 }  // namespace gyrocomp::registry_internal

@@ -21,8 +21,7 @@ namespace gyrocomp::registry_internal {
 //   28xxx authentication                          -> PERMISSION_DENIED
 //   anything else                                 -> INTERNAL
 // The message carries `what`, the SQLSTATE and the server's message.
-absl::Status StatusFromSqlState(absl::string_view sqlstate,
-                                absl::string_view message,
+absl::Status StatusFromSqlState(absl::string_view sqlstate, absl::string_view message,
                                 absl::string_view what);
 
 }  // namespace gyrocomp::registry_internal

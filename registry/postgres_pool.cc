@@ -10,8 +10,7 @@ PgPool::Lease::~Lease() {
   }
 }
 
-PgPool::PgPool(std::string conninfo, std::vector<PgStatement> statements,
-               int max_idle)
+PgPool::PgPool(std::string conninfo, std::vector<PgStatement> statements, int max_idle)
     : conninfo_(std::move(conninfo)),
       statements_(std::move(statements)),
       max_idle_(static_cast<std::size_t>(max_idle)) {}

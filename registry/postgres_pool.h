@@ -35,8 +35,7 @@ class PgPool {
     std::unique_ptr<PgConnection> connection_;
   };
 
-  PgPool(std::string conninfo, std::vector<PgStatement> statements,
-         int max_idle);
+  PgPool(std::string conninfo, std::vector<PgStatement> statements, int max_idle);
 
   // Errors of PgConnection::Connect.
   absl::StatusOr<Lease> Acquire();

@@ -19,20 +19,20 @@ namespace {
 
 absl::Status ValidateOptions(const PostgresRegistryOptions& o) {
   if (o.connect_timeout_s < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "connect_timeout_s is ", o.connect_timeout_s, "; must be >= 1"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("connect_timeout_s is ", o.connect_timeout_s, "; must be >= 1"));
   }
   if (o.statement_timeout_ms < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "statement_timeout_ms is ", o.statement_timeout_ms, "; must be >= 1"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("statement_timeout_ms is ", o.statement_timeout_ms, "; must be >= 1"));
   }
   if (o.max_retries < 0) {
     return absl::InvalidArgumentError(
         absl::StrCat("max_retries is ", o.max_retries, "; must be >= 0"));
   }
   if (o.max_idle_connections < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "max_idle_connections is ", o.max_idle_connections, "; must be >= 1"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_idle_connections is ", o.max_idle_connections, "; must be >= 1"));
   }
   return absl::OkStatus();
 }
@@ -40,11 +40,9 @@ absl::Status ValidateOptions(const PostgresRegistryOptions& o) {
 // The caller's conninfo with the registry's session settings added:
 // statement, lock and idle-transaction timeouts, the application name, and
 // connect_timeout unless the caller set one.
-std::string WithSessionSettings(const std::string& conninfo,
-                                const PostgresRegistryOptions& o) {
+std::string WithSessionSettings(const std::string& conninfo, const PostgresRegistryOptions& o) {
   const std::string options = absl::StrCat(
-      "-c statement_timeout=", o.statement_timeout_ms,
-      " -c lock_timeout=", o.statement_timeout_ms,
+      "-c statement_timeout=", o.statement_timeout_ms, " -c lock_timeout=", o.statement_timeout_ms,
       " -c idle_in_transaction_session_timeout=", 6 * o.statement_timeout_ms);
   const bool has_timeout = absl::StrContains(conninfo, "connect_timeout");
   if (IsPostgresLocation(conninfo)) {
@@ -67,8 +65,7 @@ std::string WithSessionSettings(const std::string& conninfo,
     return uri;
   }
   std::string kv = conninfo;
-  if (!has_timeout)
-    absl::StrAppend(&kv, " connect_timeout=", o.connect_timeout_s);
+  if (!has_timeout) absl::StrAppend(&kv, " connect_timeout=", o.connect_timeout_s);
   absl::StrAppend(&kv, " application_name=gyrocomp options='", options, "'");
   return kv;
 }
@@ -76,18 +73,14 @@ std::string WithSessionSettings(const std::string& conninfo,
 }  // namespace
 
 bool IsPostgresLocation(const std::string& location) {
-  return absl::StartsWith(location, "postgresql://") ||
-         absl::StartsWith(location, "postgres://");
+  return absl::StartsWith(location, "postgresql://") || absl::StartsWith(location, "postgres://");
 }
 
 namespace registry_internal {
 
-PostgresRegistry::PostgresRegistry(std::string conninfo,
-                                   PostgresRegistryOptions options,
+PostgresRegistry::PostgresRegistry(std::string conninfo, PostgresRegistryOptions options,
                                    std::unique_ptr<PgPool> pool)
-    : conninfo_(std::move(conninfo)),
-      options_(std::move(options)),
-      pool_(std::move(pool)) {}
+    : conninfo_(std::move(conninfo)), options_(std::move(options)), pool_(std::move(pool)) {}
 
 PostgresRegistry::~PostgresRegistry() {
   std::lock_guard<std::mutex> lock(feed_mu_);
@@ -114,18 +107,14 @@ absl::StatusOr<std::unique_ptr<ModelRegistry>> OpenPostgresRegistry(
     return absl::InvalidArgumentError("registry connection string is empty");
   }
   const std::string full = WithSessionSettings(conninfo, options);
-  absl::StatusOr<std::unique_ptr<PgConnection>> first =
-      PgConnection::Connect(full, {});
+  absl::StatusOr<std::unique_ptr<PgConnection>> first = PgConnection::Connect(full, {});
   if (!first.ok()) return first.status();
-  if (absl::Status s = registry_internal::CheckAndMigratePostgres(**first);
-      !s.ok()) {
+  if (absl::Status s = registry_internal::CheckAndMigratePostgres(**first); !s.ok()) {
     return s;
   }
   auto pool = std::make_unique<registry_internal::PgPool>(
-      full, registry_internal::pg::RegistryStatements(),
-      options.max_idle_connections);
-  return std::make_unique<registry_internal::PostgresRegistry>(full, options,
-                                                               std::move(pool));
+      full, registry_internal::pg::RegistryStatements(), options.max_idle_connections);
+  return std::make_unique<registry_internal::PostgresRegistry>(full, options, std::move(pool));
 }
 
 }  // namespace gyrocomp

@@ -38,33 +38,28 @@ class PostgresRegistry final : public ModelRegistry {
                    std::unique_ptr<PgPool> pool);
   ~PostgresRegistry() override;
 
-  absl::StatusOr<ModelVersionInfo> PutVersion(
-      const NewModelVersion& version) override;
-  absl::StatusOr<StoredModel> GetVersion(const std::string& serial,
-                                         std::int64_t version,
+  absl::StatusOr<ModelVersionInfo> PutVersion(const NewModelVersion& version) override;
+  absl::StatusOr<StoredModel> GetVersion(const std::string& serial, std::int64_t version,
                                          bool include_model) override;
   absl::StatusOr<std::int64_t> Resolve(const std::string& serial,
                                        const std::string& selector) override;
   absl::StatusOr<Page<GyroInfo>> ListGyros(const PageRequest& page) override;
-  absl::StatusOr<Page<ModelVersionInfo>> ListModels(
-      const std::string& serial, const PageRequest& page) override;
-  absl::StatusOr<AliasEvent> SetAlias(
-      const std::string& serial, const std::string& alias, std::int64_t version,
-      std::optional<std::int64_t> expected_version,
-      const std::string& actor) override;
-  absl::StatusOr<std::vector<AliasInfo>> ListAliases(
-      const std::string& serial) override;
-  absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
-      const std::string& serial, const std::string& alias) override;
-  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
-      const std::string& serial, std::optional<double> hz_per_deg_per_h,
-      const std::string& actor) override;
-  absl::StatusOr<std::optional<double>> GetScaleFactor(
-      const std::string& serial) override;
+  absl::StatusOr<Page<ModelVersionInfo>> ListModels(const std::string& serial,
+                                                    const PageRequest& page) override;
+  absl::StatusOr<AliasEvent> SetAlias(const std::string& serial, const std::string& alias,
+                                      std::int64_t version,
+                                      std::optional<std::int64_t> expected_version,
+                                      const std::string& actor) override;
+  absl::StatusOr<std::vector<AliasInfo>> ListAliases(const std::string& serial) override;
+  absl::StatusOr<std::vector<AliasEvent>> AliasHistory(const std::string& serial,
+                                                       const std::string& alias) override;
+  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(const std::string& serial,
+                                                  std::optional<double> hz_per_deg_per_h,
+                                                  const std::string& actor) override;
+  absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) override;
   absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) override;
-  absl::Status DeleteVersion(const std::string& serial,
-                             std::int64_t version) override;
+  absl::Status DeleteVersion(const std::string& serial, std::int64_t version) override;
   absl::Status CheckIntegrity() override;
   absl::StatusOr<RegistrySize> Size() override;
   absl::Status Watch(RegistryWatcher* watcher) override;
@@ -73,8 +68,7 @@ class PostgresRegistry final : public ModelRegistry {
   // Runs fn(PgConnection&) on a pooled connection; transient failures are
   // retried on a fresh connection.
   template <typename Fn>
-  auto Read(absl::string_view what, Fn&& fn)
-      -> decltype(fn(std::declval<PgConnection&>()));
+  auto Read(absl::string_view what, Fn&& fn) -> decltype(fn(std::declval<PgConnection&>()));
   // Same inside one transaction that commits only when fn returns OK. fn
   // appends the changes it notifies to *made (cleared before each attempt);
   // after the commit they go to this instance's watcher at once, so this
@@ -94,25 +88,22 @@ class PostgresRegistry final : public ModelRegistry {
 // Helpers shared by the reads and writes (postgres_registry_reads.cc).
 
 // OK when the gyro exists; NOT_FOUND naming the serial otherwise.
-absl::Status PgGyroExists(PgConnection& c, const std::string& serial,
-                          absl::string_view what);
+absl::Status PgGyroExists(PgConnection& c, const std::string& serial, absl::string_view what);
 // OK when (serial, version) exists; NOT_FOUND naming the serial (unknown
 // gyro) or the version otherwise.
-absl::Status PgVersionExists(PgConnection& c, const std::string& serial,
-                             std::int64_t version, absl::string_view what);
+absl::Status PgVersionExists(PgConnection& c, const std::string& serial, std::int64_t version,
+                             absl::string_view what);
 
 // Inside a write transaction: locks the gyro's row. NOT_FOUND when the
 // gyro does not exist (postgres_registry_writes.cc).
-absl::Status LockGyro(PgConnection& c, const std::string& serial,
-                      absl::string_view what);
+absl::Status LockGyro(PgConnection& c, const std::string& serial, absl::string_view what);
 // Inside a write transaction that holds the gyro's row lock: sets its scale
 // factor to `to` and appends a history row, returning it; with
 // only_if_changed an unchanged value writes nothing and returns nullopt
 // (postgres_scale_factor.cc).
 absl::StatusOr<std::optional<ScaleFactorEvent>> PgChangeScaleFactor(
-    PgConnection& c, const std::string& serial, std::optional<double> to,
-    const std::string& actor, std::int64_t now_us, bool only_if_changed,
-    absl::string_view what);
+    PgConnection& c, const std::string& serial, std::optional<double> to, const std::string& actor,
+    std::int64_t now_us, bool only_if_changed, absl::string_view what);
 
 inline const absl::Status& PgStatusOf(const absl::Status& s) { return s; }
 template <typename T>
@@ -143,8 +134,7 @@ auto PostgresRegistry::Read(absl::string_view what, Fn&& fn)
 }
 
 template <typename Fn>
-auto PostgresRegistry::Write(absl::string_view what,
-                             std::vector<RegistryChange>* made, Fn&& fn)
+auto PostgresRegistry::Write(absl::string_view what, std::vector<RegistryChange>* made, Fn&& fn)
     -> decltype(fn(std::declval<PgConnection&>())) {
   using Result = decltype(fn(std::declval<PgConnection&>()));
   Result result = Read(what, [&](PgConnection& c) -> Result {
@@ -156,8 +146,7 @@ auto PostgresRegistry::Write(absl::string_view what,
     if (absl::Status s = tx->Commit(what); !s.ok()) return s;
     return written;
   });
-  if (RegistryWatcher* watcher = watcher_.load();
-      result.ok() && watcher != nullptr) {
+  if (RegistryWatcher* watcher = watcher_.load(); result.ok() && watcher != nullptr) {
     for (const RegistryChange& change : *made) watcher->OnChange(change);
   }
   return result;

@@ -17,33 +17,31 @@
 
 namespace gyrocomp::registry_internal {
 
-absl::Status PgGyroExists(PgConnection& c, const std::string& serial,
-                          absl::string_view what) {
-  absl::StatusOr<PgResult> r =
-      c.Run(pg::kSelectGyro, PgParams().Bytes(serial), what);
+absl::Status PgGyroExists(PgConnection& c, const std::string& serial, absl::string_view what) {
+  absl::StatusOr<PgResult> r = c.Run(pg::kSelectGyro, PgParams().Bytes(serial), what);
   if (!r.ok()) return r.status();
   return r->rows() > 0 ? absl::OkStatus() : NoSuchGyro(serial);
 }
 
-absl::Status PgVersionExists(PgConnection& c, const std::string& serial,
-                             std::int64_t version, absl::string_view what) {
-  absl::StatusOr<PgResult> r = c.Run(
-      pg::kSelectVersionInfo, PgParams().Bytes(serial).Int64(version), what);
+absl::Status PgVersionExists(PgConnection& c, const std::string& serial, std::int64_t version,
+                             absl::string_view what) {
+  absl::StatusOr<PgResult> r =
+      c.Run(pg::kSelectVersionInfo, PgParams().Bytes(serial).Int64(version), what);
   if (!r.ok()) return r.status();
   if (r->rows() > 0) return absl::OkStatus();
   if (absl::Status s = PgGyroExists(c, serial, what); !s.ok()) return s;
   return NoSuchVersion(serial, version);
 }
 
-absl::StatusOr<StoredModel> PostgresRegistry::GetVersion(
-    const std::string& serial, std::int64_t version, bool include_model) {
+absl::StatusOr<StoredModel> PostgresRegistry::GetVersion(const std::string& serial,
+                                                         std::int64_t version, bool include_model) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (absl::Status s = ValidateVersionNumber(version); !s.ok()) return s;
   constexpr absl::string_view kWhat = "get version";
   return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<StoredModel> {
-    absl::StatusOr<PgResult> r = c.Run(
-        include_model ? pg::kSelectVersionWithModel : pg::kSelectVersionInfo,
-        PgParams().Bytes(serial).Int64(version), kWhat);
+    absl::StatusOr<PgResult> r =
+        c.Run(include_model ? pg::kSelectVersionWithModel : pg::kSelectVersionInfo,
+              PgParams().Bytes(serial).Int64(version), kWhat);
     if (!r.ok()) return r.status();
     if (r->rows() == 0) {
       if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) return s;
@@ -56,8 +54,8 @@ absl::StatusOr<StoredModel> PostgresRegistry::GetVersion(
   });
 }
 
-absl::StatusOr<std::int64_t> PostgresRegistry::Resolve(
-    const std::string& serial, const std::string& selector) {
+absl::StatusOr<std::int64_t> PostgresRegistry::Resolve(const std::string& serial,
+                                                       const std::string& selector) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   absl::StatusOr<Selector> parsed = ParseSelector(selector);
   if (!parsed.ok()) return parsed.status();
@@ -65,8 +63,7 @@ absl::StatusOr<std::int64_t> PostgresRegistry::Resolve(
   return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<std::int64_t> {
     switch (parsed->kind) {
       case Selector::Kind::kNumber:
-        if (absl::Status s = PgVersionExists(c, serial, parsed->number, kWhat);
-            !s.ok()) {
+        if (absl::Status s = PgVersionExists(c, serial, parsed->number, kWhat); !s.ok()) {
           return s;
         }
         return parsed->number;
@@ -81,8 +78,8 @@ absl::StatusOr<std::int64_t> PostgresRegistry::Resolve(
       case Selector::Kind::kAlias:
         break;
     }
-    absl::StatusOr<PgResult> r = c.Run(
-        pg::kSelectAlias, PgParams().Bytes(serial).Bytes(selector), kWhat);
+    absl::StatusOr<PgResult> r =
+        c.Run(pg::kSelectAlias, PgParams().Bytes(serial).Bytes(selector), kWhat);
     if (!r.ok()) return r.status();
     if (r->rows() > 0) return r->Int64(0, 0);
     if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) return s;
@@ -90,8 +87,7 @@ absl::StatusOr<std::int64_t> PostgresRegistry::Resolve(
   });
 }
 
-absl::StatusOr<Page<GyroInfo>> PostgresRegistry::ListGyros(
-    const PageRequest& page) {
+absl::StatusOr<Page<GyroInfo>> PostgresRegistry::ListGyros(const PageRequest& page) {
   absl::StatusOr<int> size = EffectivePageSize(page);
   if (!size.ok()) return size.status();
   absl::StatusOr<std::string> after = DecodeGyroPageToken(page.page_token);
@@ -105,8 +101,7 @@ absl::StatusOr<Page<GyroInfo>> PostgresRegistry::ListGyros(
     Page<GyroInfo> result;
     for (int row = 0; row < r->rows(); ++row) {
       if (static_cast<int>(result.items.size()) == *size) {
-        result.next_page_token =
-            EncodeGyroPageToken(result.items.back().serial);
+        result.next_page_token = EncodeGyroPageToken(result.items.back().serial);
         break;
       }
       GyroInfo gyro;
@@ -120,80 +115,73 @@ absl::StatusOr<Page<GyroInfo>> PostgresRegistry::ListGyros(
   });
 }
 
-absl::StatusOr<Page<ModelVersionInfo>> PostgresRegistry::ListModels(
-    const std::string& serial, const PageRequest& page) {
+absl::StatusOr<Page<ModelVersionInfo>> PostgresRegistry::ListModels(const std::string& serial,
+                                                                    const PageRequest& page) {
   absl::StatusOr<ModelPageQuery> query = CheckListModels(serial, page);
   if (!query.ok()) return query.status();
   constexpr absl::string_view kWhat = "list models";
-  return Read(
-      kWhat, [&](PgConnection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
-        if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) {
-          return s;
-        }
-        absl::StatusOr<PgResult> r = c.Run(
-            pg::kListModels,
-            PgParams().Bytes(serial).Int64(query->before).Int64(query->size + 1), kWhat);
-        if (!r.ok()) return r.status();
-        Page<ModelVersionInfo> result;
-        for (int row = 0; row < r->rows(); ++row) {
-          if (static_cast<int>(result.items.size()) == query->size) {
-            result.next_page_token =
-                EncodeModelPageToken(serial, result.items.back().version);
-            break;
-          }
-          result.items.push_back(pg::VersionInfoFromRow(*r, row));
-        }
-        return result;
-      });
+  return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
+    if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) {
+      return s;
+    }
+    absl::StatusOr<PgResult> r =
+        c.Run(pg::kListModels, PgParams().Bytes(serial).Int64(query->before).Int64(query->size + 1),
+              kWhat);
+    if (!r.ok()) return r.status();
+    Page<ModelVersionInfo> result;
+    for (int row = 0; row < r->rows(); ++row) {
+      if (static_cast<int>(result.items.size()) == query->size) {
+        result.next_page_token = EncodeModelPageToken(serial, result.items.back().version);
+        break;
+      }
+      result.items.push_back(pg::VersionInfoFromRow(*r, row));
+    }
+    return result;
+  });
 }
 
-absl::StatusOr<std::vector<AliasInfo>> PostgresRegistry::ListAliases(
-    const std::string& serial) {
+absl::StatusOr<std::vector<AliasInfo>> PostgresRegistry::ListAliases(const std::string& serial) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   constexpr absl::string_view kWhat = "list aliases";
-  return Read(kWhat,
-              [&](PgConnection& c) -> absl::StatusOr<std::vector<AliasInfo>> {
-                if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) {
-                  return s;
-                }
-                absl::StatusOr<PgResult> r =
-                    c.Run(pg::kListAliases, PgParams().Bytes(serial), kWhat);
-                if (!r.ok()) return r.status();
-                std::vector<AliasInfo> aliases;
-                for (int row = 0; row < r->rows(); ++row) {
-                  AliasInfo alias;
-                  alias.alias = r->Bytes(row, 0);
-                  alias.version = r->Int64(row, 1);
-                  alias.updated_at = absl::FromUnixMicros(r->Int64(row, 2));
-                  aliases.push_back(std::move(alias));
-                }
-                return aliases;
-              });
+  return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<std::vector<AliasInfo>> {
+    if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) {
+      return s;
+    }
+    absl::StatusOr<PgResult> r = c.Run(pg::kListAliases, PgParams().Bytes(serial), kWhat);
+    if (!r.ok()) return r.status();
+    std::vector<AliasInfo> aliases;
+    for (int row = 0; row < r->rows(); ++row) {
+      AliasInfo alias;
+      alias.alias = r->Bytes(row, 0);
+      alias.version = r->Int64(row, 1);
+      alias.updated_at = absl::FromUnixMicros(r->Int64(row, 2));
+      aliases.push_back(std::move(alias));
+    }
+    return aliases;
+  });
 }
 
-absl::StatusOr<std::vector<AliasEvent>> PostgresRegistry::AliasHistory(
-    const std::string& serial, const std::string& alias) {
+absl::StatusOr<std::vector<AliasEvent>> PostgresRegistry::AliasHistory(const std::string& serial,
+                                                                       const std::string& alias) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (!alias.empty()) {
     if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
   }
   constexpr absl::string_view kWhat = "alias history";
-  return Read(
-      kWhat, [&](PgConnection& c) -> absl::StatusOr<std::vector<AliasEvent>> {
-        if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) return s;
-        PgParams params;
-        params.Bytes(serial);
-        if (!alias.empty()) params.Bytes(alias);
-        absl::StatusOr<PgResult> r =
-            c.Run(alias.empty() ? pg::kHistoryOfSerial : pg::kHistoryOfAlias,
-                  params, kWhat);
-        if (!r.ok()) return r.status();
-        std::vector<AliasEvent> events;
-        for (int row = 0; row < r->rows(); ++row) {
-          events.push_back(pg::AliasEventFromRow(*r, row));
-        }
-        return events;
-      });
+  return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<std::vector<AliasEvent>> {
+    if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) return s;
+    PgParams params;
+    params.Bytes(serial);
+    if (!alias.empty()) params.Bytes(alias);
+    absl::StatusOr<PgResult> r =
+        c.Run(alias.empty() ? pg::kHistoryOfSerial : pg::kHistoryOfAlias, params, kWhat);
+    if (!r.ok()) return r.status();
+    std::vector<AliasEvent> events;
+    for (int row = 0; row < r->rows(); ++row) {
+      events.push_back(pg::AliasEventFromRow(*r, row));
+    }
+    return events;
+  });
 }
 
 absl::Status PostgresRegistry::CheckIntegrity() {
@@ -234,8 +222,8 @@ absl::Status PostgresRegistry::CheckIntegrity() {
     }
     if (problems.empty()) return absl::OkStatus();
     if (problems.size() > 10) problems.resize(10);
-    return absl::DataLossError(absl::StrCat("registry integrity check failed: ",
-                                            absl::StrJoin(problems, "; ")));
+    return absl::DataLossError(
+        absl::StrCat("registry integrity check failed: ", absl::StrJoin(problems, "; ")));
   });
 }
 

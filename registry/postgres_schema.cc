@@ -101,8 +101,7 @@ absl::StatusOr<int> ReadSchemaVersion(PgConnection& c) {
     }
     return 0;
   }
-  absl::StatusOr<PgResult> meta =
-      c.Exec("SELECT key, value FROM gyrocomp_meta", "open registry");
+  absl::StatusOr<PgResult> meta = c.Exec("SELECT key, value FROM gyrocomp_meta", "open registry");
   if (!meta.ok()) return meta.status();
   std::string application;
   std::string version_text;
@@ -113,21 +112,20 @@ absl::StatusOr<int> ReadSchemaVersion(PgConnection& c) {
     }
   }
   if (application != kPostgresApplication) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "the database is not a gyrocomp registry: gyrocomp_meta says "
-        "application \"",
-        application, "\", expected \"", kPostgresApplication, "\""));
+    return absl::FailedPreconditionError(
+        absl::StrCat("the database is not a gyrocomp registry: gyrocomp_meta says "
+                     "application \"",
+                     application, "\", expected \"", kPostgresApplication, "\""));
   }
   int version = 0;
   if (!absl::SimpleAtoi(version_text, &version) || version < 0) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "the registry has an invalid schema version \"", version_text, "\""));
+    return absl::FailedPreconditionError(
+        absl::StrCat("the registry has an invalid schema version \"", version_text, "\""));
   }
   if (version > kPostgresSchemaVersion) {
     return absl::FailedPreconditionError(
-        absl::StrCat("the registry has schema version ", version,
-                     "; this build knows up to ", kPostgresSchemaVersion,
-                     ". Upgrade gyrocomp to open it."));
+        absl::StrCat("the registry has schema version ", version, "; this build knows up to ",
+                     kPostgresSchemaVersion, ". Upgrade gyrocomp to open it."));
   }
   return version;
 }
@@ -144,17 +142,15 @@ absl::Status MigrateLocked(PgConnection& c) {
   if (*version == kPostgresSchemaVersion) return absl::OkStatus();
   for (const SchemaMigration& step : kMigrations) {
     if (step.to_version <= *version) continue;
-    if (absl::StatusOr<PgResult> done = c.Exec(
-            step.sql, absl::StrCat("migrate to schema ", step.to_version));
+    if (absl::StatusOr<PgResult> done =
+            c.Exec(step.sql, absl::StrCat("migrate to schema ", step.to_version));
         !done.ok()) {
       return done.status();
     }
     // Constant text: the number comes from the table above.
-    const std::string bump =
-        absl::StrCat("UPDATE gyrocomp_meta SET value = '", step.to_version,
-                     "' WHERE key = 'schema_version'");
-    if (absl::StatusOr<PgResult> done = c.Exec(bump.c_str(), "migrate");
-        !done.ok()) {
+    const std::string bump = absl::StrCat("UPDATE gyrocomp_meta SET value = '", step.to_version,
+                                          "' WHERE key = 'schema_version'");
+    if (absl::StatusOr<PgResult> done = c.Exec(bump.c_str(), "migrate"); !done.ok()) {
       return done.status();
     }
   }
@@ -171,8 +167,7 @@ absl::Status CheckAndMigratePostgres(PgConnection& c) {
   // 0x4759524F = 'GYRO': serializes the migrations of concurrent openers
   // (replicas starting together). Session-level, so it is held across the
   // migration transaction; released below or when the connection closes.
-  if (absl::StatusOr<PgResult> locked =
-          c.Exec("SELECT pg_advisory_lock(1196839503)", "migrate");
+  if (absl::StatusOr<PgResult> locked = c.Exec("SELECT pg_advisory_lock(1196839503)", "migrate");
       !locked.ok()) {
     return locked.status();
   }

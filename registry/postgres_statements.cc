@@ -9,8 +9,7 @@ namespace {
 #define GYRO_INFO_COLUMNS                                                    \
   "serial, version, recipe, report_json, data_fingerprint, station, notes, " \
   "parent_version, created_at, size"
-#define GYRO_HISTORY_COLUMNS \
-  "id, serial, alias, from_version, to_version, actor, at"
+#define GYRO_HISTORY_COLUMNS "id, serial, alias, from_version, to_version, actor, at"
 
 }  // namespace
 
@@ -29,18 +28,15 @@ const std::vector<PgStatement>& RegistryStatements() {
        "SELECT created_at FROM gyros WHERE serial = $1::text "
        "FOR UPDATE"},
       {kSelectGyro, "SELECT created_at FROM gyros WHERE serial = $1::text"},
-      {kInsertVersion,
-       "INSERT INTO model_versions (" GYRO_INFO_COLUMNS
-       ", model) VALUES ($1::text, $2::bigint, $3::bytea, $4::bytea, "
-       "$5::bytea, $6::bytea, $7::bytea, $8::bigint, $9::bigint, $10::bigint, "
-       "$11::bytea)"},
+      {kInsertVersion, "INSERT INTO model_versions (" GYRO_INFO_COLUMNS
+                       ", model) VALUES ($1::text, $2::bigint, $3::bytea, $4::bytea, "
+                       "$5::bytea, $6::bytea, $7::bytea, $8::bigint, $9::bigint, $10::bigint, "
+                       "$11::bytea)"},
       {kSelectVersionInfo, "SELECT " GYRO_INFO_COLUMNS " FROM model_versions "
                            "WHERE serial = $1::text AND version = $2::bigint"},
-      {kSelectVersionWithModel,
-       "SELECT " GYRO_INFO_COLUMNS ", model FROM model_versions "
-       "WHERE serial = $1::text AND version = $2::bigint"},
-      {kSelectLatestVersion,
-       "SELECT MAX(version) FROM model_versions WHERE serial = $1::text"},
+      {kSelectVersionWithModel, "SELECT " GYRO_INFO_COLUMNS ", model FROM model_versions "
+                                "WHERE serial = $1::text AND version = $2::bigint"},
+      {kSelectLatestVersion, "SELECT MAX(version) FROM model_versions WHERE serial = $1::text"},
       {kDeleteVersion,
        "DELETE FROM model_versions "
        "WHERE serial = $1::text AND version = $2::bigint"},
@@ -75,18 +71,15 @@ const std::vector<PgStatement>& RegistryStatements() {
        "$6::bigint) RETURNING id"},
       {kHistoryOfSerial, "SELECT " GYRO_HISTORY_COLUMNS " FROM alias_history "
                          "WHERE serial = $1::text ORDER BY id"},
-      {kHistoryOfAlias,
-       "SELECT " GYRO_HISTORY_COLUMNS " FROM alias_history "
-       "WHERE serial = $1::text AND alias = $2::text ORDER BY id"},
+      {kHistoryOfAlias, "SELECT " GYRO_HISTORY_COLUMNS " FROM alias_history "
+                        "WHERE serial = $1::text AND alias = $2::text ORDER BY id"},
       // Delivered to every listener when (and only if) the transaction
       // commits.
       {kNotify, "SELECT pg_notify('gyrocomp_registry', $1::text)"},
       // (serial) -> scale_factor text ('' for none). Writers lock the gyro
       // row first (kLockGyro) so that read and update do not interleave.
-      {kSelectScaleFactor,
-       "SELECT scale_factor FROM gyros WHERE serial = $1::text"},
-      {kUpdateScaleFactor,
-       "UPDATE gyros SET scale_factor = $2::text WHERE serial = $1::text"},
+      {kSelectScaleFactor, "SELECT scale_factor FROM gyros WHERE serial = $1::text"},
+      {kUpdateScaleFactor, "UPDATE gyros SET scale_factor = $2::text WHERE serial = $1::text"},
       {kInsertScaleFactorHistory,
        "INSERT INTO scale_factor_history "
        "(serial, from_scale_factor, to_scale_factor, actor, at) "
@@ -126,17 +119,13 @@ AliasEvent AliasEventFromRow(const PgResult& r, int row) {
   return event;
 }
 
-absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& r,
-                                                         int row) {
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& r, int row) {
   const std::string serial = r.Bytes(row, 1);
-  absl::StatusOr<std::optional<double>> from =
-      DecodeScaleFactor(r.Bytes(row, 2), serial);
+  absl::StatusOr<std::optional<double>> from = DecodeScaleFactor(r.Bytes(row, 2), serial);
   if (!from.ok()) return from.status();
-  absl::StatusOr<std::optional<double>> to =
-      DecodeScaleFactor(r.Bytes(row, 3), serial);
+  absl::StatusOr<std::optional<double>> to = DecodeScaleFactor(r.Bytes(row, 3), serial);
   if (!to.ok()) return to.status();
-  return ScaleFactorChange(r.Int64(row, 0), serial, *from, *to,
-                           r.Bytes(row, 4), r.Int64(row, 5));
+  return ScaleFactorChange(r.Int64(row, 0), serial, *from, *to, r.Bytes(row, 4), r.Int64(row, 5));
 }
 
 }  // namespace gyrocomp::registry_internal::pg

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-
 #include "registry/model_registry.h"
 #include "registry/postgres_connection.h"
 
@@ -36,8 +35,7 @@ inline constexpr char kHistoryOfAlias[] = "history_of_alias";
 inline constexpr char kNotify[] = "notify";
 inline constexpr char kSelectScaleFactor[] = "select_scale_factor";
 inline constexpr char kUpdateScaleFactor[] = "update_scale_factor";
-inline constexpr char kInsertScaleFactorHistory[] =
-    "insert_scale_factor_history";
+inline constexpr char kInsertScaleFactorHistory[] = "insert_scale_factor_history";
 inline constexpr char kScaleFactorHistory[] = "scale_factor_history";
 
 // Every statement above.
@@ -50,8 +48,7 @@ inline constexpr int kModelColumn = 10;
 // Rows of history_of_serial / history_of_alias.
 AliasEvent AliasEventFromRow(const PgResult& result, int row);
 // Rows of scale_factor_history; DATA_LOSS for a corrupt value.
-absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
-    const PgResult& result, int row);
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& result, int row);
 
 }  // namespace gyrocomp::registry_internal::pg
 

@@ -13,9 +13,8 @@ namespace gyrocomp {
 namespace {
 
 absl::Status Malformed(const std::string& text, absl::string_view why) {
-  return absl::InvalidArgumentError(
-      absl::StrCat("registry change \"", absl::CHexEscape(text.substr(0, 200)),
-                   "\" is malformed: ", why));
+  return absl::InvalidArgumentError(absl::StrCat(
+      "registry change \"", absl::CHexEscape(text.substr(0, 200)), "\" is malformed: ", why));
 }
 
 }  // namespace
@@ -25,8 +24,7 @@ std::string EncodeRegistryChange(const RegistryChange& change) {
     case RegistryChange::Kind::kVersionAdded:
       return absl::StrCat("put ", change.serial, " ", change.version);
     case RegistryChange::Kind::kAliasMoved:
-      return absl::StrCat("alias ", change.serial, " ", change.alias, " ",
-                          change.version);
+      return absl::StrCat("alias ", change.serial, " ", change.alias, " ", change.version);
     case RegistryChange::Kind::kVersionDeleted:
       return absl::StrCat("delete ", change.serial, " ", change.version);
   }
@@ -48,8 +46,7 @@ absl::StatusOr<RegistryChange> DecodeRegistryChange(const std::string& text) {
     return Malformed(text, "unknown kind");
   }
   if (parts.size() != expected_parts) {
-    return Malformed(text,
-                     absl::StrCat("expected ", expected_parts, " fields"));
+    return Malformed(text, absl::StrCat("expected ", expected_parts, " fields"));
   }
   change.serial = parts[1];
   if (absl::Status s = ValidateSerial(change.serial); !s.ok()) {

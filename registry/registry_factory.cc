@@ -7,8 +7,7 @@
 
 namespace gyrocomp {
 
-absl::StatusOr<std::unique_ptr<ModelRegistry>> OpenRegistry(
-    const std::string& location) {
+absl::StatusOr<std::unique_ptr<ModelRegistry>> OpenRegistry(const std::string& location) {
   if (location.empty()) {
     return absl::InvalidArgumentError("registry location is empty");
   }

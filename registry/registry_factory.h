@@ -14,8 +14,7 @@ namespace gyrocomp {
 // (registry/postgres_registry.h) with default options; anything else is an
 // SQLite file path (registry/sqlite_registry.h). Errors of the backend's
 // opener; INVALID_ARGUMENT for an empty location.
-absl::StatusOr<std::unique_ptr<ModelRegistry>> OpenRegistry(
-    const std::string& location);
+absl::StatusOr<std::unique_ptr<ModelRegistry>> OpenRegistry(const std::string& location);
 
 // The location with any password replaced by "***", for logs and messages.
 std::string RedactRegistryLocation(const std::string& location);

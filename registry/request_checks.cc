@@ -30,8 +30,7 @@ std::string Describe(std::optional<std::int64_t> version) {
 
 absl::Status ValidateVersionNumber(std::int64_t version) {
   if (version >= 1) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("version is ", version, "; versions start at 1"));
+  return absl::InvalidArgumentError(absl::StrCat("version is ", version, "; versions start at 1"));
 }
 
 absl::Status ValidateNewVersion(const NewModelVersion& v) {
@@ -40,32 +39,28 @@ absl::Status ValidateNewVersion(const NewModelVersion& v) {
     return absl::InvalidArgumentError("model_bytes is empty");
   }
   if (v.model_bytes.size() > kMaxModelBytes) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("model_bytes is ", v.model_bytes.size(),
-                     " bytes; too large for the registry"));
+    return absl::InvalidArgumentError(absl::StrCat("model_bytes is ", v.model_bytes.size(),
+                                                   " bytes; too large for the registry"));
   }
   if (v.parent_version.has_value() && *v.parent_version < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "parent_version is ", *v.parent_version, "; versions start at 1"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("parent_version is ", *v.parent_version, "; versions start at 1"));
   }
-  if (absl::Status s = ValidateScaleFactor(v.set_scale_factor_hz_per_deg_per_h);
-      !s.ok()) {
+  if (absl::Status s = ValidateScaleFactor(v.set_scale_factor_hz_per_deg_per_h); !s.ok()) {
     return s;
   }
   if (v.set_alias.has_value()) return ValidateAlias(*v.set_alias);
   return absl::OkStatus();
 }
 
-absl::Status ValidateSetAlias(const std::string& serial,
-                              const std::string& alias, std::int64_t version,
-                              std::optional<std::int64_t> expected_version) {
+absl::Status ValidateSetAlias(const std::string& serial, const std::string& alias,
+                              std::int64_t version, std::optional<std::int64_t> expected_version) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
   if (absl::Status s = ValidateVersionNumber(version); !s.ok()) return s;
   if (expected_version.has_value() && *expected_version < 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("expected_version is ", *expected_version,
-                     "; use 0 for \"alias must not exist yet\""));
+    return absl::InvalidArgumentError(absl::StrCat("expected_version is ", *expected_version,
+                                                   "; use 0 for \"alias must not exist yet\""));
   }
   return absl::OkStatus();
 }
@@ -78,8 +73,7 @@ absl::StatusOr<Selector> ParseSelector(const std::string& selector) {
   Selector parsed;
   if (AllDigits(selector)) {
     if (!absl::SimpleAtoi(selector, &parsed.number)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("version \"", selector, "\" is out of range"));
+      return absl::InvalidArgumentError(absl::StrCat("version \"", selector, "\" is out of range"));
     }
     if (absl::Status s = ValidateVersionNumber(parsed.number); !s.ok()) {
       return s;
@@ -96,22 +90,19 @@ absl::StatusOr<Selector> ParseSelector(const std::string& selector) {
   return parsed;
 }
 
-absl::Status CheckExpectedAlias(const std::string& serial,
-                                const std::string& alias,
+absl::Status CheckExpectedAlias(const std::string& serial, const std::string& alias,
                                 std::optional<std::int64_t> current,
                                 std::optional<std::int64_t> expected) {
   if (!expected.has_value()) return absl::OkStatus();
-  const std::optional<std::int64_t> wanted =
-      *expected == 0 ? std::nullopt : expected;
+  const std::optional<std::int64_t> wanted = *expected == 0 ? std::nullopt : expected;
   if (current == wanted) return absl::OkStatus();
   return absl::FailedPreconditionError(
-      absl::StrCat("alias \"", alias, "\" of gyro \"", serial, "\" points at ",
-                   Describe(current), ", expected ", Describe(wanted),
-                   "; it was moved meanwhile, re-read and retry"));
+      absl::StrCat("alias \"", alias, "\" of gyro \"", serial, "\" points at ", Describe(current),
+                   ", expected ", Describe(wanted), "; it was moved meanwhile, re-read and retry"));
 }
 
-ModelVersionInfo InfoOfNewVersion(const NewModelVersion& v,
-                                  std::int64_t version, std::int64_t now_us) {
+ModelVersionInfo InfoOfNewVersion(const NewModelVersion& v, std::int64_t version,
+                                  std::int64_t now_us) {
   ModelVersionInfo info;
   info.serial = v.serial;
   info.version = version;
@@ -126,11 +117,9 @@ ModelVersionInfo InfoOfNewVersion(const NewModelVersion& v,
   return info;
 }
 
-AliasEvent MoveEvent(std::int64_t id, const std::string& serial,
-                     const std::string& alias,
-                     std::optional<std::int64_t> from_version,
-                     std::int64_t to_version, const std::string& actor,
-                     std::int64_t now_us) {
+AliasEvent MoveEvent(std::int64_t id, const std::string& serial, const std::string& alias,
+                     std::optional<std::int64_t> from_version, std::int64_t to_version,
+                     const std::string& actor, std::int64_t now_us) {
   AliasEvent event;
   event.id = id;
   event.serial = serial;
@@ -143,34 +132,29 @@ AliasEvent MoveEvent(std::int64_t id, const std::string& serial,
 }
 
 absl::Status NoSuchGyro(const std::string& serial) {
-  return absl::NotFoundError(
-      absl::StrCat("no gyro with serial \"", serial, "\""));
+  return absl::NotFoundError(absl::StrCat("no gyro with serial \"", serial, "\""));
 }
 
 absl::Status NoSuchVersion(const std::string& serial, std::int64_t version) {
-  return absl::NotFoundError(
-      absl::StrCat("gyro \"", serial, "\" has no version ", version));
+  return absl::NotFoundError(absl::StrCat("gyro \"", serial, "\" has no version ", version));
 }
 
 absl::Status NoVersions(const std::string& serial) {
-  return absl::NotFoundError(
-      absl::StrCat("gyro \"", serial, "\" has no versions"));
+  return absl::NotFoundError(absl::StrCat("gyro \"", serial, "\" has no versions"));
 }
 
 absl::Status NoSuchAlias(const std::string& serial, const std::string& alias) {
-  return absl::NotFoundError(
-      absl::StrCat("gyro \"", serial, "\" has no alias \"", alias, "\""));
+  return absl::NotFoundError(absl::StrCat("gyro \"", serial, "\" has no alias \"", alias, "\""));
 }
 
 absl::Status VersionIsAliased(const std::string& serial, std::int64_t version,
                               const std::string& aliases) {
-  return absl::FailedPreconditionError(absl::StrCat(
-      "version ", version, " of gyro \"", serial, "\" is the target of alias ",
-      aliases, "; move the alias to another version first"));
+  return absl::FailedPreconditionError(absl::StrCat("version ", version, " of gyro \"", serial,
+                                                    "\" is the target of alias ", aliases,
+                                                    "; move the alias to another version first"));
 }
 
-absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial,
-                                               const PageRequest& page) {
+absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial, const PageRequest& page) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   absl::StatusOr<int> size = EffectivePageSize(page);
   if (!size.ok()) return size.status();

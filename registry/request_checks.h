@@ -29,9 +29,8 @@ absl::Status ValidateNewVersion(const NewModelVersion& v);
 
 // SetAlias's argument checks: serial, alias, version >= 1 and
 // expected_version >= 0 when set.
-absl::Status ValidateSetAlias(const std::string& serial,
-                              const std::string& alias, std::int64_t version,
-                              std::optional<std::int64_t> expected_version);
+absl::Status ValidateSetAlias(const std::string& serial, const std::string& alias,
+                              std::int64_t version, std::optional<std::int64_t> expected_version);
 
 // ListModels' argument checks: serial, page size and page token. The rows
 // to read: at most `size`, versions below `before`.
@@ -39,8 +38,7 @@ struct ModelPageQuery {
   int size = 0;
   std::int64_t before = 0;
 };
-absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial,
-                                               const PageRequest& page);
+absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial, const PageRequest& page);
 
 // A Resolve selector after its checks.
 struct Selector {
@@ -55,21 +53,18 @@ absl::StatusOr<Selector> ParseSelector(const std::string& selector);
 // The compare-and-set check of SetAlias: OK when `expected` is unset or
 // matches `current` (expected 0 = must not exist); FAILED_PRECONDITION
 // naming both otherwise.
-absl::Status CheckExpectedAlias(const std::string& serial,
-                                const std::string& alias,
+absl::Status CheckExpectedAlias(const std::string& serial, const std::string& alias,
                                 std::optional<std::int64_t> current,
                                 std::optional<std::int64_t> expected);
 
 // The metadata of `v` stored as `version` at `now_us` (microseconds since
 // the epoch), as PutVersion returns it.
-ModelVersionInfo InfoOfNewVersion(const NewModelVersion& v,
-                                  std::int64_t version, std::int64_t now_us);
+ModelVersionInfo InfoOfNewVersion(const NewModelVersion& v, std::int64_t version,
+                                  std::int64_t now_us);
 // The history row of an alias move, as SetAlias returns it.
-AliasEvent MoveEvent(std::int64_t id, const std::string& serial,
-                     const std::string& alias,
-                     std::optional<std::int64_t> from_version,
-                     std::int64_t to_version, const std::string& actor,
-                     std::int64_t now_us);
+AliasEvent MoveEvent(std::int64_t id, const std::string& serial, const std::string& alias,
+                     std::optional<std::int64_t> from_version, std::int64_t to_version,
+                     const std::string& actor, std::int64_t now_us);
 
 // NOT_FOUND messages, worded alike by every backend.
 absl::Status NoSuchGyro(const std::string& serial);

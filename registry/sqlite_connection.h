@@ -23,21 +23,19 @@ namespace gyrocomp::registry_internal {
 // -shm files the mode of the database file.
 // NOT_FOUND when the file is missing and !options.create_if_missing;
 // UNAVAILABLE when the directory or file cannot be created.
-absl::Status PrepareRegistryFile(const std::string& path,
-                                 const RegistryOptions& options);
+absl::Status PrepareRegistryFile(const std::string& path, const RegistryOptions& options);
 
 // Opens a read-write connection (the file must exist) with the per-connection
 // settings: busy_timeout, foreign_keys=ON, synchronous=NORMAL or FULL.
-absl::StatusOr<std::unique_ptr<SQLite::Database>> OpenDatabase(
-    const std::string& path, const RegistryOptions& options);
+absl::StatusOr<std::unique_ptr<SQLite::Database>> OpenDatabase(const std::string& path,
+                                                               const RegistryOptions& options);
 
 // A connection used by one thread at a time.
 class Connection {
  public:
   // Takes an open connection to a migrated registry and prepares the
   // statements. INTERNAL when a statement does not prepare.
-  static absl::StatusOr<std::unique_ptr<Connection>> Create(
-      std::unique_ptr<SQLite::Database> db);
+  static absl::StatusOr<std::unique_ptr<Connection>> Create(std::unique_ptr<SQLite::Database> db);
 
   SQLite::Database& db() { return *db_; }
   Statements& statements() { return *statements_; }
@@ -46,8 +44,7 @@ class Connection {
   bool IsIdle() const;
 
  private:
-  Connection(std::unique_ptr<SQLite::Database> db,
-             std::unique_ptr<Statements> statements);
+  Connection(std::unique_ptr<SQLite::Database> db, std::unique_ptr<Statements> statements);
 
   std::unique_ptr<SQLite::Database> db_;
   // Declared after db_ so the statements are finalized before it closes.
@@ -76,8 +73,7 @@ class ConnectionPool {
   };
 
   // `first` is an already open connection (the one that migrated the file).
-  ConnectionPool(std::string path, RegistryOptions options,
-                 std::unique_ptr<Connection> first);
+  ConnectionPool(std::string path, RegistryOptions options, std::unique_ptr<Connection> first);
 
   // UNAVAILABLE / INTERNAL when a new connection cannot be opened.
   absl::StatusOr<Lease> Acquire();

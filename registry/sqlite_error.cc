@@ -44,13 +44,11 @@ absl::StatusCode CodeFor(int extended_code) {
 
 absl::Status StatusFromSqliteCode(int extended_code, absl::string_view message,
                                   absl::string_view what) {
-  return absl::Status(
-      CodeFor(extended_code),
-      absl::StrCat(what, ": sqlite error ", extended_code, ": ", message));
+  return absl::Status(CodeFor(extended_code),
+                      absl::StrCat(what, ": sqlite error ", extended_code, ": ", message));
 }
 
-absl::Status StatusFromSqlite(const SQLite::Exception& e,
-                              absl::string_view what) {
+absl::Status StatusFromSqlite(const SQLite::Exception& e, absl::string_view what) {
   int code = e.getExtendedErrorCode();
   if (code < 0) code = e.getErrorCode();
   return StatusFromSqliteCode(code, e.what(), what);

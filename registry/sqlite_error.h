@@ -27,8 +27,7 @@ namespace gyrocomp::registry_internal {
 //   SQLITE_CORRUPT                               -> DATA_LOSS
 //   anything else                                -> INTERNAL
 // The message carries `what` and SQLite's own message.
-absl::Status StatusFromSqlite(const SQLite::Exception& e,
-                              absl::string_view what);
+absl::Status StatusFromSqlite(const SQLite::Exception& e, absl::string_view what);
 
 // Same mapping for a raw SQLite result code (no exception available).
 absl::Status StatusFromSqliteCode(int extended_code, absl::string_view message,
@@ -50,9 +49,7 @@ auto GuardSqlite(absl::string_view what, Fn&& fn) -> decltype(fn()) {
 }
 
 // True for the transient "store is busy" outcome that is worth retrying.
-inline bool IsRetryable(const absl::Status& status) {
-  return absl::IsUnavailable(status);
-}
+inline bool IsRetryable(const absl::Status& status) { return absl::IsUnavailable(status); }
 
 }  // namespace gyrocomp::registry_internal
 

@@ -36,33 +36,28 @@ class SqliteRegistry final : public ModelRegistry {
  public:
   SqliteRegistry(RegistryOptions options, std::unique_ptr<ConnectionPool> pool);
 
-  absl::StatusOr<ModelVersionInfo> PutVersion(
-      const NewModelVersion& version) override;
-  absl::StatusOr<StoredModel> GetVersion(const std::string& serial,
-                                         std::int64_t version,
+  absl::StatusOr<ModelVersionInfo> PutVersion(const NewModelVersion& version) override;
+  absl::StatusOr<StoredModel> GetVersion(const std::string& serial, std::int64_t version,
                                          bool include_model) override;
   absl::StatusOr<std::int64_t> Resolve(const std::string& serial,
                                        const std::string& selector) override;
   absl::StatusOr<Page<GyroInfo>> ListGyros(const PageRequest& page) override;
-  absl::StatusOr<Page<ModelVersionInfo>> ListModels(
-      const std::string& serial, const PageRequest& page) override;
-  absl::StatusOr<AliasEvent> SetAlias(
-      const std::string& serial, const std::string& alias, std::int64_t version,
-      std::optional<std::int64_t> expected_version,
-      const std::string& actor) override;
-  absl::StatusOr<std::vector<AliasInfo>> ListAliases(
-      const std::string& serial) override;
-  absl::StatusOr<std::vector<AliasEvent>> AliasHistory(
-      const std::string& serial, const std::string& alias) override;
-  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(
-      const std::string& serial, std::optional<double> hz_per_deg_per_h,
-      const std::string& actor) override;
-  absl::StatusOr<std::optional<double>> GetScaleFactor(
-      const std::string& serial) override;
+  absl::StatusOr<Page<ModelVersionInfo>> ListModels(const std::string& serial,
+                                                    const PageRequest& page) override;
+  absl::StatusOr<AliasEvent> SetAlias(const std::string& serial, const std::string& alias,
+                                      std::int64_t version,
+                                      std::optional<std::int64_t> expected_version,
+                                      const std::string& actor) override;
+  absl::StatusOr<std::vector<AliasInfo>> ListAliases(const std::string& serial) override;
+  absl::StatusOr<std::vector<AliasEvent>> AliasHistory(const std::string& serial,
+                                                       const std::string& alias) override;
+  absl::StatusOr<ScaleFactorEvent> SetScaleFactor(const std::string& serial,
+                                                  std::optional<double> hz_per_deg_per_h,
+                                                  const std::string& actor) override;
+  absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) override;
   absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) override;
-  absl::Status DeleteVersion(const std::string& serial,
-                             std::int64_t version) override;
+  absl::Status DeleteVersion(const std::string& serial, std::int64_t version) override;
   absl::Status CheckIntegrity() override;
   absl::StatusOr<RegistrySize> Size() override;
 
@@ -70,13 +65,11 @@ class SqliteRegistry final : public ModelRegistry {
   // Runs fn(Connection&) on a pooled connection; exceptions become statuses
   // and busy outcomes are retried.
   template <typename Fn>
-  auto Read(absl::string_view what, Fn&& fn)
-      -> decltype(fn(std::declval<Connection&>()));
+  auto Read(absl::string_view what, Fn&& fn) -> decltype(fn(std::declval<Connection&>()));
   // Same inside one BEGIN IMMEDIATE transaction that commits only when fn
   // returns OK (RAII rollback otherwise).
   template <typename Fn>
-  auto Write(absl::string_view what, Fn&& fn)
-      -> decltype(fn(std::declval<Connection&>()));
+  auto Write(absl::string_view what, Fn&& fn) -> decltype(fn(std::declval<Connection&>()));
 
   const RegistryOptions options_;
   const std::unique_ptr<ConnectionPool> pool_;
@@ -88,21 +81,19 @@ class SqliteRegistry final : public ModelRegistry {
 
 // NOT_FOUND naming the serial when the gyro does not exist, else naming the
 // version of that gyro.
-absl::Status VersionNotFound(Connection& c, const std::string& serial,
-                             std::int64_t version);
+absl::Status VersionNotFound(Connection& c, const std::string& serial, std::int64_t version);
 // OK when the gyro exists; NOT_FOUND naming the serial otherwise.
 absl::Status GyroExists(Connection& c, const std::string& serial);
 // True when (serial, version) exists.
-bool VersionExists(Connection& c, const std::string& serial,
-                   std::int64_t version);
+bool VersionExists(Connection& c, const std::string& serial, std::int64_t version);
 
 // Inside a write transaction: sets the gyro's scale factor to `to` and
 // appends a history row, returning it; with only_if_changed, an unchanged
 // value writes nothing and returns nullopt. NOT_FOUND for an unknown gyro
 // (sqlite_scale_factor.cc).
 absl::StatusOr<std::optional<ScaleFactorEvent>> ChangeScaleFactor(
-    Connection& c, const std::string& serial, std::optional<double> to,
-    const std::string& actor, std::int64_t now_us, bool only_if_changed);
+    Connection& c, const std::string& serial, std::optional<double> to, const std::string& actor,
+    std::int64_t now_us, bool only_if_changed);
 
 inline const absl::Status& StatusOf(const absl::Status& s) { return s; }
 template <typename T>
@@ -119,8 +110,7 @@ auto SqliteRegistry::Read(absl::string_view what, Fn&& fn)
       if (!lease.ok()) return lease.status();
       return GuardSqlite(what, [&] { return fn(**lease); });
     }();
-    if (result.ok() || !IsRetryable(StatusOf(result)) ||
-        attempt >= options_.max_busy_retries) {
+    if (result.ok() || !IsRetryable(StatusOf(result)) || attempt >= options_.max_busy_retries) {
       return result;
     }
   }

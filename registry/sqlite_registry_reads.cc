@@ -25,30 +25,27 @@ absl::Status GyroExists(Connection& c, const std::string& serial) {
   return NoSuchGyro(serial);
 }
 
-bool VersionExists(Connection& c, const std::string& serial,
-                   std::int64_t version) {
+bool VersionExists(Connection& c, const std::string& serial, std::int64_t version) {
   ScopedStatement q(c.statements().select_version_info);
   q->bind(1, serial);
   q->bind(2, version);
   return q->executeStep();
 }
 
-absl::Status VersionNotFound(Connection& c, const std::string& serial,
-                             std::int64_t version) {
+absl::Status VersionNotFound(Connection& c, const std::string& serial, std::int64_t version) {
   if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
   return NoSuchVersion(serial, version);
 }
 
-absl::StatusOr<StoredModel> SqliteRegistry::GetVersion(
-    const std::string& serial, std::int64_t version, bool include_model) {
+absl::StatusOr<StoredModel> SqliteRegistry::GetVersion(const std::string& serial,
+                                                       std::int64_t version, bool include_model) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (absl::Status s = ValidateVersionNumber(version); !s.ok()) return s;
   return Read("get version", [&](Connection& c) -> absl::StatusOr<StoredModel> {
     Statements& s = c.statements();
     StoredModel stored;
     {
-      ScopedStatement q(include_model ? s.select_version_with_model
-                                      : s.select_version_info);
+      ScopedStatement q(include_model ? s.select_version_with_model : s.select_version_info);
       q->bind(1, serial);
       q->bind(2, version);
       if (q->executeStep()) {
@@ -61,8 +58,8 @@ absl::StatusOr<StoredModel> SqliteRegistry::GetVersion(
   });
 }
 
-absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(
-    const std::string& serial, const std::string& selector) {
+absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(const std::string& serial,
+                                                     const std::string& selector) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   absl::StatusOr<Selector> parsed = ParseSelector(selector);
   if (!parsed.ok()) return parsed.status();
@@ -96,100 +93,89 @@ absl::StatusOr<std::int64_t> SqliteRegistry::Resolve(
   });
 }
 
-absl::StatusOr<Page<GyroInfo>> SqliteRegistry::ListGyros(
-    const PageRequest& page) {
+absl::StatusOr<Page<GyroInfo>> SqliteRegistry::ListGyros(const PageRequest& page) {
   absl::StatusOr<int> size = EffectivePageSize(page);
   if (!size.ok()) return size.status();
   absl::StatusOr<std::string> after = DecodeGyroPageToken(page.page_token);
   if (!after.ok()) return after.status();
-  return Read(
-      "list gyros", [&](Connection& c) -> absl::StatusOr<Page<GyroInfo>> {
-        Page<GyroInfo> result;
-        ScopedStatement q(c.statements().list_gyros);
-        q->bind(1, *after);
-        q->bind(2,
-                *size + 1);  // one extra row tells whether a next page exists
-        while (q->executeStep()) {
-          if (static_cast<int>(result.items.size()) == *size) {
-            result.next_page_token =
-                EncodeGyroPageToken(result.items.back().serial);
-            break;
-          }
-          GyroInfo gyro;
-          gyro.serial = q->getColumn(0).getString();
-          gyro.created_at = absl::FromUnixMicros(q->getColumn(1).getInt64());
-          gyro.num_versions = q->getColumn(2).getInt64();
-          gyro.latest_version = q->getColumn(3).getInt64();
-          result.items.push_back(std::move(gyro));
-        }
-        return result;
-      });
+  return Read("list gyros", [&](Connection& c) -> absl::StatusOr<Page<GyroInfo>> {
+    Page<GyroInfo> result;
+    ScopedStatement q(c.statements().list_gyros);
+    q->bind(1, *after);
+    q->bind(2,
+            *size + 1);  // one extra row tells whether a next page exists
+    while (q->executeStep()) {
+      if (static_cast<int>(result.items.size()) == *size) {
+        result.next_page_token = EncodeGyroPageToken(result.items.back().serial);
+        break;
+      }
+      GyroInfo gyro;
+      gyro.serial = q->getColumn(0).getString();
+      gyro.created_at = absl::FromUnixMicros(q->getColumn(1).getInt64());
+      gyro.num_versions = q->getColumn(2).getInt64();
+      gyro.latest_version = q->getColumn(3).getInt64();
+      result.items.push_back(std::move(gyro));
+    }
+    return result;
+  });
 }
 
-absl::StatusOr<Page<ModelVersionInfo>> SqliteRegistry::ListModels(
-    const std::string& serial, const PageRequest& page) {
+absl::StatusOr<Page<ModelVersionInfo>> SqliteRegistry::ListModels(const std::string& serial,
+                                                                  const PageRequest& page) {
   absl::StatusOr<ModelPageQuery> query = CheckListModels(serial, page);
   if (!query.ok()) return query.status();
-  return Read("list models",
-              [&](Connection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
-                if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
-                Page<ModelVersionInfo> result;
-                ScopedStatement q(c.statements().list_models);
-                q->bind(1, serial);
-                q->bind(2, query->before);
-                q->bind(3, query->size + 1);
-                while (q->executeStep()) {
-                  if (static_cast<int>(result.items.size()) == query->size) {
-                    result.next_page_token = EncodeModelPageToken(
-                        serial, result.items.back().version);
-                    break;
-                  }
-                  result.items.push_back(VersionInfoFromRow(*q));
-                }
-                return result;
-              });
+  return Read("list models", [&](Connection& c) -> absl::StatusOr<Page<ModelVersionInfo>> {
+    if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
+    Page<ModelVersionInfo> result;
+    ScopedStatement q(c.statements().list_models);
+    q->bind(1, serial);
+    q->bind(2, query->before);
+    q->bind(3, query->size + 1);
+    while (q->executeStep()) {
+      if (static_cast<int>(result.items.size()) == query->size) {
+        result.next_page_token = EncodeModelPageToken(serial, result.items.back().version);
+        break;
+      }
+      result.items.push_back(VersionInfoFromRow(*q));
+    }
+    return result;
+  });
 }
 
-absl::StatusOr<std::vector<AliasInfo>> SqliteRegistry::ListAliases(
-    const std::string& serial) {
+absl::StatusOr<std::vector<AliasInfo>> SqliteRegistry::ListAliases(const std::string& serial) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  return Read("list aliases",
-              [&](Connection& c) -> absl::StatusOr<std::vector<AliasInfo>> {
-                if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
-                std::vector<AliasInfo> aliases;
-                ScopedStatement q(c.statements().list_aliases);
-                q->bind(1, serial);
-                while (q->executeStep()) {
-                  AliasInfo alias;
-                  alias.alias = q->getColumn(0).getString();
-                  alias.version = q->getColumn(1).getInt64();
-                  alias.updated_at =
-                      absl::FromUnixMicros(q->getColumn(2).getInt64());
-                  aliases.push_back(std::move(alias));
-                }
-                return aliases;
-              });
+  return Read("list aliases", [&](Connection& c) -> absl::StatusOr<std::vector<AliasInfo>> {
+    if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
+    std::vector<AliasInfo> aliases;
+    ScopedStatement q(c.statements().list_aliases);
+    q->bind(1, serial);
+    while (q->executeStep()) {
+      AliasInfo alias;
+      alias.alias = q->getColumn(0).getString();
+      alias.version = q->getColumn(1).getInt64();
+      alias.updated_at = absl::FromUnixMicros(q->getColumn(2).getInt64());
+      aliases.push_back(std::move(alias));
+    }
+    return aliases;
+  });
 }
 
-absl::StatusOr<std::vector<AliasEvent>> SqliteRegistry::AliasHistory(
-    const std::string& serial, const std::string& alias) {
+absl::StatusOr<std::vector<AliasEvent>> SqliteRegistry::AliasHistory(const std::string& serial,
+                                                                     const std::string& alias) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   if (!alias.empty()) {
     if (absl::Status s = ValidateAlias(alias); !s.ok()) return s;
   }
-  return Read("alias history",
-              [&](Connection& c) -> absl::StatusOr<std::vector<AliasEvent>> {
-                if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
-                Statements& s = c.statements();
-                std::vector<AliasEvent> events;
-                ScopedStatement q(alias.empty() ? s.history_of_serial
-                                                : s.history_of_alias);
-                q->bind(1, serial);
-                if (!alias.empty()) q->bind(2, alias);
-                while (q->executeStep())
-                  events.push_back(AliasEventFromRow(*q));
-                return events;
-              });
+  return Read("alias history", [&](Connection& c) -> absl::StatusOr<std::vector<AliasEvent>> {
+    if (absl::Status s = GyroExists(c, serial); !s.ok()) return s;
+    Statements& s = c.statements();
+    std::vector<AliasEvent> events;
+    ScopedStatement q(alias.empty() ? s.history_of_serial : s.history_of_alias);
+    q->bind(1, serial);
+    if (!alias.empty()) q->bind(2, alias);
+    while (q->executeStep()) events.push_back(AliasEventFromRow(*q));
+    return events;
+  });
 }
 
 absl::Status SqliteRegistry::CheckIntegrity() {
@@ -205,15 +191,15 @@ absl::Status SqliteRegistry::CheckIntegrity() {
     {
       ScopedStatement q(c.statements().foreign_key_check);
       while (q->executeStep()) {
-        problems.push_back(absl::StrCat(
-            "foreign key violation in ", q->getColumn(0).getString(), " row ",
-            q->getColumn(1).getString(), " -> ", q->getColumn(2).getString()));
+        problems.push_back(absl::StrCat("foreign key violation in ", q->getColumn(0).getString(),
+                                        " row ", q->getColumn(1).getString(), " -> ",
+                                        q->getColumn(2).getString()));
       }
     }
     if (problems.empty()) return absl::OkStatus();
     if (problems.size() > 10) problems.resize(10);
-    return absl::DataLossError(absl::StrCat("registry integrity check failed: ",
-                                            absl::StrJoin(problems, "; ")));
+    return absl::DataLossError(
+        absl::StrCat("registry integrity check failed: ", absl::StrJoin(problems, "; ")));
   });
 }
 

@@ -87,28 +87,26 @@ FileIdentity ReadIdentity(SQLite::Database& db) {
   FileIdentity id;
   id.application_id = db.execAndGet("PRAGMA application_id").getInt();
   id.user_version = db.execAndGet("PRAGMA user_version").getInt();
-  id.num_schema_objects =
-      db.execAndGet("SELECT count(*) FROM sqlite_master").getInt();
+  id.num_schema_objects = db.execAndGet("SELECT count(*) FROM sqlite_master").getInt();
   return id;
 }
 
 // OK when this build may use (and migrate) the file.
 absl::Status CheckIdentity(const FileIdentity& id, const std::string& path) {
-  const bool empty_file = id.application_id == 0 && id.user_version == 0 &&
-                          id.num_schema_objects == 0;
+  const bool empty_file =
+      id.application_id == 0 && id.user_version == 0 && id.num_schema_objects == 0;
   if (empty_file) return absl::OkStatus();
   if (id.application_id != kApplicationId) {
-    return absl::FailedPreconditionError(absl::StrFormat(
-        "%s is not a gyrocomp registry: application_id is 0x%08X, expected "
-        "0x%08X",
-        path, static_cast<std::uint32_t>(id.application_id),
-        static_cast<std::uint32_t>(kApplicationId)));
+    return absl::FailedPreconditionError(
+        absl::StrFormat("%s is not a gyrocomp registry: application_id is 0x%08X, expected "
+                        "0x%08X",
+                        path, static_cast<std::uint32_t>(id.application_id),
+                        static_cast<std::uint32_t>(kApplicationId)));
   }
   if (id.user_version > kSchemaVersion) {
-    return absl::FailedPreconditionError(
-        absl::StrCat(path, " has registry schema version ", id.user_version,
-                     "; this build knows up to ", kSchemaVersion,
-                     ". Upgrade gyrocomp to open it."));
+    return absl::FailedPreconditionError(absl::StrCat(
+        path, " has registry schema version ", id.user_version, "; this build knows up to ",
+        kSchemaVersion, ". Upgrade gyrocomp to open it."));
   }
   if (id.user_version < 0) {
     return absl::FailedPreconditionError(
@@ -120,13 +118,12 @@ absl::Status CheckIdentity(const FileIdentity& id, const std::string& path) {
 absl::Status EnableWal(SQLite::Database& db, const std::string& path) {
   SQLite::Statement pragma(db, "PRAGMA journal_mode = WAL");
   if (!pragma.executeStep()) {
-    return absl::InternalError(
-        absl::StrCat(path, ": PRAGMA journal_mode returned nothing"));
+    return absl::InternalError(absl::StrCat(path, ": PRAGMA journal_mode returned nothing"));
   }
   const std::string mode = pragma.getColumn(0).getString();
   if (mode != "wal") {
-    return absl::InternalError(absl::StrCat(
-        path, ": cannot enable WAL journaling (journal_mode is ", mode, ")"));
+    return absl::InternalError(
+        absl::StrCat(path, ": cannot enable WAL journaling (journal_mode is ", mode, ")"));
   }
   return absl::OkStatus();
 }
@@ -134,30 +131,29 @@ absl::Status EnableWal(SQLite::Database& db, const std::string& path) {
 }  // namespace
 
 absl::Status CheckAndMigrate(SQLite::Database& db, const std::string& path) {
-  return GuardSqlite(
-      absl::StrCat("open registry ", path), [&]() -> absl::Status {
-        // Read-only look first: a foreign file is refused before it is touched.
-        if (absl::Status s = CheckIdentity(ReadIdentity(db), path); !s.ok()) {
-          return s;
-        }
-        if (absl::Status s = EnableWal(db, path); !s.ok()) return s;
+  return GuardSqlite(absl::StrCat("open registry ", path), [&]() -> absl::Status {
+    // Read-only look first: a foreign file is refused before it is touched.
+    if (absl::Status s = CheckIdentity(ReadIdentity(db), path); !s.ok()) {
+      return s;
+    }
+    if (absl::Status s = EnableWal(db, path); !s.ok()) return s;
 
-        SQLite::Transaction tx(db, SQLite::TransactionBehavior::IMMEDIATE);
-        // Another process may have created or migrated the file meanwhile.
-        const FileIdentity id = ReadIdentity(db);
-        if (absl::Status s = CheckIdentity(id, path); !s.ok()) return s;
-        if (id.application_id == 0) {
-          db.exec(absl::StrCat("PRAGMA application_id = ", kApplicationId));
-        }
-        for (const SchemaMigration& step : kMigrations) {
-          if (step.to_version <= id.user_version) continue;
-          db.exec(step.sql);
-          // Constant text: the number comes from the table above.
-          db.exec(absl::StrCat("PRAGMA user_version = ", step.to_version));
-        }
-        tx.commit();
-        return absl::OkStatus();
-      });
+    SQLite::Transaction tx(db, SQLite::TransactionBehavior::IMMEDIATE);
+    // Another process may have created or migrated the file meanwhile.
+    const FileIdentity id = ReadIdentity(db);
+    if (absl::Status s = CheckIdentity(id, path); !s.ok()) return s;
+    if (id.application_id == 0) {
+      db.exec(absl::StrCat("PRAGMA application_id = ", kApplicationId));
+    }
+    for (const SchemaMigration& step : kMigrations) {
+      if (step.to_version <= id.user_version) continue;
+      db.exec(step.sql);
+      // Constant text: the number comes from the table above.
+      db.exec(absl::StrCat("PRAGMA user_version = ", step.to_version));
+    }
+    tx.commit();
+    return absl::OkStatus();
+  });
 }
 
 }  // namespace gyrocomp::registry_internal

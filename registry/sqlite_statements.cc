@@ -17,8 +17,7 @@ constexpr char kInfoColumns[] =
     "parent_version, created_at, size";
 constexpr int kModelColumn = 10;
 
-constexpr char kHistoryColumns[] =
-    "id, serial, alias, from_version, to_version, actor, at";
+constexpr char kHistoryColumns[] = "id, serial, alias, from_version, to_version, actor, at";
 
 std::optional<std::int64_t> OptionalInt(const SQLite::Column& column) {
   if (column.isNull()) return std::nullopt;
@@ -31,8 +30,7 @@ std::string Bytes(const SQLite::Column& column) {
   const void* data = column.getBlob();
   const int size = column.getBytes();
   if (data == nullptr || size <= 0) return std::string();
-  return std::string(static_cast<const char*>(data),
-                     static_cast<std::size_t>(size));
+  return std::string(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 
 }  // namespace
@@ -42,27 +40,21 @@ Statements::Statements(SQLite::Database& db)
                   "INSERT INTO gyros (serial, created_at, next_version) "
                   "VALUES (?1, ?2, 1) ON CONFLICT (serial) DO NOTHING"),
       select_gyro(db, "SELECT created_at FROM gyros WHERE serial = ?1"),
-      select_next_version(db,
-                          "SELECT next_version FROM gyros WHERE serial = ?1"),
+      select_next_version(db, "SELECT next_version FROM gyros WHERE serial = ?1"),
       bump_next_version(db,
                         "UPDATE gyros SET next_version = next_version + 1 "
                         "WHERE serial = ?1"),
-      insert_version(db,
-                     absl::StrCat("INSERT INTO model_versions (", kInfoColumns,
-                                  ", model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
-                                  "?7, ?8, ?9, ?10, ?11)")),
-      select_version_info(db,
-                          absl::StrCat("SELECT ", kInfoColumns,
-                                       " FROM model_versions "
-                                       "WHERE serial = ?1 AND version = ?2")),
-      select_version_with_model(
-          db, absl::StrCat("SELECT ", kInfoColumns,
-                           ", model FROM model_versions "
-                           "WHERE serial = ?1 AND version = ?2")),
-      select_latest_version(
-          db, "SELECT MAX(version) FROM model_versions WHERE serial = ?1"),
-      delete_version(
-          db, "DELETE FROM model_versions WHERE serial = ?1 AND version = ?2"),
+      insert_version(db, absl::StrCat("INSERT INTO model_versions (", kInfoColumns,
+                                      ", model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
+                                      "?7, ?8, ?9, ?10, ?11)")),
+      select_version_info(db, absl::StrCat("SELECT ", kInfoColumns,
+                                           " FROM model_versions "
+                                           "WHERE serial = ?1 AND version = ?2")),
+      select_version_with_model(db, absl::StrCat("SELECT ", kInfoColumns,
+                                                 ", model FROM model_versions "
+                                                 "WHERE serial = ?1 AND version = ?2")),
+      select_latest_version(db, "SELECT MAX(version) FROM model_versions WHERE serial = ?1"),
+      delete_version(db, "DELETE FROM model_versions WHERE serial = ?1 AND version = ?2"),
       list_gyros(db,
                  "SELECT g.serial, g.created_at, COUNT(v.version), "
                  "COALESCE(MAX(v.version), 0) "
@@ -99,24 +91,19 @@ Statements::Statements(SQLite::Database& db)
                                         " FROM alias_history "
                                         "WHERE serial = ?1 AND alias = ?2 "
                                         "ORDER BY id")),
-      select_scale_factor(db,
-                          "SELECT scale_factor FROM gyros WHERE serial = ?1"),
-      update_scale_factor(
-          db, "UPDATE gyros SET scale_factor = ?2 WHERE serial = ?1"),
-      insert_scale_factor_history(
-          db,
-          "INSERT INTO scale_factor_history "
-          "(serial, from_scale_factor, to_scale_factor, actor, at) "
-          "VALUES (?1, ?2, ?3, ?4, ?5)"),
-      scale_factor_history(
-          db,
-          "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
-          "FROM scale_factor_history WHERE serial = ?1 ORDER BY id"),
+      select_scale_factor(db, "SELECT scale_factor FROM gyros WHERE serial = ?1"),
+      update_scale_factor(db, "UPDATE gyros SET scale_factor = ?2 WHERE serial = ?1"),
+      insert_scale_factor_history(db,
+                                  "INSERT INTO scale_factor_history "
+                                  "(serial, from_scale_factor, to_scale_factor, actor, at) "
+                                  "VALUES (?1, ?2, ?3, ?4, ?5)"),
+      scale_factor_history(db,
+                           "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
+                           "FROM scale_factor_history WHERE serial = ?1 ORDER BY id"),
       integrity_check(db, "PRAGMA integrity_check"),
       foreign_key_check(db, "PRAGMA foreign_key_check") {}
 
-ScopedStatement::ScopedStatement(SQLite::Statement& statement)
-    : statement_(statement) {}
+ScopedStatement::ScopedStatement(SQLite::Statement& statement) : statement_(statement) {}
 
 ScopedStatement::~ScopedStatement() {
   statement_.tryReset();
@@ -159,17 +146,13 @@ AliasEvent AliasEventFromRow(const SQLite::Statement& row) {
   return event;
 }
 
-absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
-    const SQLite::Statement& row) {
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const SQLite::Statement& row) {
   const std::string serial = Bytes(row.getColumn(1));
-  absl::StatusOr<std::optional<double>> from =
-      DecodeScaleFactor(Bytes(row.getColumn(2)), serial);
+  absl::StatusOr<std::optional<double>> from = DecodeScaleFactor(Bytes(row.getColumn(2)), serial);
   if (!from.ok()) return from.status();
-  absl::StatusOr<std::optional<double>> to =
-      DecodeScaleFactor(Bytes(row.getColumn(3)), serial);
+  absl::StatusOr<std::optional<double>> to = DecodeScaleFactor(Bytes(row.getColumn(3)), serial);
   if (!to.ok()) return to.status();
-  return ScaleFactorChange(row.getColumn(0).getInt64(), serial, *from, *to,
-                           Bytes(row.getColumn(4)),
+  return ScaleFactorChange(row.getColumn(0).getInt64(), serial, *from, *to, Bytes(row.getColumn(4)),
                            row.getColumn(5).getInt64());
 }
 

@@ -97,8 +97,7 @@ ModelVersionInfo VersionInfoFromRow(const SQLite::Statement& row);
 std::string ModelBytesFromRow(const SQLite::Statement& row);
 AliasEvent AliasEventFromRow(const SQLite::Statement& row);
 // A scale_factor_history row; DATA_LOSS for a corrupt value.
-absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(
-    const SQLite::Statement& row);
+absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const SQLite::Statement& row);
 
 }  // namespace gyrocomp::registry_internal
 

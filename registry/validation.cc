@@ -15,8 +15,7 @@ namespace {
 constexpr std::size_t kMaxNameBytes = 64;
 
 bool IsAliasChar(char c) {
-  return absl::ascii_isalnum(static_cast<unsigned char>(c)) || c == '_' ||
-         c == '.' || c == '-';
+  return absl::ascii_isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
 }
 
 }  // namespace
@@ -24,20 +23,19 @@ bool IsAliasChar(char c) {
 absl::Status ValidateAlias(const std::string& alias) {
   if (alias.empty()) return absl::InvalidArgumentError("alias is empty");
   if (alias.size() > kMaxNameBytes) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("alias ", QuotedName(alias), " is ", alias.size(),
-                     " bytes long; at most ", kMaxNameBytes, " allowed"));
+    return absl::InvalidArgumentError(absl::StrCat("alias ", QuotedName(alias), " is ",
+                                                   alias.size(), " bytes long; at most ",
+                                                   kMaxNameBytes, " allowed"));
   }
   if (!absl::ascii_isalpha(static_cast<unsigned char>(alias[0]))) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("alias ", QuotedName(alias),
-                     " must start with a letter (numbers are versions)"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "alias ", QuotedName(alias), " must start with a letter (numbers are versions)"));
   }
   for (std::size_t i = 0; i < alias.size(); ++i) {
     if (!IsAliasChar(alias[i])) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "alias %s: byte %d is 0x%02X; only [A-Za-z0-9_.-] is allowed",
-          QuotedName(alias), i, static_cast<unsigned char>(alias[i])));
+      return absl::InvalidArgumentError(
+          absl::StrFormat("alias %s: byte %d is 0x%02X; only [A-Za-z0-9_.-] is allowed",
+                          QuotedName(alias), i, static_cast<unsigned char>(alias[i])));
     }
   }
   if (alias == "latest") {

@@ -16,21 +16,17 @@
 namespace gyrocomp {
 namespace {
 
-constexpr sim::Scenario kScenarios[] = {sim::Scenario::kStartup,
-                                        sim::Scenario::kModeHop,
+constexpr sim::Scenario kScenarios[] = {sim::Scenario::kStartup, sim::Scenario::kModeHop,
                                         sim::Scenario::kCurrentStep};
 
-absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial,
-                                              sim::Scenario scenario,
-                                              std::uint64_t first_seed,
-                                              int count) {
+absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial, sim::Scenario scenario,
+                                              std::uint64_t first_seed, int count) {
   std::vector<Record> out;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
-    GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s,
-                          sim::Simulate(serial, scenario, seed));
-    s.record.name = absl::StrCat(
-        serial, "/", std::string(sim::ScenarioName(scenario)), "/seed", seed);
+    GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s, sim::Simulate(serial, scenario, seed));
+    s.record.name =
+        absl::StrCat(serial, "/", std::string(sim::ScenarioName(scenario)), "/seed", seed);
     out.push_back(std::move(s.record));
   }
   return out;
@@ -67,10 +63,9 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
   for (const std::string& serial : options.serials) {
     std::vector<RecordScore> serial_scores;
     for (int k = 0; k < options.test_records_per_scenario; ++k) {
-      GYRO_ASSIGN_OR_RETURN(sim::SimulatedRecord s,
-                            sim::Simulate(serial, scenario,
-                                          options.first_test_seed +
-                                              static_cast<std::uint64_t>(k)));
+      GYRO_ASSIGN_OR_RETURN(
+          sim::SimulatedRecord s,
+          sim::Simulate(serial, scenario, options.first_test_seed + static_cast<std::uint64_t>(k)));
       // Scored as the recipes' test records are (EvaluateModel: the raw
       // record, the causal scoring deglitch): a bias glitch is not drift.
       const Record& raw = s.record;
@@ -94,8 +89,7 @@ absl::StatusOr<ReproductionRow> OracleRow(const ReproductionOptions& options,
 }
 
 absl::StatusOr<ReproductionResult> RunReproduction(
-    const ReproductionOptions& options,
-    const std::function<void(const std::string&)>& on_status) {
+    const ReproductionOptions& options, const std::function<void(const std::string&)>& on_status) {
   const auto start = std::chrono::steady_clock::now();
   ReproductionResult result;
   for (const std::string& recipe_name : options.recipes) {
@@ -113,13 +107,12 @@ absl::StatusOr<ReproductionResult> RunReproduction(
       std::vector<Record> train;
       std::vector<Record> tests[3];
       for (int s = 0; s < 3; ++s) {
-        GYRO_ASSIGN_OR_RETURN(std::vector<Record> tr,
-                              Simulated(serial, kScenarios[s], 1,
-                                        options.train_records_per_scenario));
-        for (Record& r : tr) train.push_back(std::move(r));
         GYRO_ASSIGN_OR_RETURN(
-            tests[s], Simulated(serial, kScenarios[s], options.first_test_seed,
-                                options.test_records_per_scenario));
+            std::vector<Record> tr,
+            Simulated(serial, kScenarios[s], 1, options.train_records_per_scenario));
+        for (Record& r : tr) train.push_back(std::move(r));
+        GYRO_ASSIGN_OR_RETURN(tests[s], Simulated(serial, kScenarios[s], options.first_test_seed,
+                                                  options.test_records_per_scenario));
       }
       GYRO_ASSIGN_OR_RETURN(FitResult fit, Fit(serial, train, recipe));
       if (on_status) {
@@ -127,8 +120,7 @@ absl::StatusOr<ReproductionResult> RunReproduction(
                                fit.report.validation_ratio));
       }
       for (int s = 0; s < 3; ++s) {
-        GYRO_ASSIGN_OR_RETURN(Evaluation eval,
-                              EvaluateModel(fit.model, tests[s]));
+        GYRO_ASSIGN_OR_RETURN(Evaluation eval, EvaluateModel(fit.model, tests[s]));
         pools[s].Add(eval.overall);
         serial_ratios[s].push_back(eval.overall.ratio);
       }
@@ -145,9 +137,7 @@ absl::StatusOr<ReproductionResult> RunReproduction(
       result.rows.push_back(std::move(row));
     }
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

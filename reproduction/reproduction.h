@@ -21,15 +21,14 @@ struct ReproductionOptions {
   // of the simulated serials never visits one of its neighbour modes in
   // training (SEED-METHOD: rare events dominate).
   int train_records_per_scenario = 3;
-  int test_records_per_scenario = 2;   // seeds first_test_seed ..
+  int test_records_per_scenario = 2;  // seeds first_test_seed ..
   // 1001 for the reported tables; recipes are tuned on another range (501)
   // so that the reported records never steered a choice.
   std::uint64_t first_test_seed = 1001;
   // Recipe specs (RecipeFromSpec: "oe" or "oe:average_factor=10"); "oracle"
   // subtracts the simulator's ground-truth drift (the floor set by what
   // intensity cannot explain).
-  std::vector<std::string> recipes = {"oracle",   "paper", "linear", "lm",
-                                      "ensemble", "drift", "oe"};
+  std::vector<std::string> recipes = {"oracle", "paper", "linear", "lm", "ensemble", "drift", "oe"};
 };
 
 // The paper's results (SEED-METHOD.md): std before, after, after/before.

@@ -58,8 +58,7 @@ GyroParams ParamsForSerial(std::string_view serial) {
     const double side = m == 1 ? -1.0 : 1.0;
     const double d = side * rng.Uniform(0.003, 0.004);
     mode.intensity_offset_rel = d;
-    mode.bias_offset_hz =
-        p.lamb_hz * d + p.lamb2_hz * d * d + rng.Uniform(-0.02, 0.02);
+    mode.bias_offset_hz = p.lamb_hz * d + p.lamb2_hz * d * d + rng.Uniform(-0.02, 0.02);
     mode.lamb_hz = (m == 1 ? flip : -flip) * p.lamb_hz * rng.Uniform(0.8, 1.5);
   }
 

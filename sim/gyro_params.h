@@ -47,12 +47,12 @@ struct GyroParams {
   double discharge_voltage_v = 0.0;  // [700, 1000] V; heat = V * current
   double current_lag_s = 0.0;        // τ_i [4, 12] s
   double intensity_per_ma = 0.0;     // a_i [0.09, 0.13] per mA
-  double intensity_per_ma2 = 0.0;  // a_i2 [-0.15, -0.05] per mA² (saturation)
+  double intensity_per_ma2 = 0.0;    // a_i2 [-0.15, -0.05] per mA² (saturation)
 
   // Thermal network: discharge heat -> bore -> block -> mount <- ambient.
-  double block_rise_k = 0.0;     // warm block minus mount at nominal [10, 13] K
-  double bore_gradient_k = 0.0;  // warm bore minus block at nominal [1.5, 3] K
-  double block_tau_s = 0.0;      // [120, 200] s (about 10 min settling)
+  double block_rise_k = 0.0;        // warm block minus mount at nominal [10, 13] K
+  double bore_gradient_k = 0.0;     // warm bore minus block at nominal [1.5, 3] K
+  double block_tau_s = 0.0;         // [120, 200] s (about 10 min settling)
   double bore_heat_fraction = 0.0;  // C_b / (C_b + C_k) [0.05, 0.15]
   double mount_tau_s = 0.0;         // ambient -> mount lag [200, 400] s
   // a_T = -w / block_rise_k, w [0.018, 0.024] the warm-up intensity fall

@@ -36,8 +36,7 @@ PhysicsState GyroPhysics::ColdStart(double ambient_c) const {
   return s;
 }
 
-PhysicsState GyroPhysics::WarmSteadyState(double ambient_c,
-                                          double since_ignition_s) const {
+PhysicsState GyroPhysics::WarmSteadyState(double ambient_c, double since_ignition_s) const {
   PhysicsState s;
   s.since_ignition_s = since_ignition_s;
   s.mount_c = ambient_c;
@@ -47,54 +46,47 @@ PhysicsState GyroPhysics::WarmSteadyState(double ambient_c,
   return s;
 }
 
-GyroPhysics::Rates GyroPhysics::ThermalRates(double bore_c, double block_c,
-                                             double mount_c,
+GyroPhysics::Rates GyroPhysics::ThermalRates(double bore_c, double block_c, double mount_c,
                                              const PhysicsInputs& in) const {
   const double bore_to_block_w = (bore_c - block_c) / theta_bore_k_per_w_;
   const double block_to_mount_w = (block_c - mount_c) / theta_block_k_per_w_;
   Rates r;
-  r.bore_c_per_s =
-      (HeatW(params_, in.current_ma) - bore_to_block_w) / cap_bore_j_per_k_;
+  r.bore_c_per_s = (HeatW(params_, in.current_ma) - bore_to_block_w) / cap_bore_j_per_k_;
   r.block_c_per_s = (bore_to_block_w - block_to_mount_w) / cap_block_j_per_k_;
   r.mount_c_per_s = (in.ambient_c - mount_c) / params_.mount_tau_s;
   return r;
 }
 
-void GyroPhysics::Advance(const PhysicsInputs& in, double dt_s,
-                          PhysicsState& s) const {
-  const int substeps =
-      std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS)));
+void GyroPhysics::Advance(const PhysicsInputs& in, double dt_s, PhysicsState& s) const {
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS)));
   const double h = dt_s / substeps;
   // First-order lag, exact for a constant input: y += (u - y)(1 - e^{-h/τ}).
   const double lag_gain = -std::expm1(-h / params_.current_lag_s);
   for (int k = 0; k < substeps; ++k) {
     // Classical RK4 on (T_b, T_k, T_m).
     const Rates k1 = ThermalRates(s.bore_c, s.block_c, s.mount_c, in);
-    const Rates k2 = ThermalRates(s.bore_c + 0.5 * h * k1.bore_c_per_s,
-                                  s.block_c + 0.5 * h * k1.block_c_per_s,
-                                  s.mount_c + 0.5 * h * k1.mount_c_per_s, in);
-    const Rates k3 = ThermalRates(s.bore_c + 0.5 * h * k2.bore_c_per_s,
-                                  s.block_c + 0.5 * h * k2.block_c_per_s,
-                                  s.mount_c + 0.5 * h * k2.mount_c_per_s, in);
-    const Rates k4 = ThermalRates(s.bore_c + h * k3.bore_c_per_s,
-                                  s.block_c + h * k3.block_c_per_s,
+    const Rates k2 =
+        ThermalRates(s.bore_c + 0.5 * h * k1.bore_c_per_s, s.block_c + 0.5 * h * k1.block_c_per_s,
+                     s.mount_c + 0.5 * h * k1.mount_c_per_s, in);
+    const Rates k3 =
+        ThermalRates(s.bore_c + 0.5 * h * k2.bore_c_per_s, s.block_c + 0.5 * h * k2.block_c_per_s,
+                     s.mount_c + 0.5 * h * k2.mount_c_per_s, in);
+    const Rates k4 = ThermalRates(s.bore_c + h * k3.bore_c_per_s, s.block_c + h * k3.block_c_per_s,
                                   s.mount_c + h * k3.mount_c_per_s, in);
     s.bore_c += h / 6.0 *
-                (k1.bore_c_per_s + 2.0 * k2.bore_c_per_s +
-                 2.0 * k3.bore_c_per_s + k4.bore_c_per_s);
-    s.block_c += h / 6.0 *
-                 (k1.block_c_per_s + 2.0 * k2.block_c_per_s +
-                  2.0 * k3.block_c_per_s + k4.block_c_per_s);
-    s.mount_c += h / 6.0 *
-                 (k1.mount_c_per_s + 2.0 * k2.mount_c_per_s +
-                  2.0 * k3.mount_c_per_s + k4.mount_c_per_s);
+                (k1.bore_c_per_s + 2.0 * k2.bore_c_per_s + 2.0 * k3.bore_c_per_s + k4.bore_c_per_s);
+    s.block_c +=
+        h / 6.0 *
+        (k1.block_c_per_s + 2.0 * k2.block_c_per_s + 2.0 * k3.block_c_per_s + k4.block_c_per_s);
+    s.mount_c +=
+        h / 6.0 *
+        (k1.mount_c_per_s + 2.0 * k2.mount_c_per_s + 2.0 * k3.mount_c_per_s + k4.mount_c_per_s);
     s.current_lag_ma += (in.current_ma - s.current_lag_ma) * lag_gain;
   }
   s.since_ignition_s += dt_s;
 }
 
-Observables GyroPhysics::Observe(const PhysicsState& s,
-                                 const PhysicsInputs& in) const {
+Observables GyroPhysics::Observe(const PhysicsState& s, const PhysicsInputs& in) const {
   const GyroParams& p = params_;
   const LongitudinalMode& mode = p.modes[in.mode];
   const double dt_k = s.block_c - block_reference_c_;
@@ -104,10 +96,9 @@ Observables GyroPhysics::Observe(const PhysicsState& s,
 
   Observables o;
   // x = δ_m - g e^{-t/τ_g} + a_i Δi + a_i2 Δi² + a_T ΔT + a_T2 ΔT²
-  o.intensity_rel = mode.intensity_offset_rel - ignition_rel +
-                    p.intensity_per_ma * di_ma +
-                    p.intensity_per_ma2 * di_ma * di_ma +
-                    p.intensity_per_k * dt_k + p.intensity_per_k2 * dt_k * dt_k;
+  o.intensity_rel = mode.intensity_offset_rel - ignition_rel + p.intensity_per_ma * di_ma +
+                    p.intensity_per_ma2 * di_ma * di_ma + p.intensity_per_k * dt_k +
+                    p.intensity_per_k2 * dt_k * dt_k;
   o.intensity_v = p.intensity_nominal_v * (1.0 + o.intensity_rel);
 
   const Rates rates = ThermalRates(s.bore_c, s.block_c, s.mount_c, in);
@@ -116,9 +107,8 @@ Observables GyroPhysics::Observe(const PhysicsState& s,
 
   // drift = b0 + c_m + k_m u + k2 u² + β_T ΔT + s1 r + s2 r²,  u = x - δ_m
   const double u = o.intensity_rel - mode.intensity_offset_rel;
-  o.drift_hz = p.null_bias_hz + mode.bias_offset_hz + mode.lamb_hz * u +
-               p.lamb2_hz * u * u + p.bias_per_k_hz * dt_k +
-               p.stress_hz_per_k_min * r + p.stress2_hz_per_k_min2 * r * r;
+  o.drift_hz = p.null_bias_hz + mode.bias_offset_hz + mode.lamb_hz * u + p.lamb2_hz * u * u +
+               p.bias_per_k_hz * dt_k + p.stress_hz_per_k_min * r + p.stress2_hz_per_k_min2 * r * r;
   return o;
 }
 

@@ -61,11 +61,9 @@ class GyroPhysics {
   // Integrates the state over dt_s with `inputs` held constant (RK4 substeps
   // of at most 0.1 s for the thermal nodes, exact exponential for the
   // current lag). REQUIRES: dt_s > 0.
-  void Advance(const PhysicsInputs& inputs, double dt_s,
-               PhysicsState& state) const;
+  void Advance(const PhysicsInputs& inputs, double dt_s, PhysicsState& state) const;
 
-  Observables Observe(const PhysicsState& state,
-                      const PhysicsInputs& inputs) const;
+  Observables Observe(const PhysicsState& state, const PhysicsInputs& inputs) const;
 
   const GyroParams& params() const { return params_; }
 

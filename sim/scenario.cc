@@ -11,9 +11,8 @@ absl::StatusOr<Scenario> ParseScenario(std::string_view name) {
   if (name == "startup") return Scenario::kStartup;
   if (name == "modehop") return Scenario::kModeHop;
   if (name == "current") return Scenario::kCurrentStep;
-  return absl::InvalidArgumentError(
-      absl::StrCat("unknown scenario '", std::string(name),
-                   "': expected one of startup, modehop, current"));
+  return absl::InvalidArgumentError(absl::StrCat("unknown scenario '", std::string(name),
+                                                 "': expected one of startup, modehop, current"));
 }
 
 std::string_view ScenarioName(Scenario scenario) {
@@ -28,9 +27,7 @@ std::string_view ScenarioName(Scenario scenario) {
   return "unknown";
 }
 
-double ScenarioStartS(Scenario scenario) {
-  return scenario == Scenario::kStartup ? 0.0 : 3600.0;
-}
+double ScenarioStartS(Scenario scenario) { return scenario == Scenario::kStartup ? 0.0 : 3600.0; }
 
 double ScenarioDefaultDurationS(Scenario scenario) {
   return scenario == Scenario::kStartup ? 600.0 : 3600.0;

@@ -10,8 +10,7 @@ namespace {
 
 constexpr double kAmbientTauS = 1200.0;
 
-std::size_t IndexForTime(double t_s, double sample_period_s,
-                         std::size_t num_samples) {
+std::size_t IndexForTime(double t_s, double sample_period_s, std::size_t num_samples) {
   const auto index = static_cast<std::size_t>(std::ceil(t_s / sample_period_s));
   return index < num_samples ? index : num_samples - 1;
 }
@@ -30,9 +29,8 @@ std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng) {
   return times;
 }
 
-Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
-                       std::size_t num_samples, double sample_period_s,
-                       int event_count, Rng& events, Rng& ambient) {
+Schedule BuildSchedule(const GyroParams& params, Scenario scenario, std::size_t num_samples,
+                       double sample_period_s, int event_count, Rng& events, Rng& ambient) {
   Schedule s;
   s.current_ma.assign(num_samples, params.current_nominal_ma);
   s.mode.assign(num_samples, 0);
@@ -54,14 +52,12 @@ Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
   for (std::size_t n = 0; n < num_samples; ++n) {
     const double t_s = static_cast<double>(n) * sample_period_s;
     s.ambient_c[n] =
-        mean_c + wander_k +
-        excursion_k * std::sin(2.0 * std::numbers::pi * t_s / period_s + phase);
+        mean_c + wander_k + excursion_k * std::sin(2.0 * std::numbers::pi * t_s / period_s + phase);
     wander_k = a * wander_k + innovation_k * ambient.Normal();
   }
 
   const double duration_s = static_cast<double>(num_samples) * sample_period_s;
-  const std::vector<double> times =
-      SpreadEventTimes(event_count, duration_s, events);
+  const std::vector<double> times = SpreadEventTimes(event_count, duration_s, events);
   for (const double t_s : times) {
     s.event_indices.push_back(IndexForTime(t_s, sample_period_s, num_samples));
   }

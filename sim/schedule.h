@@ -44,9 +44,8 @@ std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng);
 //     the previous level (the record starts at nominal). The arm difference
 //     is held constant, so only the total is modelled.
 // `events` draws event times and levels, `ambient` the air temperature.
-Schedule BuildSchedule(const GyroParams& params, Scenario scenario,
-                       std::size_t num_samples, double sample_period_s,
-                       int event_count, Rng& events, Rng& ambient);
+Schedule BuildSchedule(const GyroParams& params, Scenario scenario, std::size_t num_samples,
+                       double sample_period_s, int event_count, Rng& events, Rng& ambient);
 
 }  // namespace gyrocomp::sim
 

@@ -45,52 +45,44 @@ double Quantise(double value, double quantum) {
   return quantum > 0.0 ? std::round(value / quantum) * quantum : value;
 }
 
-bool InRange(double v, double lo, double hi) {
-  return std::isfinite(v) && v >= lo && v <= hi;
-}
+bool InRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 // Checks the options and resolves the record length and event count.
 absl::Status ResolveOptions(Scenario scenario, const SimOptions& o, Rng& events,
                             std::size_t* num_samples, int* event_count) {
   if (!InRange(o.sample_period_s, 0.01, 10.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "sample_period_s is ", o.sample_period_s, "; expected [0.01, 10]"));
-  }
-  const double duration_s =
-      o.duration_s.value_or(ScenarioDefaultDurationS(scenario));
-  if (!std::isfinite(duration_s) || duration_s <= 0.0) {
     return absl::InvalidArgumentError(
-        absl::StrCat("duration_s is ", duration_s, "; expected > 0"));
+        absl::StrCat("sample_period_s is ", o.sample_period_s, "; expected [0.01, 10]"));
+  }
+  const double duration_s = o.duration_s.value_or(ScenarioDefaultDurationS(scenario));
+  if (!std::isfinite(duration_s) || duration_s <= 0.0) {
+    return absl::InvalidArgumentError(absl::StrCat("duration_s is ", duration_s, "; expected > 0"));
   }
   const double samples = std::floor(duration_s / o.sample_period_s + 1e-9);
   if (samples < kMinSamples || samples > kMaxSamples) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "duration_s ", duration_s, " at sample_period_s ", o.sample_period_s,
-        " gives ", samples, " samples; expected [", kMinSamples, ", ",
-        kMaxSamples, "]"));
+        "duration_s ", duration_s, " at sample_period_s ", o.sample_period_s, " gives ", samples,
+        " samples; expected [", kMinSamples, ", ", kMaxSamples, "]"));
   }
   if (!InRange(o.glitch_rate_per_sample, 0.0, 0.01)) {
-    return absl::InvalidArgumentError(absl::StrCat("glitch_rate_per_sample is ",
-                                                   o.glitch_rate_per_sample,
-                                                   "; expected [0, 0.01]"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "glitch_rate_per_sample is ", o.glitch_rate_per_sample, "; expected [0, 0.01]"));
   }
   if (!InRange(o.noise_scale, 0.0, 100.0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("noise_scale is ", o.noise_scale, "; expected [0, 100]"));
   }
   if (!InRange(o.bias_resolution_hz, 0.0, 0.1)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "bias_resolution_hz is ", o.bias_resolution_hz, "; expected [0, 0.1]"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("bias_resolution_hz is ", o.bias_resolution_hz, "; expected [0, 0.1]"));
   }
   if (o.mode_hops.has_value() && scenario != Scenario::kModeHop) {
     return absl::InvalidArgumentError(
-        absl::StrCat("mode_hops is set but the scenario is ",
-                     std::string(ScenarioName(scenario))));
+        absl::StrCat("mode_hops is set but the scenario is ", std::string(ScenarioName(scenario))));
   }
   if (o.current_steps.has_value() && scenario != Scenario::kCurrentStep) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("current_steps is set but the scenario is ",
-                     std::string(ScenarioName(scenario))));
+    return absl::InvalidArgumentError(absl::StrCat("current_steps is set but the scenario is ",
+                                                   std::string(ScenarioName(scenario))));
   }
 
   int count = 0;
@@ -113,9 +105,9 @@ absl::Status ResolveOptions(Scenario scenario, const SimOptions& o, Rng& events,
   const double record_s = samples * o.sample_period_s;
   const double needed_s = (2.0 + count) * kEventMarginS;
   if (count > 0 && record_s < needed_s) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(what, " = ", count, " needs a record of at least ",
-                     needed_s, " s; this one is ", record_s, " s"));
+    return absl::InvalidArgumentError(absl::StrCat(what, " = ", count,
+                                                   " needs a record of at least ", needed_s,
+                                                   " s; this one is ", record_s, " s"));
   }
   *num_samples = static_cast<std::size_t>(samples);
   *event_count = count;
@@ -123,8 +115,8 @@ absl::Status ResolveOptions(Scenario scenario, const SimOptions& o, Rng& events,
 }
 
 // Adds isolated spikes to bias_hz and intensity_v and lists where.
-void AddGlitches(const GyroParams& params, double rate, Rng& rng,
-                 Record& record, GroundTruth& truth) {
+void AddGlitches(const GyroParams& params, double rate, Rng& rng, Record& record,
+                 GroundTruth& truth) {
   const std::size_t n = record.size();
   std::size_t last = 0;
   bool any = false;
@@ -152,50 +144,41 @@ void AddGlitches(const GyroParams& params, double rate, Rng& rng,
 
 }  // namespace
 
-absl::StatusOr<SimulatedRecord> Simulate(const std::string& serial,
-                                         Scenario scenario, std::uint64_t seed,
-                                         const SimOptions& options) {
+absl::StatusOr<SimulatedRecord> Simulate(const std::string& serial, Scenario scenario,
+                                         std::uint64_t seed, const SimOptions& options) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   return SimulateGyro(ParamsForSerial(serial), scenario, seed, options);
 }
 
-absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params,
-                                             Scenario scenario,
-                                             std::uint64_t seed,
-                                             const SimOptions& options) {
+absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario scenario,
+                                             std::uint64_t seed, const SimOptions& options) {
   if (absl::Status s = ValidateSerial(params.serial); !s.ok()) return s;
-  const std::uint64_t base =
-      Mix64(Fnv1a64(params.serial) ^ Mix64(seed) ^
-            Mix64(kNoiseDomain + static_cast<std::uint64_t>(scenario)));
+  const std::uint64_t base = Mix64(Fnv1a64(params.serial) ^ Mix64(seed) ^
+                                   Mix64(kNoiseDomain + static_cast<std::uint64_t>(scenario)));
   Rng events = StreamRng(base, kEvents);
   std::size_t n = 0;
   int event_count = 0;
-  if (absl::Status s =
-          ResolveOptions(scenario, options, events, &n, &event_count);
-      !s.ok()) {
+  if (absl::Status s = ResolveOptions(scenario, options, events, &n, &event_count); !s.ok()) {
     return s;
   }
   const double dt = options.sample_period_s;
   Rng ambient = StreamRng(base, kAmbient);
-  const Schedule schedule =
-      BuildSchedule(params, scenario, n, dt, event_count, events, ambient);
+  const Schedule schedule = BuildSchedule(params, scenario, n, dt, event_count, events, ambient);
 
   const GyroPhysics physics(params);
   const double start_s = ScenarioStartS(scenario);
-  PhysicsState state =
-      scenario == Scenario::kStartup
-          ? physics.ColdStart(schedule.ambient_c[0])
-          : physics.WarmSteadyState(schedule.ambient_c[0], start_s);
+  PhysicsState state = scenario == Scenario::kStartup
+                           ? physics.ColdStart(schedule.ambient_c[0])
+                           : physics.WarmSteadyState(schedule.ambient_c[0], start_s);
 
   SimulatedRecord out;
   Record& rec = out.record;
   GroundTruth& truth = out.truth;
-  rec.name = absl::StrCat("sim ", params.serial, " ",
-                          std::string(ScenarioName(scenario)), " seed ", seed);
-  for (auto* v : {&rec.t_s, &rec.bias_hz, &rec.intensity_v, &rec.temperature_c,
-                  &rec.current_ma, &truth.drift_hz, &truth.random_walk_hz,
-                  &truth.white_noise_hz, &truth.intensity_true_v,
-                  &truth.block_temperature_c}) {
+  rec.name =
+      absl::StrCat("sim ", params.serial, " ", std::string(ScenarioName(scenario)), " seed ", seed);
+  for (auto* v : {&rec.t_s, &rec.bias_hz, &rec.intensity_v, &rec.temperature_c, &rec.current_ma,
+                  &truth.drift_hz, &truth.random_walk_hz, &truth.white_noise_hz,
+                  &truth.intensity_true_v, &truth.block_temperature_c}) {
     v->resize(n);
   }
   truth.mode = schedule.mode;
@@ -208,15 +191,12 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params,
   const double scale = options.noise_scale;
   // A white frequency noise averaged over dt has std σ_w / sqrt(dt).
   const double white_std_hz = scale * params.white_noise_hz / std::sqrt(dt);
-  const double walk_step_hz =
-      scale * params.random_walk_hz_per_sqrt_s * std::sqrt(dt);
-  const double read_std_v =
-      scale * params.intensity_read_noise_v / std::sqrt(dt);
+  const double walk_step_hz = scale * params.random_walk_hz_per_sqrt_s * std::sqrt(dt);
+  const double read_std_v = scale * params.intensity_read_noise_v / std::sqrt(dt);
   double walk_hz = 0.0;
 
   for (std::size_t i = 0; i < n; ++i) {
-    const PhysicsInputs inputs{schedule.current_ma[i], schedule.ambient_c[i],
-                               schedule.mode[i]};
+    const PhysicsInputs inputs{schedule.current_ma[i], schedule.ambient_c[i], schedule.mode[i]};
     const Observables o = physics.Observe(state, inputs);
     rec.t_s[i] = start_s + static_cast<double>(i) * dt;
     truth.drift_hz[i] = o.drift_hz;
@@ -225,15 +205,12 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params,
     truth.intensity_true_v[i] = o.intensity_v;
     truth.block_temperature_c[i] = state.block_c;
 
-    rec.bias_hz[i] =
-        truth.drift_hz[i] + truth.random_walk_hz[i] + truth.white_noise_hz[i];
+    rec.bias_hz[i] = truth.drift_hz[i] + truth.random_walk_hz[i] + truth.white_noise_hz[i];
     rec.intensity_v[i] = o.intensity_v + read_std_v * read.Normal();
-    rec.temperature_c[i] =
-        Quantise(state.block_c + scale * kTemperatureNoiseK * sensors.Normal(),
-                 kTemperatureResolutionK);
+    rec.temperature_c[i] = Quantise(state.block_c + scale * kTemperatureNoiseK * sensors.Normal(),
+                                    kTemperatureResolutionK);
     rec.current_ma[i] = Quantise(
-        schedule.current_ma[i] + scale * kCurrentNoiseMa * sensors.Normal(),
-        kCurrentResolutionMa);
+        schedule.current_ma[i] + scale * kCurrentNoiseMa * sensors.Normal(), kCurrentResolutionMa);
 
     walk_hz += walk_step_hz * walk.Normal();
     physics.Advance(inputs, dt, state);

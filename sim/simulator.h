@@ -65,9 +65,9 @@ struct GroundTruth {
   // sees [I, ΔI, Δ²I] can recover most of it, not all (the thermal terms
   // depend on history the intensity reflects only partly).
   std::vector<double> drift_hz;
-  std::vector<double> random_walk_hz;    // bias random walk, unexplained
-  std::vector<double> white_noise_hz;    // white bias noise
-  std::vector<double> intensity_true_v;  // intensity before read noise/glitch
+  std::vector<double> random_walk_hz;       // bias random walk, unexplained
+  std::vector<double> white_noise_hz;       // white bias noise
+  std::vector<double> intensity_true_v;     // intensity before read noise/glitch
   std::vector<double> block_temperature_c;  // true block temperature
   std::vector<int> mode;                    // locked longitudinal mode
   // First sample of each mode hop (kModeHop) or current step (kCurrentStep);
@@ -94,18 +94,15 @@ struct SimulatedRecord {
 // scenario other than kModeHop or current_steps set for one other than
 // kCurrentStep; an event count outside [0, 20] or too many events for the
 // duration (each needs 120 s, plus 240 s margin).
-absl::StatusOr<SimulatedRecord> Simulate(const std::string& serial,
-                                         Scenario scenario, std::uint64_t seed,
-                                         const SimOptions& options = {});
+absl::StatusOr<SimulatedRecord> Simulate(const std::string& serial, Scenario scenario,
+                                         std::uint64_t seed, const SimOptions& options = {});
 
 // As above with explicit gyro parameters (e.g. ParamsForSerial() output with
 // a field changed); params.serial names the record and seeds the noise.
 // Parameters are trusted (REQUIRES: positive time constants, I0, voltage and
 // nominal current).
-absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params,
-                                             Scenario scenario,
-                                             std::uint64_t seed,
-                                             const SimOptions& options = {});
+absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario scenario,
+                                             std::uint64_t seed, const SimOptions& options = {});
 
 }  // namespace gyrocomp::sim
 

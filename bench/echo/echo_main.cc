@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
   std::string port_file;
   CLI::App app{"gyrocomp-echo: Compensate messages answered with no work"};
   app.add_option("--listen", listen, "host:port (port 0 picks a free one)");
-  app.add_option("--port-file", port_file,
-                 "write the chosen port here once listening");
+  app.add_option("--port-file", port_file, "write the chosen port here once listening");
   CLI11_PARSE(app, argc, argv);
 
   gyrocomp::bench::EchoCompensationService service;
@@ -40,22 +39,19 @@ int main(int argc, char** argv) {
   // The same limits and keepalive policy as gyrocomp-server.
   builder.SetMaxReceiveMessageSize(64 * 1024 * 1024);
   builder.SetMaxSendMessageSize(64 * 1024 * 1024);
-  builder.AddChannelArgument(
-      GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (server == nullptr || port == 0) {
-    std::fprintf(stderr, "gyrocomp-echo: cannot listen on %s\n",
-                 listen.c_str());
+    std::fprintf(stderr, "gyrocomp-echo: cannot listen on %s\n", listen.c_str());
     return 1;
   }
   if (!port_file.empty()) {
     const std::string tmp = port_file + ".tmp";
     std::ofstream(tmp) << port << "\n";
     if (std::rename(tmp.c_str(), port_file.c_str()) != 0) {
-      std::fprintf(stderr, "gyrocomp-echo: cannot write %s\n",
-                   port_file.c_str());
+      std::fprintf(stderr, "gyrocomp-echo: cannot write %s\n", port_file.c_str());
       return 1;
     }
   }

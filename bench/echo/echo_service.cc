@@ -3,8 +3,7 @@
 namespace gyrocomp::bench {
 namespace {
 
-class EchoReactor : public grpc::ServerBidiReactor<v1::CompensateRequest,
-                                                   v1::CompensateResponse> {
+class EchoReactor : public grpc::ServerBidiReactor<v1::CompensateRequest, v1::CompensateResponse> {
  public:
   EchoReactor() { StartRead(&request_); }
 
@@ -28,9 +27,8 @@ class EchoReactor : public grpc::ServerBidiReactor<v1::CompensateRequest,
       out->mutable_compensated_bias_hz()->CopyFrom(in.bias_hz());
       out->mutable_predicted_drift_hz()->Resize(in.t_s_size(), 0.0);
     } else {
-      Finish(
-          grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                       "CompensateRequest carries neither header nor batch"));
+      Finish(grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                          "CompensateRequest carries neither header nor batch"));
       return;
     }
     StartWrite(&response_);

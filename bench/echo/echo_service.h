@@ -20,8 +20,8 @@ namespace gyrocomp::bench {
 // Thread-safe (gRPC's threads call it; every stream has its own reactor).
 class EchoCompensationService final : public v1::Compensation::CallbackService {
  public:
-  grpc::ServerBidiReactor<v1::CompensateRequest, v1::CompensateResponse>*
-  Compensate(grpc::CallbackServerContext* context) override;
+  grpc::ServerBidiReactor<v1::CompensateRequest, v1::CompensateResponse>* Compensate(
+      grpc::CallbackServerContext* context) override;
 };
 
 }  // namespace gyrocomp::bench

@@ -62,8 +62,7 @@ class Latencies {
   bool Time(F&& call) {
     const Clock::time_point t0 = Clock::now();
     const bool ok = call();
-    samples_.push_back(
-        std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    samples_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     if (!ok) ++failures_;
     return ok;
   }
@@ -72,11 +71,10 @@ class Latencies {
     const auto at = [&](double q) {
       return samples_.empty()
                  ? 0.0
-                 : samples_[static_cast<std::size_t>(
-                       q * static_cast<double>(samples_.size() - 1))];
+                 : samples_[static_cast<std::size_t>(q * static_cast<double>(samples_.size() - 1))];
     };
-    std::printf("%-22s p50_us=%.0f p90_us=%.0f p99_us=%.0f n=%zu failures=%d\n",
-                name, at(0.5), at(0.9), at(0.99), samples_.size(), failures_);
+    std::printf("%-22s p50_us=%.0f p90_us=%.0f p99_us=%.0f n=%zu failures=%d\n", name, at(0.5),
+                at(0.9), at(0.99), samples_.size(), failures_);
   }
 
  private:
@@ -87,13 +85,10 @@ class Latencies {
 // An open Compensate stream (header sent, StreamOpened read).
 struct OpenStream {
   std::unique_ptr<grpc::ClientContext> context;
-  std::unique_ptr<
-      grpc::ClientReaderWriter<v1::CompensateRequest, v1::CompensateResponse>>
-      rw;
+  std::unique_ptr<grpc::ClientReaderWriter<v1::CompensateRequest, v1::CompensateResponse>> rw;
 };
 
-bool Open(v1::Compensation::Stub& stub, const std::string& serial,
-          OpenStream* s) {
+bool Open(v1::Compensation::Stub& stub, const std::string& serial, OpenStream* s) {
   s->context = std::make_unique<grpc::ClientContext>();
   s->rw = stub.Compensate(s->context.get());
   v1::CompensateRequest header;
@@ -108,15 +103,13 @@ void Close(OpenStream* s) {
 }
 
 void PrintRss(const char* what, long before_kib, long after_kib, int n) {
-  std::printf(
-      "%-22s rss_before_mib=%.1f rss_after_mib=%.1f per_item_kib=%.1f n=%d\n",
-      what, before_kib / 1024.0, after_kib / 1024.0,
-      n > 0 ? static_cast<double>(after_kib - before_kib) / n : 0.0, n);
+  std::printf("%-22s rss_before_mib=%.1f rss_after_mib=%.1f per_item_kib=%.1f n=%d\n", what,
+              before_kib / 1024.0, after_kib / 1024.0,
+              n > 0 ? static_cast<double>(after_kib - before_kib) / n : 0.0, n);
 }
 
 int Run(const FleetOptions& o) {
-  auto channel =
-      grpc::CreateChannel(o.target, grpc::InsecureChannelCredentials());
+  auto channel = grpc::CreateChannel(o.target, grpc::InsecureChannelCredentials());
   auto registry = v1::Registry::NewStub(channel);
   auto compensation = v1::Compensation::NewStub(channel);
   std::mt19937_64 random(7);
@@ -138,8 +131,7 @@ int Run(const FleetOptions& o) {
 
   // Distinct pairs, so the cold pass never repeats one.
   std::vector<std::pair<int, int>> pairs;
-  for (int k = 0; k < o.calls; ++k)
-    pairs.emplace_back(gyro(random), version(random));
+  for (int k = 0; k < o.calls; ++k) pairs.emplace_back(gyro(random), version(random));
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   std::shuffle(pairs.begin(), pairs.end(), random);
@@ -153,8 +145,7 @@ int Run(const FleetOptions& o) {
       get.Time([&] {
         grpc::ClientContext context;
         v1::GetModelResponse response;
-        return registry->GetModel(&context, request, &response).ok() &&
-               !response.model().empty();
+        return registry->GetModel(&context, request, &response).ok() && !response.model().empty();
       });
     }
     get.Print(pass);
@@ -197,8 +188,8 @@ int Run(const FleetOptions& o) {
   for (int c = 0; c < 10; ++c) {
     grpc::ChannelArguments args;
     args.SetInt("gyrocomp.bench.channel", c);
-    stubs.push_back(v1::Compensation::NewStub(grpc::CreateCustomChannel(
-        o.target, grpc::InsecureChannelCredentials(), args)));
+    stubs.push_back(v1::Compensation::NewStub(
+        grpc::CreateCustomChannel(o.target, grpc::InsecureChannelCredentials(), args)));
     OpenStream warm;  // connect before measuring
     Open(*stubs.back(), Serial(0), &warm);
     Close(&warm);
@@ -232,17 +223,12 @@ int main(int argc, char** argv) {
       "gyrocomp-registry-fleet: registry latencies and server memory at fleet "
       "scale"};
   app.add_option("--target", o.target, "host:port of gyrocomp-server");
-  app.add_option("--gyros", o.gyros, "gyros in the registry")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--versions", o.versions, "versions per gyro")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--calls", o.calls, "calls per latency phase")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--gyros", o.gyros, "gyros in the registry")->check(CLI::PositiveNumber);
+  app.add_option("--versions", o.versions, "versions per gyro")->check(CLI::PositiveNumber);
+  app.add_option("--calls", o.calls, "calls per latency phase")->check(CLI::PositiveNumber);
   app.add_option("--cached-models", o.cached_models, "distinct models to load");
-  app.add_option("--open-streams", o.open_streams,
-                 "streams to hold open at once");
-  app.add_option("--server-pid", o.server_pid,
-                 "server process for the RSS figures");
+  app.add_option("--open-streams", o.open_streams, "streams to hold open at once");
+  app.add_option("--server-pid", o.server_pid, "server process for the RSS figures");
   CLI11_PARSE(app, argc, argv);
   return gyrocomp::bench::Run(o);
 }

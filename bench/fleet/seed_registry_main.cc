@@ -27,8 +27,7 @@
 namespace gyrocomp {
 namespace {
 
-Model BenchModel(const std::string& serial, const std::string& shape,
-                 std::uint64_t seed) {
+Model BenchModel(const std::string& serial, const std::string& shape, std::uint64_t seed) {
   Model m;
   m.serial = serial;
   m.recipe = shape == "oe" ? "oe" : "paper";
@@ -38,16 +37,13 @@ Model BenchModel(const std::string& serial, const std::string& shape,
   const int members = oe ? 30 : 1;
   const int hidden = oe ? 20 : 5;
   for (int k = 0; k < members; ++k) {
-    m.ensemble.push_back(
-        *Network::CreateRandom({3, hidden, 1}, seed * 100 + k));
+    m.ensemble.push_back(*Network::CreateRandom({3, hidden, 1}, seed * 100 + k));
   }
   return m;
 }
 
-int Run(const std::string& path, int gyros, int versions,
-        const std::string& shape) {
-  absl::StatusOr<std::unique_ptr<ModelRegistry>> registry =
-      OpenSqliteRegistry(path);
+int Run(const std::string& path, int gyros, int versions, const std::string& shape) {
+  absl::StatusOr<std::unique_ptr<ModelRegistry>> registry = OpenSqliteRegistry(path);
   if (!registry.ok()) {
     std::fprintf(stderr, "%s\n", registry.status().ToString().c_str());
     return 1;
@@ -74,20 +70,16 @@ int Run(const std::string& path, int gyros, int versions,
       bytes += static_cast<std::int64_t>(nv.model_bytes.size());
       absl::StatusOr<ModelVersionInfo> put = (*registry)->PutVersion(nv);
       if (!put.ok()) {
-        std::fprintf(stderr, "%s v%d: %s\n", serial.c_str(), v,
-                     put.status().ToString().c_str());
+        std::fprintf(stderr, "%s v%d: %s\n", serial.c_str(), v, put.status().ToString().c_str());
         return 1;
       }
     }
   }
-  const double s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "seeded %d gyros x %d versions (%s, %lld model bytes) in %.1f s (%.0f "
       "puts/s)\n",
-      gyros, versions, shape.c_str(), static_cast<long long>(bytes), s,
-      gyros * versions / s);
+      gyros, versions, shape.c_str(), static_cast<long long>(bytes), s, gyros * versions / s);
   return 0;
 }
 
@@ -101,10 +93,8 @@ int main(int argc, char** argv) {
   std::string shape = "paper";
   CLI::App app{"gyrocomp-seed-registry: benchmark gyros in a SQLite registry"};
   app.add_option("--registry", path, "SQLite registry file")->required();
-  app.add_option("--gyros", gyros, "number of gyros")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--versions", versions, "versions per gyro")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--gyros", gyros, "number of gyros")->check(CLI::PositiveNumber);
+  app.add_option("--versions", versions, "versions per gyro")->check(CLI::PositiveNumber);
   app.add_option("--shape", shape, "paper (3x5x1) or oe (30 anchored 3x20x1 members)")
       ->check(CLI::IsMember({"paper", "oe"}));
   CLI11_PARSE(app, argc, argv);

@@ -17,24 +17,19 @@
 int main(int argc, char** argv) {
   std::string out;
   int seeds = 5;
-  CLI::App app{
-      "gyrocomp-peer-data: data and initial weights for the peer trainers"};
-  app.add_option("--out", out, "directory to write train.csv and init.csv to")
-      ->required();
-  app.add_option("--seeds", seeds, "initial networks (seeds 1..N)")
-      ->check(CLI::PositiveNumber);
+  CLI::App app{"gyrocomp-peer-data: data and initial weights for the peer trainers"};
+  app.add_option("--out", out, "directory to write train.csv and init.csv to")->required();
+  app.add_option("--seeds", seeds, "initial networks (seeds 1..N)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   namespace gb = gyrocomp::bench;
   std::vector<gb::InitialParams> inits;
   for (int s = 1; s <= seeds; ++s) {
     const auto seed = static_cast<std::uint64_t>(s);
-    inits.push_back(
-        {seed, gyrocomp::Network::CreateRandom({3, 5, 1}, seed)->params()});
+    inits.push_back({seed, gyrocomp::Network::CreateRandom({3, 5, 1}, seed)->params()});
   }
-  for (const absl::Status& s :
-       {gb::WriteTrainCsv(out + "/train.csv", gb::SyntheticDataset()),
-        gb::WriteInitCsv(out + "/init.csv", inits)}) {
+  for (const absl::Status& s : {gb::WriteTrainCsv(out + "/train.csv", gb::SyntheticDataset()),
+                                gb::WriteInitCsv(out + "/init.csv", inits)}) {
     if (!s.ok()) {
       std::fprintf(stderr, "%s\n", s.ToString().c_str());
       return 1;

@@ -12,8 +12,8 @@ namespace gyrocomp::bench {
 namespace {
 
 // Reads the data lines of a CSV file with `columns` numeric columns.
-absl::StatusOr<std::vector<std::vector<double>>> ReadNumericCsv(
-    const std::string& path, std::size_t columns) {
+absl::StatusOr<std::vector<std::vector<double>>> ReadNumericCsv(const std::string& path,
+                                                                std::size_t columns) {
   std::ifstream in(path);
   if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open"));
   std::vector<std::vector<double>> rows;
@@ -24,14 +24,13 @@ absl::StatusOr<std::vector<std::vector<double>>> ReadNumericCsv(
     std::vector<std::string> fields = absl::StrSplit(line, ',');
     if (fields.size() != columns) {
       return absl::InvalidArgumentError(
-          absl::StrCat(path, " line ", line_no, ": ", fields.size(),
-                       " fields, want ", columns));
+          absl::StrCat(path, " line ", line_no, ": ", fields.size(), " fields, want ", columns));
     }
     std::vector<double> row(columns);
     for (std::size_t k = 0; k < columns; ++k) {
       if (!absl::SimpleAtod(fields[k], &row[k])) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            path, " line ", line_no, ": field ", k + 1, " is not a number"));
+        return absl::InvalidArgumentError(
+            absl::StrCat(path, " line ", line_no, ": field ", k + 1, " is not a number"));
       }
     }
     rows.push_back(std::move(row));
@@ -58,14 +57,13 @@ std::string Exact(double v) {
 absl::Status WriteTrainCsv(const std::string& path, const Dataset& data) {
   std::string text = "x0,x1,x2,y\n";
   for (Eigen::Index i = 0; i < data.num_samples(); ++i) {
-    absl::StrAppend(&text, Exact(data.x(0, i)), ",", Exact(data.x(1, i)), ",",
-                    Exact(data.x(2, i)), ",", Exact(data.y[i]), "\n");
+    absl::StrAppend(&text, Exact(data.x(0, i)), ",", Exact(data.x(1, i)), ",", Exact(data.x(2, i)),
+                    ",", Exact(data.y[i]), "\n");
   }
   return WriteLines(path, text);
 }
 
-absl::Status WriteInitCsv(const std::string& path,
-                          const std::vector<InitialParams>& inits) {
+absl::Status WriteInitCsv(const std::string& path, const std::vector<InitialParams>& inits) {
   std::string text = "seed";
   for (int p = 0; p < 26; ++p) absl::StrAppend(&text, ",p", p);
   text += "\n";
@@ -78,8 +76,7 @@ absl::Status WriteInitCsv(const std::string& path,
 }
 
 absl::StatusOr<Dataset> ReadTrainCsv(const std::string& path) {
-  absl::StatusOr<std::vector<std::vector<double>>> rows =
-      ReadNumericCsv(path, 4);
+  absl::StatusOr<std::vector<std::vector<double>>> rows = ReadNumericCsv(path, 4);
   if (!rows.ok()) return rows.status();
   const auto n = static_cast<Eigen::Index>(rows->size());
   Eigen::MatrixXd x(3, n);
@@ -92,10 +89,8 @@ absl::StatusOr<Dataset> ReadTrainCsv(const std::string& path) {
   return Dataset::Create(std::move(x), std::move(y));
 }
 
-absl::StatusOr<std::vector<InitialParams>> ReadInitCsv(
-    const std::string& path) {
-  absl::StatusOr<std::vector<std::vector<double>>> rows =
-      ReadNumericCsv(path, 27);
+absl::StatusOr<std::vector<InitialParams>> ReadInitCsv(const std::string& path) {
+  absl::StatusOr<std::vector<std::vector<double>>> rows = ReadNumericCsv(path, 27);
   if (!rows.ok()) return rows.status();
   std::vector<InitialParams> inits;
   for (const std::vector<double>& r : *rows) {

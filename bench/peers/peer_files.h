@@ -24,8 +24,7 @@ struct InitialParams {
 };
 
 absl::Status WriteTrainCsv(const std::string& path, const Dataset& data);
-absl::Status WriteInitCsv(const std::string& path,
-                          const std::vector<InitialParams>& inits);
+absl::Status WriteInitCsv(const std::string& path, const std::vector<InitialParams>& inits);
 
 // NOT_FOUND when the file cannot be opened; INVALID_ARGUMENT naming the line
 // for a malformed one.

@@ -25,8 +25,7 @@ namespace {
 double ProcessCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) +
-         1e-9 * static_cast<double>(ts.tv_nsec);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 struct TracePoint {
@@ -35,11 +34,9 @@ struct TracePoint {
   double mse;
 };
 
-int Run(const std::string& dir, const std::string& trainer, double max_cpu_s,
-        int epochs) {
+int Run(const std::string& dir, const std::string& trainer, double max_cpu_s, int epochs) {
   absl::StatusOr<Dataset> data = ReadTrainCsv(dir + "/train.csv");
-  absl::StatusOr<std::vector<InitialParams>> inits =
-      ReadInitCsv(dir + "/init.csv");
+  absl::StatusOr<std::vector<InitialParams>> inits = ReadInitCsv(dir + "/init.csv");
   if (!data.ok() || !inits.ok()) {
     std::fprintf(stderr, "%s %s\n", data.status().ToString().c_str(),
                  inits.status().ToString().c_str());
@@ -70,15 +67,13 @@ int Run(const std::string& dir, const std::string& trainer, double max_cpu_s,
       status = TrainLm(net, *data, nullptr, options, hooks).status();
     }
     if (!status.ok() && !absl::IsCancelled(status)) {
-      std::fprintf(stderr, "seed %llu: %s\n",
-                   static_cast<unsigned long long>(init.seed),
+      std::fprintf(stderr, "seed %llu: %s\n", static_cast<unsigned long long>(init.seed),
                    status.ToString().c_str());
       return 1;
     }
     for (const TracePoint& p : trace) {
       std::printf("gyrocomp-%s,%llu,%d,%.6f,%.17g\n", trainer.c_str(),
-                  static_cast<unsigned long long>(init.seed), p.epoch, p.cpu_s,
-                  p.mse);
+                  static_cast<unsigned long long>(init.seed), p.epoch, p.cpu_s, p.mse);
     }
   }
   return 0;
@@ -93,10 +88,8 @@ int main(int argc, char** argv) {
   double max_cpu_s = 3.0;
   int epochs = 100000;
   CLI::App app{"gyrocomp-peer-train: gyrocomp's trainers on the peers' data"};
-  app.add_option("--dir", dir, "directory with train.csv and init.csv")
-      ->required();
-  app.add_option("--trainer", trainer, "gdx or lm")
-      ->check(CLI::IsMember({"gdx", "lm"}));
+  app.add_option("--dir", dir, "directory with train.csv and init.csv")->required();
+  app.add_option("--trainer", trainer, "gdx or lm")->check(CLI::IsMember({"gdx", "lm"}));
   app.add_option("--max-cpu-s", max_cpu_s, "CPU seconds per initial network");
   app.add_option("--epochs", epochs, "epoch limit per initial network");
   CLI11_PARSE(app, argc, argv);

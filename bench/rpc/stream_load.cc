@@ -9,8 +9,7 @@ namespace gyrocomp::bench {
 namespace {
 
 absl::Status FromGrpc(const grpc::Status& s) {
-  return absl::Status(static_cast<absl::StatusCode>(s.error_code()),
-                      s.error_message());
+  return absl::Status(static_cast<absl::StatusCode>(s.error_code()), s.error_message());
 }
 
 }  // namespace
@@ -22,8 +21,7 @@ absl::StatusOr<std::unique_ptr<StreamLoad>> StreamLoad::Start(
   }
   auto context = std::make_unique<grpc::ClientContext>();
   auto stub = v1::Compensation::NewStub(channel);
-  std::unique_ptr<StreamLoad> load(
-      new StreamLoad(options, std::move(context), std::move(stub)));
+  std::unique_ptr<StreamLoad> load(new StreamLoad(options, std::move(context), std::move(stub)));
   load->rw_ = load->stub_->Compensate(load->context_.get());
   v1::CompensateRequest header;
   header.mutable_header()->set_serial(options.serial);
@@ -31,8 +29,7 @@ absl::StatusOr<std::unique_ptr<StreamLoad>> StreamLoad::Start(
   // benchmark, so the period check is waived.
   header.mutable_header()->set_allow_period_mismatch(true);
   v1::CompensateResponse opened;
-  if (!load->rw_->Write(header) || !load->rw_->Read(&opened) ||
-      !opened.has_opened()) {
+  if (!load->rw_->Write(header) || !load->rw_->Read(&opened) || !opened.has_opened()) {
     load->rw_->WritesDone();
     grpc::Status s = load->rw_->Finish();
     load->rw_.reset();
@@ -73,8 +70,7 @@ void StreamLoad::WriteLoop() {
   constexpr double kPeriodS = 1e-3;
   for (int i = 0; i < n; ++i) {
     const double t = kPeriodS * i;
-    const double intensity =
-        2.0 + 0.05 * std::sin(10.0 * t) + 0.01 * std::cos(130.0 * t);
+    const double intensity = 2.0 + 0.05 * std::sin(10.0 * t) + 0.01 * std::cos(130.0 * t);
     batch->add_t_s(t);
     batch->add_intensity_v(intensity);
     batch->add_bias_hz(20.0 * (intensity / 2.0 - 1.0));
@@ -109,13 +105,12 @@ void StreamLoad::ReadLoop() {
     }
     const int n = response.batch().compensated_bias_hz_size();
     if (n != options_.batch_samples && reader_status_.ok()) {
-      reader_status_ = absl::InternalError(absl::StrCat(
-          "answer of ", n, " samples to a batch of ", options_.batch_samples));
+      reader_status_ = absl::InternalError(
+          absl::StrCat("answer of ", n, " samples to a batch of ", options_.batch_samples));
     }
     samples_answered_.fetch_add(n);
     if (recording_.load()) {
-      round_trips_s_.push_back(
-          std::chrono::duration<double>(now - sent).count());
+      round_trips_s_.push_back(std::chrono::duration<double>(now - sent).count());
     }
     slots_.release();
   }

@@ -41,8 +41,8 @@ class StreamLoad {
  public:
   // Opens the stream (header, StreamOpened) and starts both threads. The
   // server's status when it refuses the stream.
-  static absl::StatusOr<std::unique_ptr<StreamLoad>> Start(
-      std::shared_ptr<grpc::Channel> channel, const StreamLoadOptions& options);
+  static absl::StatusOr<std::unique_ptr<StreamLoad>> Start(std::shared_ptr<grpc::Channel> channel,
+                                                           const StreamLoadOptions& options);
   ~StreamLoad();
 
   std::int64_t samples_answered() const { return samples_answered_.load(); }
@@ -56,8 +56,7 @@ class StreamLoad {
 
  private:
   using Clock = std::chrono::steady_clock;
-  StreamLoad(const StreamLoadOptions& options,
-             std::unique_ptr<grpc::ClientContext> context,
+  StreamLoad(const StreamLoadOptions& options, std::unique_ptr<grpc::ClientContext> context,
              std::unique_ptr<v1::Compensation::Stub> stub);
   void WriteLoop();
   void ReadLoop();
@@ -65,9 +64,7 @@ class StreamLoad {
   const StreamLoadOptions options_;
   std::unique_ptr<grpc::ClientContext> context_;
   std::unique_ptr<v1::Compensation::Stub> stub_;
-  std::unique_ptr<
-      grpc::ClientReaderWriter<v1::CompensateRequest, v1::CompensateResponse>>
-      rw_;
+  std::unique_ptr<grpc::ClientReaderWriter<v1::CompensateRequest, v1::CompensateResponse>> rw_;
   std::counting_semaphore<1 << 20> slots_;
   std::mutex sent_mu_;
   std::deque<Clock::time_point> sent_at_;  // write times of unanswered batches

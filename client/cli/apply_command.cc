@@ -23,9 +23,9 @@ int RunApply(const ApplyArgs& a) {
   auto records = ReadCsvFile(a.input);
   if (!records.ok()) return Fail(records.status());
   if (records->size() != 1) {
-    return Fail(absl::InvalidArgumentError(
-        "'" + a.input + "' holds " + std::to_string(records->size()) +
-        " records; apply writes one record per file"));
+    return Fail(absl::InvalidArgumentError("'" + a.input + "' holds " +
+                                           std::to_string(records->size()) +
+                                           " records; apply writes one record per file"));
   }
   const Record& rec = records->front();
   // The Compensate stream's checks and live path, the record as one batch.

@@ -47,9 +47,9 @@ int RunFit(const FitArgs& a) {
   ProgressLine progress;
   FitHooks hooks;
   hooks.on_progress = [&](const FitProgress& p) {
-    progress.Update(absl::StrCat(p.phase, " member ", p.restart + 1, " epoch ", p.epoch,
-                                 " train ", Sci(p.train_rmse_hz), " Hz  val ",
-                                 Sci(p.validation_rmse_hz), " Hz"));
+    progress.Update(absl::StrCat(p.phase, " member ", p.restart + 1, " epoch ", p.epoch, " train ",
+                                 Sci(p.train_rmse_hz), " Hz  val ", Sci(p.validation_rmse_hz),
+                                 " Hz"));
   };
   auto fit = Fit(a.serial, *records, *recipe, hooks);
   if (!fit.ok()) return Fail(fit.status());
@@ -64,9 +64,9 @@ int RunFit(const FitArgs& a) {
   }
   Table t({"serial", "recipe", "architecture", "members", "epochs", "train_rmse_hz",
            "validation_rmse_hz", "validation_ratio"});
-  t.AddRow({a.serial, r.recipe, absl::StrJoin(r.layer_sizes, "x"),
-            std::to_string(r.ensemble_size), std::to_string(r.epochs), Sci(r.train_rmse_hz, 4),
-            Sci(r.validation_rmse_hz, 4), Percent(r.validation_ratio)});
+  t.AddRow({a.serial, r.recipe, absl::StrJoin(r.layer_sizes, "x"), std::to_string(r.ensemble_size),
+            std::to_string(r.epochs), Sci(r.train_rmse_hz, 4), Sci(r.validation_rmse_hz, 4),
+            Percent(r.validation_ratio)});
   t.Print(std::cout);
   std::cout << "model written to " << a.out << " (" << r.num_records << " records, "
             << r.num_samples << " samples, " << r.glitches_replaced << " glitches replaced";
@@ -86,8 +86,7 @@ void AddFitCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--recipe", args->recipe, "recipe preset (default: " + DefaultRecipeName() + ")");
   cmd->add_option("--set", args->options, "recipe override key=value (repeatable)");
   cmd->add_option("--out", args->out, "model file to write")->required();
-  cmd->add_option("inputs", args->inputs, "training CSV files (each one record)")
-      ->required();
+  cmd->add_option("inputs", args->inputs, "training CSV files (each one record)")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, exit_code] { *exit_code = RunFit(*args); });
 }

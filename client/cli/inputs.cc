@@ -1,7 +1,7 @@
 #include "client/cli/inputs.h"
 
-#include "core/data/csv.h"
 #include "core/base/status_macros.h"
+#include "core/data/csv.h"
 #include "core/train/recipe_options.h"
 
 namespace gyrocomp::cli {

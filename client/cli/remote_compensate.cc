@@ -37,9 +37,8 @@ struct Totals {
 };
 
 // Sends `batch` (at most batch_samples at a time) and writes the answers.
-absl::Status Send(CompensateStream& stream, const SampleBatch& batch,
-                  int batch_samples, CompensatedCsvWriter& writer,
-                  Totals& totals) {
+absl::Status Send(CompensateStream& stream, const SampleBatch& batch, int batch_samples,
+                  CompensatedCsvWriter& writer, Totals& totals) {
   Record r;
   r.name = batch.record_name;
   r.t_s = batch.t_s;
@@ -47,21 +46,19 @@ absl::Status Send(CompensateStream& stream, const SampleBatch& batch,
   r.intensity_v = batch.intensity_v;
   r.temperature_c = batch.temperature_c;
   r.current_ma = batch.current_ma;
-  for (const SampleBatch& part :
-       SplitRecord(r, batch.record_index, batch_samples)) {
+  for (const SampleBatch& part : SplitRecord(r, batch.record_index, batch_samples)) {
     absl::StatusOr<CompensatedBatch> answer = stream.Process(part);
     if (!answer.ok()) return answer.status();
     writer.Write(part, *answer);
     if (!writer.ok()) return absl::UnavailableError("cannot write the output");
     totals.samples += static_cast<std::int64_t>(part.size());
   }
-  totals.records =
-      std::max<std::int64_t>(totals.records, batch.record_index + 1);
+  totals.records = std::max<std::int64_t>(totals.records, batch.record_index + 1);
   return absl::OkStatus();
 }
 
-absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream,
-                            std::ostream& out, Totals& totals) {
+absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
+                            Totals& totals) {
   absl::StatusOr<std::vector<Record>> records = ReadRecords({a.input});
   if (!records.ok()) return records.status();
   CompensatedCsvWriter::Columns columns;
@@ -85,10 +82,9 @@ absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream,
   return absl::OkStatus();
 }
 
-absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream,
-                        std::ostream& out, Totals& totals) {
-  absl::StatusOr<std::unique_ptr<CsvFollower>> follower =
-      CsvFollower::Open(a.input);
+absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
+                        Totals& totals) {
+  absl::StatusOr<std::unique_ptr<CsvFollower>> follower = CsvFollower::Open(a.input);
   if (!follower.ok()) return follower.status();
   InterruptScope interrupt;
   std::unique_ptr<CompensatedCsvWriter> writer;
@@ -97,8 +93,7 @@ absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream,
     absl::StatusOr<std::vector<SampleBatch>> batches = (*follower)->Poll();
     if (!batches.ok()) return batches.status();
     if (batches->empty()) {
-      if (a.idle_timeout_s > 0.0 &&
-          absl::Now() - last_data > absl::Seconds(a.idle_timeout_s)) {
+      if (a.idle_timeout_s > 0.0 && absl::Now() - last_data > absl::Seconds(a.idle_timeout_s)) {
         break;
       }
       absl::SleepFor(absl::Seconds(a.poll_s));
@@ -122,8 +117,7 @@ absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream,
 
 int RunCompensate(const CompensateArgs& a) {
   if (a.remote.json && a.out.empty()) {
-    return Fail(absl::InvalidArgumentError(
-        "--json prints a summary; give --out for the CSV"));
+    return Fail(absl::InvalidArgumentError("--json prints a summary; give --out for the CSV"));
   }
   if (a.batch_samples < 1 || !(a.poll_s > 0.0) || a.idle_timeout_s < 0.0) {
     return Fail(
@@ -138,8 +132,7 @@ int RunCompensate(const CompensateArgs& a) {
   std::ofstream file;
   if (!a.out.empty()) {
     file.open(a.out, std::ios::binary | std::ios::trunc);
-    if (!file)
-      return Fail(absl::PermissionDeniedError("cannot create '" + a.out + "'"));
+    if (!file) return Fail(absl::PermissionDeniedError("cannot create '" + a.out + "'"));
   }
   std::ostream& out = a.out.empty() ? std::cout : file;
 
@@ -147,14 +140,13 @@ int RunCompensate(const CompensateArgs& a) {
       (*client)->OpenCompensateStream(a.serial, *selector);
   if (!stream.ok()) return Fail(stream.status());
   if (!a.remote.json) {
-    std::cerr << "gyrocomp: " << a.serial << " version "
-              << (*stream)->info().version << " ("
-              << (*stream)->info().resolved_from << ")"
-              << (a.follow ? ", following " : ", ") << a.input << '\n';
+    std::cerr << "gyrocomp: " << a.serial << " version " << (*stream)->info().version << " ("
+              << (*stream)->info().resolved_from << ")" << (a.follow ? ", following " : ", ")
+              << a.input << '\n';
   }
   Totals totals;
-  absl::Status s = a.follow ? FollowFile(a, **stream, out, totals)
-                            : CompensateFile(a, **stream, out, totals);
+  absl::Status s =
+      a.follow ? FollowFile(a, **stream, out, totals) : CompensateFile(a, **stream, out, totals);
   const absl::Status finished = (*stream)->Finish();
   if (s.ok()) s = finished;
   if (!s.ok()) return Fail(s);
@@ -165,10 +157,8 @@ int RunCompensate(const CompensateArgs& a) {
     j["out"] = a.out;
     std::cout << j.dump(2) << '\n';
   } else if (!a.out.empty()) {
-    std::cerr << "gyrocomp: compensated " << totals.samples << " samples in "
-              << totals.records
-              << (totals.records == 1 ? " record" : " records") << " into "
-              << a.out << '\n';
+    std::cerr << "gyrocomp: compensated " << totals.samples << " samples in " << totals.records
+              << (totals.records == 1 ? " record" : " records") << " into " << a.out << '\n';
   }
   return kExitOk;
 }
@@ -177,24 +167,20 @@ int RunCompensate(const CompensateArgs& a) {
 
 void AddCompensateCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CompensateArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("compensate",
-                         "compensate a CSV on gyrocomp-server (adds "
-                         "compensated_bias_hz, predicted_drift_hz)");
+  CLI::App* cmd = app.add_subcommand("compensate",
+                                     "compensate a CSV on gyrocomp-server (adds "
+                                     "compensated_bias_hz, predicted_drift_hz)");
   AddRemoteFlags(cmd, &args->remote);
   AddSelectorFlags(cmd, &args->selector);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
   cmd->add_option("input", args->input, "input CSV")->required();
   cmd->add_option("--out", args->out, "output CSV (default: stdout)");
-  cmd->add_flag(
-      "--follow", args->follow,
-      "keep reading rows the bench appends (like tail -f) until interrupted");
-  cmd->add_option("--poll-s", args->poll_s,
-                  "--follow: seconds between looks at the file")
+  cmd->add_flag("--follow", args->follow,
+                "keep reading rows the bench appends (like tail -f) until interrupted");
+  cmd->add_option("--poll-s", args->poll_s, "--follow: seconds between looks at the file")
       ->capture_default_str();
-  cmd->add_option(
-         "--idle-timeout-s", args->idle_timeout_s,
-         "--follow: stop after this many seconds without new rows (0: never)")
+  cmd->add_option("--idle-timeout-s", args->idle_timeout_s,
+                  "--follow: stop after this many seconds without new rows (0: never)")
       ->capture_default_str();
   cmd->add_option("--batch-samples", args->batch_samples, "samples per message")
       ->capture_default_str();

@@ -37,8 +37,7 @@ void AddRemoteFlags(CLI::App* cmd, RemoteFlags* flags);
 // retries are announced on stderr unless --json), then Client::Create.
 // INVALID_ARGUMENT for a missing --server and bad flag values, NOT_FOUND
 // for a missing certificate file.
-absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(
-    const RemoteFlags& flags);
+absl::StatusOr<std::unique_ptr<Client>> ConnectFromFlags(const RemoteFlags& flags);
 
 // Reports a ConnectFromFlags failure: a flag problem (INVALID_ARGUMENT) is
 // a usage error (exit 1), anything else maps as Fail() does.

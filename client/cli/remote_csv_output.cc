@@ -7,8 +7,7 @@ namespace gyrocomp::cli {
 CompensatedCsvWriter::CompensatedCsvWriter(std::ostream* out, Columns columns)
     : out_(out), columns_(columns) {}
 
-void CompensatedCsvWriter::Write(const SampleBatch& input,
-                                 const CompensatedBatch& answer) {
+void CompensatedCsvWriter::Write(const SampleBatch& input, const CompensatedBatch& answer) {
   std::string text;
   if (!header_written_) {
     text = "t_s,bias_hz,intensity_v";

@@ -5,10 +5,10 @@
 
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
+#include "client/cli/noise_output.h"
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
-#include "client/cli/noise_output.h"
 #include "client/cli/score_table.h"
 #include "client/cli/table.h"
 #include "client/cli/units_flags.h"
@@ -31,8 +31,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   if (!records.ok()) return Fail(records.status());
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
   if (!client.ok()) return FailConnect(client.status());
-  absl::StatusOr<EvaluateResult> result =
-      (*client)->Evaluate(a.serial, *selector, *records);
+  absl::StatusOr<EvaluateResult> result = (*client)->Evaluate(a.serial, *selector, *records);
   if (!result.ok()) return Fail(result.status());
   absl::StatusOr<UnitsChoice> units =
       ResolveUnits(a.units, result->overall.scale_factor_hz_per_deg_per_h);
@@ -58,8 +57,7 @@ int RunEvaluate(const EvaluateArgs& a) {
 
 void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<EvaluateArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "evaluate", "score a registry model on records (server-side)");
+  CLI::App* cmd = app.add_subcommand("evaluate", "score a registry model on records (server-side)");
   AddRemoteFlags(cmd, &args->remote);
   AddSelectorFlags(cmd, &args->selector);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();

@@ -29,17 +29,14 @@ bool ParseNumber(const std::string& cell, double* value) {
 
 }  // namespace
 
-absl::StatusOr<std::unique_ptr<CsvFollower>> CsvFollower::Open(
-    const std::string& path) {
+absl::StatusOr<std::unique_ptr<CsvFollower>> CsvFollower::Open(const std::string& path) {
   std::unique_ptr<CsvFollower> f(new CsvFollower(path));
   f->in_.open(path, std::ios::binary);
-  if (!f->in_)
-    return absl::NotFoundError(absl::StrCat("cannot open '", path, "'"));
+  if (!f->in_) return absl::NotFoundError(absl::StrCat("cannot open '", path, "'"));
   return f;
 }
 
-absl::Status CsvFollower::Error(const std::string& column,
-                                const std::string& what) const {
+absl::Status CsvFollower::Error(const std::string& column, const std::string& what) const {
   std::string where = absl::StrCat("file '", path_, "', line ", line_);
   if (!column.empty()) absl::StrAppend(&where, ", column '", column, "'");
   return absl::InvalidArgumentError(absl::StrCat(where, ": ", what));
@@ -47,8 +44,7 @@ absl::Status CsvFollower::Error(const std::string& column,
 
 absl::Status CsvFollower::ParseHeader(const std::string& raw) {
   std::string line = raw;
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0)
-    line.erase(0, 3);  // UTF-8 byte order mark
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte order mark
   std::vector<std::string> cells = SplitCells(line);
   for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
     int* slot = nullptr;
@@ -62,37 +58,32 @@ absl::Status CsvFollower::ParseHeader(const std::string& raw) {
     if (*slot >= 0) return Error(cells[c], "column given twice");
     *slot = c;
   }
-  for (const auto& [col, name] :
-       {std::pair{col_t_, "t_s"}, std::pair{col_bias_, "bias_hz"},
-        std::pair{col_intensity_, "intensity_v"}}) {
-    if (col < 0)
-      return Error("", absl::StrCat("missing required column '", name, "'"));
+  for (const auto& [col, name] : {std::pair{col_t_, "t_s"}, std::pair{col_bias_, "bias_hz"},
+                                  std::pair{col_intensity_, "intensity_v"}}) {
+    if (col < 0) return Error("", absl::StrCat("missing required column '", name, "'"));
   }
   columns_ = std::move(cells);
   return absl::OkStatus();
 }
 
-absl::Status CsvFollower::ParseRow(const std::string& line,
-                                   std::vector<SampleBatch>* out) {
+absl::Status CsvFollower::ParseRow(const std::string& line, std::vector<SampleBatch>* out) {
   const std::vector<std::string> cells = SplitCells(line);
   if (cells.size() != columns_.size()) {
-    return Error("", absl::StrCat("row has ", cells.size(),
-                                  " cells, the header ", columns_.size()));
+    return Error("",
+                 absl::StrCat("row has ", cells.size(), " cells, the header ", columns_.size()));
   }
   auto number = [&](int col, double* v) -> absl::Status {
     if (cells[col].empty()) return Error(columns_[col], "empty cell");
     if (!ParseNumber(cells[col], v)) {
-      return Error(columns_[col],
-                   absl::StrCat("cell '", cells[col], "' is not a number"));
+      return Error(columns_[col], absl::StrCat("cell '", cells[col], "' is not a number"));
     }
     if (!std::isfinite(*v)) return Error(columns_[col], "value is not finite");
     return absl::OkStatus();
   };
   double t = 0, b = 0, i = 0, temp = 0, cur = 0;
   for (const auto& [col, v] :
-       {std::pair{col_t_, &t}, std::pair{col_bias_, &b},
-        std::pair{col_intensity_, &i}, std::pair{col_temperature_, &temp},
-        std::pair{col_current_, &cur}}) {
+       {std::pair{col_t_, &t}, std::pair{col_bias_, &b}, std::pair{col_intensity_, &i},
+        std::pair{col_temperature_, &temp}, std::pair{col_current_, &cur}}) {
     if (col < 0) continue;
     absl::Status s = number(col, v);
     if (!s.ok()) return s;
@@ -101,8 +92,7 @@ absl::Status CsvFollower::ParseRow(const std::string& line,
   if (col_record_ >= 0 && id.empty()) return Error("record", "empty record id");
   const bool starts = record_index_ < 0 || id != record_id_;
   if (!starts && !(t > last_t_s_)) {
-    return Error("t_s",
-                 absl::StrCat("t_s ", cells[col_t_], " does not increase"));
+    return Error("t_s", absl::StrCat("t_s ", cells[col_t_], " does not increase"));
   }
   if (starts) {
     ++record_index_;
@@ -111,9 +101,7 @@ absl::Status CsvFollower::ParseRow(const std::string& line,
   if (out->empty() || starts) {
     SampleBatch batch;
     batch.record_index = static_cast<std::uint32_t>(record_index_);
-    batch.record_name = col_record_ >= 0
-                            ? id
-                            : std::filesystem::path(path_).filename().string();
+    batch.record_name = col_record_ >= 0 ? id : std::filesystem::path(path_).filename().string();
     out->push_back(std::move(batch));
   }
   SampleBatch& batch = out->back();
@@ -130,13 +118,11 @@ absl::Status CsvFollower::ParseRow(const std::string& line,
 absl::StatusOr<std::vector<SampleBatch>> CsvFollower::Poll() {
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path_, ec);
-  if (ec)
-    return absl::NotFoundError(
-        absl::StrCat("cannot read '", path_, "': ", ec.message()));
+  if (ec) return absl::NotFoundError(absl::StrCat("cannot read '", path_, "': ", ec.message()));
   if (size < offset_ + pending_.size()) {
     return absl::DataLossError(absl::StrCat("file '", path_, "' shrank from ",
-                                            offset_ + pending_.size(), " to ",
-                                            size, " bytes while following it"));
+                                            offset_ + pending_.size(), " to ", size,
+                                            " bytes while following it"));
   }
   std::vector<SampleBatch> out;
   in_.clear();  // clear EOF from the previous poll

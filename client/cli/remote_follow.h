@@ -27,8 +27,7 @@ namespace gyrocomp::cli {
 class CsvFollower {
  public:
   // NOT_FOUND when the file does not exist.
-  static absl::StatusOr<std::unique_ptr<CsvFollower>> Open(
-      const std::string& path);
+  static absl::StatusOr<std::unique_ptr<CsvFollower>> Open(const std::string& path);
 
   // New rows as batches in file order (one per record run; empty when
   // nothing new). Batch record names are the record ids, or the file name

@@ -39,8 +39,8 @@ int RunHealth(const HealthArgs& a) {
 
 void AddHealthCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<HealthArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "health", "ask the server's health service; exit 0 when SERVING");
+  CLI::App* cmd =
+      app.add_subcommand("health", "ask the server's health service; exit 0 when SERVING");
   AddRemoteFlags(cmd, &args->remote);
   cmd->add_option("--service", args->service,
                   "service name, e.g. gyrocomp.v1.Compensation (default: the "

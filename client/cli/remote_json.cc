@@ -61,18 +61,18 @@ nlohmann::json ToJson(const EvaluatedRecord& r, const UnitsChoice& units) {
     allan.push_back(std::move(point));
   }
   nlohmann::json j = {{"name", r.name},
-          {"num_samples", r.num_samples},
-          {"sample_period_s", r.sample_period_s},
-          {"std_before_hz", r.std_before_hz},
-          {"std_after_hz", r.std_after_hz},
-          {"ratio", r.ratio},
-          {"num_steps", r.num_steps},
-          {"step_rmse_hz", r.step_rmse_hz},
-          {"stability_10s_before_hz", Optional(r.stability_10s_before_hz)},
-          {"stability_10s_after_hz", Optional(r.stability_10s_after_hz)},
-          {"stability_100s_before_hz", Optional(r.stability_100s_before_hz)},
-          {"stability_100s_after_hz", Optional(r.stability_100s_after_hz)},
-          {"allan", allan}};
+                      {"num_samples", r.num_samples},
+                      {"sample_period_s", r.sample_period_s},
+                      {"std_before_hz", r.std_before_hz},
+                      {"std_after_hz", r.std_after_hz},
+                      {"ratio", r.ratio},
+                      {"num_steps", r.num_steps},
+                      {"step_rmse_hz", r.step_rmse_hz},
+                      {"stability_10s_before_hz", Optional(r.stability_10s_before_hz)},
+                      {"stability_10s_after_hz", Optional(r.stability_10s_after_hz)},
+                      {"stability_100s_before_hz", Optional(r.stability_100s_before_hz)},
+                      {"stability_100s_after_hz", Optional(r.stability_100s_after_hz)},
+                      {"allan", allan}};
   AddNoiseJson(SummarizeNoise(r), units, &j);
   return j;
 }
@@ -93,9 +93,8 @@ nlohmann::json ToJson(const ModelInfo& m) {
           {"data_fingerprint", m.data_fingerprint},
           {"station", m.station},
           {"notes", m.notes},
-          {"parent_version", m.parent_version == 0
-                                 ? nlohmann::json(nullptr)
-                                 : nlohmann::json(m.parent_version)},
+          {"parent_version",
+           m.parent_version == 0 ? nlohmann::json(nullptr) : nlohmann::json(m.parent_version)},
           {"created_at", TimeText(m.created_at)},
           {"model_size_bytes", m.model_size_bytes}};
 }
@@ -108,9 +107,7 @@ nlohmann::json ToJson(const GyroSummary& g) {
 }
 
 nlohmann::json ToJson(const AliasBinding& a) {
-  return {{"alias", a.alias},
-          {"version", a.version},
-          {"updated_at", TimeText(a.updated_at)}};
+  return {{"alias", a.alias}, {"version", a.version}, {"updated_at", TimeText(a.updated_at)}};
 }
 
 nlohmann::json ToJson(const AliasMove& e) {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "absl/time/time.h"
-#include "client/compensate_stream.h"
 #include "client/cli/units_flags.h"
+#include "client/compensate_stream.h"
 #include "client/evaluate_types.h"
 #include "client/registry_types.h"
 #include "client/train_types.h"

@@ -30,29 +30,24 @@ struct ModelsArgs {
   std::string out;
 };
 
-std::string VersionText(std::int64_t v) {
-  return v == 0 ? "-" : std::to_string(v);
-}
+std::string VersionText(std::int64_t v) { return v == 0 ? "-" : std::to_string(v); }
 
 // Registers `name` under `group` with the remote flags; `run` gets a
 // connected client.
-CLI::App* AddVerb(CLI::App* group, const std::string& name,
-                  const std::string& help, std::shared_ptr<ModelsArgs> args,
-                  int* exit_code, int (*run)(Client&, const ModelsArgs&)) {
+CLI::App* AddVerb(CLI::App* group, const std::string& name, const std::string& help,
+                  std::shared_ptr<ModelsArgs> args, int* exit_code,
+                  int (*run)(Client&, const ModelsArgs&)) {
   CLI::App* cmd = group->add_subcommand(name, help);
   AddRemoteFlags(cmd, &args->remote);
   cmd->callback([args, exit_code, run] {
-    absl::StatusOr<std::unique_ptr<Client>> client =
-        ConnectFromFlags(args->remote);
-    *exit_code =
-        client.ok() ? run(**client, *args) : FailConnect(client.status());
+    absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(args->remote);
+    *exit_code = client.ok() ? run(**client, *args) : FailConnect(client.status());
   });
   return cmd;
 }
 
 void AddSerial(CLI::App* cmd, ModelsArgs* args) {
-  cmd->add_option("serial,--serial", args->serial, "gyro serial number")
-      ->required();
+  cmd->add_option("serial,--serial", args->serial, "gyro serial number")->required();
 }
 
 // version -> aliases pointing at it.
@@ -64,11 +59,9 @@ std::map<std::int64_t, std::vector<std::string>> AliasesByVersion(
 }
 
 int RunList(Client& client, const ModelsArgs& a) {
-  absl::StatusOr<std::vector<ModelInfo>> models =
-      client.ListAllModels(a.serial);
+  absl::StatusOr<std::vector<ModelInfo>> models = client.ListAllModels(a.serial);
   if (!models.ok()) return Fail(models.status());
-  absl::StatusOr<std::vector<AliasBinding>> aliases =
-      client.ListAliases(a.serial);
+  absl::StatusOr<std::vector<AliasBinding>> aliases = client.ListAliases(a.serial);
   if (!aliases.ok()) return Fail(aliases.status());
   auto by_version = AliasesByVersion(*aliases);
   if (a.remote.json) {
@@ -78,17 +71,14 @@ int RunList(Client& client, const ModelsArgs& a) {
       j["aliases"] = by_version[m.version];
       list.push_back(j);
     }
-    std::cout << nlohmann::json{{"serial", a.serial}, {"models", list}}.dump(2)
-              << '\n';
+    std::cout << nlohmann::json{{"serial", a.serial}, {"models", list}}.dump(2) << '\n';
     return kExitOk;
   }
-  Table t({"version", "created_at", "recipe", "station", "parent", "bytes",
-           "aliases"});
+  Table t({"version", "created_at", "recipe", "station", "parent", "bytes", "aliases"});
   for (const ModelInfo& m : *models) {
     t.AddRow({std::to_string(m.version), TimeText(m.created_at), m.recipe,
-              m.station.empty() ? "-" : m.station,
-              VersionText(m.parent_version), std::to_string(m.model_size_bytes),
-              absl::StrJoin(by_version[m.version], ",")});
+              m.station.empty() ? "-" : m.station, VersionText(m.parent_version),
+              std::to_string(m.model_size_bytes), absl::StrJoin(by_version[m.version], ",")});
   }
   t.Print(std::cout);
   return kExitOk;
@@ -99,13 +89,11 @@ int RunShow(Client& client, const ModelsArgs& a) {
   if (!selector.ok()) return Fail(selector.status());
   absl::StatusOr<ModelDetails> d = client.GetModel(a.serial, *selector);
   if (!d.ok()) return Fail(d.status());
-  const nlohmann::json report =
-      nlohmann::json::parse(d->info.report_json, nullptr, false);
+  const nlohmann::json report = nlohmann::json::parse(d->info.report_json, nullptr, false);
   if (a.remote.json) {
     nlohmann::json j = ToJson(d->info);
     j["aliases"] = d->aliases;
-    j["report"] =
-        report.is_discarded() ? nlohmann::json(d->info.report_json) : report;
+    j["report"] = report.is_discarded() ? nlohmann::json(d->info.report_json) : report;
     std::cout << j.dump(2) << '\n';
     return kExitOk;
   }
@@ -113,8 +101,7 @@ int RunShow(Client& client, const ModelsArgs& a) {
   Table t({"field", "value"});
   t.AddRow({"serial", m.serial});
   t.AddRow({"version", std::to_string(m.version)});
-  t.AddRow(
-      {"aliases", d->aliases.empty() ? "-" : absl::StrJoin(d->aliases, ",")});
+  t.AddRow({"aliases", d->aliases.empty() ? "-" : absl::StrJoin(d->aliases, ",")});
   t.AddRow({"created_at", TimeText(m.created_at)});
   t.AddRow({"recipe", m.recipe});
   t.AddRow({"station", m.station.empty() ? "-" : m.station});
@@ -124,9 +111,7 @@ int RunShow(Client& client, const ModelsArgs& a) {
   t.AddRow({"notes", m.notes.empty() ? "-" : m.notes});
   t.Print(std::cout);
   if (!m.report_json.empty()) {
-    std::cout << "\nreport:\n"
-              << (report.is_discarded() ? m.report_json : report.dump(2))
-              << '\n';
+    std::cout << "\nreport:\n" << (report.is_discarded() ? m.report_json : report.dump(2)) << '\n';
   }
   return kExitOk;
 }
@@ -134,35 +119,30 @@ int RunShow(Client& client, const ModelsArgs& a) {
 int RunPromote(Client& client, const ModelsArgs& a) {
   std::optional<std::int64_t> expected;
   if (a.expect >= 0) expected = a.expect;
-  absl::StatusOr<AliasMove> move =
-      client.SetAlias(a.serial, a.alias, a.version, expected);
+  absl::StatusOr<AliasMove> move = client.SetAlias(a.serial, a.alias, a.version, expected);
   if (!move.ok()) return Fail(move.status());
   if (a.remote.json) {
     std::cout << ToJson(*move).dump(2) << '\n';
   } else {
-    std::cout << move->serial << ' ' << move->alias << ": "
-              << VersionText(move->from_version) << " -> "
-              << VersionText(move->to_version) << " (by " << move->actor
-              << ")\n";
+    std::cout << move->serial << ' ' << move->alias << ": " << VersionText(move->from_version)
+              << " -> " << VersionText(move->to_version) << " (by " << move->actor << ")\n";
   }
   return kExitOk;
 }
 
 int RunHistory(Client& client, const ModelsArgs& a) {
-  absl::StatusOr<std::vector<AliasMove>> moves =
-      client.AliasHistory(a.serial, a.alias);
+  absl::StatusOr<std::vector<AliasMove>> moves = client.AliasHistory(a.serial, a.alias);
   if (!moves.ok()) return Fail(moves.status());
   if (a.remote.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const AliasMove& m : *moves) list.push_back(ToJson(m));
-    std::cout << nlohmann::json{{"serial", a.serial}, {"events", list}}.dump(2)
-              << '\n';
+    std::cout << nlohmann::json{{"serial", a.serial}, {"events", list}}.dump(2) << '\n';
     return kExitOk;
   }
   Table t({"id", "at", "alias", "from", "to", "actor"});
   for (const AliasMove& m : *moves) {
-    t.AddRow({std::to_string(m.id), TimeText(m.at), m.alias,
-              VersionText(m.from_version), VersionText(m.to_version), m.actor});
+    t.AddRow({std::to_string(m.id), TimeText(m.at), m.alias, VersionText(m.from_version),
+              VersionText(m.to_version), m.actor});
   }
   t.Print(std::cout);
   return kExitOk;
@@ -171,25 +151,20 @@ int RunHistory(Client& client, const ModelsArgs& a) {
 int RunExport(Client& client, const ModelsArgs& a) {
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
   if (!selector.ok()) return Fail(selector.status());
-  absl::StatusOr<ExportedModelFile> exported =
-      client.ExportModel(a.serial, *selector);
+  absl::StatusOr<ExportedModelFile> exported = client.ExportModel(a.serial, *selector);
   if (!exported.ok()) return Fail(exported.status());
   const std::string path = a.out.empty() ? exported->file_name : a.out;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(exported->file_bytes.data(),
-            static_cast<std::streamsize>(exported->file_bytes.size()));
+  out.write(exported->file_bytes.data(), static_cast<std::streamsize>(exported->file_bytes.size()));
   out.close();
-  if (!out)
-    return Fail(absl::PermissionDeniedError("cannot write '" + path + "'"));
+  if (!out) return Fail(absl::PermissionDeniedError("cannot write '" + path + "'"));
   if (a.remote.json) {
-    nlohmann::json j{{"file", path},
-                     {"bytes", exported->file_bytes.size()},
-                     {"model", ToJson(exported->info)}};
+    nlohmann::json j{
+        {"file", path}, {"bytes", exported->file_bytes.size()}, {"model", ToJson(exported->info)}};
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "exported " << exported->info.serial << " version "
-              << exported->info.version << " to " << path << " ("
-              << exported->file_bytes.size() << " bytes)\n";
+    std::cout << "exported " << exported->info.serial << " version " << exported->info.version
+              << " to " << path << " (" << exported->file_bytes.size() << " bytes)\n";
   }
   return kExitOk;
 }
@@ -197,8 +172,7 @@ int RunExport(Client& client, const ModelsArgs& a) {
 int RunImport(Client& client, const ModelsArgs& a) {
   absl::StatusOr<std::string> bytes = ReadFile(a.file);
   if (!bytes.ok()) return Fail(absl::NotFoundError("cannot open '" + a.file + "'"));
-  absl::StatusOr<ImportResult> imported =
-      client.ImportModel(a.serial, *bytes, a.alias);
+  absl::StatusOr<ImportResult> imported = client.ImportModel(a.serial, *bytes, a.alias);
   if (!imported.ok()) return Fail(imported.status());
   if (a.remote.json) {
     nlohmann::json j{{"model", ToJson(imported->info)},
@@ -206,10 +180,9 @@ int RunImport(Client& client, const ModelsArgs& a) {
                      {"alias_set", a.alias}};
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "imported " << a.file << " as " << imported->info.serial
-              << " version " << imported->info.version << " (version "
-              << imported->source_version << " where it was exported)"
-              << (a.alias.empty() ? "" : ", alias " + a.alias) << '\n';
+    std::cout << "imported " << a.file << " as " << imported->info.serial << " version "
+              << imported->info.version << " (version " << imported->source_version
+              << " where it was exported)" << (a.alias.empty() ? "" : ", alias " + a.alias) << '\n';
   }
   return kExitOk;
 }
@@ -218,9 +191,7 @@ int RunDelete(Client& client, const ModelsArgs& a) {
   absl::Status s = client.DeleteModel(a.serial, a.version);
   if (!s.ok()) return Fail(s);
   if (a.remote.json) {
-    std::cout << nlohmann::json{{"serial", a.serial},
-                                {"deleted_version", a.version}}
-                     .dump(2)
+    std::cout << nlohmann::json{{"serial", a.serial}, {"deleted_version", a.version}}.dump(2)
               << '\n';
   } else {
     std::cout << "deleted " << a.serial << " version " << a.version << '\n';
@@ -239,8 +210,8 @@ int RunGyrosList(Client& client, const ModelsArgs& a) {
   }
   Table t({"serial", "versions", "latest", "created_at"});
   for (const GyroSummary& g : *gyros) {
-    t.AddRow({g.serial, std::to_string(g.num_versions),
-              VersionText(g.latest_version), TimeText(g.created_at)});
+    t.AddRow({g.serial, std::to_string(g.num_versions), VersionText(g.latest_version),
+              TimeText(g.created_at)});
   }
   t.Print(std::cout);
   return kExitOk;
@@ -249,77 +220,63 @@ int RunGyrosList(Client& client, const ModelsArgs& a) {
 }  // namespace
 
 void AddModelsCommands(CLI::App& app, int* exit_code) {
-  CLI::App* models = app.add_subcommand(
-      "models", "model versions in gyrocomp-server's registry");
+  CLI::App* models = app.add_subcommand("models", "model versions in gyrocomp-server's registry");
   models->require_subcommand(1);
 
   auto list = std::make_shared<ModelsArgs>();
-  AddSerial(AddVerb(models, "list", "versions of a gyro, newest first", list,
-                    exit_code, RunList),
+  AddSerial(AddVerb(models, "list", "versions of a gyro, newest first", list, exit_code, RunList),
             list.get());
 
   auto show = std::make_shared<ModelsArgs>();
-  CLI::App* show_cmd =
-      AddVerb(models, "show", "one version's metadata, aliases and report",
-              show, exit_code, RunShow);
+  CLI::App* show_cmd = AddVerb(models, "show", "one version's metadata, aliases and report", show,
+                               exit_code, RunShow);
   AddSerial(show_cmd, show.get());
   AddSelectorFlags(show_cmd, &show->selector);
 
   auto promote = std::make_shared<ModelsArgs>();
   promote->alias = "production";
-  CLI::App* promote_cmd = AddVerb(
-      models, "promote", "point an alias (default production) at a version",
-      promote, exit_code, RunPromote);
+  CLI::App* promote_cmd =
+      AddVerb(models, "promote", "point an alias (default production) at a version", promote,
+              exit_code, RunPromote);
   AddSerial(promote_cmd, promote.get());
-  promote_cmd->add_option("version", promote->version, "version to point at")
-      ->required();
-  promote_cmd->add_option("--alias", promote->alias, "alias to move")
-      ->capture_default_str();
-  promote_cmd->add_option(
-      "--expect", promote->expect,
-      "only if the alias points at this version now (0: must not exist)");
+  promote_cmd->add_option("version", promote->version, "version to point at")->required();
+  promote_cmd->add_option("--alias", promote->alias, "alias to move")->capture_default_str();
+  promote_cmd->add_option("--expect", promote->expect,
+                          "only if the alias points at this version now (0: must not exist)");
 
   auto history = std::make_shared<ModelsArgs>();
   CLI::App* history_cmd =
-      AddVerb(models, "history", "every alias move, oldest first", history,
-              exit_code, RunHistory);
+      AddVerb(models, "history", "every alias move, oldest first", history, exit_code, RunHistory);
   AddSerial(history_cmd, history.get());
   history_cmd->add_option("--alias", history->alias, "only this alias");
 
   auto exp = std::make_shared<ModelsArgs>();
-  CLI::App* export_cmd =
-      AddVerb(models, "export", "write a version to a portable .gyroexp file",
-              exp, exit_code, RunExport);
+  CLI::App* export_cmd = AddVerb(models, "export", "write a version to a portable .gyroexp file",
+                                 exp, exit_code, RunExport);
   AddSerial(export_cmd, exp.get());
   AddSelectorFlags(export_cmd, &exp->selector);
-  export_cmd->add_option("--out", exp->out,
-                         "file to write (default: the suggested name)");
+  export_cmd->add_option("--out", exp->out, "file to write (default: the suggested name)");
 
   auto imp = std::make_shared<ModelsArgs>();
-  CLI::App* import_cmd = AddVerb(
-      models, "import", "store a .gyroexp file as the gyro's next version", imp,
-      exit_code, RunImport);
+  CLI::App* import_cmd =
+      AddVerb(models, "import", "store a .gyroexp file as the gyro's next version", imp, exit_code,
+              RunImport);
   AddSerial(import_cmd, imp.get());
   import_cmd->add_option("file", imp->file, "export file")->required();
-  import_cmd->add_option("--alias", imp->alias,
-                         "alias to point at the imported version");
+  import_cmd->add_option("--alias", imp->alias, "alias to point at the imported version");
 
   auto del = std::make_shared<ModelsArgs>();
   CLI::App* delete_cmd =
-      AddVerb(models, "delete", "delete a version no alias points at", del,
-              exit_code, RunDelete);
+      AddVerb(models, "delete", "delete a version no alias points at", del, exit_code, RunDelete);
   AddSerial(delete_cmd, del.get());
-  delete_cmd->add_option("version", del->version, "version to delete")
-      ->required();
+  delete_cmd->add_option("version", del->version, "version to delete")->required();
 }
 
 void AddGyrosCommands(CLI::App& app, int* exit_code) {
-  CLI::App* gyros =
-      app.add_subcommand("gyros", "gyros in gyrocomp-server's registry");
+  CLI::App* gyros = app.add_subcommand("gyros", "gyros in gyrocomp-server's registry");
   gyros->require_subcommand(1);
   auto list = std::make_shared<ModelsArgs>();
-  AddVerb(gyros, "list", "every gyro with at least one version", list,
-          exit_code, RunGyrosList);
+  AddVerb(gyros, "list", "every gyro with at least one version", list, exit_code, RunGyrosList);
   AddScaleFactorCommands(gyros, exit_code);
 }
 

@@ -34,22 +34,19 @@ struct TrainArgs {
 };
 
 void PrintResult(const TrainResult& r, const UnitsChoice& units) {
-  Table t({"serial", "version", "recipe", "architecture", "members", "epochs",
-           "train_rmse_hz", "test_rmse_hz", "heldout_ratio", "records",
-           "samples", "alias"});
+  Table t({"serial", "version", "recipe", "architecture", "members", "epochs", "train_rmse_hz",
+           "test_rmse_hz", "heldout_ratio", "records", "samples", "alias"});
   t.AddRow({r.serial, std::to_string(r.version), r.recipe, r.architecture,
-            std::to_string(r.ensemble_size), std::to_string(r.epochs),
-            Sci(r.train_rmse_hz), Sci(r.test_rmse_hz),
-            Fixed(r.heldout_ratio, 4), std::to_string(r.num_records),
-            std::to_string(r.num_samples),
-            r.alias_set.empty() ? "-" : r.alias_set});
+            std::to_string(r.ensemble_size), std::to_string(r.epochs), Sci(r.train_rmse_hz),
+            Sci(r.test_rmse_hz), Fixed(r.heldout_ratio, 4), std::to_string(r.num_records),
+            std::to_string(r.num_samples), r.alias_set.empty() ? "-" : r.alias_set});
   t.Print(std::cout);
   if (!r.sweep.empty()) {
     std::cout << '\n';
     Table s({"hidden", "train_rmse_hz", "test_rmse_hz", "heldout_ratio"});
     for (const SweepRow& row : r.sweep) {
-      s.AddRow({absl::StrJoin(row.hidden, ","), Sci(row.train_rmse_hz),
-                Sci(row.test_rmse_hz), Fixed(row.heldout_ratio, 4)});
+      s.AddRow({absl::StrJoin(row.hidden, ","), Sci(row.train_rmse_hz), Sci(row.test_rmse_hz),
+                Fixed(row.heldout_ratio, 4)});
     }
     s.Print(std::cout);
   }
@@ -69,8 +66,7 @@ int RunTrain(const TrainArgs& a) {
   for (const std::string& kv : a.options) {
     const std::size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {
-      return Fail(absl::InvalidArgumentError("--set expects key=value, got '" +
-                                             kv + "'"));
+      return Fail(absl::InvalidArgumentError("--set expects key=value, got '" + kv + "'"));
     }
     spec.recipe_options[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
@@ -97,17 +93,15 @@ int RunTrain(const TrainArgs& a) {
     display.Training(p);
     return !InterruptScope::Interrupted();
   };
-  absl::StatusOr<TrainResult> result =
-      (*client)->Train(spec, *records, callbacks);
+  absl::StatusOr<TrainResult> result = (*client)->Train(spec, *records, callbacks);
   if (!result.ok()) return Fail(result.status());
-  absl::StatusOr<UnitsChoice> units = ResolveUnits(
-      a.units, result->training_score.has_value()
-                   ? result->training_score->scale_factor_hz_per_deg_per_h
-                   : 0.0);
+  absl::StatusOr<UnitsChoice> units =
+      ResolveUnits(a.units, result->training_score.has_value()
+                                ? result->training_score->scale_factor_hz_per_deg_per_h
+                                : 0.0);
   if (!units.ok()) {
     // The version is stored: report it in Hz rather than fail the call.
-    std::cerr << "gyrocomp: warning: " << units.status().message()
-              << "; showing Hz\n";
+    std::cerr << "gyrocomp: warning: " << units.status().message() << "; showing Hz\n";
     units = UnitsChoice{};
   }
   if (a.remote.json) {
@@ -126,22 +120,16 @@ int RunTrain(const TrainArgs& a) {
 
 void AddTrainCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<TrainArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "train", "train a new model version on gyrocomp-server");
+  CLI::App* cmd = app.add_subcommand("train", "train a new model version on gyrocomp-server");
   AddRemoteFlags(cmd, &args->remote);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
-  cmd->add_option("--recipe", args->recipe,
-                  "recipe preset (default: the server's)");
-  cmd->add_option("--set", args->options,
-                  "recipe override key=value (repeatable)");
+  cmd->add_option("--recipe", args->recipe, "recipe preset (default: the server's)");
+  cmd->add_option("--set", args->options, "recipe override key=value (repeatable)");
   cmd->add_option("--station", args->station, "id of this test station")
       ->envname("GYROCOMP_STATION");
-  cmd->add_option("--notes", args->notes,
-                  "free-text notes stored with the version");
-  cmd->add_option("--alias", args->alias,
-                  "alias to point at the new version, e.g. candidate");
-  cmd->add_option("--parent", args->parent,
-                  "version this one derives from (lineage)");
+  cmd->add_option("--notes", args->notes, "free-text notes stored with the version");
+  cmd->add_option("--alias", args->alias, "alias to point at the new version, e.g. candidate");
+  cmd->add_option("--parent", args->parent, "version this one derives from (lineage)");
   cmd->add_option("--scale-factor", args->scale_factor,
                   "the gyro's scale factor, Hz of beat frequency per deg/h, "
                   "stored with the version");

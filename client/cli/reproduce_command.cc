@@ -4,8 +4,8 @@
 #include "client/cli/exit_codes.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/table.h"
-#include "reproduction/reproduction.h"
 #include "nlohmann/json.hpp"
+#include "reproduction/reproduction.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -19,8 +19,7 @@ struct ReproduceArgs {
   bool json = false;
 };
 
-const PaperResult* PaperFor(const std::vector<PaperResult>& paper,
-                            sim::Scenario s) {
+const PaperResult* PaperFor(const std::vector<PaperResult>& paper, sim::Scenario s) {
   for (const PaperResult& p : paper) {
     if (p.scenario == s) return &p;
   }
@@ -34,8 +33,8 @@ int RunReproduce(const ReproduceArgs& a) {
   options.train_records_per_scenario = a.train_records;
   options.test_records_per_scenario = a.test_records;
   options.first_test_seed = a.first_test_seed;
-  auto result = RunReproduction(
-      options, [](const std::string& line) { std::cerr << line << '\n'; });
+  auto result =
+      RunReproduction(options, [](const std::string& line) { std::cerr << line << '\n'; });
   if (!result.ok()) return Fail(result.status());
   const std::vector<PaperResult> paper = PaperResults();
   if (a.json) {
@@ -50,20 +49,18 @@ int RunReproduce(const ReproduceArgs& a) {
                       {"step_rmse_hz", r.step_rmse_hz},
                       {"paper_ratio", PaperFor(paper, r.scenario)->ratio}});
     }
-    std::cout
-        << nlohmann::json{{"rows", rows}, {"seconds", result->seconds}}.dump(2)
-        << '\n';
+    std::cout << nlohmann::json{{"rows", rows}, {"seconds", result->seconds}}.dump(2) << '\n';
     return kExitOk;
   }
-  Table t({"scenario", "recipe", "std_before_hz", "std_after_hz", "ratio",
-           "per serial", "paper ratio"});
+  Table t({"scenario", "recipe", "std_before_hz", "std_after_hz", "ratio", "per serial",
+           "paper ratio"});
   for (const ReproductionRow& r : result->rows) {
     std::vector<std::string> per;
     for (double x : r.serial_ratios) per.push_back(Percent(x));
     const PaperResult* p = PaperFor(paper, r.scenario);
-    t.AddRow({std::string(sim::ScenarioName(r.scenario)), r.recipe,
-              Sci(r.std_before_hz, 4), Sci(r.std_after_hz, 4), Percent(r.ratio),
-              absl::StrJoin(per, " "), Percent(p->ratio)});
+    t.AddRow({std::string(sim::ScenarioName(r.scenario)), r.recipe, Sci(r.std_before_hz, 4),
+              Sci(r.std_after_hz, 4), Percent(r.ratio), absl::StrJoin(per, " "),
+              Percent(p->ratio)});
   }
   t.Print(std::cout);
   std::cout << "(" << Fixed(result->seconds, 1) << " s)\n";
@@ -81,11 +78,9 @@ void AddReproduceCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--serial", args->serials, "simulated serials (repeatable)");
   cmd->add_option("--train-records", args->train_records,
                   "training records per scenario (default 3)");
-  cmd->add_option("--test-records", args->test_records,
-                  "test records per scenario");
-  cmd->add_option(
-      "--first-test-seed", args->first_test_seed,
-      "seed of the first test record (default 1001; tune on another range)");
+  cmd->add_option("--test-records", args->test_records, "test records per scenario");
+  cmd->add_option("--first-test-seed", args->first_test_seed,
+                  "seed of the first test record (default 1001; tune on another range)");
   cmd->add_flag("--json", args->json, "JSON output");
   cmd->callback([args, exit_code] { *exit_code = RunReproduce(*args); });
 }

@@ -67,7 +67,8 @@ nlohmann::json EvaluationJson(const Evaluation& evaluation, const UnitsChoice& u
 
 void PrintEvaluation(std::ostream& out, const Evaluation& evaluation, const UnitsChoice& units) {
   Table table(ScoreHeader(units));
-  for (const RecordEvaluation& r : evaluation.records) table.AddRow(ScoreRow(r.name, r.score, units));
+  for (const RecordEvaluation& r : evaluation.records)
+    table.AddRow(ScoreRow(r.name, r.score, units));
   table.AddRow(ScoreRow("overall", evaluation.overall, units));
   table.Print(out);
 

@@ -20,8 +20,7 @@ namespace gyrocomp::cli {
 nlohmann::json ScoreJson(const RecordScore& score, const UnitsChoice& units = {});
 nlohmann::json OverallJson(const OverallScore& score, const UnitsChoice& units = {});
 // {"records": [{"name", ...ScoreJson}], "overall": {...}}
-nlohmann::json EvaluationJson(const Evaluation& evaluation,
-                              const UnitsChoice& units = {});
+nlohmann::json EvaluationJson(const Evaluation& evaluation, const UnitsChoice& units = {});
 
 // Tables for people: one row per record plus "overall" (Hz and/or deg/h
 // columns as chosen), the Allan deviation before/after of the overall score,

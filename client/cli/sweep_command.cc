@@ -32,7 +32,8 @@ int RunSweep(const SweepArgs& a) {
   ProgressLine progress;
   FitHooks hooks;
   hooks.on_progress = [&](const FitProgress& p) {
-    progress.Update(absl::StrCat("sweep: ", p.phase, " member ", p.restart + 1, " epoch ", p.epoch));
+    progress.Update(
+        absl::StrCat("sweep: ", p.phase, " member ", p.restart + 1, " epoch ", p.epoch));
   };
   auto sweep = Sweep(a.serial, *train, *test, *recipe, PaperSweepArchitectures(), hooks);
   if (!sweep.ok()) return Fail(sweep.status());
@@ -55,8 +56,7 @@ int RunSweep(const SweepArgs& a) {
   for (std::size_t i = 0; i < sweep->rows.size(); ++i) {
     const SweepRow& r = sweep->rows[i];
     t.AddRow({absl::StrJoin(r.hidden, ","), Sci(r.train_rmse_hz, 4), Sci(r.test_rmse_hz, 4),
-              Percent(r.heldout_ratio),
-              static_cast<int>(i) == sweep->picked ? "<- picked" : ""});
+              Percent(r.heldout_ratio), static_cast<int>(i) == sweep->picked ? "<- picked" : ""});
   }
   t.Print(std::cout);
   return kExitOk;

@@ -45,19 +45,17 @@ struct CsvReadOptions {
   std::size_t min_rows = 3;  // per record; values below 1 act as 1
 };
 
-absl::StatusOr<std::vector<Record>> ParseCsv(
-    std::string_view text, const std::string& source_name,
-    const CsvReadOptions& options = {});
+absl::StatusOr<std::vector<Record>> ParseCsv(std::string_view text, const std::string& source_name,
+                                             const CsvReadOptions& options = {});
 // Reads the whole stream, then ParseCsv(). FAILED_PRECONDITION when the
 // stream is already failed (e.g. an ifstream that did not open); DATA_LOSS
 // when it goes bad while reading.
-absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in,
-                                            const std::string& source_name,
+absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in, const std::string& source_name,
                                             const CsvReadOptions& options = {});
 // `path` is the source name. NOT_FOUND when the file does not exist; other
 // open/read failures map errno (e.g. PERMISSION_DENIED).
-absl::StatusOr<std::vector<Record>> ReadCsvFile(
-    const std::string& path, const CsvReadOptions& options = {});
+absl::StatusOr<std::vector<Record>> ReadCsvFile(const std::string& path,
+                                                const CsvReadOptions& options = {});
 
 // Extra output columns (e.g. compensated_bias_hz), each the record's length.
 struct CsvExtraColumn {

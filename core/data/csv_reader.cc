@@ -26,15 +26,7 @@ namespace gyrocomp {
 namespace {
 
 // The columns the reader understands; kNone marks an ignored column.
-enum class Field {
-  kNone,
-  kTime,
-  kBias,
-  kIntensity,
-  kTemperature,
-  kCurrent,
-  kRecord
-};
+enum class Field { kNone, kTime, kBias, kIntensity, kTemperature, kCurrent, kRecord };
 
 struct KnownColumn {
   absl::string_view name;
@@ -78,8 +70,7 @@ void SplitCells(absl::string_view line, std::vector<absl::string_view>* cells) {
 // Walks the text line by line; line numbers are 1-based.
 class LineCursor {
  public:
-  explicit LineCursor(absl::string_view text)
-      : rest_(text), done_(text.empty()) {}
+  explicit LineCursor(absl::string_view text) : rest_(text), done_(text.empty()) {}
 
   // False at the end of the text. The returned line has no "\n" or "\r\n".
   bool Next(absl::string_view* line) {
@@ -107,8 +98,7 @@ class LineCursor {
 
 class CsvParser {
  public:
-  CsvParser(absl::string_view text, const std::string& source_name,
-            const CsvReadOptions& options)
+  CsvParser(absl::string_view text, const std::string& source_name, const CsvReadOptions& options)
       : cursor_(text),
         source_(source_name),
         min_rows_(options.min_rows < 1 ? 1 : options.min_rows) {}
@@ -133,9 +123,8 @@ class CsvParser {
     for (std::size_t r = 0; r < records_.size(); ++r) {
       if (records_[r].size() < min_rows_) {
         return Error(last_line_[r],
-                     absl::StrCat("record '", records_[r].name, "' has ",
-                                  records_[r].size(), " rows, at least ",
-                                  min_rows_, " required"));
+                     absl::StrCat("record '", records_[r].name, "' has ", records_[r].size(),
+                                  " rows, at least ", min_rows_, " required"));
       }
     }
     return std::move(records_);
@@ -147,9 +136,9 @@ class CsvParser {
         absl::StrCat("file '", source_, "', line ", line, ": ", what));
   }
   absl::Status CellError(std::size_t column, absl::string_view what) const {
-    return absl::InvalidArgumentError(
-        absl::StrCat("file '", source_, "', line ", cursor_.line_number(),
-                     ", column '", header_[column], "': ", what));
+    return absl::InvalidArgumentError(absl::StrCat("file '", source_, "', line ",
+                                                   cursor_.line_number(), ", column '",
+                                                   header_[column], "': ", what));
   }
 
   absl::Status ParseHeader() {
@@ -169,16 +158,14 @@ class CsvParser {
       for (const KnownColumn& known : kKnownColumns) {
         if (cells[c] != known.name) continue;
         if (ColumnOf(known.field) >= 0) {
-          return Error(1, absl::StrCat("column '", known.name,
-                                       "' appears more than once"));
+          return Error(1, absl::StrCat("column '", known.name, "' appears more than once"));
         }
         fields_[c] = known.field;
       }
     }
     for (const KnownColumn& known : kKnownColumns) {
       if (known.required && ColumnOf(known.field) < 0) {
-        return Error(
-            1, absl::StrCat("missing required column '", known.name, "'"));
+        return Error(1, absl::StrCat("missing required column '", known.name, "'"));
       }
     }
     record_column_ = ColumnOf(Field::kRecord);
@@ -196,14 +183,11 @@ class CsvParser {
     SplitCells(line, &cells_);
     if (cells_.size() != header_.size()) {
       std::string what =
-          absl::StrCat(cells_.size(), " cells but the header has ",
-                       header_.size(), " columns");
+          absl::StrCat(cells_.size(), " cells but the header has ", header_.size(), " columns");
       if (cells_.size() < header_.size()) {
-        absl::StrAppend(&what, "; column '", header_[cells_.size()],
-                        "' is missing");
+        absl::StrAppend(&what, "; column '", header_[cells_.size()], "' is missing");
       } else {
-        absl::StrAppend(&what, "; extra cell after column '", header_.back(),
-                        "'");
+        absl::StrAppend(&what, "; extra cell after column '", header_.back(), "'");
       }
       return Error(cursor_.line_number(), what);
     }
@@ -233,13 +217,11 @@ class CsvParser {
       }
       double value = 0.0;
       if (absl::Status s = ParseNumber(c, &value); !s.ok()) return s;
-      if (fields_[c] == Field::kTime && !record->t_s.empty() &&
-          !(value > record->t_s.back())) {
+      if (fields_[c] == Field::kTime && !record->t_s.empty() && !(value > record->t_s.back())) {
         return CellError(
-            c, absl::StrCat(FormatDouble(value),
-                            " is not greater than the previous row's ",
-                            FormatDouble(record->t_s.back()),
-                            " (t_s must increase inside a record)"));
+            c,
+            absl::StrCat(FormatDouble(value), " is not greater than the previous row's ",
+                         FormatDouble(record->t_s.back()), " (t_s must increase inside a record)"));
       }
       column->push_back(value);
     }
@@ -260,11 +242,10 @@ class CsvParser {
     if (id.empty()) return CellError(column, "empty record id");
     if (records_.empty() || id != current_id_) {
       if (!seen_ids_.emplace(id).second) {
-        return CellError(
-            column, absl::StrCat("record '", id, "' reappears after record '",
-                                 current_id_,
-                                 "'; the rows of a record must be "
-                                 "contiguous"));
+        return CellError(column,
+                         absl::StrCat("record '", id, "' reappears after record '", current_id_,
+                                      "'; the rows of a record must be "
+                                      "contiguous"));
       }
       current_id_ = std::string(id);
       StartRecord(absl::StrCat(source_, "#", id));
@@ -285,25 +266,20 @@ class CsvParser {
     absl::string_view digits = cell;
     // from_chars rejects a leading '+'; accept exactly one before a digit or
     // '.'.
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' &&
-        digits[1] != '+') {
+    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') {
       digits.remove_prefix(1);
     }
     const char* end = digits.data() + digits.size();
-    const std::from_chars_result result =
-        std::from_chars(digits.data(), end, *value);
+    const std::from_chars_result result = std::from_chars(digits.data(), end, *value);
     if (result.ec == std::errc::result_out_of_range && result.ptr == end) {
-      return CellError(
-          column, absl::StrCat("'", cell, "' is outside the double range"));
+      return CellError(column, absl::StrCat("'", cell, "' is outside the double range"));
     }
     if (result.ec != std::errc() || result.ptr != end) {
-      return CellError(column,
-                       absl::StrCat("cell '", cell, "' is not a number"));
+      return CellError(column, absl::StrCat("cell '", cell, "' is not a number"));
     }
     if (std::isnan(*value)) return CellError(column, "value is NaN");
     if (std::isinf(*value)) {
-      return CellError(column,
-                       absl::StrCat("value is ", *value > 0 ? "+Inf" : "-Inf"));
+      return CellError(column, absl::StrCat("value is ", *value > 0 ? "+Inf" : "-Inf"));
     }
     return absl::OkStatus();
   }
@@ -324,20 +300,16 @@ class CsvParser {
 
 }  // namespace
 
-absl::StatusOr<std::vector<Record>> ParseCsv(std::string_view text,
-                                             const std::string& source_name,
+absl::StatusOr<std::vector<Record>> ParseCsv(std::string_view text, const std::string& source_name,
                                              const CsvReadOptions& options) {
-  return CsvParser(absl::string_view(text.data(), text.size()), source_name,
-                   options)
-      .Parse();
+  return CsvParser(absl::string_view(text.data(), text.size()), source_name, options).Parse();
 }
 
-absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in,
-                                            const std::string& source_name,
+absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in, const std::string& source_name,
                                             const CsvReadOptions& options) {
   if (!in) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "file '", source_name, "': stream is not readable (not opened?)"));
+    return absl::FailedPreconditionError(
+        absl::StrCat("file '", source_name, "': stream is not readable (not opened?)"));
   }
   std::string text;
   char chunk[1 << 16];
@@ -345,8 +317,7 @@ absl::StatusOr<std::vector<Record>> ReadCsv(std::istream& in,
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) {
-    return absl::DataLossError(
-        absl::StrCat("file '", source_name, "': read failed"));
+    return absl::DataLossError(absl::StrCat("file '", source_name, "': read failed"));
   }
   return ParseCsv(text, source_name, options);
 }
@@ -359,8 +330,7 @@ absl::StatusOr<std::vector<Record>> ReadCsvFile(const std::string& path,
   errno = 0;
   std::unique_ptr<std::FILE, Closer> file(std::fopen(path.c_str(), "rb"));
   if (file == nullptr) {
-    return absl::ErrnoToStatus(errno,
-                               absl::StrCat("cannot open file '", path, "'"));
+    return absl::ErrnoToStatus(errno, absl::StrCat("cannot open file '", path, "'"));
   }
   std::string text;
   char chunk[1 << 16];
@@ -369,8 +339,7 @@ absl::StatusOr<std::vector<Record>> ReadCsvFile(const std::string& path,
     text.append(chunk, got);
   }
   if (std::ferror(file.get())) {
-    return absl::ErrnoToStatus(errno,
-                               absl::StrCat("cannot read file '", path, "'"));
+    return absl::ErrnoToStatus(errno, absl::StrCat("cannot read file '", path, "'"));
   }
   return ParseCsv(text, path, options);
 }

@@ -26,8 +26,8 @@ constexpr std::size_t kChunkBytes = 1 << 16;
 
 bool FormatCsv(const Record& record, const std::vector<CsvExtraColumn>& extras,
                const std::function<bool(std::string_view)>& sink) {
-  std::vector<const std::vector<double>*> columns = {
-      &record.t_s, &record.bias_hz, &record.intensity_v};
+  std::vector<const std::vector<double>*> columns = {&record.t_s, &record.bias_hz,
+                                                     &record.intensity_v};
   std::string text = "t_s,bias_hz,intensity_v";
   if (!record.temperature_c.empty()) {
     columns.push_back(&record.temperature_c);
@@ -56,26 +56,22 @@ bool FormatCsv(const Record& record, const std::vector<CsvExtraColumn>& extras,
   return sink(text);
 }
 
-absl::Status CheckWritable(const Record& record,
-                           const std::vector<CsvExtraColumn>& extras) {
+absl::Status CheckWritable(const Record& record, const std::vector<CsvExtraColumn>& extras) {
   if (absl::Status s = ValidateRecord(record, 0); !s.ok()) return s;
   for (const CsvExtraColumn& extra : extras) {
     if (extra.values == nullptr) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("record '", record.name, "': extra column '", extra.name,
-                       "' has no values"));
+      return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "': extra column '",
+                                                     extra.name, "' has no values"));
     }
     if (extra.values->size() != record.size()) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "record '", record.name, "': extra column '", extra.name, "' has ",
-          extra.values->size(), " values but the record has ", record.size(),
-          " samples"));
+          "record '", record.name, "': extra column '", extra.name, "' has ", extra.values->size(),
+          " values but the record has ", record.size(), " samples"));
     }
     for (std::size_t i = 0; i < extra.values->size(); ++i) {
       if (!std::isfinite((*extra.values)[i])) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("record '", record.name, "', sample ", i, ": ",
-                         extra.name, " is not finite"));
+        return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "', sample ", i,
+                                                       ": ", extra.name, " is not finite"));
       }
     }
   }
@@ -84,8 +80,7 @@ absl::Status CheckWritable(const Record& record,
 
 }  // namespace
 
-void WriteCsv(std::ostream& out, const Record& record,
-              const std::vector<CsvExtraColumn>& extras) {
+void WriteCsv(std::ostream& out, const Record& record, const std::vector<CsvExtraColumn>& extras) {
   FormatCsv(record, extras, [&out](std::string_view chunk) {
     out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     return static_cast<bool>(out);
@@ -101,21 +96,16 @@ absl::Status WriteCsvFile(const std::string& path, const Record& record,
   errno = 0;
   std::unique_ptr<std::FILE, Closer> file(std::fopen(path.c_str(), "wb"));
   if (file == nullptr) {
-    return absl::ErrnoToStatus(errno,
-                               absl::StrCat("cannot create file '", path, "'"));
+    return absl::ErrnoToStatus(errno, absl::StrCat("cannot create file '", path, "'"));
   }
-  const bool written =
-      FormatCsv(record, extras, [&file](std::string_view chunk) {
-        return std::fwrite(chunk.data(), 1, chunk.size(), file.get()) ==
-               chunk.size();
-      });
+  const bool written = FormatCsv(record, extras, [&file](std::string_view chunk) {
+    return std::fwrite(chunk.data(), 1, chunk.size(), file.get()) == chunk.size();
+  });
   if (!written) {
-    return absl::ErrnoToStatus(errno,
-                               absl::StrCat("cannot write file '", path, "'"));
+    return absl::ErrnoToStatus(errno, absl::StrCat("cannot write file '", path, "'"));
   }
   if (std::fclose(file.release()) != 0) {
-    return absl::ErrnoToStatus(errno,
-                               absl::StrCat("cannot write file '", path, "'"));
+    return absl::ErrnoToStatus(errno, absl::StrCat("cannot write file '", path, "'"));
   }
   return absl::OkStatus();
 }

@@ -8,8 +8,7 @@
 
 namespace gyrocomp {
 
-FeatureSet MakeFeatures(const std::vector<Record>& records,
-                        const Normaliser& normaliser) {
+FeatureSet MakeFeatures(const std::vector<Record>& records, const Normaliser& normaliser) {
   std::size_t total = 0;
   for (const Record& record : records) {
     if (record.size() > kFirstFeatureSample) {

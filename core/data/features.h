@@ -27,8 +27,7 @@ struct FeatureSet {
   int num_samples() const { return static_cast<int>(y.size()); }
 };
 
-FeatureSet MakeFeatures(const std::vector<Record>& records,
-                        const Normaliser& normaliser);
+FeatureSet MakeFeatures(const std::vector<Record>& records, const Normaliser& normaliser);
 
 }  // namespace gyrocomp
 

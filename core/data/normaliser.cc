@@ -20,8 +20,8 @@ absl::StatusOr<Normaliser> Normaliser::Fit(const std::vector<Record>& records) {
     if (record.bias_hz.empty() || record.intensity_v.empty()) continue;
     const auto [bias_min, bias_max] =
         std::minmax_element(record.bias_hz.begin(), record.bias_hz.end());
-    const auto [intensity_min, intensity_max] = std::minmax_element(
-        record.intensity_v.begin(), record.intensity_v.end());
+    const auto [intensity_min, intensity_max] =
+        std::minmax_element(record.intensity_v.begin(), record.intensity_v.end());
     if (!any) {
       n.bias_min_hz = *bias_min;
       n.bias_max_hz = *bias_max;
@@ -40,14 +40,14 @@ absl::StatusOr<Normaliser> Normaliser::Fit(const std::vector<Record>& records) {
   }
   // A span that is zero (or not finite) would divide by zero later.
   if (!(std::isfinite(n.bias_span_hz()) && n.bias_span_hz() > 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "cannot fit the normaliser: bias_hz is constant (",
-        FormatDouble(n.bias_min_hz), " Hz) or not finite over all records"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("cannot fit the normaliser: bias_hz is constant (",
+                     FormatDouble(n.bias_min_hz), " Hz) or not finite over all records"));
   }
   if (!(std::isfinite(n.intensity_span_v()) && n.intensity_span_v() > 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "cannot fit the normaliser: intensity_v is constant (",
-        FormatDouble(n.intensity_min_v), " V) or not finite over all records"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("cannot fit the normaliser: intensity_v is constant (",
+                     FormatDouble(n.intensity_min_v), " V) or not finite over all records"));
   }
   return n;
 }

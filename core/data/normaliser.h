@@ -20,9 +20,7 @@ struct Normaliser {
 
   double bias_span_hz() const { return bias_max_hz - bias_min_hz; }
   double intensity_span_v() const { return intensity_max_v - intensity_min_v; }
-  double NormaliseBias(double bias_hz) const {
-    return (bias_hz - bias_min_hz) / bias_span_hz();
-  }
+  double NormaliseBias(double bias_hz) const { return (bias_hz - bias_min_hz) / bias_span_hz(); }
   double NormaliseIntensity(double intensity_v) const {
     return (intensity_v - intensity_min_v) / intensity_span_v();
   }

@@ -26,15 +26,14 @@ double SortedMedian(const std::vector<double>& sorted) {
 // outwards from the median yields them in increasing order.
 double SortedMad(const std::vector<double>& sorted, double median) {
   const std::size_t n = sorted.size();
-  auto right = static_cast<std::size_t>(
-      std::lower_bound(sorted.begin(), sorted.end(), median) - sorted.begin());
+  auto right = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), median) -
+                                        sorted.begin());
   std::size_t left = right;  // sorted[left - 1] is the next one to the left
   double previous = 0.0;
   double current = 0.0;
   for (std::size_t k = 0; k <= n / 2; ++k) {
     previous = current;
-    if (left > 0 &&
-        (right >= n || median - sorted[left - 1] <= sorted[right] - median)) {
+    if (left > 0 && (right >= n || median - sorted[left - 1] <= sorted[right] - median)) {
       current = median - sorted[--left];
     } else {
       current = sorted[right++] - median;
@@ -51,8 +50,8 @@ void EraseSorted(std::vector<double>& sorted, double value) {
   sorted.erase(std::lower_bound(sorted.begin(), sorted.end(), value));
 }
 
-std::vector<double> AverageBlocks(const std::vector<double>& values,
-                                  std::size_t factor, std::size_t blocks) {
+std::vector<double> AverageBlocks(const std::vector<double>& values, std::size_t factor,
+                                  std::size_t blocks) {
   std::vector<double> out(blocks);
   for (std::size_t k = 0; k < blocks; ++k) {
     double sum = 0.0;
@@ -64,8 +63,7 @@ std::vector<double> AverageBlocks(const std::vector<double>& values,
 
 }  // namespace
 
-int HampelFilter(std::vector<double>& values, int half_window,
-                 double threshold) {
+int HampelFilter(std::vector<double>& values, int half_window, double threshold) {
   const std::size_t n = values.size();
   const auto h = static_cast<std::size_t>(half_window);
   const std::vector<double> input = values;  // windows see unfiltered data
@@ -73,8 +71,7 @@ int HampelFilter(std::vector<double>& values, int half_window,
   // insertion and one removal per sample, O(h) each.
   std::vector<double> window;
   window.reserve(2 * h + 1);
-  for (std::size_t j = 0; j < std::min(n, h); ++j)
-    InsertSorted(window, input[j]);
+  for (std::size_t j = 0; j < std::min(n, h); ++j) InsertSorted(window, input[j]);
   constexpr double kMadToSigma = 1.4826;
   int replaced = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -108,42 +105,35 @@ Record BlockAverage(const Record& record, int factor) {
   return out;
 }
 
-absl::StatusOr<Record> Preprocess(const Record& record,
-                                  const PreprocessOptions& options,
+absl::StatusOr<Record> Preprocess(const Record& record, const PreprocessOptions& options,
                                   PreprocessReport* report) {
   if (options.deglitch) {
-    if (options.hampel_half_window < 1 ||
-        options.hampel_half_window > kMaxHampelHalfWindow) {
+    if (options.hampel_half_window < 1 || options.hampel_half_window > kMaxHampelHalfWindow) {
       return absl::InvalidArgumentError(
-          absl::StrCat("hampel_half_window is ", options.hampel_half_window,
-                       ", must be in [1, ", kMaxHampelHalfWindow, "]"));
+          absl::StrCat("hampel_half_window is ", options.hampel_half_window, ", must be in [1, ",
+                       kMaxHampelHalfWindow, "]"));
     }
-    if (!std::isfinite(options.hampel_threshold) ||
-        options.hampel_threshold <= 0.0) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("hampel_threshold is ", options.hampel_threshold,
-                       ", must be finite and > 0"));
+    if (!std::isfinite(options.hampel_threshold) || options.hampel_threshold <= 0.0) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "hampel_threshold is ", options.hampel_threshold, ", must be finite and > 0"));
     }
   }
   if (options.average_factor < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "average_factor is ", options.average_factor, ", must be >= 1"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("average_factor is ", options.average_factor, ", must be >= 1"));
   }
   if (record.size() < static_cast<std::size_t>(options.average_factor)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("record '", record.name, "': ", record.size(),
-                     " samples, fewer than one averaging block of ",
-                     options.average_factor));
+    return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "': ", record.size(),
+                                                   " samples, fewer than one averaging block of ",
+                                                   options.average_factor));
   }
   PreprocessReport counts;
   Record deglitched = record;
   if (options.deglitch) {
     counts.bias_replaced =
-        HampelFilter(deglitched.bias_hz, options.hampel_half_window,
-                     options.hampel_threshold);
+        HampelFilter(deglitched.bias_hz, options.hampel_half_window, options.hampel_threshold);
     counts.intensity_replaced =
-        HampelFilter(deglitched.intensity_v, options.hampel_half_window,
-                     options.hampel_threshold);
+        HampelFilter(deglitched.intensity_v, options.hampel_half_window, options.hampel_threshold);
   }
   if (report != nullptr) *report = counts;
   if (options.average_factor == 1) return deglitched;

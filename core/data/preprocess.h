@@ -48,8 +48,7 @@ inline constexpr int kMaxHampelHalfWindow = 1000;
 // (1.4826 * MAD estimates sigma for Gaussian noise). A window whose majority
 // is one identical value has MAD = 0, so any other value there is replaced.
 // REQUIRES: half_window >= 1, threshold > 0, values finite.
-int HampelFilter(std::vector<double>& values, int half_window,
-                 double threshold);
+int HampelFilter(std::vector<double>& values, int half_window, double threshold);
 
 // Block average: output sample k is the mean of input samples
 // [k * factor, (k + 1) * factor) in every channel, t_s included; an
@@ -63,8 +62,7 @@ Record BlockAverage(const Record& record, int factor);
 // the record has fewer samples than one averaging block. The record is
 // assumed valid (ValidateRecord); t_s stays strictly increasing.
 // `report`, when given, receives the replacement counts.
-absl::StatusOr<Record> Preprocess(const Record& record,
-                                  const PreprocessOptions& options,
+absl::StatusOr<Record> Preprocess(const Record& record, const PreprocessOptions& options,
                                   PreprocessReport* report = nullptr);
 
 }  // namespace gyrocomp

@@ -18,43 +18,37 @@ const char* NonFiniteName(double value) {
   return value > 0 ? "+Inf" : "-Inf";
 }
 
-absl::Status CheckLength(const Record& record,
-                         const std::vector<double>& column,
+absl::Status CheckLength(const Record& record, const std::vector<double>& column,
                          const char* column_name) {
   if (column.size() == record.t_s.size()) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("record '", record.name, "': ", column_name, " has ",
-                   column.size(), " samples but t_s has ", record.t_s.size()));
+  return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "': ", column_name,
+                                                 " has ", column.size(), " samples but t_s has ",
+                                                 record.t_s.size()));
 }
 
 }  // namespace
 
 absl::Status ValidateRecord(const Record& record, std::size_t min_samples) {
-  if (absl::Status s = CheckLength(record, record.bias_hz, "bias_hz");
-      !s.ok()) {
+  if (absl::Status s = CheckLength(record, record.bias_hz, "bias_hz"); !s.ok()) {
     return s;
   }
-  if (absl::Status s = CheckLength(record, record.intensity_v, "intensity_v");
-      !s.ok()) {
+  if (absl::Status s = CheckLength(record, record.intensity_v, "intensity_v"); !s.ok()) {
     return s;
   }
   if (!record.temperature_c.empty()) {
-    if (absl::Status s =
-            CheckLength(record, record.temperature_c, "temperature_c");
-        !s.ok()) {
+    if (absl::Status s = CheckLength(record, record.temperature_c, "temperature_c"); !s.ok()) {
       return s;
     }
   }
   if (!record.current_ma.empty()) {
-    if (absl::Status s = CheckLength(record, record.current_ma, "current_ma");
-        !s.ok()) {
+    if (absl::Status s = CheckLength(record, record.current_ma, "current_ma"); !s.ok()) {
       return s;
     }
   }
   if (record.size() < min_samples) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("record '", record.name, "': ", record.size(),
-                     " samples, at least ", min_samples, " required"));
+    return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "': ", record.size(),
+                                                   " samples, at least ", min_samples,
+                                                   " required"));
   }
   struct Column {
     const std::vector<double>* values;
@@ -71,17 +65,15 @@ absl::Status ValidateRecord(const Record& record, std::size_t min_samples) {
       if (column.values->empty()) continue;  // optional, not measured
       const double value = (*column.values)[i];
       if (!std::isfinite(value)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("record '", record.name, "', sample ", i, ": ",
-                         column.name, " is ", NonFiniteName(value)));
+        return absl::InvalidArgumentError(absl::StrCat("record '", record.name, "', sample ", i,
+                                                       ": ", column.name, " is ",
+                                                       NonFiniteName(value)));
       }
     }
     if (i > 0 && !(record.t_s[i] > record.t_s[i - 1])) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("record '", record.name, "', sample ", i, ": t_s ",
-                       FormatDouble(record.t_s[i]),
-                       " is not greater than the previous sample's ",
-                       FormatDouble(record.t_s[i - 1])));
+      return absl::InvalidArgumentError(absl::StrCat(
+          "record '", record.name, "', sample ", i, ": t_s ", FormatDouble(record.t_s[i]),
+          " is not greater than the previous sample's ", FormatDouble(record.t_s[i - 1])));
     }
   }
   return absl::OkStatus();
@@ -90,7 +82,8 @@ absl::Status ValidateRecord(const Record& record, std::size_t min_samples) {
 double MedianSamplePeriod(const Record& record) {
   std::vector<double> spacing;
   spacing.reserve(record.size() - 1);
-  for (std::size_t t = 1; t < record.size(); ++t) spacing.push_back(record.t_s[t] - record.t_s[t - 1]);
+  for (std::size_t t = 1; t < record.size(); ++t)
+    spacing.push_back(record.t_s[t] - record.t_s[t - 1]);
   const auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
   std::nth_element(spacing.begin(), mid, spacing.end());
   return *mid;

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "core/base/status_macros.h"
 #include "core/data/preprocess.h"
 #include "core/data/record.h"
-#include "core/base/status_macros.h"
 
 namespace gyrocomp {
 

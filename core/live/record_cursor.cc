@@ -110,8 +110,9 @@ absl::Status RecordCursor::Accept(const BatchView& batch, Step* step) {
   const std::size_t n = batch.size();
 
   if (n == 0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        label, ", sample ", first, ": empty batch (no samples)", starts ? " (an empty record)" : ""));
+    return absl::InvalidArgumentError(absl::StrCat(label, ", sample ", first,
+                                                   ": empty batch (no samples)",
+                                                   starts ? " (an empty record)" : ""));
   }
   auto length_error = [&](absl::string_view field, std::size_t got) {
     return absl::InvalidArgumentError(absl::StrCat(label, ", sample ", first, ": ", field, " has ",

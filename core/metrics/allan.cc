@@ -39,14 +39,12 @@ double OverlappingAvar(const std::vector<long double>& sums, std::size_t m) {
     total += d * d;
   }
   const long double mm = static_cast<long double>(m);
-  return static_cast<double>(
-      total / (2.0L * mm * mm * static_cast<long double>(terms)));
+  return static_cast<double>(total / (2.0L * mm * mm * static_cast<long double>(terms)));
 }
 
 absl::Status CheckFactor(int m) {
   if (m >= 1) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("averaging factor m is ", m, ", must be >= 1"));
+  return absl::InvalidArgumentError(absl::StrCat("averaging factor m is ", m, ", must be >= 1"));
 }
 
 }  // namespace
@@ -56,32 +54,28 @@ absl::StatusOr<double> AllanDeviation(std::span<const double> values, int m) {
   const auto mu = static_cast<std::size_t>(m);
   const std::size_t blocks = values.size() / mu;
   if (blocks < 2) {
-    return absl::OutOfRangeError(absl::StrCat("Allan deviation at m = ", m,
-                                              " needs at least ", 2 * mu,
-                                              " values, got ", values.size()));
+    return absl::OutOfRangeError(absl::StrCat("Allan deviation at m = ", m, " needs at least ",
+                                              2 * mu, " values, got ", values.size()));
   }
   const std::vector<long double> sums = PrefixSums(values);
   // ȳ_{k+1} - ȳ_k = (S[(k+2)m] - 2 S[(k+1)m] + S[km]) / m
   long double total = 0.0L;
   for (std::size_t k = 0; k + 1 < blocks; ++k) {
-    const long double d =
-        sums[(k + 2) * mu] - 2.0L * sums[(k + 1) * mu] + sums[k * mu];
+    const long double d = sums[(k + 2) * mu] - 2.0L * sums[(k + 1) * mu] + sums[k * mu];
     total += d * d;
   }
   const long double mm = static_cast<long double>(m);
-  const long double avar =
-      total / (mm * mm) / (2.0L * static_cast<long double>(blocks - 1));
+  const long double avar = total / (mm * mm) / (2.0L * static_cast<long double>(blocks - 1));
   return std::sqrt(static_cast<double>(avar));
 }
 
-absl::StatusOr<double> OverlappingAllanDeviation(std::span<const double> values,
-                                                 int m) {
+absl::StatusOr<double> OverlappingAllanDeviation(std::span<const double> values, int m) {
   if (absl::Status s = CheckFactor(m); !s.ok()) return s;
   const auto mu = static_cast<std::size_t>(m);
   if (values.size() < 2 * mu + 1) {
-    return absl::OutOfRangeError(absl::StrCat(
-        "overlapping Allan deviation at m = ", m, " needs at least ",
-        2 * mu + 1, " values, got ", values.size()));
+    return absl::OutOfRangeError(absl::StrCat("overlapping Allan deviation at m = ", m,
+                                              " needs at least ", 2 * mu + 1, " values, got ",
+                                              values.size()));
   }
   return std::sqrt(OverlappingAvar(PrefixSums(values), mu));
 }

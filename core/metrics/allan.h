@@ -29,8 +29,7 @@ absl::StatusOr<double> AllanDeviation(std::span<const double> values, int m);
 // Equal to AllanDeviation at m = 1. Computed from long-double prefix sums of
 // the mean-removed data, O(n) per m. Returns sqrt(AVAR). INVALID_ARGUMENT
 // when m < 1; OUT_OF_RANGE when n < 2m + 1.
-absl::StatusOr<double> OverlappingAllanDeviation(std::span<const double> values,
-                                                 int m);
+absl::StatusOr<double> OverlappingAllanDeviation(std::span<const double> values, int m);
 
 // Octave grid of averaging factors m = 1, 2, 4, 8, ... kept while
 // n >= 2m + 1, i.e. while the overlapping estimator has at least one term.

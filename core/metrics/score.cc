@@ -21,20 +21,17 @@ namespace {
 
 // Stability at `averaging_s`, or nullopt when the record is too short or
 // sampled more slowly than the averaging.
-std::optional<BiasStabilityResult> StabilityOrNone(
-    const std::vector<double>& values, double sample_period_s,
-    double averaging_s) {
+std::optional<BiasStabilityResult> StabilityOrNone(const std::vector<double>& values,
+                                                   double sample_period_s, double averaging_s) {
   if (sample_period_s > averaging_s) return std::nullopt;
-  absl::StatusOr<BiasStabilityResult> result =
-      BiasStability(values, sample_period_s, averaging_s);
+  absl::StatusOr<BiasStabilityResult> result = BiasStability(values, sample_period_s, averaging_s);
   if (!result.ok()) return std::nullopt;
   return *result;
 }
 
 void FillStability(const std::vector<double>& bias_hz,
-                   const std::vector<double>& compensated_bias_hz,
-                   double sample_period_s, double averaging_s,
-                   std::optional<double>* before, std::optional<double>* after,
+                   const std::vector<double>& compensated_bias_hz, double sample_period_s,
+                   double averaging_s, std::optional<double>* before, std::optional<double>* after,
                    std::int64_t* blocks) {
   const std::optional<BiasStabilityResult> b =
       StabilityOrNone(bias_hz, sample_period_s, averaging_s);
@@ -49,15 +46,13 @@ void FillStability(const std::vector<double>& bias_hz,
 absl::Status CheckFinite(const std::vector<double>& values, const char* name) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("sample ", i, ": ", name, " is not finite"));
+      return absl::InvalidArgumentError(absl::StrCat("sample ", i, ": ", name, " is not finite"));
     }
   }
   return absl::OkStatus();
 }
 
-void PoolOptional(const std::optional<double>& value, std::int64_t blocks,
-                  PooledStd* pool) {
+void PoolOptional(const std::optional<double>& value, std::int64_t blocks, PooledStd* pool) {
   if (value.has_value()) pool->Add(*value, static_cast<double>(blocks - 1));
 }
 
@@ -68,8 +63,7 @@ class AllanPool {
     for (const AllanPoint& p : curve) {
       Entry& e = by_tau_[p.tau_s];
       e.averaging_factor = p.averaging_factor;
-      e.weighted_avar +=
-          static_cast<double>(p.num_terms) * p.adev_hz * p.adev_hz;
+      e.weighted_avar += static_cast<double>(p.num_terms) * p.adev_hz * p.adev_hz;
       e.terms += p.num_terms;
     }
   }
@@ -97,17 +91,15 @@ class AllanPool {
 
 }  // namespace
 
-RecordScore ScoreCompensation(const std::vector<double>& t_s,
-                              const std::vector<double>& bias_hz,
+RecordScore ScoreCompensation(const std::vector<double>& t_s, const std::vector<double>& bias_hz,
                               const std::vector<double>& compensated_bias_hz,
                               double sample_period_s) {
   const std::size_t n = bias_hz.size();
   RecordScore score;
   score.num_samples = static_cast<std::int64_t>(n);
-  score.sample_period_s =
-      sample_period_s > 0.0
-          ? sample_period_s
-          : (t_s.back() - t_s.front()) / static_cast<double>(n - 1);
+  score.sample_period_s = sample_period_s > 0.0
+                              ? sample_period_s
+                              : (t_s.back() - t_s.front()) / static_cast<double>(n - 1);
 
   score.std_before_hz = StdDev(bias_hz);
   score.std_after_hz = StdDev(compensated_bias_hz);
@@ -122,50 +114,45 @@ RecordScore ScoreCompensation(const std::vector<double>& t_s,
   score.num_steps = static_cast<std::int64_t>(n - 2);
   score.step_rmse_hz = std::sqrt(sum_sq / static_cast<double>(n - 2));
 
-  FillStability(bias_hz, compensated_bias_hz, score.sample_period_s,
-                kShortStabilityAveragingS, &score.stability_10s_before_hz,
-                &score.stability_10s_after_hz, &score.stability_10s_blocks);
-  FillStability(bias_hz, compensated_bias_hz, score.sample_period_s,
-                kLongStabilityAveragingS, &score.stability_100s_before_hz,
-                &score.stability_100s_after_hz, &score.stability_100s_blocks);
+  FillStability(bias_hz, compensated_bias_hz, score.sample_period_s, kShortStabilityAveragingS,
+                &score.stability_10s_before_hz, &score.stability_10s_after_hz,
+                &score.stability_10s_blocks);
+  FillStability(bias_hz, compensated_bias_hz, score.sample_period_s, kLongStabilityAveragingS,
+                &score.stability_100s_before_hz, &score.stability_100s_after_hz,
+                &score.stability_100s_blocks);
 
   score.adev_before = OverlappingAllanCurve(bias_hz, score.sample_period_s);
-  score.adev_after =
-      OverlappingAllanCurve(compensated_bias_hz, score.sample_period_s);
+  score.adev_after = OverlappingAllanCurve(compensated_bias_hz, score.sample_period_s);
   score.noise_before = FitNoiseCoefficients(score.adev_before);
   score.noise_after = FitNoiseCoefficients(score.adev_after);
   return score;
 }
 
-absl::Status ValidateScoreInputs(const std::vector<double>& t_s,
-                                 const std::vector<double>& bias_hz,
+absl::Status ValidateScoreInputs(const std::vector<double>& t_s, const std::vector<double>& bias_hz,
                                  const std::vector<double>& compensated_bias_hz,
                                  double sample_period_s) {
-  if (bias_hz.size() != t_s.size() ||
-      compensated_bias_hz.size() != t_s.size()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "lengths differ: t_s has ", t_s.size(), ", bias_hz ", bias_hz.size(),
-        ", compensated_bias_hz ", compensated_bias_hz.size(), " samples"));
+  if (bias_hz.size() != t_s.size() || compensated_bias_hz.size() != t_s.size()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("lengths differ: t_s has ", t_s.size(), ", bias_hz ", bias_hz.size(),
+                     ", compensated_bias_hz ", compensated_bias_hz.size(), " samples"));
   }
   if (t_s.size() < 3) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        t_s.size(), " samples, at least 3 are needed to score a record"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(t_s.size(), " samples, at least 3 are needed to score a record"));
   }
   if (std::isnan(sample_period_s) || std::isinf(sample_period_s)) {
     return absl::InvalidArgumentError("sample_period_s is not finite");
   }
   if (absl::Status s = CheckFinite(t_s, "t_s"); !s.ok()) return s;
   if (absl::Status s = CheckFinite(bias_hz, "bias_hz"); !s.ok()) return s;
-  if (absl::Status s = CheckFinite(compensated_bias_hz, "compensated_bias_hz");
-      !s.ok()) {
+  if (absl::Status s = CheckFinite(compensated_bias_hz, "compensated_bias_hz"); !s.ok()) {
     return s;
   }
   for (std::size_t i = 1; i < t_s.size(); ++i) {
     if (!(t_s[i] > t_s[i - 1])) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("sample ", i,
-                       ": t_s is not greater than the previous "
-                       "sample's"));
+      return absl::InvalidArgumentError(absl::StrCat("sample ", i,
+                                                     ": t_s is not greater than the previous "
+                                                     "sample's"));
     }
   }
   return absl::OkStatus();
@@ -183,13 +170,10 @@ OverallScore AggregateScores(const std::vector<RecordScore>& records) {
     const auto dof = static_cast<double>(r.num_samples - 1);
     stds.Add(r.std_before_hz, r.std_after_hz, dof);
     steps.AddRms(r.step_rmse_hz, r.num_steps);
-    PoolOptional(r.stability_10s_before_hz, r.stability_10s_blocks,
-                 &s10_before);
+    PoolOptional(r.stability_10s_before_hz, r.stability_10s_blocks, &s10_before);
     PoolOptional(r.stability_10s_after_hz, r.stability_10s_blocks, &s10_after);
-    PoolOptional(r.stability_100s_before_hz, r.stability_100s_blocks,
-                 &s100_before);
-    PoolOptional(r.stability_100s_after_hz, r.stability_100s_blocks,
-                 &s100_after);
+    PoolOptional(r.stability_100s_before_hz, r.stability_100s_blocks, &s100_before);
+    PoolOptional(r.stability_100s_after_hz, r.stability_100s_blocks, &s100_after);
     adev_before.Add(r.adev_before);
     adev_after.Add(r.adev_after);
   }

@@ -61,8 +61,7 @@ struct RecordScore {
 // mean spacing (t_{n-1} - t_0) / (n - 1); otherwise t_s is not used.
 // REQUIRES: ValidateScoreInputs(...) is OK (callers at a trust boundary
 // should call it first). Thread-safe.
-RecordScore ScoreCompensation(const std::vector<double>& t_s,
-                              const std::vector<double>& bias_hz,
+RecordScore ScoreCompensation(const std::vector<double>& t_s, const std::vector<double>& bias_hz,
                               const std::vector<double>& compensated_bias_hz,
                               double sample_period_s);
 
@@ -70,8 +69,7 @@ RecordScore ScoreCompensation(const std::vector<double>& t_s,
 // are fewer than 3 samples (no step to score), a value is not finite, t_s is
 // not strictly increasing, or sample_period_s is NaN/Inf. The message names
 // the sample index and field.
-absl::Status ValidateScoreInputs(const std::vector<double>& t_s,
-                                 const std::vector<double>& bias_hz,
+absl::Status ValidateScoreInputs(const std::vector<double>& t_s, const std::vector<double>& bias_hz,
                                  const std::vector<double>& compensated_bias_hz,
                                  double sample_period_s);
 

@@ -29,8 +29,8 @@ struct BiasStabilityResult {
 // positive, or averaging_s rounds to zero samples; OUT_OF_RANGE when fewer
 // than two complete blocks fit (the record is too short for that averaging).
 // The result is never NaN for finite input. Thread-safe.
-absl::StatusOr<BiasStabilityResult> BiasStability(
-    std::span<const double> values, double sample_period_s, double averaging_s);
+absl::StatusOr<BiasStabilityResult> BiasStability(std::span<const double> values,
+                                                  double sample_period_s, double averaging_s);
 
 }  // namespace gyrocomp
 

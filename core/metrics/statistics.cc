@@ -33,9 +33,7 @@ double Variance(std::span<const double> values) {
   return (sum_sq - sum * sum / n) / (n - 1.0);
 }
 
-double StdDev(std::span<const double> values) {
-  return std::sqrt(Variance(values));
-}
+double StdDev(std::span<const double> values) { return std::sqrt(Variance(values)); }
 
 double Rms(std::span<const double> values) {
   if (values.empty()) return kNaN;

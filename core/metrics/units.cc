@@ -37,12 +37,12 @@ absl::StatusOr<ScaleFactor> ScaleFactor::FromArcsecPerPulse(double arcsec_per_pu
   return ScaleFactor(s_hz);
 }
 
-absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(
-    double hz_per_deg_per_h, double arcsec_per_pulse) {
+absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(double hz_per_deg_per_h,
+                                                                     double arcsec_per_pulse) {
   if (hz_per_deg_per_h != 0.0 && arcsec_per_pulse != 0.0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "scale factor given twice (", hz_per_deg_per_h, " Hz per deg/h and ",
-        arcsec_per_pulse, " arcsec per pulse); give one of the two"));
+    return absl::InvalidArgumentError(absl::StrCat("scale factor given twice (", hz_per_deg_per_h,
+                                                   " Hz per deg/h and ", arcsec_per_pulse,
+                                                   " arcsec per pulse); give one of the two"));
   }
   absl::StatusOr<ScaleFactor> s;
   if (hz_per_deg_per_h != 0.0) {

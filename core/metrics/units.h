@@ -58,8 +58,8 @@ class ScaleFactor {
 // nullopt when both are 0, the scale factor when exactly one is set.
 // INVALID_ARGUMENT when both are set (naming both) or the one set is not
 // finite and > 0.
-absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(
-    double hz_per_deg_per_h, double arcsec_per_pulse);
+absl::StatusOr<std::optional<ScaleFactor>> ScaleFactorFromEitherForm(double hz_per_deg_per_h,
+                                                                     double arcsec_per_pulse);
 
 // Seconds per hour and √(s per h).
 inline constexpr double kSecondsPerHour = 3600.0;

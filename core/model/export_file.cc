@@ -110,8 +110,7 @@ absl::StatusOr<ExportedModel> DecodeExportFile(std::string_view bytes) {
       return Corrupt("model size does not match the metadata");
     }
     // Optional: files written before it existed have none.
-    if (auto it = meta.find("scale_factor_hz_per_deg_per_h");
-        it != meta.end() && !it->is_null()) {
+    if (auto it = meta.find("scale_factor_hz_per_deg_per_h"); it != meta.end() && !it->is_null()) {
       const double s = it->get<double>();
       if (!(std::isfinite(s) && s > 0.0)) {
         return Corrupt(absl::StrCat("scale_factor_hz_per_deg_per_h is ", s));

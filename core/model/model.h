@@ -25,13 +25,13 @@ namespace gyrocomp {
 // anchor, any non-zero f(Ī, 0, 0) integrates into a ramp that grows with
 // record length (docs/METHOD.md).
 struct Model {
-  std::string serial;                  // gyro serial the model belongs to
-  std::string recipe;                  // recipe name that trained it
-  PreprocessOptions preprocess;        // replayed before scoring
-  double sample_period_s = 1.0;        // sample period after preprocessing
+  std::string serial;            // gyro serial the model belongs to
+  std::string recipe;            // recipe name that trained it
+  PreprocessOptions preprocess;  // replayed before scoring
+  double sample_period_s = 1.0;  // sample period after preprocessing
   Normaliser normaliser;
-  std::vector<Network> ensemble;       // at least one member
-  bool anchored = false;               // see above
+  std::vector<Network> ensemble;  // at least one member
+  bool anchored = false;          // see above
   // Mode-hop tracking (core/data/hop_filter.h): the features are taken of
   // the de-hopped intensity u, and while the gyro is in mode m of
   // hops.levels its drift carries the level mode_offset[m] + mode_slope[m] u

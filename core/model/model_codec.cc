@@ -5,10 +5,10 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "core/data/features.h"
 #include "core/base/sha256.h"
-#include "core/model/byte_io.h"
 #include "core/base/status_macros.h"
+#include "core/data/features.h"
+#include "core/model/byte_io.h"
 
 namespace gyrocomp {
 namespace {
@@ -81,15 +81,15 @@ absl::StatusOr<Network> DecodeNetwork(ByteReader& r, std::uint32_t member) {
     sizes.push_back(size);
   }
   if (sizes.front() != kNumFeatures || sizes.back() != 1) {
-    return absl::DataLossError(absl::StrCat(what, ": needs ", kNumFeatures,
-                                            " inputs and 1 output"));
+    return absl::DataLossError(
+        absl::StrCat(what, ": needs ", kNumFeatures, " inputs and 1 output"));
   }
   auto net = Network::Create(sizes);
   if (!net.ok()) return absl::DataLossError(absl::StrCat(what, ": ", net.status().message()));
   GYRO_ASSIGN_OR_RETURN(auto num_params, r.U32(what + " parameter count"));
   if (static_cast<int>(num_params) != net->num_params()) {
-    return absl::DataLossError(absl::StrCat(what, ": ", num_params, " parameters, layers need ",
-                                            net->num_params()));
+    return absl::DataLossError(
+        absl::StrCat(what, ": ", num_params, " parameters, layers need ", net->num_params()));
   }
   Eigen::VectorXd params(net->num_params());
   for (int i = 0; i < net->num_params(); ++i) {
@@ -199,9 +199,9 @@ absl::StatusOr<Model> DecodeModel(std::string_view bytes) {
     return absl::DataLossError("model checksum mismatch (corrupt bytes)");
   }
   if (version < kOldestModelFormatVersion || version > kModelFormatVersion) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "model format version ", version, " is not supported (this build reads ",
-        kOldestModelFormatVersion, " to ", kModelFormatVersion, ")"));
+    return absl::FailedPreconditionError(
+        absl::StrCat("model format version ", version, " is not supported (this build reads ",
+                     kOldestModelFormatVersion, " to ", kModelFormatVersion, ")"));
   }
   ByteReader payload(bytes.substr(kHeader, length));
   return DecodePayload(payload, version);

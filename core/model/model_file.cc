@@ -2,8 +2,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/base/file_io.h"
-#include "core/model/model_codec.h"
 #include "core/base/status_macros.h"
+#include "core/model/model_codec.h"
 
 namespace gyrocomp {
 

@@ -49,8 +49,7 @@ template <int kNumIn>
 
 // Same operations for any width: one pass over the lanes per input, the
 // partial sums kept in the output row.
-[[gnu::always_inline]] inline void DenseLayerAnyWidth(const LayerArgs& args,
-                                                      int n_in) {
+[[gnu::always_inline]] inline void DenseLayerAnyWidth(const LayerArgs& args, int n_in) {
   for (int j = 0; j < args.n_out; ++j) {
     double* o = args.out + j * kB;
     const double bj = args.b[j];
@@ -77,11 +76,9 @@ BlockEvaluator::BlockEvaluator(const Network& net)
     row_offset_[l + 1] = row_offset_[l] + sizes[l];
   }
   for (int l = 1; l < num_layers_; ++l) {
-    param_offset_[l + 1] =
-        param_offset_[l] + sizes[l] * sizes[l - 1] + sizes[l];
+    param_offset_[l + 1] = param_offset_[l] + sizes[l] * sizes[l - 1] + sizes[l];
   }
-  const std::size_t cells =
-      static_cast<std::size_t>(row_offset_[num_layers_ + 1]) * kB;
+  const std::size_t cells = static_cast<std::size_t>(row_offset_[num_layers_ + 1]) * kB;
   activations_.assign(cells, 0.0);
 }
 
@@ -201,8 +198,7 @@ void BlockEvaluator::OutputJacobian(Eigen::MatrixXd* jacobian) {
       const double* a = in + k * kB;
       for (int j = 0; j < n_out; ++j) {
         const double* dj = d + j * kB;
-        double* col =
-            jac + static_cast<Eigen::Index>(w_offset + j + k * n_out) * kB;
+        double* col = jac + static_cast<Eigen::Index>(w_offset + j + k * n_out) * kB;
         for (int s = 0; s < kB; ++s) col[s] = dj[s] * a[s];
       }
     }

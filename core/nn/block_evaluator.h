@@ -51,9 +51,7 @@ class BlockEvaluator {
   // The complete forward state of the current block (every layer's lanes),
   // to save after Forward() and restore later instead of recomputing it.
   std::size_t state_size() const { return activations_.size(); }
-  void SaveState(double* out) const {
-    std::copy(activations_.begin(), activations_.end(), out);
-  }
+  void SaveState(double* out) const { std::copy(activations_.begin(), activations_.end(), out); }
   void RestoreState(const double* in) {
     std::copy(in, in + activations_.size(), activations_.begin());
   }
@@ -72,16 +70,13 @@ class BlockEvaluator {
   void ForwardLanes(const Eigen::MatrixXd& x, Eigen::Index first, int count);
 
   const double* Activations(int layer) const {
-    return activations_.data() +
-           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
+    return activations_.data() + static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
   double* Activations(int layer) {
-    return activations_.data() +
-           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
+    return activations_.data() + static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
   double* Deltas(int layer) {
-    return deltas_.data() +
-           static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
+    return deltas_.data() + static_cast<std::ptrdiff_t>(row_offset_[layer]) * kBlockSize;
   }
 
   const Network* net_;

@@ -16,8 +16,8 @@ int BlockCount(Eigen::Index n, Eigen::Index first) {
 }
 
 // Residuals of the current block: e_s = yhat_s - y_s for s < count.
-void BlockResiduals(const BlockEvaluator& evaluator, const Eigen::VectorXd& y,
-                    Eigen::Index first, int count, Eigen::VectorXd* e) {
+void BlockResiduals(const BlockEvaluator& evaluator, const Eigen::VectorXd& y, Eigen::Index first,
+                    int count, Eigen::VectorXd* e) {
   const double* out = evaluator.outputs();
   for (int s = 0; s < count; ++s) (*e)[s] = out[s] - y[first + s];
 }
@@ -26,15 +26,13 @@ void BlockResiduals(const BlockEvaluator& evaluator, const Eigen::VectorXd& y,
 // block's forward state.
 class NormalEquationsAccumulator {
  public:
-  NormalEquationsAccumulator(const Network& net, Eigen::MatrixXd* jtj,
-                             Eigen::VectorXd* jte)
+  NormalEquationsAccumulator(const Network& net, Eigen::MatrixXd* jtj, Eigen::VectorXd* jte)
       : p_(net.num_params()), jac_(kB, p_), e_(kB), jtj_(jtj), jte_(jte) {
     jtj_->setZero(p_, p_);
     jte_->setZero(p_);
   }
 
-  void Add(BlockEvaluator* evaluator, const Eigen::VectorXd& y,
-           Eigen::Index first, int count) {
+  void Add(BlockEvaluator* evaluator, const Eigen::VectorXd& y, Eigen::Index first, int count) {
     BlockResiduals(*evaluator, y, first, count, &e_);
     evaluator->OutputJacobian(&jac_);
     sse_ += e_.head(count).squaredNorm();
@@ -62,8 +60,8 @@ class NormalEquationsAccumulator {
 
 }  // namespace
 
-double MeanSquaredError(const Network& net, const Eigen::MatrixXd& x,
-                        const Eigen::VectorXd& y, double stop_above) {
+double MeanSquaredError(const Network& net, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                        double stop_above) {
   assert(y.size() == x.cols() && x.cols() > 0);
   const Eigen::Index n = x.cols();
   const double n_double = static_cast<double>(n);
@@ -83,8 +81,7 @@ double MeanSquaredError(const Network& net, const Eigen::MatrixXd& x,
 }
 
 double MeanSquaredErrorGradient(const Network& net, const Eigen::MatrixXd& x,
-                                const Eigen::VectorXd& y,
-                                Eigen::VectorXd* gradient) {
+                                const Eigen::VectorXd& y, Eigen::VectorXd* gradient) {
   assert(y.size() == x.cols() && x.cols() > 0);
   const Eigen::Index n = x.cols();
   BlockEvaluator evaluator(net);
@@ -120,9 +117,8 @@ Eigen::MatrixXd ResidualJacobian(const Network& net, const Eigen::MatrixXd& x) {
   return full;
 }
 
-double NormalEquations(const Network& net, const Eigen::MatrixXd& x,
-                       const Eigen::VectorXd& y, Eigen::MatrixXd* jtj,
-                       Eigen::VectorXd* jte) {
+double NormalEquations(const Network& net, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                       Eigen::MatrixXd* jtj, Eigen::VectorXd* jte) {
   assert(y.size() == x.cols() && x.cols() > 0);
   const Eigen::Index n = x.cols();
   BlockEvaluator evaluator(net);
@@ -135,8 +131,7 @@ double NormalEquations(const Network& net, const Eigen::MatrixXd& x,
   return acc.Finish();
 }
 
-CachedPasses::CachedPasses(const Eigen::MatrixXd& x, const Eigen::VectorXd& y)
-    : x_(x), y_(y) {
+CachedPasses::CachedPasses(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) : x_(x), y_(y) {
   assert(y.size() == x.cols() && x.cols() > 0);
 }
 
@@ -170,8 +165,8 @@ double CachedPasses::MeanSquaredError(const Network& net, double stop_above) {
 
 double CachedPasses::NormalEquations(const Network& net, Eigen::MatrixXd* jtj,
                                      Eigen::VectorXd* jte) {
-  const bool hit = cache_valid_ && cached_shape_ == net.layer_sizes() &&
-                   cached_params_ == net.params();
+  const bool hit =
+      cache_valid_ && cached_shape_ == net.layer_sizes() && cached_params_ == net.params();
   if (!hit) return gyrocomp::NormalEquations(net, x_, y_, jtj, jte);
   const Eigen::Index n = x_.cols();
   BlockEvaluator evaluator(net);

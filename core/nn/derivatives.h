@@ -33,15 +33,13 @@ namespace gyrocomp {
 // rounding is monotone) exceeds stop_above after some block, that value is
 // returned. So a result <= stop_above is always the exact mse, and a result
 // > stop_above means mse > stop_above. Either way it is deterministic.
-double MeanSquaredError(
-    const Network& net, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-    double stop_above = std::numeric_limits<double>::infinity());
+double MeanSquaredError(const Network& net, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                        double stop_above = std::numeric_limits<double>::infinity());
 
 // Returns mse as above and sets *gradient (resized to P) to
 //   d mse / d p = (2/N) J' e.
 double MeanSquaredErrorGradient(const Network& net, const Eigen::MatrixXd& x,
-                                const Eigen::VectorXd& y,
-                                Eigen::VectorXd* gradient);
+                                const Eigen::VectorXd& y, Eigen::VectorXd* gradient);
 
 // The full N x P Jacobian J of the residuals (equivalently of the outputs).
 Eigen::MatrixXd ResidualJacobian(const Network& net, const Eigen::MatrixXd& x);
@@ -49,9 +47,8 @@ Eigen::MatrixXd ResidualJacobian(const Network& net, const Eigen::MatrixXd& x);
 // The Gauss-Newton pieces Levenberg-Marquardt needs, accumulated block by
 // block without materialising J: *jtj = J'J (P x P, both triangles filled),
 // *jte = J'e (P). Returns sse = sum_i e_i^2.
-double NormalEquations(const Network& net, const Eigen::MatrixXd& x,
-                       const Eigen::VectorXd& y, Eigen::MatrixXd* jtj,
-                       Eigen::VectorXd* jte);
+double NormalEquations(const Network& net, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                       Eigen::MatrixXd* jtj, Eigen::VectorXd* jte);
 
 // MeanSquaredError and NormalEquations over one fixed data set, for a
 // trainer's inner loop. The forward state of the last complete
@@ -67,21 +64,18 @@ double NormalEquations(const Network& net, const Eigen::MatrixXd& x,
 // x and y are referenced, not copied, and must outlive the object.
 class CachedPasses {
  public:
-  static constexpr std::size_t kMaxCachedValues = std::size_t{1}
-                                                  << 23;  // 64 MB
+  static constexpr std::size_t kMaxCachedValues = std::size_t{1} << 23;  // 64 MB
 
   // REQUIRES: y.size() == x.cols() >= 1.
   CachedPasses(const Eigen::MatrixXd& x, const Eigen::VectorXd& y);
 
   // As the free MeanSquaredError(net, x, y, stop_above). Keeps the forward
   // state when the pass completes.
-  double MeanSquaredError(
-      const Network& net,
-      double stop_above = std::numeric_limits<double>::infinity());
+  double MeanSquaredError(const Network& net,
+                          double stop_above = std::numeric_limits<double>::infinity());
 
   // As the free NormalEquations(net, x, y, jtj, jte).
-  double NormalEquations(const Network& net, Eigen::MatrixXd* jtj,
-                         Eigen::VectorXd* jte);
+  double NormalEquations(const Network& net, Eigen::MatrixXd* jtj, Eigen::VectorXd* jte);
 
  private:
   const Eigen::MatrixXd& x_;

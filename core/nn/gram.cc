@@ -48,8 +48,7 @@ void AddLowerGram(const double* j, int rows, int p, double* a) {
           const int row = r0 + r;
           const int col = c0 + c;
           if (row < p && col <= row) {
-            a[row + static_cast<std::ptrdiff_t>(col) * p] +=
-                acc[r][c][0] + acc[r][c][1];
+            a[row + static_cast<std::ptrdiff_t>(col) * p] += acc[r][c][0] + acc[r][c][1];
           }
         }
       }

@@ -37,16 +37,14 @@ absl::StatusOr<Network> Network::Create(std::vector<int> layer_sizes) {
   }
   for (std::size_t l = 0; l < layer_sizes.size(); ++l) {
     if (layer_sizes[l] < 1 || layer_sizes[l] > kMaxWidth) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("layer ", l, " has size ", layer_sizes[l],
-                       "; sizes must be in [1, ", kMaxWidth, "]"));
+      return absl::InvalidArgumentError(absl::StrCat("layer ", l, " has size ", layer_sizes[l],
+                                                     "; sizes must be in [1, ", kMaxWidth, "]"));
     }
   }
   return Network(std::move(layer_sizes));
 }
 
-absl::StatusOr<Network> Network::CreateRandom(std::vector<int> layer_sizes,
-                                              std::uint64_t seed) {
+absl::StatusOr<Network> Network::CreateRandom(std::vector<int> layer_sizes, std::uint64_t seed) {
   absl::StatusOr<Network> net = Create(std::move(layer_sizes));
   if (!net.ok()) return net.status();
   // Parameters are drawn in flat-layout order, so the draw sequence (and so

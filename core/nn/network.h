@@ -34,8 +34,7 @@ class Network {
   // Create() then every weight and bias drawn from U(-1, 1) with a
   // deterministic generator seeded by `seed` (same seed, same weights on
   // every platform).
-  static absl::StatusOr<Network> CreateRandom(std::vector<int> layer_sizes,
-                                              std::uint64_t seed);
+  static absl::StatusOr<Network> CreateRandom(std::vector<int> layer_sizes, std::uint64_t seed);
 
   const std::vector<int>& layer_sizes() const { return layer_sizes_; }
   int num_inputs() const { return layer_sizes_.front(); }

@@ -35,8 +35,7 @@ struct Dataset {
 // Checks a Dataset that did not come from a factory (the fields are public):
 // shape, x.rows() == num_inputs, and at least min_samples samples.
 // INVALID_ARGUMENT naming `role` ("training set", "validation set") otherwise.
-absl::Status ValidateDatasetShape(const Dataset& data, int num_inputs,
-                                  Eigen::Index min_samples,
+absl::Status ValidateDatasetShape(const Dataset& data, int num_inputs, Eigen::Index min_samples,
                                   absl::string_view role);
 
 }  // namespace gyrocomp

@@ -6,12 +6,9 @@
 
 namespace gyrocomp {
 
-double CentredEnergy(const Eigen::VectorXd& v) {
-  return (v.array() - v.mean()).square().sum();
-}
+double CentredEnergy(const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().sum(); }
 
-Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r,
-                                bool anchored) {
+Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r, bool anchored) {
   const Eigen::Index n = r.bias.size();
   Eigen::VectorXd rho = r.bias;
   if (n > kFirstFeatureSample) {
@@ -26,8 +23,7 @@ Eigen::VectorXd CentredResidual(const Network& net, const DriftRecord& r,
   return rho.array() - rho.mean();
 }
 
-DriftSpread EvaluateDrift(const Network& net,
-                          const std::vector<DriftRecord>& records,
+DriftSpread EvaluateDrift(const Network& net, const std::vector<DriftRecord>& records,
                           bool anchored) {
   DriftSpread s;
   for (const DriftRecord& r : records) {
@@ -37,8 +33,7 @@ DriftSpread EvaluateDrift(const Network& net,
   return s;
 }
 
-void DriftNormalSystem(const Network& net,
-                       const std::vector<DriftRecord>& records, bool anchored,
+void DriftNormalSystem(const Network& net, const std::vector<DriftRecord>& records, bool anchored,
                        Eigen::MatrixXd* gtg, Eigen::VectorXd* gte) {
   const int p = net.num_params();
   gtg->setZero(p, p);

@@ -24,8 +24,8 @@ void FillHopFeatures(const Record& rec, const Normaliser& normaliser, const HopM
   HopSample out[2];
   Eigen::RowVectorXd last = Eigen::RowVectorXd::Zero(2 * modes);
   for (Eigen::Index t = 0; t < n; ++t) {
-    const int count =
-        filter.Push(normaliser.NormaliseIntensity(rec.intensity_v[static_cast<std::size_t>(t)]), out);
+    const int count = filter.Push(
+        normaliser.NormaliseIntensity(rec.intensity_v[static_cast<std::size_t>(t)]), out);
     for (int j = 0; j < count; ++j) {
       const Eigen::Index k = out[j].index - kFirstFeatureSample;
       d.x.col(k) << out[j].u, out[j].du, out[j].d2u;
@@ -44,8 +44,8 @@ void FillHopFeatures(const Record& rec, const Normaliser& normaliser, const HopM
 }  // namespace
 
 std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
-                                          const Normaliser& normaliser,
-                                          double spread_exponent, const HopModes* hops) {
+                                          const Normaliser& normaliser, double spread_exponent,
+                                          const HopModes* hops) {
   std::vector<DriftRecord> out;
   for (const Record& rec : records) {
     if (rec.size() <= static_cast<std::size_t>(kFirstFeatureSample)) continue;
@@ -60,36 +60,32 @@ std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
     d.still.row(0) = d.x.row(0);
     d.bias.resize(static_cast<Eigen::Index>(rec.size()));
     for (std::size_t t = 0; t < rec.size(); ++t) {
-      d.bias[static_cast<Eigen::Index>(t)] =
-          normaliser.NormaliseBias(rec.bias_hz[t]);
+      d.bias[static_cast<Eigen::Index>(t)] = normaliser.NormaliseBias(rec.bias_hz[t]);
     }
     const double n = static_cast<double>(d.bias.size());
     const double variance = CentredEnergy(d.bias) / n;
-    d.weight =
-        (variance > 0.0 ? std::pow(variance, -spread_exponent) : 1.0) / n;
+    d.weight = (variance > 0.0 ? std::pow(variance, -spread_exponent) : 1.0) / n;
     out.push_back(std::move(d));
   }
   return out;
 }
 
-absl::StatusOr<DriftRefineResult> RefineOnDrift(
-    const Network& initial, const std::vector<DriftRecord>& train,
-    const std::vector<DriftRecord>& held_out, const DriftRefineOptions& o,
-    const DriftEpochFn& on_epoch, const std::function<bool()>& cancelled) {
-  if (train.empty())
-    return absl::InvalidArgumentError("drift refinement needs records");
+absl::StatusOr<DriftRefineResult> RefineOnDrift(const Network& initial,
+                                                const std::vector<DriftRecord>& train,
+                                                const std::vector<DriftRecord>& held_out,
+                                                const DriftRefineOptions& o,
+                                                const DriftEpochFn& on_epoch,
+                                                const std::function<bool()>& cancelled) {
+  if (train.empty()) return absl::InvalidArgumentError("drift refinement needs records");
   for (const auto* set : {&train, &held_out}) {
     for (const DriftRecord& r : *set) {
       if (r.x.rows() != initial.num_inputs() ||
-          r.x.cols() !=
-              std::max<Eigen::Index>(0, r.bias.size() - kFirstFeatureSample)) {
-        return absl::InvalidArgumentError(
-            "drift refinement: record shapes disagree");
+          r.x.cols() != std::max<Eigen::Index>(0, r.bias.size() - kFirstFeatureSample)) {
+        return absl::InvalidArgumentError("drift refinement: record shapes disagree");
       }
     }
   }
-  const std::vector<DriftRecord>& selection =
-      held_out.empty() ? train : held_out;
+  const std::vector<DriftRecord>& selection = held_out.empty() ? train : held_out;
   Network net = initial;
   auto objective = [&](const Network& n, double* ratio) {
     const DriftSpread s = EvaluateDrift(n, train, o.anchored);
@@ -98,8 +94,7 @@ absl::StatusOr<DriftRefineResult> RefineOnDrift(
   };
   double train_ratio = 0.0;
   double f = objective(net, &train_ratio);
-  DriftRefineResult best{net, 0, train_ratio,
-                         EvaluateDrift(net, selection, o.anchored).Ratio()};
+  DriftRefineResult best{net, 0, train_ratio, EvaluateDrift(net, selection, o.anchored).Ratio()};
   if (on_epoch) on_epoch(0, train_ratio, best.held_out_ratio);
 
   double mu = o.mu;
@@ -107,8 +102,7 @@ absl::StatusOr<DriftRefineResult> RefineOnDrift(
   Eigen::MatrixXd gtg;
   Eigen::VectorXd gte;
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
-    if (cancelled && cancelled())
-      return absl::CancelledError("training cancelled");
+    if (cancelled && cancelled()) return absl::CancelledError("training cancelled");
     DriftNormalSystem(net, train, o.anchored, &gtg, &gte);
     // e(p + δ) ≈ e + G δ  =>  (G'G + (λ + μ) I) δ = -(G'e + λ p).
     const Eigen::VectorXd rhs = -(gte + o.weight_decay * net.params());

@@ -65,13 +65,13 @@ std::vector<DriftRecord> MakeDriftRecords(const std::vector<Record>& records,
                                           const HopModes* hops = nullptr);
 
 struct DriftRefineOptions {
-  int epochs = 100;            // LM steps at most
-  double mu = 1e-3;            // initial damping (MATLAB trainlm's)
+  int epochs = 100;  // LM steps at most
+  double mu = 1e-3;  // initial damping (MATLAB trainlm's)
   double mu_dec = 0.1;
   double mu_inc = 10.0;
-  double mu_max = 1e10;        // stop when no damping lowers F
-  double weight_decay = 0.0;   // on Σ p_j^2 (normalised units)
-  int max_fail = 6;            // epochs without a better held-out ratio
+  double mu_max = 1e10;       // stop when no damping lowers F
+  double weight_decay = 0.0;  // on Σ p_j^2 (normalised units)
+  int max_fail = 6;           // epochs without a better held-out ratio
   // Train the anchored step f(x) - f(Ī, 0, 0) (core/model/model.h).
   bool anchored = false;
 };
@@ -79,8 +79,8 @@ struct DriftRefineOptions {
 struct DriftRefineResult {
   Network network;
   int epochs = 0;
-  double train_ratio = 0.0;    // of the returned network
-  double held_out_ratio = 0.0; // of the returned network (train ratio if none)
+  double train_ratio = 0.0;     // of the returned network
+  double held_out_ratio = 0.0;  // of the returned network (train ratio if none)
 };
 
 // (epoch, training ratio, held-out ratio)

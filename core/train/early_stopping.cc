@@ -5,12 +5,10 @@
 namespace gyrocomp {
 
 EarlyStopping::EarlyStopping(const Dataset* validation, int max_fail)
-    : validation_(validation != nullptr && !validation->empty() ? validation
-                                                                : nullptr),
+    : validation_(validation != nullptr && !validation->empty() ? validation : nullptr),
       max_fail_(max_fail) {}
 
-void EarlyStopping::Observe(int epoch, const Network& net, double train_perf,
-                            bool params_changed) {
+void EarlyStopping::Observe(int epoch, const Network& net, double train_perf, bool params_changed) {
   if (has_validation() && (params_changed || !observed_)) {
     validation_perf_ = MeanSquaredError(net, validation_->x, validation_->y);
   }
@@ -22,9 +20,8 @@ void EarlyStopping::Observe(int epoch, const Network& net, double train_perf,
     best_validation_perf_ = validation_perf_;
     return;
   }
-  const bool improved = has_validation()
-                            ? validation_perf_ < best_validation_perf_
-                            : train_perf < best_train_perf_;
+  const bool improved =
+      has_validation() ? validation_perf_ < best_validation_perf_ : train_perf < best_train_perf_;
   if (improved) {
     best_params_ = net.params();
     best_epoch_ = epoch;

@@ -28,8 +28,7 @@ class EarlyStopping {
   // Records the state after `epoch` steps (call with epoch 0 first). When
   // params_changed is false the previous validation perf is reused instead
   // of re-evaluating identical parameters.
-  void Observe(int epoch, const Network& net, double train_perf,
-               bool params_changed);
+  void Observe(int epoch, const Network& net, double train_perf, bool params_changed);
 
   bool ShouldStop() const { return has_validation() && failures_ >= max_fail_; }
   int failures() const { return failures_; }

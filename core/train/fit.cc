@@ -5,16 +5,16 @@
 #include <numeric>
 
 #include "absl/strings/str_cat.h"
+#include "core/base/status_macros.h"
 #include "core/data/features.h"
 #include "core/data/preprocess.h"
 #include "core/live/live_score.h"
 #include "core/metrics/pooled.h"
 #include "core/model/compensator.h"
-#include "core/base/status_macros.h"
 #include "core/train/drift_refine.h"
 #include "core/train/hop_fit.h"
-#include "core/train/record_split.h"
 #include "core/train/recipe_options.h"
+#include "core/train/record_split.h"
 #include "core/train/train_member.h"
 
 namespace gyrocomp {
@@ -195,8 +195,8 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   }
   MemberData data{train, held_out, {}, {}, goal_mse};
   if (recipe.drift_epochs > 0 || recipe.start == MemberStart::kOutputError) {
-    data.drift_train = MakeDriftRecords(split.train, model.normaliser,
-                                        recipe.drift_weight_exponent, &model.hops);
+    data.drift_train =
+        MakeDriftRecords(split.train, model.normaliser, recipe.drift_weight_exponent, &model.hops);
     data.drift_held_out = MakeDriftRecords(split.held_out, model.normaliser,
                                            recipe.drift_weight_exponent, &model.hops);
   }

@@ -14,10 +14,10 @@ namespace gyrocomp {
 
 // Progress of a running fit, reported at least once a second while it runs.
 struct FitProgress {
-  std::string phase;           // "preprocess", "train", "select", "sweep"
-  int restart = 0;             // which restart / ensemble member
+  std::string phase;  // "preprocess", "train", "select", "sweep"
+  int restart = 0;    // which restart / ensemble member
   int epoch = 0;
-  double train_rmse_hz = 0.0;  // per-step RMSE on training samples, Hz
+  double train_rmse_hz = 0.0;       // per-step RMSE on training samples, Hz
   double validation_rmse_hz = 0.0;  // on validation samples (0 if none)
 };
 
@@ -30,26 +30,26 @@ struct FitHooks {
 
 // One row of an architecture sweep (SEED-METHOD Table 1).
 struct SweepRow {
-  std::vector<int> hidden;           // e.g. {5} or {2, 3}
+  std::vector<int> hidden;  // e.g. {5} or {2, 3}
   double train_rmse_hz = 0.0;
   double test_rmse_hz = 0.0;
-  double heldout_ratio = 0.0;        // compensated std / raw std on test
+  double heldout_ratio = 0.0;  // compensated std / raw std on test
 };
 
 struct FitReport {
   std::string recipe;
-  std::vector<int> layer_sizes;      // of the (first) network, e.g. {3,5,1}
+  std::vector<int> layer_sizes;  // of the (first) network, e.g. {3,5,1}
   int ensemble_size = 1;
-  int epochs = 0;                    // of the selected member
-  double train_rmse_hz = 0.0;        // per-step, Hz
-  double validation_rmse_hz = 0.0;   // per-step on held-out samples, Hz
-  double validation_ratio = 0.0;     // compensated std ratio on held-out data
+  int epochs = 0;                   // of the selected member
+  double train_rmse_hz = 0.0;       // per-step, Hz
+  double validation_rmse_hz = 0.0;  // per-step on held-out samples, Hz
+  double validation_ratio = 0.0;    // compensated std ratio on held-out data
   int glitches_replaced = 0;
   int hops_found = 0;     // mode hops in the training records (hop tracking)
   int modes_tracked = 0;  // modes besides the start mode the model knows
   int num_records = 0;
   long num_samples = 0;
-  std::string data_fingerprint;      // hex SHA-256 of the raw training data
+  std::string data_fingerprint;  // hex SHA-256 of the raw training data
 };
 
 struct FitResult {
@@ -65,8 +65,7 @@ struct FitResult {
 // record and sample); CANCELLED when hooks.cancelled() returned true.
 // Deterministic: same records and recipe (including its seed) give a
 // bit-identical model.
-absl::StatusOr<FitResult> Fit(const std::string& serial,
-                              const std::vector<Record>& records,
+absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Record>& records,
                               const Recipe& recipe, const FitHooks& hooks = {});
 
 // Hex SHA-256 over the raw samples of the records (bit patterns of t_s,

@@ -19,8 +19,7 @@ absl::StatusOr<Network> FitLinear(const Dataset& data, double weight_decay) {
   absl::StatusOr<Network> net = Network::Create({num_inputs, 1});
   if (!net.ok()) return net.status();
   const int p = net->num_params();  // num_inputs weights + 1 bias
-  if (absl::Status s = ValidateDatasetShape(data, num_inputs, p, "data set");
-      !s.ok()) {
+  if (absl::Status s = ValidateDatasetShape(data, num_inputs, p, "data set"); !s.ok()) {
     return s;
   }
 
@@ -34,15 +33,13 @@ absl::StatusOr<Network> FitLinear(const Dataset& data, double weight_decay) {
   a.col(num_inputs).head(n).setOnes();
   b.head(n) = data.y;
   if (ridge_rows > 0) {
-    a.bottomRows(p).diagonal().setConstant(
-        std::sqrt(static_cast<double>(n) * weight_decay / p));
+    a.bottomRows(p).diagonal().setConstant(std::sqrt(static_cast<double>(n) * weight_decay / p));
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   if (qr.rank() < p) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "linear fit: the ", num_inputs,
-        " inputs and the constant are linearly dependent (rank ", qr.rank(),
-        " < ", p, "); a constant or duplicated input cannot be fitted"));
+        "linear fit: the ", num_inputs, " inputs and the constant are linearly dependent (rank ",
+        qr.rank(), " < ", p, "); a constant or duplicated input cannot be fitted"));
   }
   // Flat layout of a {num_inputs, 1} network: W (1 x num_inputs), then b —
   // exactly the order of the design matrix columns.
@@ -60,8 +57,7 @@ absl::StatusOr<TrainerResult> TrainLinear(const Dataset& train, const Dataset* v
   const bool has_validation = validation != nullptr && !validation->empty();
   const double train_perf = Perf(*net, train, weight_decay);
   const double validation_perf =
-      has_validation ? MeanSquaredError(*net, validation->x, validation->y)
-                     : 0.0;
+      has_validation ? MeanSquaredError(*net, validation->x, validation->y) : 0.0;
   Eigen::VectorXd gradient;
   PerfGradient(*net, train, weight_decay, &gradient);
   return TrainerResult{

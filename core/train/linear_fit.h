@@ -21,8 +21,7 @@ namespace gyrocomp {
 // parameters, weight_decay is negative or not finite, or (weight_decay = 0)
 // the inputs plus a constant are linearly dependent (e.g. a constant input).
 // Deterministic; reentrant.
-absl::StatusOr<Network> FitLinear(const Dataset& data,
-                                  double weight_decay = 0.0);
+absl::StatusOr<Network> FitLinear(const Dataset& data, double weight_decay = 0.0);
 
 // FitLinear packaged like the iterative trainers' results:
 // stop_reason = kClosedForm, epochs = 0, train_perf and (when `validation`

@@ -34,8 +34,8 @@ double WeightPenalty(const Network& net, double weight_decay);
 
 // Returns perf and sets *gradient to d perf / d p
 //   = (2/N) J'e + 2 weight_decay p / P.
-double PerfGradient(const Network& net, const Dataset& data,
-                    double weight_decay, Eigen::VectorXd* gradient);
+double PerfGradient(const Network& net, const Dataset& data, double weight_decay,
+                    Eigen::VectorXd* gradient);
 
 }  // namespace gyrocomp
 

@@ -5,11 +5,11 @@
 #include <utility>
 
 #include "Eigen/Cholesky"
+#include "core/base/status_macros.h"
 #include "core/data/features.h"
 #include "core/metrics/statistics.h"
 #include "core/nn/activation.h"
 #include "core/nn/uniform_random.h"
-#include "core/base/status_macros.h"
 
 namespace gyrocomp {
 namespace {
@@ -52,8 +52,8 @@ Eigen::MatrixXd LastHidden(const std::vector<int>& sizes, const Eigen::VectorXd&
 
 // Draws hidden layer 1 as the header says, in place in the flat parameters
 // (W1 is h1 x 3 column-major, then b1).
-void DrawFirstLayer(const std::vector<DriftRecord>& train, const OutputErrorOptions& o,
-                    int h1, std::uint64_t seed, Eigen::VectorXd& p) {
+void DrawFirstLayer(const std::vector<DriftRecord>& train, const OutputErrorOptions& o, int h1,
+                    std::uint64_t seed, Eigen::VectorXd& p) {
   const double noise1 = FeatureNoise(train, 1);
   const double noise2 = FeatureNoise(train, 2);
   SplitMix64 random(seed ^ 0x5DEECE66Dull);

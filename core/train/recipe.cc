@@ -108,8 +108,8 @@ absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   if (name == "ensemble") return EnsembleRecipe();
   if (name == "drift") return DriftRecipe();
   if (name == "oe") return OutputErrorRecipe();
-  return absl::NotFoundError(absl::StrCat("unknown recipe '", name, "' (known: ",
-                                          absl::StrJoin(RecipeNames(), ", "), ")"));
+  return absl::NotFoundError(absl::StrCat("unknown recipe '", name,
+                                          "' (known: ", absl::StrJoin(RecipeNames(), ", "), ")"));
 }
 
 }  // namespace gyrocomp

@@ -23,8 +23,7 @@ namespace gyrocomp {
 // oe_second_difference_gain, oe_ridge.
 // INVALID_ARGUMENT naming the key for an unknown key, unparsable value or a
 // value outside its bounds (documented in the implementation's table).
-absl::Status ApplyRecipeOption(Recipe& recipe, absl::string_view key,
-                               absl::string_view value);
+absl::Status ApplyRecipeOption(Recipe& recipe, absl::string_view key, absl::string_view value);
 
 // OK when every field is inside its bounds; INVALID_ARGUMENT naming the
 // field otherwise. Fit() calls this first.

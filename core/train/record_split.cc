@@ -28,7 +28,8 @@ RecordSplit SplitRecords(const std::vector<Record>& records, double validation_f
   RecordSplit split;
   for (const Record& r : records) {
     const std::size_t n = r.size();
-    const auto tail = static_cast<std::size_t>(std::floor(validation_fraction * static_cast<double>(n)));
+    const auto tail =
+        static_cast<std::size_t>(std::floor(validation_fraction * static_cast<double>(n)));
     if (tail >= kMinHeldOutSamples && n - tail >= kMinHeldOutSamples) {
       split.train.push_back(SliceRecord(r, 0, n - tail));
       split.held_out.push_back(SliceRecord(r, n - tail, n));

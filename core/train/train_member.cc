@@ -12,10 +12,10 @@
 
 namespace gyrocomp {
 
-absl::StatusOr<TrainedMember> TrainMember(
-    const Recipe& recipe, const FeatureSet& train, const FeatureSet& validation,
-    double goal_mse, std::uint64_t seed, const MemberEpochFn& on_epoch,
-    const std::function<bool()>& cancelled) {
+absl::StatusOr<TrainedMember> TrainMember(const Recipe& recipe, const FeatureSet& train,
+                                          const FeatureSet& validation, double goal_mse,
+                                          std::uint64_t seed, const MemberEpochFn& on_epoch,
+                                          const std::function<bool()>& cancelled) {
   GYRO_ASSIGN_OR_RETURN(const Dataset train_set, Dataset::FromFeatures(train));
   std::optional<Dataset> val_set;
   if (validation.num_samples() > 0) {
@@ -38,8 +38,7 @@ absl::StatusOr<TrainedMember> TrainMember(
     std::vector<int> sizes = {kNumFeatures};
     sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
     sizes.push_back(1);
-    GYRO_ASSIGN_OR_RETURN(const Network initial,
-                          Network::CreateRandom(sizes, seed));
+    GYRO_ASSIGN_OR_RETURN(const Network initial, Network::CreateRandom(sizes, seed));
     if (recipe.trainer == TrainerKind::kTraingdx) {
       GdxOptions o;
       o.epochs = recipe.max_epochs;
@@ -58,15 +57,14 @@ absl::StatusOr<TrainedMember> TrainMember(
     return TrainLm(initial, train_set, val, o, hooks);
   };
   GYRO_ASSIGN_OR_RETURN(TrainerResult result, train_one());
-  return TrainedMember{std::move(result.network), result.epochs,
-                       result.train_perf};
+  return TrainedMember{std::move(result.network), result.epochs, result.train_perf};
 }
 
 namespace {
 
-absl::StatusOr<BuiltMember> StartMember(
-    const Recipe& recipe, const MemberData& data, std::uint64_t seed,
-    const MemberProgressFn& progress, const std::function<bool()>& cancelled) {
+absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& data,
+                                        std::uint64_t seed, const MemberProgressFn& progress,
+                                        const std::function<bool()>& cancelled) {
   if (recipe.start == MemberStart::kOutputError) {
     std::vector<int> sizes = {kNumFeatures};
     sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
@@ -87,21 +85,19 @@ absl::StatusOr<BuiltMember> StartMember(
   auto on_epoch = [&](int epoch, double mse, double val_mse) {
     if (progress) progress("train", epoch, mse, val_mse);
   };
-  GYRO_ASSIGN_OR_RETURN(TrainedMember member,
-                        TrainMember(recipe, data.train, data.held_out,
-                                    data.goal_mse, seed, on_epoch, cancelled));
+  GYRO_ASSIGN_OR_RETURN(
+      TrainedMember member,
+      TrainMember(recipe, data.train, data.held_out, data.goal_mse, seed, on_epoch, cancelled));
   return BuiltMember{std::move(member), {}, {}};
 }
 
 }  // namespace
 
-absl::StatusOr<BuiltMember> BuildMember(
-    const Recipe& recipe, const MemberData& data, std::uint64_t seed,
-    const MemberProgressFn& progress, const std::function<bool()>& cancelled) {
-  if (cancelled && cancelled())
-    return absl::CancelledError("training cancelled");
-  GYRO_ASSIGN_OR_RETURN(BuiltMember built,
-                        StartMember(recipe, data, seed, progress, cancelled));
+absl::StatusOr<BuiltMember> BuildMember(const Recipe& recipe, const MemberData& data,
+                                        std::uint64_t seed, const MemberProgressFn& progress,
+                                        const std::function<bool()>& cancelled) {
+  if (cancelled && cancelled()) return absl::CancelledError("training cancelled");
+  GYRO_ASSIGN_OR_RETURN(BuiltMember built, StartMember(recipe, data, seed, progress, cancelled));
   if (recipe.drift_epochs > 0) {
     DriftRefineOptions o;
     o.epochs = recipe.drift_epochs;
@@ -111,14 +107,12 @@ absl::StatusOr<BuiltMember> BuildMember(
     auto on_drift = [&](int epoch, double train_ratio, double held_ratio) {
       if (progress) progress("refine", epoch, train_ratio, held_ratio);
     };
-    GYRO_ASSIGN_OR_RETURN(
-        DriftRefineResult refined,
-        RefineOnDrift(built.member.network, data.drift_train,
-                      data.drift_held_out, o, on_drift, cancelled));
+    GYRO_ASSIGN_OR_RETURN(DriftRefineResult refined,
+                          RefineOnDrift(built.member.network, data.drift_train, data.drift_held_out,
+                                        o, on_drift, cancelled));
     built.member.network = std::move(refined.network);
     built.member.epochs += refined.epochs;
-    built.held_out_drift
-        .clear();  // they described the network before refinement
+    built.held_out_drift.clear();  // they described the network before refinement
   }
   return built;
 }

@@ -4,8 +4,7 @@
 
 namespace gyrocomp {
 
-absl::Status OptionError(absl::string_view name, double value,
-                         absl::string_view requirement) {
+absl::Status OptionError(absl::string_view name, double value, absl::string_view requirement) {
   return absl::InvalidArgumentError(
       absl::StrCat(name, " is ", value, "; it must be ", requirement));
 }
@@ -13,18 +12,14 @@ absl::Status OptionError(absl::string_view name, double value,
 absl::Status CheckTrainerInputs(const Network& net, const Dataset& train,
                                 const Dataset* validation) {
   if (net.num_outputs() != 1) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("the trainers fit single-output networks; this one has ",
-                     net.num_outputs(), " outputs"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the trainers fit single-output networks; this one has ", net.num_outputs(), " outputs"));
   }
-  if (absl::Status s =
-          ValidateDatasetShape(train, net.num_inputs(), 1, "training set");
-      !s.ok()) {
+  if (absl::Status s = ValidateDatasetShape(train, net.num_inputs(), 1, "training set"); !s.ok()) {
     return s;
   }
   if (validation != nullptr) {
-    return ValidateDatasetShape(*validation, net.num_inputs(), 0,
-                                "validation set");
+    return ValidateDatasetShape(*validation, net.num_inputs(), 0, "validation set");
   }
   return absl::OkStatus();
 }

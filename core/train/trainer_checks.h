@@ -11,8 +11,7 @@ namespace gyrocomp {
 // Input checks shared by the trainers.
 
 // INVALID_ARGUMENT "<name> is <value>; it must be <requirement>".
-absl::Status OptionError(absl::string_view name, double value,
-                         absl::string_view requirement);
+absl::Status OptionError(absl::string_view name, double value, absl::string_view requirement);
 
 // OK, or INVALID_ARGUMENT when the network has more than one output, the
 // training set is empty or either set's shape does not match the network.

@@ -13,18 +13,14 @@ namespace gyrocomp {
 absl::Status ValidateGdxOptions(const GdxOptions& o) {
   if (o.epochs < 0) return OptionError("epochs", o.epochs, ">= 0");
   if (o.max_fail < 1) return OptionError("max_fail", o.max_fail, ">= 1");
-  if (!(o.goal >= 0.0) || !std::isfinite(o.goal))
-    return OptionError("goal", o.goal, ">= 0");
-  if (!(o.lr >= 0.0) || !std::isfinite(o.lr))
-    return OptionError("lr", o.lr, ">= 0");
+  if (!(o.goal >= 0.0) || !std::isfinite(o.goal)) return OptionError("goal", o.goal, ">= 0");
+  if (!(o.lr >= 0.0) || !std::isfinite(o.lr)) return OptionError("lr", o.lr, ">= 0");
   if (!(o.lr_inc >= 1.0) || !std::isfinite(o.lr_inc))
     return OptionError("lr_inc", o.lr_inc, ">= 1");
-  if (!(o.lr_dec >= 0.0 && o.lr_dec <= 1.0))
-    return OptionError("lr_dec", o.lr_dec, "in [0, 1]");
+  if (!(o.lr_dec >= 0.0 && o.lr_dec <= 1.0)) return OptionError("lr_dec", o.lr_dec, "in [0, 1]");
   if (!(o.max_perf_inc >= 1.0) || !std::isfinite(o.max_perf_inc))
     return OptionError("max_perf_inc", o.max_perf_inc, ">= 1");
-  if (!(o.mc >= 0.0 && o.mc <= 1.0))
-    return OptionError("mc", o.mc, "in [0, 1]");
+  if (!(o.mc >= 0.0 && o.mc <= 1.0)) return OptionError("mc", o.mc, "in [0, 1]");
   if (!(o.min_grad >= 0.0) || !std::isfinite(o.min_grad))
     return OptionError("min_grad", o.min_grad, ">= 0");
   if (!(o.weight_decay >= 0.0) || !std::isfinite(o.weight_decay))
@@ -36,8 +32,7 @@ absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& tr
                                        const Dataset* validation, const GdxOptions& options,
                                        const TrainHooks& hooks) {
   if (absl::Status s = ValidateGdxOptions(options); !s.ok()) return s;
-  if (absl::Status s = CheckTrainerInputs(initial, train, validation);
-      !s.ok()) {
+  if (absl::Status s = CheckTrainerInputs(initial, train, validation); !s.ok()) {
     return s;
   }
 
@@ -61,8 +56,7 @@ absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& tr
   int epoch = 0;
   for (;; ++epoch) {
     if (hooks.cancelled && hooks.cancelled()) {
-      return absl::CancelledError(
-          absl::StrCat("traingdx cancelled at epoch ", epoch));
+      return absl::CancelledError(absl::StrCat("traingdx cancelled at epoch ", epoch));
     }
     const double gradient_norm = gradient.norm();
     bool stopping = true;
@@ -96,10 +90,8 @@ absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& tr
     const double mc = drop_momentum ? 0.0 : options.mc;
     step = mc * step - ((1.0 - mc) * lr) * gradient;
     trial.set_params(net.params() + step);
-    const double trial_perf =
-        PerfGradient(trial, train, options.weight_decay, &trial_gradient);
-    if (!std::isfinite(trial_perf) ||
-        trial_perf / perf > options.max_perf_inc) {
+    const double trial_perf = PerfGradient(trial, train, options.weight_decay, &trial_gradient);
+    if (!std::isfinite(trial_perf) || trial_perf / perf > options.max_perf_inc) {
       lr *= options.lr_dec;
       drop_momentum = true;
       accepted = false;

@@ -27,12 +27,11 @@ struct LmSystem {
 };
 
 // `passes` reuses the forward pass of an accepted trial at `net`.
-LmSystem BuildSystem(const Network& net, Eigen::Index num_samples,
-                     double weight_decay, CachedPasses* passes) {
+LmSystem BuildSystem(const Network& net, Eigen::Index num_samples, double weight_decay,
+                     CachedPasses* passes) {
   LmSystem sys;
   const double n = static_cast<double>(num_samples);
-  const double sse =
-      passes->NormalEquations(net, &sys.hessian, &sys.half_gradient);
+  const double sse = passes->NormalEquations(net, &sys.hessian, &sys.half_gradient);
   // The same expression as Perf(): mse + penalty, mse = sse / N.
   sys.perf = sse / n + WeightPenalty(net, weight_decay);
   if (weight_decay != 0.0) {
@@ -49,19 +48,14 @@ LmSystem BuildSystem(const Network& net, Eigen::Index num_samples,
 absl::Status ValidateLmOptions(const LmOptions& o) {
   if (o.epochs < 0) return OptionError("epochs", o.epochs, ">= 0");
   if (o.max_fail < 1) return OptionError("max_fail", o.max_fail, ">= 1");
-  if (!(o.goal >= 0.0) || !std::isfinite(o.goal))
-    return OptionError("goal", o.goal, ">= 0");
+  if (!(o.goal >= 0.0) || !std::isfinite(o.goal)) return OptionError("goal", o.goal, ">= 0");
   if (!(o.min_grad >= 0.0) || !std::isfinite(o.min_grad))
     return OptionError("min_grad", o.min_grad, ">= 0");
-  if (!(o.mu > 0.0) || !std::isfinite(o.mu))
-    return OptionError("mu", o.mu, "> 0");
-  if (!(o.mu_dec > 0.0 && o.mu_dec <= 1.0))
-    return OptionError("mu_dec", o.mu_dec, "in (0, 1]");
+  if (!(o.mu > 0.0) || !std::isfinite(o.mu)) return OptionError("mu", o.mu, "> 0");
+  if (!(o.mu_dec > 0.0 && o.mu_dec <= 1.0)) return OptionError("mu_dec", o.mu_dec, "in (0, 1]");
   // mu_inc = 1 would retry the same failed step forever.
-  if (!(o.mu_inc > 1.0) || !std::isfinite(o.mu_inc))
-    return OptionError("mu_inc", o.mu_inc, "> 1");
-  if (!(o.mu_max > 0.0) || !std::isfinite(o.mu_max))
-    return OptionError("mu_max", o.mu_max, "> 0");
+  if (!(o.mu_inc > 1.0) || !std::isfinite(o.mu_inc)) return OptionError("mu_inc", o.mu_inc, "> 1");
+  if (!(o.mu_max > 0.0) || !std::isfinite(o.mu_max)) return OptionError("mu_max", o.mu_max, "> 0");
   if (!(o.weight_decay >= 0.0) || !std::isfinite(o.weight_decay))
     return OptionError("weight_decay", o.weight_decay, ">= 0");
   return absl::OkStatus();
@@ -71,8 +65,7 @@ absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& tra
                                       const Dataset* validation, const LmOptions& options,
                                       const TrainHooks& hooks) {
   if (absl::Status s = ValidateLmOptions(options); !s.ok()) return s;
-  if (absl::Status s = CheckTrainerInputs(initial, train, validation);
-      !s.ok()) {
+  if (absl::Status s = CheckTrainerInputs(initial, train, validation); !s.ok()) {
     return s;
   }
 
@@ -97,8 +90,7 @@ absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& tra
   int epoch = 0;
   for (;; ++epoch) {
     if (hooks.cancelled && hooks.cancelled()) {
-      return absl::CancelledError(
-          absl::StrCat("trainlm cancelled at epoch ", epoch));
+      return absl::CancelledError(absl::StrCat("trainlm cancelled at epoch ", epoch));
     }
     bool stopping = true;
     if (sys.perf <= options.goal) {
@@ -141,8 +133,8 @@ absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& tra
           trial.set_params(net.params() + step);
           // Only "trial_perf < perf?" matters: stop evaluating once the
           // answer is no (the same decision as a full evaluation).
-          const double trial_perf = passes.MeanSquaredError(trial, sys.perf) +
-                                    WeightPenalty(trial, options.weight_decay);
+          const double trial_perf =
+              passes.MeanSquaredError(trial, sys.perf) + WeightPenalty(trial, options.weight_decay);
           if (trial_perf < sys.perf) {
             std::swap(net, trial);
             mu = std::max(mu * options.mu_dec, kMinMu);

@@ -145,11 +145,10 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   });
   if (!copied.ok()) return copied;
   // New history rows continue after the copied ids.
-  for (const char* sql :
-       {"SELECT setval(pg_get_serial_sequence('alias_history', 'id'), "
-        "COALESCE(MAX(id), 0) + 1, false) FROM alias_history",
-        "SELECT setval(pg_get_serial_sequence('scale_factor_history', 'id'), "
-        "COALESCE(MAX(id), 0) + 1, false) FROM scale_factor_history"}) {
+  for (const char* sql : {"SELECT setval(pg_get_serial_sequence('alias_history', 'id'), "
+                          "COALESCE(MAX(id), 0) + 1, false) FROM alias_history",
+                          "SELECT setval(pg_get_serial_sequence('scale_factor_history', 'id'), "
+                          "COALESCE(MAX(id), 0) + 1, false) FROM scale_factor_history"}) {
     if (absl::StatusOr<PgResult> r = (*pg)->Exec(sql, "migrate"); !r.ok()) {
       return r.status();
     }

@@ -11,8 +11,7 @@
 namespace gyrocomp::registry_migrate {
 
 struct MigrationReport {
-  std::vector<TableCopy>
-      tables;  // gyros, model_versions, aliases, alias_history
+  std::vector<TableCopy> tables;  // gyros, model_versions, aliases, alias_history
 };
 
 // Copies every gyro, version (model bytes included), alias and history row
@@ -31,8 +30,8 @@ struct MigrationReport {
 // already holds gyros, or either side is not a gyrocomp registry; DATA_LOSS
 // when the source fails its integrity check or a checksum differs;
 // UNAVAILABLE when the PostgreSQL server cannot be reached.
-absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(
-    const std::string& sqlite_path, const std::string& conninfo);
+absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlite_path,
+                                                        const std::string& conninfo);
 
 }  // namespace gyrocomp::registry_migrate
 

@@ -11,9 +11,7 @@
 namespace gyrocomp::registry_migrate {
 
 struct TableChecksum::Digest {
-  Digest() : ctx(EVP_MD_CTX_new()) {
-    EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
-  }
+  Digest() : ctx(EVP_MD_CTX_new()) { EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr); }
   ~Digest() { EVP_MD_CTX_free(ctx); }
   EVP_MD_CTX* ctx;
 };
@@ -33,9 +31,7 @@ void TableChecksum::Add(char tag, absl::string_view bytes) {
 }
 
 void TableChecksum::AddNull() { Add('N', ""); }
-void TableChecksum::AddInt(std::int64_t value) {
-  Add('I', absl::StrCat(value));
-}
+void TableChecksum::AddInt(std::int64_t value) { Add('I', absl::StrCat(value)); }
 void TableChecksum::AddOptionalInt(std::optional<std::int64_t> value) {
   if (value.has_value()) {
     AddInt(*value);
@@ -49,17 +45,16 @@ std::string TableChecksum::FinishHex() {
   unsigned char out[EVP_MAX_MD_SIZE];
   unsigned int size = 0;
   EVP_DigestFinal_ex(digest_->ctx, out, &size);
-  return absl::BytesToHexString(
-      absl::string_view(reinterpret_cast<const char*>(out), size));
+  return absl::BytesToHexString(absl::string_view(reinterpret_cast<const char*>(out), size));
 }
 
 absl::Status FinishTargetChecksum(TableChecksum& sum, TableCopy* copy) {
   copy->target_sha256 = sum.FinishHex();
   if (sum.rows() != copy->rows || copy->target_sha256 != copy->source_sha256) {
-    return absl::DataLossError(absl::StrCat(
-        copy->table, " differs after the copy: source ", copy->rows, " rows sha256 ",
-        copy->source_sha256, ", target ", sum.rows(), " rows sha256 ", copy->target_sha256,
-        "; nothing was committed"));
+    return absl::DataLossError(absl::StrCat(copy->table, " differs after the copy: source ",
+                                            copy->rows, " rows sha256 ", copy->source_sha256,
+                                            ", target ", sum.rows(), " rows sha256 ",
+                                            copy->target_sha256, "; nothing was committed"));
   }
   return absl::OkStatus();
 }

@@ -34,9 +34,9 @@ absl::Status RecordAssembler::Add(const SampleBatchView& batch) {
                             const char* field) -> absl::Status {
     if (first_batch) return absl::OkStatus();
     if (col.empty() != have.empty()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          cursor_.RecordLabel(), ", sample ", step.first_sample, ": ", field,
-          col.empty() ? " stops" : " starts", " in the middle of the record"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(cursor_.RecordLabel(), ", sample ", step.first_sample, ": ", field,
+                       col.empty() ? " stops" : " starts", " in the middle of the record"));
     }
     return absl::OkStatus();
   };
@@ -55,16 +55,15 @@ absl::Status RecordAssembler::Add(const SampleBatchView& batch) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<std::vector<Record>> RecordAssembler::Finish(
-    std::size_t min_samples_per_record) && {
+absl::StatusOr<std::vector<Record>> RecordAssembler::Finish(std::size_t min_samples_per_record) && {
   if (records_.empty()) {
     return absl::InvalidArgumentError("the stream carried no records (no sample batches)");
   }
   for (std::size_t k = 0; k < records_.size(); ++k) {
     if (records_[k].size() < min_samples_per_record) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "record ", k, " (\"", absl::CHexEscape(records_[k].name), "\"): ",
-          records_[k].size(), " samples; at least ", min_samples_per_record, " needed"));
+          "record ", k, " (\"", absl::CHexEscape(records_[k].name), "\"): ", records_[k].size(),
+          " samples; at least ", min_samples_per_record, " needed"));
     }
   }
   return std::move(records_);

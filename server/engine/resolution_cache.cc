@@ -16,9 +16,8 @@ ResolutionCache::Lookup ResolutionCache::Find(const std::string& serial,
   return lookup;
 }
 
-void ResolutionCache::Insert(const std::string& serial,
-                             const std::string& selector, std::int64_t version,
-                             std::uint64_t generation) {
+void ResolutionCache::Insert(const std::string& serial, const std::string& selector,
+                             std::int64_t version, std::uint64_t generation) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!live_ || generation != generation_) return;
   if (entries_.size() >= capacity_) entries_.clear();

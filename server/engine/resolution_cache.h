@@ -40,8 +40,8 @@ class ResolutionCache : public RegistryWatcher {
   Lookup Find(const std::string& serial, const std::string& selector);
   // Remembers a resolution read from the registry after Find() returned
   // `generation`; ignored when the feed is down or anything changed since.
-  void Insert(const std::string& serial, const std::string& selector,
-              std::int64_t version, std::uint64_t generation);
+  void Insert(const std::string& serial, const std::string& selector, std::int64_t version,
+              std::uint64_t generation);
 
   void OnChange(const RegistryChange& change) override;
   void OnFeedState(bool live) override;

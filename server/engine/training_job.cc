@@ -3,11 +3,11 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "core/live/evaluate.h"
+#include "core/metrics/units.h"
 #include "core/model/model_codec.h"
 #include "core/train/record_split.h"
 #include "core/train/sweep.h"
-#include "core/metrics/units.h"
-#include "core/live/evaluate.h"
 #include "server/engine/report_json.h"
 
 namespace gyrocomp {
@@ -32,8 +32,7 @@ TrainingJob::Snapshot TrainingJob::snapshot() const {
   Snapshot s;
   s.phase = phase_;
   s.progress = progress_;
-  s.elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
+  s.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
   s.done = done_;
   return s;
 }
@@ -50,8 +49,7 @@ const absl::StatusOr<TrainingOutcome>& TrainingJob::outcome() const {
 
 void TrainingJob::Run() {
   absl::StatusOr<TrainingOutcome> result =
-      cancelled() ? absl::CancelledError("training cancelled before it started")
-                  : RunFitAndStore();
+      cancelled() ? absl::CancelledError("training cancelled before it started") : RunFitAndStore();
   records_.clear();
   records_.shrink_to_fit();
   std::lock_guard<std::mutex> lock(mu_);

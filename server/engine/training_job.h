@@ -22,13 +22,13 @@ namespace gyrocomp {
 // What a Train call asked for, already validated by TrainingQueue::Start.
 struct TrainingSpec {
   std::string serial;
-  std::string recipe_name;                          // empty: default recipe
+  std::string recipe_name;  // empty: default recipe
   std::map<std::string, std::string> recipe_options;
   std::string station_id;
-  std::string notes;                                // stored verbatim
-  std::string set_alias;                            // empty: none
+  std::string notes;      // stored verbatim
+  std::string set_alias;  // empty: none
   std::optional<std::int64_t> parent_version;
-  std::string actor;                                // token name, for history
+  std::string actor;   // token name, for history
   bool sweep = false;  // architecture sweep first (TrainSpec.sweep)
   // The gyro's scale factor to store with the version, in one of its two
   // forms (TrainSpec); 0 and 0 keep the gyro's as it is.
@@ -74,9 +74,9 @@ class TrainingJob {
   bool cancelled() const { return cancelled_.load(); }
 
   struct Snapshot {
-    std::string phase;        // "queued", then FitProgress phases, "store"
-    FitProgress progress;     // the latest one the fit reported
-    double elapsed_s = 0.0;   // since the job was created
+    std::string phase;       // "queued", then FitProgress phases, "store"
+    FitProgress progress;    // the latest one the fit reported
+    double elapsed_s = 0.0;  // since the job was created
     bool done = false;
   };
   Snapshot snapshot() const;

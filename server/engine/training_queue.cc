@@ -49,9 +49,9 @@ absl::StatusOr<Recipe> TrainingQueue::Admit(const TrainingSpec& spec) {
   absl::StatusOr<Recipe> recipe =
       RecipeWithOptions(spec.recipe_name.empty() ? DefaultRecipeName() : spec.recipe_name, options);
   if (!recipe.ok()) return recipe.status();
-  if (absl::Status s = ScaleFactorFromEitherForm(spec.scale_factor_hz_per_deg_per_h,
-                                                 spec.arcsec_per_pulse)
-                           .status();
+  if (absl::Status s =
+          ScaleFactorFromEitherForm(spec.scale_factor_hz_per_deg_per_h, spec.arcsec_per_pulse)
+              .status();
       !s.ok()) {
     return s;
   }

@@ -11,7 +11,7 @@ namespace gyrocomp {
 struct VersionSelection {
   enum class Kind { kAlias, kVersion, kLatest };
   Kind kind = Kind::kAlias;
-  std::int64_t version = 0;       // for kVersion
+  std::int64_t version = 0;          // for kVersion
   std::string alias = "production";  // for kAlias
 
   static VersionSelection Alias(std::string name) {

@@ -39,24 +39,36 @@ bool RoleAllows(Role role, Permission permission) {
 
 const char* RoleName(Role role) {
   switch (role) {
-    case Role::kStation: return "station";
-    case Role::kNavigation: return "navigation";
-    case Role::kAdmin: return "admin";
+    case Role::kStation:
+      return "station";
+    case Role::kNavigation:
+      return "navigation";
+    case Role::kAdmin:
+      return "admin";
   }
   return "unknown";
 }
 
 const char* PermissionName(Permission permission) {
   switch (permission) {
-    case Permission::kTrain: return "train";
-    case Permission::kCompensate: return "compensate";
-    case Permission::kEvaluate: return "evaluate";
-    case Permission::kReadRegistry: return "read the registry";
-    case Permission::kExport: return "export models";
-    case Permission::kSetAlias: return "set aliases";
-    case Permission::kDelete: return "delete models";
-    case Permission::kImport: return "import models";
-    case Permission::kSetScaleFactor: return "set scale factors";
+    case Permission::kTrain:
+      return "train";
+    case Permission::kCompensate:
+      return "compensate";
+    case Permission::kEvaluate:
+      return "evaluate";
+    case Permission::kReadRegistry:
+      return "read the registry";
+    case Permission::kExport:
+      return "export models";
+    case Permission::kSetAlias:
+      return "set aliases";
+    case Permission::kDelete:
+      return "delete models";
+    case Permission::kImport:
+      return "import models";
+    case Permission::kSetScaleFactor:
+      return "set scale factors";
   }
   return "unknown";
 }
@@ -70,17 +82,17 @@ absl::StatusOr<Authorizer> Authorizer::FromTokensText(const std::string& text,
     const std::vector<absl::string_view>& fields = line.fields;
     const std::string where = absl::StrCat(source_name, ":", line.line_number);
     if (fields.size() != 3) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          where, ": expected \"TOKEN ROLE NAME\", found ", fields.size(), " fields"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, ": expected \"TOKEN ROLE NAME\", found ", fields.size(), " fields"));
     }
     if (fields[0].size() < kMinTokenLength) {
-      return absl::InvalidArgumentError(absl::StrCat(where, ": token is shorter than ",
-                                                     kMinTokenLength, " characters"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, ": token is shorter than ", kMinTokenLength, " characters"));
     }
     std::optional<Role> role = ParseRole(fields[1]);
     if (!role.has_value()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          where, ": unknown role \"", fields[1], "\" (", kTokenRoles, ")"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, ": unknown role \"", fields[1], "\" (", kTokenRoles, ")"));
     }
     Token token{Sha256(std::string(fields[0])), *role, std::string(fields[2])};
     for (const Token& other : tokens) {
@@ -118,8 +130,7 @@ absl::StatusOr<Caller> Authorizer::Check(const std::optional<std::string>& autho
   // on which token (if any) matches or on how much of it matches.
   const Token* match = nullptr;
   for (const Token& token : tokens_) {
-    const bool equal =
-        CRYPTO_memcmp(token.digest.data(), presented.data(), presented.size()) == 0;
+    const bool equal = CRYPTO_memcmp(token.digest.data(), presented.data(), presented.size()) == 0;
     if (equal) match = &token;
   }
   if (match == nullptr) return absl::UnauthenticatedError("unknown bearer token");

@@ -1,12 +1,12 @@
 #ifndef GYROCOMP_SERVER_RPC_AUTH_H_
 #define GYROCOMP_SERVER_RPC_AUTH_H_
 
+#include <grpcpp/server_context.h>
+
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <grpcpp/server_context.h>
 
 #include "absl/status/statusor.h"
 #include "core/base/tokens_file.h"
@@ -83,8 +83,7 @@ class Authorizer {
                                Permission permission) const;
 
   // The same, reading the metadata from a server call.
-  absl::StatusOr<Caller> Check(const grpc::ServerContextBase& context,
-                               Permission permission) const;
+  absl::StatusOr<Caller> Check(const grpc::ServerContextBase& context, Permission permission) const;
 
  private:
   struct Token {
@@ -92,8 +91,7 @@ class Authorizer {
     Role role;
     std::string name;
   };
-  Authorizer(bool open, std::vector<Token> tokens)
-      : open_(open), tokens_(std::move(tokens)) {}
+  Authorizer(bool open, std::vector<Token> tokens) : open_(open), tokens_(std::move(tokens)) {}
 
   bool open_;
   std::vector<Token> tokens_;

@@ -14,7 +14,8 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
     : context_(context),
       services_(services),
       open_stream_(services.metrics, ServerMetrics::Stream::kCompensate) {
-  absl::StatusOr<Caller> caller = AdmitStream(services_, *context_, Permission::kCompensate, &slot_);
+  absl::StatusOr<Caller> caller =
+      AdmitStream(services_, *context_, Permission::kCompensate, &slot_);
   if (!caller.ok()) {
     End(caller.status());
     return;
@@ -42,7 +43,8 @@ absl::Status CompensateReactor::HandleRequest() {
           services_.engine->OpenCompensation(header.serial(), *selection,
                                              header.allow_period_mismatch());
       if (!session.ok()) return session.status();
-      absl::StatusOr<double> scale = services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
+      absl::StatusOr<double> scale =
+          services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
       if (!scale.ok()) return scale.status();
       session_ = *std::move(session);
       if (services_.open_streams != nullptr) {
@@ -82,7 +84,8 @@ absl::Status CompensateReactor::HandleRequest() {
                             {out->mutable_predicted_drift_hz()->mutable_data(), size},
                             {out->mutable_flags()->mutable_data(), size}));
       services_.metrics->AddSamplesCompensated(n);
-      if (tap_) tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
+      if (tap_)
+        tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
       return absl::OkStatus();
     }
     case v1::CompensateRequest::KIND_NOT_SET:

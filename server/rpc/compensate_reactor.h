@@ -37,8 +37,8 @@ class CompensateReactor
   v1::CompensateRequest request_;
   v1::CompensateResponse response_;
   std::unique_ptr<CompensationSession> session_;
-  std::string client_;        // ClientIdentity, for the open-streams list
-  OpenStreams::Handle tap_;   // listed while the stream is open
+  std::string client_;       // ClientIdentity, for the open-streams list
+  OpenStreams::Handle tap_;  // listed while the stream is open
 };
 
 }  // namespace gyrocomp

@@ -40,7 +40,8 @@ absl::Status EvaluateReactor::HandleRequest() {
           services_.engine->models().LoadModel(header.serial(), *selection);
       if (!model.ok()) return model.status();
       model_ = *std::move(model);
-      absl::StatusOr<double> scale = services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
+      absl::StatusOr<double> scale =
+          services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
       if (!scale.ok()) return scale.status();
       scale_factor_hz_per_deg_per_h_ = *scale;
       serial_ = header.serial();

@@ -3,8 +3,8 @@
 #include <map>
 
 #include "absl/strings/str_join.h"
-#include "core/metrics/units.h"
 #include "absl/time/time.h"
+#include "core/metrics/units.h"
 #include "google/protobuf/util/time_util.h"
 
 namespace gyrocomp {
@@ -96,8 +96,7 @@ SampleBatchView ViewBatch(const v1::SampleBatch& batch) {
   return v;
 }
 
-absl::StatusOr<VersionSelection> FromProto(const v1::VersionSelector& selector,
-                                           bool has_selector) {
+absl::StatusOr<VersionSelection> FromProto(const v1::VersionSelector& selector, bool has_selector) {
   if (!has_selector) return VersionSelection();
   switch (selector.selector_case()) {
     case v1::VersionSelector::kVersion:

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "core/live/evaluate.h"
 #include "gyrocomp/v1/compensation.pb.h"
 #include "gyrocomp/v1/registry.pb.h"
 #include "gyrocomp/v1/samples.pb.h"
 #include "registry/model_registry.h"
 #include "server/engine/engine.h"
-#include "core/live/evaluate.h"
 #include "server/engine/sample_batch.h"
 #include "server/engine/training_job.h"
 #include "server/engine/version_selection.h"
@@ -23,8 +23,7 @@ namespace gyrocomp {
 SampleBatchView ViewBatch(const v1::SampleBatch& batch);
 
 // Unset selector: the alias "production". INVALID_ARGUMENT for latest=false.
-absl::StatusOr<VersionSelection> FromProto(const v1::VersionSelector& selector,
-                                           bool has_selector);
+absl::StatusOr<VersionSelection> FromProto(const v1::VersionSelector& selector, bool has_selector);
 
 // The spec as the engine takes it; `actor` is the caller's name.
 TrainingSpec FromProto(const v1::TrainSpec& spec, const std::string& actor);

@@ -70,8 +70,7 @@ grpc::ServerUnaryReactor* RegistryService::GetModel(grpc::CallbackServerContext*
     absl::StatusOr<std::shared_ptr<const StoredModel>> stored =
         models.StoredVersion(request->serial(), *version);
     if (!stored.ok()) return stored.status();
-    absl::StatusOr<std::vector<AliasInfo>> aliases =
-        models.ListAliases(request->serial());
+    absl::StatusOr<std::vector<AliasInfo>> aliases = models.ListAliases(request->serial());
     if (!aliases.ok()) return aliases.status();
     ToProto((*stored)->info, response->mutable_info());
     if (request->include_model()) response->set_model((*stored)->model_bytes);
@@ -176,9 +175,9 @@ grpc::ServerUnaryReactor* RegistryService::ImportModel(grpc::CallbackServerConte
                                                        const v1::ImportModelRequest* request,
                                                        v1::ImportModelResponse* response) {
   return Handle(context, services_, Permission::kImport, [&](const Caller& caller) {
-    absl::StatusOr<ImportedModel> imported = ImportExportFile(
-        services_.engine->models(), request->serial(), request->file(), request->set_alias(),
-        caller.name);
+    absl::StatusOr<ImportedModel> imported =
+        ImportExportFile(services_.engine->models(), request->serial(), request->file(),
+                         request->set_alias(), caller.name);
     if (!imported.ok()) return imported.status();
     spdlog::info("{}", LogEvent("model.imported")
                            .With("serial", imported->info.serial)
@@ -193,15 +192,15 @@ grpc::ServerUnaryReactor* RegistryService::ImportModel(grpc::CallbackServerConte
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::SetScaleFactor(
-    grpc::CallbackServerContext* context, const v1::SetScaleFactorRequest* request,
-    v1::SetScaleFactorResponse* response) {
+grpc::ServerUnaryReactor* RegistryService::SetScaleFactor(grpc::CallbackServerContext* context,
+                                                          const v1::SetScaleFactorRequest* request,
+                                                          v1::SetScaleFactorResponse* response) {
   return Handle(context, services_, Permission::kSetScaleFactor, [&](const Caller& caller) {
     if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
     absl::StatusOr<std::optional<double>> value = ScaleFactorFromProto(*request);
     if (!value.ok()) return value.status();
-    absl::StatusOr<ScaleFactorEvent> event =
-        services_.engine->models().registry().SetScaleFactor(request->serial(), *value, caller.name);
+    absl::StatusOr<ScaleFactorEvent> event = services_.engine->models().registry().SetScaleFactor(
+        request->serial(), *value, caller.name);
     if (!event.ok()) return event.status();
     spdlog::info("{}", LogEvent("scale_factor.set")
                            .With("serial", request->serial())
@@ -214,9 +213,9 @@ grpc::ServerUnaryReactor* RegistryService::SetScaleFactor(
   });
 }
 
-grpc::ServerUnaryReactor* RegistryService::GetScaleFactor(
-    grpc::CallbackServerContext* context, const v1::GetScaleFactorRequest* request,
-    v1::GetScaleFactorResponse* response) {
+grpc::ServerUnaryReactor* RegistryService::GetScaleFactor(grpc::CallbackServerContext* context,
+                                                          const v1::GetScaleFactorRequest* request,
+                                                          v1::GetScaleFactorResponse* response) {
   return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
     if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
     ModelRegistry& registry = services_.engine->models().registry();

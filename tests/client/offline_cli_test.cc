@@ -51,7 +51,7 @@ class OfflineCliTest : public ::testing::Test {
 
   void Simulate(const std::string& scenario, int seed, const std::string& out) {
     const CliRun r = Gyro("simulate --serial CLI-1 --scenario " + scenario + " --seed " +
-                       std::to_string(seed) + " --out " + out);
+                          std::to_string(seed) + " --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
 
@@ -62,8 +62,8 @@ class OfflineCliTest : public ::testing::Test {
 TEST_F(OfflineCliTest, SimulateFitApplyScoreRoundTrip) {
   Simulate("current", 1, "train.csv");
   Simulate("current", 1001, "test.csv");
-  CliRun fit = Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out m.gcm train.csv --json",
-                 false);
+  CliRun fit =
+      Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out m.gcm train.csv --json", false);
   ASSERT_EQ(fit.exit_code, 0) << fit.out;
   const auto report = nlohmann::json::parse(fit.out);
   EXPECT_EQ(report["recipe"], "lm");
@@ -82,10 +82,10 @@ TEST_F(OfflineCliTest, SimulateFitApplyScoreRoundTrip) {
   const auto j = nlohmann::json::parse(score.out);
   ASSERT_EQ(j["records"].size(), 1u);
   EXPECT_EQ(j["records"][0]["name"], "test.csv");
-  for (const char* key : {"std_before_hz", "std_after_hz", "ratio", "step_rmse_hz",
-                          "stability_10s_before_hz", "stability_10s_after_hz",
-                          "stability_100s_before_hz", "stability_100s_after_hz", "adev_before",
-                          "adev_after"}) {
+  for (const char* key :
+       {"std_before_hz", "std_after_hz", "ratio", "step_rmse_hz", "stability_10s_before_hz",
+        "stability_10s_after_hz", "stability_100s_before_hz", "stability_100s_after_hz",
+        "adev_before", "adev_after"}) {
     EXPECT_TRUE(j["overall"].contains(key)) << key;
     EXPECT_TRUE(j["records"][0].contains(key)) << key;
   }
@@ -101,8 +101,10 @@ TEST_F(OfflineCliTest, SimulateFitApplyScoreRoundTrip) {
 
 TEST_F(OfflineCliTest, FitIsDeterministic) {
   Simulate("modehop", 3, "train.csv");
-  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out a.gcm train.csv").exit_code, 0);
-  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out b.gcm train.csv").exit_code, 0);
+  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out a.gcm train.csv").exit_code,
+            0);
+  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out b.gcm train.csv").exit_code,
+            0);
   std::ifstream a(dir_ / "a.gcm", std::ios::binary), b(dir_ / "b.gcm", std::ios::binary);
   const std::string sa((std::istreambuf_iterator<char>(a)), {});
   const std::string sb((std::istreambuf_iterator<char>(b)), {});
@@ -156,10 +158,11 @@ nlohmann::json SvgStructure(const fs::path& svg) {
       "print(json.dumps({'root':r.tag,'chart':r.get('data-chart'),"
       "'series':{g.get('data-series'):int(g.get('data-points')) for g in r.iter(n+'g') "
       "if g.get('data-series')},"
-      "'axes':{g.get('data-axis'):g.get('data-scale') for g in r.iter(n+'g') if g.get('data-axis')},"
+      "'axes':{g.get('data-axis'):g.get('data-scale') for g in r.iter(n+'g') if "
+      "g.get('data-axis')},"
       "'labels':[t.text for t in r.iter(n+'text') if t.get('class')=='label']}))\n";
-  const std::string cmd = "/usr/bin/python3 -c \"$(cat <<'PY'\n" + script + "PY\n)\" '" +
-                          svg.string() + "'";
+  const std::string cmd =
+      "/usr/bin/python3 -c \"$(cat <<'PY'\n" + script + "PY\n)\" '" + svg.string() + "'";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;

@@ -11,8 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/model/model_codec.h"
 #include "core/model/export_file.h"
+#include "core/model/model_codec.h"
 #include "tests/fuzz/digest_fixup.h"
 
 namespace {

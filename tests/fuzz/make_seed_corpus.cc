@@ -10,9 +10,9 @@
 #include <string>
 
 #include "core/data/csv.h"
+#include "core/model/export_file.h"
 #include "core/model/model_codec.h"
 #include "gyrocomp/v1/compensation.pb.h"
-#include "core/model/export_file.h"
 #include "sim/fixtures/models.h"
 
 namespace {

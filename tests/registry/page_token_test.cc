@@ -46,21 +46,14 @@ TEST(PageTokenTest, RejectsMalformedTokens) {
   EXPECT_THAT(DecodeGyroPageToken("!!not base64!!"), StatusIs(kInvalid));
   EXPECT_THAT(DecodeModelPageToken("!!not base64!!", "G1"), StatusIs(kInvalid));
   // A token of the other listing.
-  EXPECT_THAT(DecodeGyroPageToken(EncodeModelPageToken("G1", 3)),
-              StatusIs(kInvalid));
-  EXPECT_THAT(DecodeModelPageToken(EncodeGyroPageToken("G1"), "G1"),
-              StatusIs(kInvalid));
+  EXPECT_THAT(DecodeGyroPageToken(EncodeModelPageToken("G1", 3)), StatusIs(kInvalid));
+  EXPECT_THAT(DecodeModelPageToken(EncodeGyroPageToken("G1"), "G1"), StatusIs(kInvalid));
   // Right prefix, broken key.
-  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:x:G1"), "G1"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:0:G1"), "G1"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:5"), "G1"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(DecodeGyroPageToken(absl::WebSafeBase64Escape("g1:a b")),
-              StatusIs(kInvalid));
-  EXPECT_THAT(DecodeGyroPageToken(absl::WebSafeBase64Escape("g1:")),
-              StatusIs(kInvalid));
+  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:x:G1"), "G1"), StatusIs(kInvalid));
+  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:0:G1"), "G1"), StatusIs(kInvalid));
+  EXPECT_THAT(DecodeModelPageToken(absl::WebSafeBase64Escape("m1:5"), "G1"), StatusIs(kInvalid));
+  EXPECT_THAT(DecodeGyroPageToken(absl::WebSafeBase64Escape("g1:a b")), StatusIs(kInvalid));
+  EXPECT_THAT(DecodeGyroPageToken(absl::WebSafeBase64Escape("g1:")), StatusIs(kInvalid));
 }
 
 TEST(PageTokenTest, PageSizeDefaultsAndClamps) {

@@ -30,17 +30,15 @@ std::string Dump(ModelRegistry& r) {
   auto gyros = r.ListGyros({1000, ""});
   EXPECT_THAT(gyros, IsOk());
   for (const GyroInfo& g : gyros->items) {
-    absl::StrAppend(&out, "gyro ", g.serial, " ", g.num_versions, " ",
-                    g.latest_version, " ", absl::ToUnixMicros(g.created_at),
-                    "\n");
+    absl::StrAppend(&out, "gyro ", g.serial, " ", g.num_versions, " ", g.latest_version, " ",
+                    absl::ToUnixMicros(g.created_at), "\n");
     auto models = r.ListModels(g.serial, {1000, ""});
     EXPECT_THAT(models, IsOk());
     for (const ModelVersionInfo& m : models->items) {
       auto stored = r.GetVersion(g.serial, m.version, true);
       EXPECT_THAT(stored, IsOk());
-      absl::StrAppend(&out, " v", m.version, " ", m.recipe, "|", m.notes, "|",
-                      m.station, "|", m.parent_version.value_or(-1), "|",
-                      absl::ToUnixMicros(m.created_at), "|",
+      absl::StrAppend(&out, " v", m.version, " ", m.recipe, "|", m.notes, "|", m.station, "|",
+                      m.parent_version.value_or(-1), "|", absl::ToUnixMicros(m.created_at), "|",
                       stored->model_bytes, "\n");
     }
     auto aliases = r.ListAliases(g.serial);
@@ -50,23 +48,19 @@ std::string Dump(ModelRegistry& r) {
     }
     auto history = r.AliasHistory(g.serial, "");
     for (const AliasEvent& e : *history) {
-      absl::StrAppend(&out, " event ", e.id, " ", e.alias, " ",
-                      e.from_version.value_or(0), "->",
-                      e.to_version.value_or(0), " ", e.actor, " ",
-                      absl::ToUnixMicros(e.at), "\n");
+      absl::StrAppend(&out, " event ", e.id, " ", e.alias, " ", e.from_version.value_or(0), "->",
+                      e.to_version.value_or(0), " ", e.actor, " ", absl::ToUnixMicros(e.at), "\n");
     }
     auto scale = r.GetScaleFactor(g.serial);
     EXPECT_THAT(scale, IsOk());
-    absl::StrAppend(&out, " scale factor ",
-                    absl::StrFormat("%.17g", scale->value_or(0.0)), "\n");
+    absl::StrAppend(&out, " scale factor ", absl::StrFormat("%.17g", scale->value_or(0.0)), "\n");
     auto changes = r.ScaleFactorHistory(g.serial);
     EXPECT_THAT(changes, IsOk());
     for (const ScaleFactorEvent& e : *changes) {
       absl::StrAppend(&out, " scale change ", e.id, " ",
-                      absl::StrFormat("%.17g", e.from_hz_per_deg_per_h.value_or(0.0)),
-                      "->",
-                      absl::StrFormat("%.17g", e.to_hz_per_deg_per_h.value_or(0.0)),
-                      " ", e.actor, " ", absl::ToUnixMicros(e.at), "\n");
+                      absl::StrFormat("%.17g", e.from_hz_per_deg_per_h.value_or(0.0)), "->",
+                      absl::StrFormat("%.17g", e.to_hz_per_deg_per_h.value_or(0.0)), " ", e.actor,
+                      " ", absl::ToUnixMicros(e.at), "\n");
     }
   }
   return out;
@@ -77,27 +71,23 @@ class PostgresMigrateTest : public ::testing::Test {
   void SetUp() override {
     sqlite_path_ = scratch_.File("registry.db");
     GYRO_ASSERT_OK_AND_ASSIGN(source_, OpenSqliteRegistry(sqlite_path_));
-    GYRO_ASSERT_OK_AND_ASSIGN(target_uri_,
-                              PostgresCluster::Shared().NewDatabase());
+    GYRO_ASSERT_OK_AND_ASSIGN(target_uri_, PostgresCluster::Shared().NewDatabase());
   }
   void Fill() {
     for (int i = 0; i < 4; ++i) {
-      NewModelVersion v = MakeVersion(
-          "G4-0001", std::string("model\0bytes", 11) + std::to_string(i));
+      NewModelVersion v =
+          MakeVersion("G4-0001", std::string("model\0bytes", 11) + std::to_string(i));
       v.notes = std::string("notes with NUL \0 and \xff", 22);
       if (i > 0) v.parent_version = i;
       ASSERT_THAT(source_->PutVersion(v), IsOk());
     }
     ASSERT_THAT(source_->PutVersion(MakeVersion("G4-0002")), IsOk());
     ASSERT_THAT(source_->PutVersion(MakeVersion("G4-0003")), IsOk());
-    ASSERT_THAT(source_->SetAlias("G4-0001", "production", 2, 0, "alice"),
-                IsOk());
+    ASSERT_THAT(source_->SetAlias("G4-0001", "production", 2, 0, "alice"), IsOk());
     ASSERT_THAT(source_->SetAlias("G4-0001", "candidate", 3, 0, "bob"), IsOk());
-    ASSERT_THAT(source_->SetAlias("G4-0001", "production", 3, 2, "carol"),
-                IsOk());
+    ASSERT_THAT(source_->SetAlias("G4-0001", "production", 3, 2, "carol"), IsOk());
     ASSERT_THAT(source_->DeleteVersion("G4-0001", 4), IsOk());  // counter at 5
-    ASSERT_THAT(source_->SetAlias("G4-0002", "production", 1, 0, "dave"),
-                IsOk());
+    ASSERT_THAT(source_->SetAlias("G4-0002", "production", 1, 0, "dave"), IsOk());
     ASSERT_THAT(source_->SetScaleFactor("G4-0001", 0.1 + 0.2, "erin"), IsOk());
     ASSERT_THAT(source_->SetScaleFactor("G4-0001", 1.0 / 3.0, "erin"), IsOk());
   }
@@ -113,9 +103,9 @@ TEST_F(PostgresMigrateTest, CopiesEveryRowWithMatchingChecksums) {
   GYRO_ASSERT_OK_AND_ASSIGN(MigrationReport report,
                             MigrateSqliteToPostgres(sqlite_path_, target_uri_));
   ASSERT_EQ(report.tables.size(), 5u);
-  const std::vector<std::int64_t> rows = {
-      report.tables[0].rows, report.tables[1].rows, report.tables[2].rows,
-      report.tables[3].rows, report.tables[4].rows};
+  const std::vector<std::int64_t> rows = {report.tables[0].rows, report.tables[1].rows,
+                                          report.tables[2].rows, report.tables[3].rows,
+                                          report.tables[4].rows};
   EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2}));
   for (const auto& t : report.tables) {
     SCOPED_TRACE(t.table);
@@ -128,11 +118,9 @@ TEST_F(PostgresMigrateTest, CopiesEveryRowWithMatchingChecksums) {
   EXPECT_THAT(target->CheckIntegrity(), IsOk());
   // The target continues where the source left off: the deleted 4 stays
   // retired, history ids keep growing.
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo next,
-                            target->PutVersion(MakeVersion("G4-0001")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo next, target->PutVersion(MakeVersion("G4-0001")));
   EXPECT_EQ(next.version, 5);
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      AliasEvent moved, target->SetAlias("G4-0001", "production", 5, 3, "x"));
+  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent moved, target->SetAlias("G4-0001", "production", 5, 3, "x"));
   EXPECT_EQ(moved.id, 5);
 }
 
@@ -141,8 +129,7 @@ TEST_F(PostgresMigrateTest, EmptySourceMigratesToAnEmptyRegistry) {
                             MigrateSqliteToPostgres(sqlite_path_, target_uri_));
   for (const auto& t : report.tables) EXPECT_EQ(t.rows, 0);
   GYRO_ASSERT_OK_AND_ASSIGN(auto target, OpenPostgresRegistry(target_uri_));
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo v,
-                            target->PutVersion(MakeVersion("G1")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo v, target->PutVersion(MakeVersion("G1")));
   EXPECT_EQ(v.version, 1);
 }
 
@@ -155,8 +142,7 @@ TEST_F(PostgresMigrateTest, NonEmptyTargetIsRefusedAndLeftAlone) {
   EXPECT_THAT(MigrateSqliteToPostgres(sqlite_path_, target_uri_),
               StatusIs(absl::StatusCode::kFailedPrecondition,
                        ::testing::HasSubstr("already holds 1 gyros")));
-  EXPECT_THAT(PostgresCluster::QueryText(target_uri_,
-                                         "SELECT count(*) FROM model_versions"),
+  EXPECT_THAT(PostgresCluster::QueryText(target_uri_, "SELECT count(*) FROM model_versions"),
               IsOkAndHolds(std::string("1")));
 }
 
@@ -165,8 +151,7 @@ TEST_F(PostgresMigrateTest, MissingOrForeignSourceIsRefused) {
               StatusIs(absl::StatusCode::kNotFound));
   const std::string foreign = scratch_.File("foreign.db");
   {
-    SQLite::Database other(foreign,
-                           SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    SQLite::Database other(foreign, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
     other.exec("PRAGMA application_id = 7; CREATE TABLE t (x INTEGER);");
   }
   EXPECT_THAT(MigrateSqliteToPostgres(foreign, target_uri_),

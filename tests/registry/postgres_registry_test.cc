@@ -54,14 +54,12 @@ class RecordingWatcher : public RegistryWatcher {
   // Waits up to 10 s for the n-th change (1-based) and returns all so far.
   std::vector<RegistryChange> WaitForChanges(std::size_t n) {
     std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_for(lock, std::chrono::seconds(10),
-                 [&] { return changes_.size() >= n; });
+    cv_.wait_for(lock, std::chrono::seconds(10), [&] { return changes_.size() >= n; });
     return changes_;
   }
   std::vector<bool> WaitForStates(std::size_t n) {
     std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_for(lock, std::chrono::seconds(20),
-                 [&] { return states_.size() >= n; });
+    cv_.wait_for(lock, std::chrono::seconds(20), [&] { return states_.size() >= n; });
     return states_;
   }
 
@@ -75,26 +73,22 @@ class RecordingWatcher : public RegistryWatcher {
 TEST(PostgresOpenTest, CreatesTheSchemaAndIdentifiesIt) {
   const std::string db = FreshDatabase();
   ASSERT_THAT(OpenPostgresRegistry(db), IsOk());
-  EXPECT_THAT(
-      PostgresCluster::QueryText(db,
-                                 "SELECT value FROM gyrocomp_meta WHERE key = "
-                                 "'application'"),
-      IsOkAndHolds(std::string("gyrocomp-registry")));
-  EXPECT_THAT(
-      PostgresCluster::QueryText(db,
-                                 "SELECT value FROM gyrocomp_meta WHERE key = "
-                                 "'schema_version'"),
-      IsOkAndHolds(std::to_string(registry_internal::kPostgresSchemaVersion)));
+  EXPECT_THAT(PostgresCluster::QueryText(db,
+                                         "SELECT value FROM gyrocomp_meta WHERE key = "
+                                         "'application'"),
+              IsOkAndHolds(std::string("gyrocomp-registry")));
+  EXPECT_THAT(PostgresCluster::QueryText(db,
+                                         "SELECT value FROM gyrocomp_meta WHERE key = "
+                                         "'schema_version'"),
+              IsOkAndHolds(std::to_string(registry_internal::kPostgresSchemaVersion)));
 }
 
 TEST(PostgresOpenTest, TablesOfAnotherApplicationAreRefusedAndUntouched) {
   const std::string db = FreshDatabase();
-  ASSERT_THAT(PostgresCluster::Exec(db, "CREATE TABLE gyros (x integer)"),
-              IsOk());
+  ASSERT_THAT(PostgresCluster::Exec(db, "CREATE TABLE gyros (x integer)"), IsOk());
   EXPECT_THAT(OpenPostgresRegistry(db),
               StatusIs(kPrecondition, HasSubstr("not a gyrocomp registry")));
-  EXPECT_THAT(PostgresCluster::QueryText(
-                  db, "SELECT to_regclass('model_versions') IS NULL"),
+  EXPECT_THAT(PostgresCluster::QueryText(db, "SELECT to_regclass('model_versions') IS NULL"),
               IsOkAndHolds(std::string("t")));
 }
 
@@ -104,10 +98,8 @@ TEST(PostgresOpenTest, ForeignMetaAndNewerSchemaAreRefused) {
     GYRO_ASSERT_OK_AND_ASSIGN(auto registry, OpenPostgresRegistry(db));
     ASSERT_THAT(registry->PutVersion(MakeVersion("G1")), IsOk());
   }
-  const std::string newer =
-      std::to_string(registry_internal::kPostgresSchemaVersion + 1);
-  ASSERT_THAT(PostgresCluster::Exec(db, "UPDATE gyrocomp_meta SET value = '" +
-                                            newer +
+  const std::string newer = std::to_string(registry_internal::kPostgresSchemaVersion + 1);
+  ASSERT_THAT(PostgresCluster::Exec(db, "UPDATE gyrocomp_meta SET value = '" + newer +
                                             "' WHERE key = 'schema_version'"),
               IsOk());
   EXPECT_THAT(OpenPostgresRegistry(db),
@@ -116,19 +108,16 @@ TEST(PostgresOpenTest, ForeignMetaAndNewerSchemaAreRefused) {
                                     "UPDATE gyrocomp_meta SET value = 'x' "
                                     "WHERE key = 'application'"),
               IsOk());
-  EXPECT_THAT(OpenPostgresRegistry(db),
-              StatusIs(kPrecondition, HasSubstr("application \"x\"")));
+  EXPECT_THAT(OpenPostgresRegistry(db), StatusIs(kPrecondition, HasSubstr("application \"x\"")));
 }
 
 TEST(PostgresOpenTest, BadLocationsAndOptions) {
-  EXPECT_THAT(
-      OpenPostgresRegistry(absl::StrCat("postgresql://postgres@127.0.0.1:",
-                                        PostgresCluster::FreePort(), "/x")),
-      StatusIs(absl::StatusCode::kUnavailable, HasSubstr("cannot connect")));
+  EXPECT_THAT(OpenPostgresRegistry(absl::StrCat(
+                  "postgresql://postgres@127.0.0.1:", PostgresCluster::FreePort(), "/x")),
+              StatusIs(absl::StatusCode::kUnavailable, HasSubstr("cannot connect")));
   EXPECT_THAT(OpenPostgresRegistry("postgresql://host:notaport/x"),
               StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(OpenPostgresRegistry(""),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(OpenPostgresRegistry(""), StatusIs(absl::StatusCode::kInvalidArgument));
   PostgresRegistryOptions options;
   options.max_retries = -1;
   EXPECT_THAT(OpenPostgresRegistry(FreshDatabase(), options),
@@ -185,18 +174,15 @@ TEST_F(PostgresRegistryTest, LockedGyroTimesOutUnavailable) {
   ASSERT_EQ(PQstatus(holder), CONNECTION_OK);
   PQclear(PQexec(holder, "BEGIN"));
   PQclear(PQexec(holder, "SELECT * FROM gyros WHERE serial = 'G1' FOR UPDATE"));
-  EXPECT_THAT(
-      impatient->PutVersion(MakeVersion("G1")),
-      StatusIs(absl::StatusCode::kUnavailable, HasSubstr("put version")));
+  EXPECT_THAT(impatient->PutVersion(MakeVersion("G1")),
+              StatusIs(absl::StatusCode::kUnavailable, HasSubstr("put version")));
   EXPECT_THAT(impatient->SetAlias("G1", "prod", 1, 0, "me"),
               StatusIs(absl::StatusCode::kUnavailable));
   // Reads do not wait for the lock.
-  EXPECT_THAT(impatient->Resolve("G1", "latest"),
-              IsOkAndHolds(std::int64_t{1}));
+  EXPECT_THAT(impatient->Resolve("G1", "latest"), IsOkAndHolds(std::int64_t{1}));
   PQclear(PQexec(holder, "ROLLBACK"));
   PQfinish(holder);
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo info,
-                            impatient->PutVersion(MakeVersion("G1")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo info, impatient->PutVersion(MakeVersion("G1")));
   EXPECT_EQ(info.version, 2);
 }
 
@@ -205,13 +191,11 @@ TEST_F(PostgresRegistryTest, LockedGyroTimesOutUnavailable) {
 TEST_F(PostgresRegistryTest, CallsSurviveTerminatedConnections) {
   ASSERT_THAT(registry_->PutVersion(MakeVersion("G1")), IsOk());
   ASSERT_THAT(registry_->Resolve("G1", "latest"), IsOk());
-  ASSERT_THAT(PostgresCluster::Exec(
-                  db_,
-                  "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
-                  "WHERE application_name = 'gyrocomp'"),
+  ASSERT_THAT(PostgresCluster::Exec(db_,
+                                    "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
+                                    "WHERE application_name = 'gyrocomp'"),
               IsOk());
-  EXPECT_THAT(registry_->Resolve("G1", "latest"),
-              IsOkAndHolds(std::int64_t{1}));
+  EXPECT_THAT(registry_->Resolve("G1", "latest"), IsOkAndHolds(std::int64_t{1}));
   EXPECT_THAT(registry_->PutVersion(MakeVersion("G1")), IsOk());
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
 }
@@ -232,8 +216,7 @@ TEST_F(PostgresRegistryTest, CompareAndSetRaceAcrossReplicasHasOneWinner) {
     for (int t = 0; t < 8; ++t) {
       racers.emplace_back([&, t] {
         ModelRegistry* r = t % 2 == 0 ? registry_.get() : other.get();
-        auto moved = r->SetAlias("G1", "prod", from + 1, from,
-                                 absl::StrCat("racer-", t));
+        auto moved = r->SetAlias("G1", "prod", from + 1, from, absl::StrCat("racer-", t));
         if (moved.ok()) {
           ++wins;
         } else if (moved.status().code() != kPrecondition) {
@@ -245,8 +228,7 @@ TEST_F(PostgresRegistryTest, CompareAndSetRaceAcrossReplicasHasOneWinner) {
   }
   EXPECT_EQ(wins.load(), 9);
   EXPECT_EQ(other_errors.load(), 0);
-  GYRO_ASSERT_OK_AND_ASSIGN(auto history,
-                            registry_->AliasHistory("G1", "prod"));
+  GYRO_ASSERT_OK_AND_ASSIGN(auto history, registry_->AliasHistory("G1", "prod"));
   ASSERT_EQ(history.size(), 10u);
   for (std::size_t i = 1; i < history.size(); ++i) {
     EXPECT_EQ(history[i].from_version, history[i - 1].to_version);
@@ -263,18 +245,16 @@ TEST_F(PostgresRegistryTest, OwnWritesReachTheWatcherBeforeReturning) {
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 0, "me"), IsOk());
   const std::vector<RegistryChange> seen = watcher.WaitForChanges(0);
   ASSERT_GE(seen.size(), 2u);
-  EXPECT_THAT(seen, ::testing::Contains(RegistryChange{
-                        RegistryChange::Kind::kAliasMoved, "G1", "prod", 1}));
+  EXPECT_THAT(seen, ::testing::Contains(
+                        RegistryChange{RegistryChange::Kind::kAliasMoved, "G1", "prod", 1}));
 }
 
 TEST_F(PostgresRegistryTest, IntegrityCheckReportsBrokenInvariants) {
   ASSERT_THAT(registry_->PutVersion(MakeVersion("G1", "abc")), IsOk());
   EXPECT_THAT(registry_->CheckIntegrity(), IsOk());
-  ASSERT_THAT(PostgresCluster::Exec(db_, "UPDATE model_versions SET size = 99"),
-              IsOk());
-  EXPECT_THAT(
-      registry_->CheckIntegrity(),
-      StatusIs(absl::StatusCode::kDataLoss, HasSubstr("model size differs")));
+  ASSERT_THAT(PostgresCluster::Exec(db_, "UPDATE model_versions SET size = 99"), IsOk());
+  EXPECT_THAT(registry_->CheckIntegrity(),
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("model size differs")));
 }
 
 TEST_F(PostgresRegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
@@ -294,19 +274,16 @@ TEST_F(PostgresRegistryTest, WatchDeliversCommittedChangesOfEveryReplica) {
   GYRO_ASSERT_OK_AND_ASSIGN(auto other, OpenPostgresRegistry(db_));
 
   // Rolled back (the history insert fails): no notification.
-  ASSERT_THAT(PostgresCluster::Exec(
-                  db_,
-                  "CREATE FUNCTION refuse() RETURNS trigger LANGUAGE plpgsql "
-                  "AS $$ BEGIN RAISE EXCEPTION 'refused'; END $$; "
-                  "CREATE TRIGGER refuse BEFORE INSERT ON alias_history "
-                  "FOR EACH ROW EXECUTE FUNCTION refuse()"),
+  ASSERT_THAT(PostgresCluster::Exec(db_,
+                                    "CREATE FUNCTION refuse() RETURNS trigger LANGUAGE plpgsql "
+                                    "AS $$ BEGIN RAISE EXCEPTION 'refused'; END $$; "
+                                    "CREATE TRIGGER refuse BEFORE INSERT ON alias_history "
+                                    "FOR EACH ROW EXECUTE FUNCTION refuse()"),
               IsOk());
   NewModelVersion refused = MakeVersion("G1");
   refused.set_alias = "prod";
   ASSERT_THAT(other->PutVersion(refused), StatusIs(kPrecondition));
-  ASSERT_THAT(
-      PostgresCluster::Exec(db_, "DROP TRIGGER refuse ON alias_history"),
-      IsOk());
+  ASSERT_THAT(PostgresCluster::Exec(db_, "DROP TRIGGER refuse ON alias_history"), IsOk());
 
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "prod";
@@ -317,12 +294,9 @@ TEST_F(PostgresRegistryTest, WatchDeliversCommittedChangesOfEveryReplica) {
   ASSERT_THAT(other->DeleteVersion("G1", 1), IsOk());
   using Kind = RegistryChange::Kind;
   const std::vector<RegistryChange> expected = {
-      {Kind::kVersionAdded, "G1", "", 1},
-      {Kind::kAliasMoved, "G1", "prod", 1},
-      {Kind::kVersionAdded, "G1", "", 2},
-      {Kind::kAliasMoved, "G1", "cand", 2},
-      {Kind::kAliasMoved, "G1", "prod", 2},
-      {Kind::kVersionDeleted, "G1", "", 1},
+      {Kind::kVersionAdded, "G1", "", 1},   {Kind::kAliasMoved, "G1", "prod", 1},
+      {Kind::kVersionAdded, "G1", "", 2},   {Kind::kAliasMoved, "G1", "cand", 2},
+      {Kind::kAliasMoved, "G1", "prod", 2}, {Kind::kVersionDeleted, "G1", "", 1},
   };
   EXPECT_EQ(watcher.WaitForChanges(expected.size()), expected);
 }
@@ -333,18 +307,15 @@ TEST_F(PostgresRegistryTest, WatchReportsLossAndRecovery) {
   RecordingWatcher& watcher = watcher_;
   ASSERT_THAT(registry_->Watch(&watcher), IsOk());
   ASSERT_THAT(watcher.WaitForStates(1), ::testing::ElementsAre(true));
-  ASSERT_THAT(PostgresCluster::Exec(
-                  db_,
-                  "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
-                  "WHERE query LIKE 'LISTEN%'"),
+  ASSERT_THAT(PostgresCluster::Exec(db_,
+                                    "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
+                                    "WHERE query LIKE 'LISTEN%'"),
               IsOk());
-  ASSERT_THAT(watcher.WaitForStates(3),
-              ::testing::ElementsAre(true, false, true));
+  ASSERT_THAT(watcher.WaitForStates(3), ::testing::ElementsAre(true, false, true));
   GYRO_ASSERT_OK_AND_ASSIGN(auto other, OpenPostgresRegistry(db_));
   ASSERT_THAT(other->PutVersion(MakeVersion("G7")), IsOk());
-  EXPECT_THAT(watcher.WaitForChanges(1),
-              ::testing::ElementsAre(RegistryChange{
-                  RegistryChange::Kind::kVersionAdded, "G7", "", 1}));
+  EXPECT_THAT(watcher.WaitForChanges(1), ::testing::ElementsAre(RegistryChange{
+                                             RegistryChange::Kind::kVersionAdded, "G7", "", 1}));
 }
 
 }  // namespace

@@ -48,12 +48,9 @@ TEST_P(AliasTest, ResolveNotFoundNamesWhatIsMissing) {
               StatusIs(kNotFound, HasSubstr("\"G1\" has no version 4")));
   EXPECT_THAT(registry_->Resolve("G1", "production"),
               StatusIs(kNotFound, HasSubstr("no alias \"production\"")));
-  EXPECT_THAT(registry_->Resolve("G2", "latest"),
-              StatusIs(kNotFound, HasSubstr("\"G2\"")));
-  EXPECT_THAT(registry_->Resolve("G2", "1"),
-              StatusIs(kNotFound, HasSubstr("\"G2\"")));
-  EXPECT_THAT(registry_->Resolve("G2", "production"),
-              StatusIs(kNotFound, HasSubstr("\"G2\"")));
+  EXPECT_THAT(registry_->Resolve("G2", "latest"), StatusIs(kNotFound, HasSubstr("\"G2\"")));
+  EXPECT_THAT(registry_->Resolve("G2", "1"), StatusIs(kNotFound, HasSubstr("\"G2\"")));
+  EXPECT_THAT(registry_->Resolve("G2", "production"), StatusIs(kNotFound, HasSubstr("\"G2\"")));
 }
 
 TEST_P(AliasTest, ResolveRejectsMalformedSelectors) {
@@ -76,8 +73,7 @@ TEST_P(AliasTest, LatestSkipsDeletedVersionsAndEmptyGyroIsNotFound) {
 
 TEST_P(AliasTest, CompareAndSetCreateMoveAndMismatch) {
   // expected 0: create only if absent.
-  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent created,
-                            registry_->SetAlias("G1", "prod", 1, 0, "alice"));
+  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent created, registry_->SetAlias("G1", "prod", 1, 0, "alice"));
   EXPECT_EQ(created.serial, "G1");
   EXPECT_EQ(created.alias, "prod");
   EXPECT_EQ(created.from_version, std::nullopt);
@@ -87,16 +83,15 @@ TEST_P(AliasTest, CompareAndSetCreateMoveAndMismatch) {
               StatusIs(kPrecondition, HasSubstr("points at version 1")));
 
   // Matching expectation moves it.
-  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent moved,
-                            registry_->SetAlias("G1", "prod", 2, 1, "bob"));
+  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent moved, registry_->SetAlias("G1", "prod", 2, 1, "bob"));
   EXPECT_EQ(moved.from_version, 1);
   EXPECT_EQ(moved.to_version, 2);
   EXPECT_GT(moved.id, created.id);
 
   // A stale expectation fails and names the actual version.
   EXPECT_THAT(registry_->SetAlias("G1", "prod", 3, 1, "carol"),
-              StatusIs(kPrecondition, AllOf(HasSubstr("points at version 2"),
-                                            HasSubstr("expected version 1"))));
+              StatusIs(kPrecondition,
+                       AllOf(HasSubstr("points at version 2"), HasSubstr("expected version 1"))));
   EXPECT_EQ(MustResolve("prod"), 2);
 
   // Expecting a version of an alias that does not exist fails too.
@@ -104,9 +99,8 @@ TEST_P(AliasTest, CompareAndSetCreateMoveAndMismatch) {
               StatusIs(kPrecondition, HasSubstr("does not exist")));
 
   // No expectation: moves unconditionally.
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      AliasEvent forced,
-      registry_->SetAlias("G1", "prod", 3, std::nullopt, "dave"));
+  GYRO_ASSERT_OK_AND_ASSIGN(AliasEvent forced,
+                            registry_->SetAlias("G1", "prod", 3, std::nullopt, "dave"));
   EXPECT_EQ(forced.from_version, 2);
   EXPECT_EQ(MustResolve("prod"), 3);
 }
@@ -116,14 +110,10 @@ TEST_P(AliasTest, SetAliasValidatesTargetAndArguments) {
               StatusIs(kNotFound, HasSubstr("has no version 9")));
   EXPECT_THAT(registry_->SetAlias("G9", "prod", 1, std::nullopt, "me"),
               StatusIs(kNotFound, HasSubstr("\"G9\"")));
-  EXPECT_THAT(registry_->SetAlias("G1", "latest", 1, std::nullopt, "me"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(registry_->SetAlias("G1", "7", 1, std::nullopt, "me"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(registry_->SetAlias("G1", "prod", 0, std::nullopt, "me"),
-              StatusIs(kInvalid));
-  EXPECT_THAT(registry_->SetAlias("G1", "prod", 1, -1, "me"),
-              StatusIs(kInvalid));
+  EXPECT_THAT(registry_->SetAlias("G1", "latest", 1, std::nullopt, "me"), StatusIs(kInvalid));
+  EXPECT_THAT(registry_->SetAlias("G1", "7", 1, std::nullopt, "me"), StatusIs(kInvalid));
+  EXPECT_THAT(registry_->SetAlias("G1", "prod", 0, std::nullopt, "me"), StatusIs(kInvalid));
+  EXPECT_THAT(registry_->SetAlias("G1", "prod", 1, -1, "me"), StatusIs(kInvalid));
   GYRO_ASSERT_OK_AND_ASSIGN(auto history, registry_->AliasHistory("G1", ""));
   EXPECT_THAT(history, IsEmpty());  // failed calls record nothing
 }
@@ -135,13 +125,13 @@ TEST_P(AliasTest, HistoryIsOldestFirstAndFiltersByAlias) {
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "cand";
   v.actor = "trainer";
-  ASSERT_THAT(registry_->PutVersion(v), IsOk());  // version 4
+  ASSERT_THAT(registry_->PutVersion(v), IsOk());                      // version 4
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 1, 2, "d"), IsOk());  // back
 
   GYRO_ASSERT_OK_AND_ASSIGN(auto all, registry_->AliasHistory("G1", ""));
   ASSERT_EQ(all.size(), 5u);
-  const std::vector<std::string> actors = {
-      all[0].actor, all[1].actor, all[2].actor, all[3].actor, all[4].actor};
+  const std::vector<std::string> actors = {all[0].actor, all[1].actor, all[2].actor, all[3].actor,
+                                           all[4].actor};
   EXPECT_EQ(actors, (std::vector<std::string>{"a", "b", "c", "trainer", "d"}));
   for (std::size_t i = 1; i < all.size(); ++i) {
     EXPECT_GT(all[i].id, all[i - 1].id);
@@ -178,10 +168,8 @@ TEST_P(AliasTest, DeleteRefusedWhileAliasedAllowedAfterwards) {
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 2, 0, "me"), IsOk());
   ASSERT_THAT(registry_->SetAlias("G1", "cand", 2, 0, "me"), IsOk());
   EXPECT_THAT(registry_->DeleteVersion("G1", 2),
-              StatusIs(kPrecondition,
-                       AllOf(HasSubstr("version 2"), HasSubstr("cand, prod"))));
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel still,
-                            registry_->GetVersion("G1", 2, false));
+              StatusIs(kPrecondition, AllOf(HasSubstr("version 2"), HasSubstr("cand, prod"))));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel still, registry_->GetVersion("G1", 2, false));
   EXPECT_EQ(still.info.version, 2);
 
   ASSERT_THAT(registry_->SetAlias("G1", "prod", 3, 2, "me"), IsOk());
@@ -189,10 +177,8 @@ TEST_P(AliasTest, DeleteRefusedWhileAliasedAllowedAfterwards) {
   EXPECT_THAT(registry_->DeleteVersion("G1", 2), IsOk());
   EXPECT_THAT(registry_->GetVersion("G1", 2, false),
               StatusIs(kNotFound, HasSubstr("no version 2")));
-  EXPECT_THAT(registry_->DeleteVersion("G1", 2),
-              StatusIs(kNotFound, HasSubstr("no version 2")));
-  EXPECT_THAT(registry_->DeleteVersion("G9", 1),
-              StatusIs(kNotFound, HasSubstr("\"G9\"")));
+  EXPECT_THAT(registry_->DeleteVersion("G1", 2), StatusIs(kNotFound, HasSubstr("no version 2")));
+  EXPECT_THAT(registry_->DeleteVersion("G9", 1), StatusIs(kNotFound, HasSubstr("\"G9\"")));
   EXPECT_THAT(registry_->DeleteVersion("G1", 0), StatusIs(kInvalid));
   // The history of the deleted target survives.
   GYRO_ASSERT_OK_AND_ASSIGN(auto history, registry_->AliasHistory("G1", ""));

@@ -26,12 +26,10 @@ TEST(RegistryChangeTest, RoundTripsEveryKind) {
 }
 
 TEST(RegistryChangeTest, MalformedPayloadsAreInvalidArgument) {
-  for (const char* bad :
-       {"", "put", "put G1", "put G1 0", "put G1 x", "alias G1 7",
-        "alias G1 latest 3", "move G1 3", "put G1 3 extra", "delete  3"}) {
+  for (const char* bad : {"", "put", "put G1", "put G1 0", "put G1 x", "alias G1 7",
+                          "alias G1 latest 3", "move G1 3", "put G1 3 extra", "delete  3"}) {
     SCOPED_TRACE(bad);
-    EXPECT_THAT(DecodeRegistryChange(bad),
-                StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(DecodeRegistryChange(bad), StatusIs(absl::StatusCode::kInvalidArgument));
   }
 }
 
@@ -42,14 +40,12 @@ TEST(RegistryFactoryTest, RoutesByLocationAndRedactsPasswords) {
   EXPECT_FALSE(IsPostgresLocation("postgresql.db"));
   EXPECT_EQ(RedactRegistryLocation("postgresql://gyro:s3cret@db:5432/reg"),
             "postgresql://gyro:***@db:5432/reg");
-  EXPECT_EQ(RedactRegistryLocation("postgresql://gyro@db/reg"),
-            "postgresql://gyro@db/reg");
+  EXPECT_EQ(RedactRegistryLocation("postgresql://gyro@db/reg"), "postgresql://gyro@db/reg");
   EXPECT_EQ(RedactRegistryLocation("/srv/registry.db"), "/srv/registry.db");
   EXPECT_THAT(OpenRegistry(""), StatusIs(absl::StatusCode::kInvalidArgument));
   ScratchDir dir;
   GYRO_ASSERT_OK_AND_ASSIGN(auto sqlite, OpenRegistry(dir.File("r.db")));
-  EXPECT_THAT(sqlite->Watch(nullptr),
-              StatusIs(absl::StatusCode::kUnimplemented));
+  EXPECT_THAT(sqlite->Watch(nullptr), StatusIs(absl::StatusCode::kUnimplemented));
 }
 
 }  // namespace

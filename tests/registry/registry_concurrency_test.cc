@@ -32,17 +32,16 @@ using ::testing::HasSubstr;
 // Runs `threads` threads, each putting `puts_per_thread` versions of
 // `serial` into one of `registries` (round robin), and returns the versions
 // handed out. Failed puts are recorded as 0.
-std::vector<std::int64_t> PutConcurrently(
-    const std::vector<ModelRegistry*>& registries, const std::string& serial,
-    int threads, int puts_per_thread) {
+std::vector<std::int64_t> PutConcurrently(const std::vector<ModelRegistry*>& registries,
+                                          const std::string& serial, int threads,
+                                          int puts_per_thread) {
   std::vector<std::vector<std::int64_t>> per_thread(threads);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
       ModelRegistry* registry = registries[t % registries.size()];
       for (int i = 0; i < puts_per_thread; ++i) {
-        NewModelVersion v =
-            MakeVersion(serial, "model from thread " + std::to_string(t));
+        NewModelVersion v = MakeVersion(serial, "model from thread " + std::to_string(t));
         auto info = registry->PutVersion(v);
         per_thread[t].push_back(info.ok() ? info->version : 0);
         if (!info.ok()) ADD_FAILURE() << info.status();
@@ -77,10 +76,8 @@ TEST_P(RegistryTest, EightThreadsTimesTenPutsGetDistinctConsecutiveVersions) {
 
 TEST_P(RegistryTest, TwoRegistriesOnOneFileShareTheCounter) {
   GYRO_ASSERT_OK_AND_ASSIGN(auto other, store_.Open());
-  ExpectVersionsOneTo(
-      PutConcurrently({registry_.get(), other.get()}, "G1", 8, 10), 80);
-  GYRO_ASSERT_OK_AND_ASSIGN(std::int64_t latest,
-                            other->Resolve("G1", "latest"));
+  ExpectVersionsOneTo(PutConcurrently({registry_.get(), other.get()}, "G1", 8, 10), 80);
+  GYRO_ASSERT_OK_AND_ASSIGN(std::int64_t latest, other->Resolve("G1", "latest"));
   EXPECT_EQ(latest, 80);
 }
 
@@ -129,14 +126,12 @@ TEST_P(RegistryTest, TwoProcessesGetDistinctConsecutiveVersions) {
   int from_child = 0;
   PageRequest request{0, ""};
   do {
-    GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page,
-                              registry->ListModels("G1", request));
+    GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page, registry->ListModels("G1", request));
     for (const ModelVersionInfo& m : page.items) versions.push_back(m.version);
     request.page_token = page.next_page_token;
   } while (!request.page_token.empty());
   for (std::int64_t v : versions) {
-    GYRO_ASSERT_OK_AND_ASSIGN(StoredModel m,
-                              registry->GetVersion("G1", v, true));
+    GYRO_ASSERT_OK_AND_ASSIGN(StoredModel m, registry->GetVersion("G1", v, true));
     if (m.model_bytes == "child") ++from_child;
   }
   ExpectVersionsOneTo(versions, 2 * kPutsPerProcess);
@@ -147,17 +142,14 @@ TEST_F(SqliteRegistryTest, WriteStaysBusyIsUnavailable) {
   RegistryOptions options;
   options.busy_timeout_ms = 20;
   options.max_busy_retries = 1;
-  GYRO_ASSERT_OK_AND_ASSIGN(auto impatient,
-                            OpenSqliteRegistry(db_path_, options));
+  GYRO_ASSERT_OK_AND_ASSIGN(auto impatient, OpenSqliteRegistry(db_path_, options));
   SQLite::Database holder(db_path_, SQLite::OPEN_READWRITE);
   {
     SQLite::Transaction lock(holder, SQLite::TransactionBehavior::IMMEDIATE);
-    EXPECT_THAT(
-        impatient->PutVersion(MakeVersion("G1")),
-        StatusIs(absl::StatusCode::kUnavailable, HasSubstr("put version")));
+    EXPECT_THAT(impatient->PutVersion(MakeVersion("G1")),
+                StatusIs(absl::StatusCode::kUnavailable, HasSubstr("put version")));
   }  // rolled back: the lock is released
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo info,
-                            impatient->PutVersion(MakeVersion("G1")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo info, impatient->PutVersion(MakeVersion("G1")));
   EXPECT_EQ(info.version, 1);  // the busy attempt consumed nothing
 }
 
@@ -167,8 +159,7 @@ TEST_F(SqliteRegistryTest, ReadsAreNotBlockedByAnOpenWriteTransaction) {
   SQLite::Transaction tx(writer, SQLite::TransactionBehavior::IMMEDIATE);
   writer.exec("UPDATE gyros SET next_version = next_version + 100");
   // WAL: readers see the last committed state while the write is pending.
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
-                            registry_->GetVersion("G1", 1, true));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got, registry_->GetVersion("G1", 1, true));
   EXPECT_EQ(got.model_bytes, "v1");
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
   EXPECT_EQ(gyros.items.size(), 1u);
@@ -190,8 +181,7 @@ TEST_P(RegistryTest, ReadersRunWhileWritersPut) {
       }
     });
   }
-  std::vector<std::int64_t> versions =
-      PutConcurrently({registry_.get()}, "G1", 4, 10);
+  std::vector<std::int64_t> versions = PutConcurrently({registry_.get()}, "G1", 4, 10);
   done = true;
   for (std::thread& r : readers) r.join();
   versions.push_back(1);

@@ -35,8 +35,7 @@ TEST_P(RegistryTest, ListGyrosWalksAllPagesInSerialOrder) {
   std::vector<std::size_t> page_sizes;
   PageRequest request{5, ""};
   for (int pages = 0; pages < 10; ++pages) {
-    GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> page,
-                              registry_->ListGyros(request));
+    GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> page, registry_->ListGyros(request));
     page_sizes.push_back(page.items.size());
     for (const GyroInfo& g : page.items) {
       seen.push_back(g.serial);
@@ -51,8 +50,7 @@ TEST_P(RegistryTest, ListGyrosWalksAllPagesInSerialOrder) {
 
 TEST_P(RegistryTest, ExactlyFullLastPageHasNoNextToken) {
   for (int i = 0; i < 4; ++i) ASSERT_GT(Put(absl::StrFormat("S%d", i)), 0);
-  GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> first,
-                            registry_->ListGyros({2, ""}));
+  GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> first, registry_->ListGyros({2, ""}));
   ASSERT_FALSE(first.next_page_token.empty());
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> second,
                             registry_->ListGyros({2, first.next_page_token}));
@@ -72,8 +70,7 @@ TEST_P(RegistryTest, ListModelsNewestFirstAcrossPagesAndSkipsDeleted) {
   PageRequest request{4, ""};
   int pages = 0;
   for (; pages < 10; ++pages) {
-    GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page,
-                              registry_->ListModels("G1", request));
+    GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page, registry_->ListModels("G1", request));
     for (const ModelVersionInfo& m : page.items) {
       EXPECT_EQ(m.serial, "G1");
       versions.push_back(m.version);
@@ -82,17 +79,14 @@ TEST_P(RegistryTest, ListModelsNewestFirstAcrossPagesAndSkipsDeleted) {
     request.page_token = page.next_page_token;
   }
   EXPECT_EQ(pages, 2);  // 11 versions in pages of 4: 4 + 4 + 3
-  EXPECT_EQ(versions,
-            (std::vector<std::int64_t>{12, 11, 10, 9, 7, 6, 5, 4, 3, 2, 1}));
+  EXPECT_EQ(versions, (std::vector<std::int64_t>{12, 11, 10, 9, 7, 6, 5, 4, 3, 2, 1}));
 }
 
 TEST_P(RegistryTest, ListModelsOfUnknownOrEmptyGyro) {
-  EXPECT_THAT(registry_->ListModels("NOPE", {}),
-              StatusIs(absl::StatusCode::kNotFound));
+  EXPECT_THAT(registry_->ListModels("NOPE", {}), StatusIs(absl::StatusCode::kNotFound));
   ASSERT_EQ(Put("G1"), 1);
   ASSERT_THAT(registry_->DeleteVersion("G1", 1), IsOk());
-  GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page,
-                            registry_->ListModels("G1", {}));
+  GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> page, registry_->ListModels("G1", {}));
   EXPECT_THAT(page.items, IsEmpty());
   EXPECT_THAT(page.next_page_token, IsEmpty());
 }
@@ -105,14 +99,11 @@ TEST_P(RegistryTest, BadPageTokensAndSizesAreInvalidArgument) {
   EXPECT_THAT(registry_->ListGyros({-1, ""}), StatusIs(kInvalid));
   EXPECT_THAT(registry_->ListModels("G1", {-5, ""}), StatusIs(kInvalid));
 
-  GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> g1,
-                            registry_->ListModels("G1", {1, ""}));
+  GYRO_ASSERT_OK_AND_ASSIGN(Page<ModelVersionInfo> g1, registry_->ListModels("G1", {1, ""}));
   ASSERT_FALSE(g1.next_page_token.empty());
   // A token of G1's listing is not valid for G2's or for the gyro listing.
-  EXPECT_THAT(registry_->ListModels("G2", {1, g1.next_page_token}),
-              StatusIs(kInvalid));
-  EXPECT_THAT(registry_->ListGyros({1, g1.next_page_token}),
-              StatusIs(kInvalid));
+  EXPECT_THAT(registry_->ListModels("G2", {1, g1.next_page_token}), StatusIs(kInvalid));
+  EXPECT_THAT(registry_->ListGyros({1, g1.next_page_token}), StatusIs(kInvalid));
   // A token with a character flipped no longer decodes as a token.
   std::string tampered = g1.next_page_token;
   tampered[0] = tampered[0] == 'A' ? 'B' : 'A';

@@ -32,8 +32,7 @@ TEST_P(RegistryTest, PutThenGetRoundTripsEveryField) {
   NewModelVersion v = MakeVersion("G4-0001", AllByteValuesBlob());
   v.recipe = "lstm-small";
   v.report_json = R"({"std_ratio": 0.31, "text": "\u00e9"})";
-  v.data_fingerprint =
-      "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
+  v.data_fingerprint = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
   v.station = "station-7";
   v.notes = std::string("multi\nline\tnotes with a NUL \0 inside", 36);
   v.parent_version = 4;
@@ -46,8 +45,7 @@ TEST_P(RegistryTest, PutThenGetRoundTripsEveryField) {
   EXPECT_GE(put.created_at, before);
   EXPECT_LE(put.created_at, absl::Now() + absl::Seconds(1));
 
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
-                            registry_->GetVersion("G4-0001", 1, true));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got, registry_->GetVersion("G4-0001", 1, true));
   EXPECT_EQ(got.model_bytes, v.model_bytes);
   EXPECT_EQ(got.info.serial, "G4-0001");
   EXPECT_EQ(got.info.version, 1);
@@ -63,8 +61,7 @@ TEST_P(RegistryTest, PutThenGetRoundTripsEveryField) {
 
 TEST_P(RegistryTest, GetWithoutModelLeavesBytesEmpty) {
   ASSERT_EQ(Put("G1", "abc"), 1);
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
-                            registry_->GetVersion("G1", 1, false));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got, registry_->GetVersion("G1", 1, false));
   EXPECT_THAT(got.model_bytes, IsEmpty());
   EXPECT_EQ(got.info.model_size_bytes, 3);
   EXPECT_EQ(got.info.parent_version, std::nullopt);
@@ -83,47 +80,37 @@ TEST_P(RegistryTest, GetUnknownNamesSerialOrVersion) {
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("\"NOPE\"")));
   ASSERT_EQ(Put("G1"), 1);
   EXPECT_THAT(registry_->GetVersion("G1", 2, true),
-              StatusIs(absl::StatusCode::kNotFound,
-                       HasSubstr("\"G1\" has no version 2")));
-  EXPECT_THAT(registry_->GetVersion("G1", 0, true),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("\"G1\" has no version 2")));
+  EXPECT_THAT(registry_->GetVersion("G1", 0, true), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST_P(RegistryTest, InvalidSerialsAreRejectedEverywhere) {
-  const std::string bad[] = {"", "G4 0001", "G4\x01", std::string(65, 'x'),
-                             "tab\there"};
+  const std::string bad[] = {"", "G4 0001", "G4\x01", std::string(65, 'x'), "tab\there"};
   for (const std::string& serial : bad) {
     SCOPED_TRACE(serial);
     EXPECT_THAT(registry_->PutVersion(MakeVersion(serial)),
                 StatusIs(absl::StatusCode::kInvalidArgument));
     EXPECT_THAT(registry_->GetVersion(serial, 1, false),
                 StatusIs(absl::StatusCode::kInvalidArgument));
-    EXPECT_THAT(registry_->Resolve(serial, "latest"),
-                StatusIs(absl::StatusCode::kInvalidArgument));
-    EXPECT_THAT(registry_->ListModels(serial, {}),
-                StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(registry_->Resolve(serial, "latest"), StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(registry_->ListModels(serial, {}), StatusIs(absl::StatusCode::kInvalidArgument));
     EXPECT_THAT(registry_->SetAlias(serial, "prod", 1, std::nullopt, "me"),
                 StatusIs(absl::StatusCode::kInvalidArgument));
-    EXPECT_THAT(registry_->ListAliases(serial),
-                StatusIs(absl::StatusCode::kInvalidArgument));
-    EXPECT_THAT(registry_->AliasHistory(serial, ""),
-                StatusIs(absl::StatusCode::kInvalidArgument));
-    EXPECT_THAT(registry_->DeleteVersion(serial, 1),
-                StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(registry_->ListAliases(serial), StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(registry_->AliasHistory(serial, ""), StatusIs(absl::StatusCode::kInvalidArgument));
+    EXPECT_THAT(registry_->DeleteVersion(serial, 1), StatusIs(absl::StatusCode::kInvalidArgument));
   }
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
   EXPECT_THAT(gyros.items, IsEmpty());
 }
 
 TEST_P(RegistryTest, RejectsEmptyModelAndBadParent) {
-  EXPECT_THAT(
-      registry_->PutVersion(MakeVersion("G1", "")),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("model_bytes")));
+  EXPECT_THAT(registry_->PutVersion(MakeVersion("G1", "")),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("model_bytes")));
   NewModelVersion v = MakeVersion("G1");
   v.parent_version = 0;
   EXPECT_THAT(registry_->PutVersion(v),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("parent_version")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("parent_version")));
 }
 
 TEST_P(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
@@ -141,8 +128,7 @@ TEST_P(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
   // A second gyro whose name is a LIKE pattern that would match the first.
   ASSERT_EQ(Put("%"), 1);
 
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
-                            registry_->GetVersion(serial, 1, true));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got, registry_->GetVersion(serial, 1, true));
   EXPECT_EQ(got.info.serial, serial);
   EXPECT_EQ(got.info.notes, hostile);
   EXPECT_EQ(got.info.recipe, hostile);
@@ -165,8 +151,7 @@ TEST_P(RegistryTest, SqlMetacharactersAreStoredVerbatim) {
 TEST_P(RegistryTest, PutWithInvalidAliasLeavesNothingBehind) {
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "latest";
-  EXPECT_THAT(registry_->PutVersion(v),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(registry_->PutVersion(v), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(registry_->Resolve("G1", "latest"),
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("\"G1\"")));
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
@@ -180,8 +165,7 @@ TEST_P(RegistryTest, PutFailingMidTransactionRollsBackEverything) {
   NewModelVersion v = MakeVersion("G1");
   v.set_alias = "production";
   EXPECT_THAT(registry_->PutVersion(v),
-              StatusIs(absl::StatusCode::kFailedPrecondition,
-                       HasSubstr("history refused")));
+              StatusIs(absl::StatusCode::kFailedPrecondition, HasSubstr("history refused")));
   GYRO_ASSERT_OK_AND_ASSIGN(Page<GyroInfo> gyros, registry_->ListGyros({}));
   EXPECT_THAT(gyros.items, IsEmpty());
   EXPECT_EQ(store_.CountRows("model_versions"), 0);
@@ -199,11 +183,9 @@ TEST_P(RegistryTest, ReopenedRegistryKeepsEverything) {
   registry_.reset();
 
   GYRO_ASSERT_OK_AND_ASSIGN(auto reopened, store_.Open());
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got,
-                            reopened->GetVersion("G1", 1, true));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel got, reopened->GetVersion("G1", 1, true));
   EXPECT_EQ(got.model_bytes, "first");
-  GYRO_ASSERT_OK_AND_ASSIGN(std::int64_t production,
-                            reopened->Resolve("G1", "production"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::int64_t production, reopened->Resolve("G1", "production"));
   EXPECT_EQ(production, 1);
   auto put = reopened->PutVersion(MakeVersion("G1"));
   ASSERT_TRUE(put.ok()) << put.status();

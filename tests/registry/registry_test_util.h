@@ -27,8 +27,7 @@ class ScratchDir {
  public:
   ScratchDir() {
     std::string pattern =
-        (std::filesystem::temp_directory_path() / "gyrocomp-registry-XXXXXX")
-            .string();
+        (std::filesystem::temp_directory_path() / "gyrocomp-registry-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) {
       ADD_FAILURE() << "mkdtemp failed for " << pattern;
     }
@@ -42,9 +41,7 @@ class ScratchDir {
   ScratchDir& operator=(const ScratchDir&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
-  std::string File(const std::string& name) const {
-    return (path_ / name).string();
-  }
+  std::string File(const std::string& name) const { return (path_ / name).string(); }
 
  private:
   std::filesystem::path path_;
@@ -65,8 +62,7 @@ inline NewModelVersion MakeVersion(const std::string& serial,
 }
 
 // Puts a minimal version and returns its number (0 after a test failure).
-inline std::int64_t PutOrZero(ModelRegistry& registry,
-                              const std::string& serial,
+inline std::int64_t PutOrZero(ModelRegistry& registry, const std::string& serial,
                               const std::string& model_bytes) {
   auto info = registry.PutVersion(MakeVersion(serial, model_bytes));
   EXPECT_TRUE(info.ok()) << info.status();
@@ -99,9 +95,7 @@ class TestStore {
   const std::string& location() const { return location_; }
   // Another registry instance on the same store (as a second replica or
   // process would open it).
-  absl::StatusOr<std::unique_ptr<ModelRegistry>> Open() const {
-    return OpenRegistry(location_);
-  }
+  absl::StatusOr<std::unique_ptr<ModelRegistry>> Open() const { return OpenRegistry(location_); }
   // Runs raw SQL on the store, bypassing the registry.
   void Exec(const std::string& sql) const {
     if (backend_ == Backend::kSqlite) {
@@ -117,8 +111,7 @@ class TestStore {
       SQLite::Database raw(location_, SQLite::OPEN_READONLY);
       return raw.execAndGet(sql).getInt64();
     }
-    absl::StatusOr<std::string> text =
-        PostgresCluster::QueryText(location_, sql);
+    absl::StatusOr<std::string> text = PostgresCluster::QueryText(location_, sql);
     EXPECT_THAT(text, IsOk());
     return text.ok() ? std::stoll(*text) : -1;
   }
@@ -160,8 +153,7 @@ class RegistryTest : public ::testing::TestWithParam<Backend> {
   }
 
   // Puts a version and returns its number (0 after a test failure).
-  std::int64_t Put(const std::string& serial,
-                   const std::string& model_bytes = "model") {
+  std::int64_t Put(const std::string& serial, const std::string& model_bytes = "model") {
     return PutOrZero(*registry_, serial, model_bytes);
   }
 
@@ -171,12 +163,11 @@ class RegistryTest : public ::testing::TestWithParam<Backend> {
 
 // Instantiates a suite whose fixture derives from RegistryTest for both
 // backends; test names end in /Sqlite or /Postgres.
-#define GYRO_REGISTRY_SUITE(fixture)                              \
-  INSTANTIATE_TEST_SUITE_P(                                       \
-      Backends, fixture,                                          \
-      ::testing::Values(::gyrocomp::testing::Backend::kSqlite,    \
-                        ::gyrocomp::testing::Backend::kPostgres), \
-      ::gyrocomp::testing::BackendName)
+#define GYRO_REGISTRY_SUITE(fixture)                                                   \
+  INSTANTIATE_TEST_SUITE_P(Backends, fixture,                                          \
+                           ::testing::Values(::gyrocomp::testing::Backend::kSqlite,    \
+                                             ::gyrocomp::testing::Backend::kPostgres), \
+                           ::gyrocomp::testing::BackendName)
 
 // Fixture of the SQLite-only tests (file modes, pragmas, SQLite locks):
 // `registry_` open on scratch_.File("registry.db").
@@ -189,8 +180,7 @@ class SqliteRegistryTest : public ::testing::Test {
     registry_ = *std::move(opened);
   }
 
-  std::int64_t Put(const std::string& serial,
-                   const std::string& model_bytes = "model") {
+  std::int64_t Put(const std::string& serial, const std::string& model_bytes = "model") {
     return PutOrZero(*registry_, serial, model_bytes);
   }
 

@@ -29,16 +29,11 @@ TEST(SqliteErrorTest, MapsResultCodes) {
   EXPECT_EQ(CodeOf(SQLITE_FULL), absl::StatusCode::kResourceExhausted);
   EXPECT_EQ(CodeOf(SQLITE_TOOBIG), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_UNIQUE), absl::StatusCode::kAlreadyExists);
-  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_PRIMARYKEY),
-            absl::StatusCode::kAlreadyExists);
-  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_CHECK),
-            absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_NOTNULL),
-            absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_FOREIGNKEY),
-            absl::StatusCode::kFailedPrecondition);
-  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_TRIGGER),
-            absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_PRIMARYKEY), absl::StatusCode::kAlreadyExists);
+  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_CHECK), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_NOTNULL), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_FOREIGNKEY), absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(CodeOf(SQLITE_CONSTRAINT_TRIGGER), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(CodeOf(SQLITE_NOTADB), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(CodeOf(SQLITE_READONLY), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(CodeOf(SQLITE_CORRUPT), absl::StatusCode::kDataLoss);
@@ -48,29 +43,24 @@ TEST(SqliteErrorTest, MapsResultCodes) {
 }
 
 TEST(SqliteErrorTest, MessageNamesTheOperationAndSqliteMessage) {
-  EXPECT_THAT(StatusFromSqliteCode(SQLITE_FULL, "database or disk is full",
-                                   "put version"),
+  EXPECT_THAT(StatusFromSqliteCode(SQLITE_FULL, "database or disk is full", "put version"),
               StatusIs(absl::StatusCode::kResourceExhausted,
-                       AllOf(HasSubstr("put version"),
-                             HasSubstr("database or disk is full"))));
+                       AllOf(HasSubstr("put version"), HasSubstr("database or disk is full"))));
 }
 
 TEST(SqliteErrorTest, GuardTurnsExceptionsIntoStatuses) {
   absl::Status busy = GuardSqlite("write", []() -> absl::Status {
     throw SQLite::Exception("database is locked", SQLITE_BUSY);
   });
-  EXPECT_THAT(busy, StatusIs(absl::StatusCode::kUnavailable,
-                             HasSubstr("database is locked")));
+  EXPECT_THAT(busy, StatusIs(absl::StatusCode::kUnavailable, HasSubstr("database is locked")));
   EXPECT_TRUE(IsRetryable(busy));
 
-  absl::StatusOr<int> other = GuardSqlite("read", []() -> absl::StatusOr<int> {
-    throw std::runtime_error("boom");
-  });
+  absl::StatusOr<int> other =
+      GuardSqlite("read", []() -> absl::StatusOr<int> { throw std::runtime_error("boom"); });
   EXPECT_THAT(other, StatusIs(absl::StatusCode::kInternal, HasSubstr("boom")));
   EXPECT_FALSE(IsRetryable(other.status()));
 
-  absl::StatusOr<int> fine =
-      GuardSqlite("read", [] { return absl::StatusOr<int>(3); });
+  absl::StatusOr<int> fine = GuardSqlite("read", [] { return absl::StatusOr<int>(3); });
   ASSERT_TRUE(fine.ok());
   EXPECT_EQ(*fine, 3);
 }

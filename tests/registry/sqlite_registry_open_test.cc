@@ -56,8 +56,7 @@ TEST(SqliteRegistryOpenTest, SetsIdentityWalAndForeignKeys) {
   EXPECT_EQ(raw.execAndGet("PRAGMA application_id").getInt(), 0x4759524F);
   EXPECT_EQ(raw.execAndGet("PRAGMA user_version").getInt(), kSchemaVersion);
   EXPECT_EQ(raw.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  for (const char* table :
-       {"gyros", "model_versions", "aliases", "alias_history"}) {
+  for (const char* table : {"gyros", "model_versions", "aliases", "alias_history"}) {
     EXPECT_TRUE(raw.tableExists(table)) << table;
   }
 }
@@ -81,8 +80,7 @@ TEST(SqliteRegistryOpenTest, RejectsBadOptionsAndPath) {
   options.max_idle_connections = 0;
   EXPECT_THAT(OpenSqliteRegistry(dir.File("r.db"), options),
               StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(OpenSqliteRegistry(""),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(OpenSqliteRegistry(""), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(SqliteRegistryOpenTest, ForeignApplicationIdIsRefusedAndUntouched) {
@@ -93,8 +91,7 @@ TEST(SqliteRegistryOpenTest, ForeignApplicationIdIsRefusedAndUntouched) {
     other.exec("PRAGMA application_id = 1234; CREATE TABLE t (x INTEGER);");
   }
   EXPECT_THAT(OpenSqliteRegistry(path),
-              StatusIs(kPrecondition, AllOf(HasSubstr("not a gyrocomp"),
-                                            HasSubstr("0x000004D2"))));
+              StatusIs(kPrecondition, AllOf(HasSubstr("not a gyrocomp"), HasSubstr("0x000004D2"))));
   SQLite::Database raw(path, SQLite::OPEN_READONLY);
   EXPECT_EQ(raw.execAndGet("PRAGMA journal_mode").getString(), "delete");
   EXPECT_FALSE(raw.tableExists("gyros"));
@@ -132,10 +129,9 @@ TEST(SqliteRegistryOpenTest, NewerSchemaVersionIsRefused) {
     SQLite::Database raw(path, SQLite::OPEN_READWRITE);
     raw.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion + 1));
   }
-  EXPECT_THAT(OpenSqliteRegistry(path),
-              StatusIs(kPrecondition,
-                       HasSubstr("schema version " +
-                                 std::to_string(kSchemaVersion + 1))));
+  EXPECT_THAT(
+      OpenSqliteRegistry(path),
+      StatusIs(kPrecondition, HasSubstr("schema version " + std::to_string(kSchemaVersion + 1))));
 }
 
 TEST(SqliteRegistryOpenTest, TwoOpenersOfOneFileMigrateOnce) {
@@ -143,14 +139,11 @@ TEST(SqliteRegistryOpenTest, TwoOpenersOfOneFileMigrateOnce) {
   const std::string path = dir.File("registry.db");
   GYRO_ASSERT_OK_AND_ASSIGN(auto first, OpenSqliteRegistry(path));
   GYRO_ASSERT_OK_AND_ASSIGN(auto second, OpenSqliteRegistry(path));
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo a,
-                            first->PutVersion(MakeVersion("G1")));
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo b,
-                            second->PutVersion(MakeVersion("G1")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo a, first->PutVersion(MakeVersion("G1")));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelVersionInfo b, second->PutVersion(MakeVersion("G1")));
   EXPECT_EQ(a.version, 1);
   EXPECT_EQ(b.version, 2);
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel seen,
-                            first->GetVersion("G1", 2, false));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel seen, first->GetVersion("G1", 2, false));
   EXPECT_EQ(seen.info.version, 2);
 }
 
@@ -165,8 +158,7 @@ TEST_F(SqliteRegistryTest, IntegrityCheckReportsForeignKeyViolations) {
         "VALUES ('G1', 'ghost', 42, 0)");
   }
   EXPECT_THAT(registry_->CheckIntegrity(),
-              StatusIs(absl::StatusCode::kDataLoss,
-                       HasSubstr("foreign key violation in aliases")));
+              StatusIs(absl::StatusCode::kDataLoss, HasSubstr("foreign key violation in aliases")));
 }
 
 TEST_F(SqliteRegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
@@ -175,10 +167,8 @@ TEST_F(SqliteRegistryTest, SchemaRefusesDeletingAnAliasedVersion) {
   // The foreign key backs up DeleteVersion's own alias check.
   SQLite::Database raw(db_path_, SQLite::OPEN_READWRITE);
   raw.exec("PRAGMA foreign_keys = ON");
-  EXPECT_THROW(
-      raw.exec(
-          "DELETE FROM model_versions WHERE serial = 'G1' AND version = 1"),
-      SQLite::Exception);
+  EXPECT_THROW(raw.exec("DELETE FROM model_versions WHERE serial = 'G1' AND version = 1"),
+               SQLite::Exception);
 }
 
 }  // namespace

@@ -27,17 +27,13 @@ TEST(ValidateSerialTest, RejectsEmpty) {
 }
 
 TEST(ValidateSerialTest, RejectsMoreThan64Bytes) {
-  EXPECT_THAT(ValidateSerial(std::string(65, 'S')),
-              StatusIs(kInvalid, HasSubstr("65 bytes")));
+  EXPECT_THAT(ValidateSerial(std::string(65, 'S')), StatusIs(kInvalid, HasSubstr("65 bytes")));
 }
 
 TEST(ValidateSerialTest, RejectsSpaceAndControlAndNonAscii) {
-  EXPECT_THAT(ValidateSerial("G4 0001"),
-              StatusIs(kInvalid, HasSubstr("byte 2 is 0x20")));
-  EXPECT_THAT(ValidateSerial("G4\n0001"),
-              StatusIs(kInvalid, HasSubstr("0x0A")));
-  EXPECT_THAT(ValidateSerial(std::string("G4\0", 3)),
-              StatusIs(kInvalid, HasSubstr("0x00")));
+  EXPECT_THAT(ValidateSerial("G4 0001"), StatusIs(kInvalid, HasSubstr("byte 2 is 0x20")));
+  EXPECT_THAT(ValidateSerial("G4\n0001"), StatusIs(kInvalid, HasSubstr("0x0A")));
+  EXPECT_THAT(ValidateSerial(std::string("G4\0", 3)), StatusIs(kInvalid, HasSubstr("0x00")));
   EXPECT_THAT(ValidateSerial("G4\x7F"), StatusIs(kInvalid));
   EXPECT_THAT(ValidateSerial("G4\xC3\xA9"), StatusIs(kInvalid));
 }
@@ -58,15 +54,12 @@ TEST(ValidateAliasTest, AcceptsNames) {
 
 TEST(ValidateAliasTest, RejectsSelectorsAndBadNames) {
   EXPECT_THAT(ValidateAlias(""), StatusIs(kInvalid, HasSubstr("empty")));
-  EXPECT_THAT(ValidateAlias("latest"),
-              StatusIs(kInvalid, HasSubstr("reserved")));
+  EXPECT_THAT(ValidateAlias("latest"), StatusIs(kInvalid, HasSubstr("reserved")));
   EXPECT_THAT(ValidateAlias("42"), StatusIs(kInvalid, HasSubstr("letter")));
   EXPECT_THAT(ValidateAlias("_x"), StatusIs(kInvalid, HasSubstr("letter")));
-  EXPECT_THAT(ValidateAlias("prod uction"),
-              StatusIs(kInvalid, HasSubstr("0x20")));
+  EXPECT_THAT(ValidateAlias("prod uction"), StatusIs(kInvalid, HasSubstr("0x20")));
   EXPECT_THAT(ValidateAlias("prod'--"), StatusIs(kInvalid, HasSubstr("0x27")));
-  EXPECT_THAT(ValidateAlias(std::string(65, 'a')),
-              StatusIs(kInvalid, HasSubstr("65 bytes")));
+  EXPECT_THAT(ValidateAlias(std::string(65, 'a')), StatusIs(kInvalid, HasSubstr("65 bytes")));
 }
 
 }  // namespace

@@ -23,23 +23,19 @@ class ReproductionTest : public ::testing::Test {
       (*rows_)[{row.recipe, row.scenario}] = row;
     }
   }
-  static const ReproductionRow& Row(const std::string& recipe,
-                                    sim::Scenario s) {
+  static const ReproductionRow& Row(const std::string& recipe, sim::Scenario s) {
     return rows_->at({recipe, s});
   }
-  static inline std::map<std::pair<std::string, sim::Scenario>,
-                         ReproductionRow>* rows_ =
+  static inline std::map<std::pair<std::string, sim::Scenario>, ReproductionRow>* rows_ =
       new std::map<std::pair<std::string, sim::Scenario>, ReproductionRow>();
 };
 
 TEST_F(ReproductionTest, DefaultRecipeBeatsLinearOnEveryScenario) {
   for (const PaperResult& paper : PaperResults()) {
     const std::string scenario(sim::ScenarioName(paper.scenario));
-    EXPECT_LT(Row(DefaultRecipeName(), paper.scenario).ratio,
-              Row("linear", paper.scenario).ratio)
+    EXPECT_LT(Row(DefaultRecipeName(), paper.scenario).ratio, Row("linear", paper.scenario).ratio)
         << scenario;
-    EXPECT_EQ(Row(DefaultRecipeName(), paper.scenario).serial_ratios.size(),
-              3u);
+    EXPECT_EQ(Row(DefaultRecipeName(), paper.scenario).serial_ratios.size(), 3u);
   }
 }
 
@@ -58,8 +54,7 @@ TEST_F(ReproductionTest, NoRecipeBeatsTheOracleFloorByMuch) {
   for (const PaperResult& paper : PaperResults()) {
     const ReproductionRow& oracle = Row("oracle", paper.scenario);
     EXPECT_GT(oracle.ratio, 0.0);
-    EXPECT_GT(Row(DefaultRecipeName(), paper.scenario).ratio,
-              0.8 * oracle.ratio);
+    EXPECT_GT(Row(DefaultRecipeName(), paper.scenario).ratio, 0.8 * oracle.ratio);
   }
 }
 

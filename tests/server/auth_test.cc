@@ -20,9 +20,8 @@ TEST(AuthTest, ParsesTokensFile) {
                                  "tokens"));
   EXPECT_FALSE(auth.open());
   EXPECT_EQ(auth.num_tokens(), 2u);
-  GYRO_ASSERT_OK_AND_ASSIGN(Caller c,
-                            auth.Check(std::string("Bearer tok-station-0123456789"),
-                                       Permission::kTrain));
+  GYRO_ASSERT_OK_AND_ASSIGN(
+      Caller c, auth.Check(std::string("Bearer tok-station-0123456789"), Permission::kTrain));
   EXPECT_EQ(c.name, "bench-1");
   EXPECT_EQ(c.role, Role::kStation);
 }
@@ -30,9 +29,9 @@ TEST(AuthTest, ParsesTokensFile) {
 TEST(AuthTest, RejectsMalformedFiles) {
   EXPECT_THAT(Authorizer::FromTokensText("tok-0123456789abcdef station\n", "t"),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("t:1")));
-  EXPECT_THAT(Authorizer::FromTokensText("\nshort admin a\n", "t"),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       AllOf(HasSubstr("t:2"), HasSubstr("shorter"))));
+  EXPECT_THAT(
+      Authorizer::FromTokensText("\nshort admin a\n", "t"),
+      StatusIs(absl::StatusCode::kInvalidArgument, AllOf(HasSubstr("t:2"), HasSubstr("shorter"))));
   EXPECT_THAT(Authorizer::FromTokensText("tok-0123456789abcdef root a\n", "t"),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("unknown role")));
   EXPECT_THAT(Authorizer::FromTokensText(
@@ -60,9 +59,10 @@ TEST(AuthTest, ChecksTokensAndRoles) {
 }
 
 TEST(AuthTest, RoleMatrix) {
-  const Permission all[] = {Permission::kTrain,   Permission::kCompensate, Permission::kEvaluate,
-                            Permission::kReadRegistry, Permission::kExport, Permission::kSetAlias,
-                            Permission::kDelete,  Permission::kImport, Permission::kSetScaleFactor};
+  const Permission all[] = {
+      Permission::kTrain,        Permission::kCompensate, Permission::kEvaluate,
+      Permission::kReadRegistry, Permission::kExport,     Permission::kSetAlias,
+      Permission::kDelete,       Permission::kImport,     Permission::kSetScaleFactor};
   for (Permission p : all) EXPECT_TRUE(RoleAllows(Role::kAdmin, p));
   EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kTrain));
   EXPECT_TRUE(RoleAllows(Role::kStation, Permission::kEvaluate));

@@ -2,11 +2,11 @@
 // specific status code, a message naming record and sample, nothing
 // written, and the server keeps serving a stream that was open meanwhile.
 
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "tests/server/test_server.h"
 
@@ -98,7 +98,9 @@ class BadInputTest : public ::testing::Test {
     EXPECT_THAT(call.status.error_message(), m);
   }
 
-  std::vector<v1::SampleBatch> Batches(int batch_size = 200) { return ToBatches(data_, batch_size); }
+  std::vector<v1::SampleBatch> Batches(int batch_size = 200) {
+    return ToBatches(data_, batch_size);
+  }
 
   TempDir dir_;
   std::unique_ptr<TestServer> server_;
@@ -117,23 +119,25 @@ TEST_F(BadInputTest, NanInTrainingData) {
   std::vector<v1::SampleBatch> batches = Batches();
   batches[4].set_bias_hz(17, std::nan(""));  // record 1, sample 217
   ASSERT_EQ(batches[4].record_index(), 1u);
-  ExpectTrainFails(LinearSpec(kSerial), batches, grpc::StatusCode::INVALID_ARGUMENT,
-                   AllOf(HasSubstr("record 1"), HasSubstr("sample 217"), HasSubstr("bias_hz is NaN")));
+  ExpectTrainFails(
+      LinearSpec(kSerial), batches, grpc::StatusCode::INVALID_ARGUMENT,
+      AllOf(HasSubstr("record 1"), HasSubstr("sample 217"), HasSubstr("bias_hz is NaN")));
 }
 
 TEST_F(BadInputTest, InfInCompensateData) {
   std::vector<v1::SampleBatch> batches = Batches();
   batches[1].set_intensity_v(3, std::numeric_limits<double>::infinity());
-  ExpectCompensateFails(batches, grpc::StatusCode::INVALID_ARGUMENT,
-                        AllOf(HasSubstr("record 0"), HasSubstr("sample 203"),
-                              HasSubstr("intensity_v is infinite")));
+  ExpectCompensateFails(
+      batches, grpc::StatusCode::INVALID_ARGUMENT,
+      AllOf(HasSubstr("record 0"), HasSubstr("sample 203"), HasSubstr("intensity_v is infinite")));
 }
 
 TEST_F(BadInputTest, NonIncreasingTimeWithinAndAcrossBatches) {
   std::vector<v1::SampleBatch> within = Batches();
   within[0].set_t_s(10, within[0].t_s(9));
-  ExpectTrainFails(LinearSpec(kSerial), within, grpc::StatusCode::INVALID_ARGUMENT,
-                   AllOf(HasSubstr("record 0"), HasSubstr("sample 10"), HasSubstr("does not increase")));
+  ExpectTrainFails(
+      LinearSpec(kSerial), within, grpc::StatusCode::INVALID_ARGUMENT,
+      AllOf(HasSubstr("record 0"), HasSubstr("sample 10"), HasSubstr("does not increase")));
   std::vector<v1::SampleBatch> across = Batches();
   across[1].set_t_s(0, across[0].t_s(199) - 0.5);  // record 0, sample 200
   ExpectCompensateFails(across, grpc::StatusCode::INVALID_ARGUMENT,
@@ -243,7 +247,8 @@ TEST_F(BadInputTest, TooFewSamplesToTrain) {
 }
 
 TEST_F(BadInputTest, UnknownSerialVersionAliasAndRecipe) {
-  CompensateCall serial = Compensate(*compensation_, CompensateRequests(Header("NO-SUCH-GYRO"), {}));
+  CompensateCall serial =
+      Compensate(*compensation_, CompensateRequests(Header("NO-SUCH-GYRO"), {}));
   EXPECT_EQ(serial.status.error_code(), grpc::StatusCode::NOT_FOUND);
   CompensateCall version = Compensate(*compensation_, CompensateRequests(Header(kSerial, 42), {}));
   EXPECT_EQ(version.status.error_code(), grpc::StatusCode::NOT_FOUND);
@@ -264,8 +269,9 @@ TEST_F(BadInputTest, UnknownSerialVersionAliasAndRecipe) {
 }
 
 TEST_F(BadInputTest, BadSerials) {
-  ExpectTrainFails(LinearSpec("GYRO\x01" "BAD"), Batches(), grpc::StatusCode::INVALID_ARGUMENT,
-                   HasSubstr("serial"));
+  ExpectTrainFails(LinearSpec("GYRO\x01"
+                              "BAD"),
+                   Batches(), grpc::StatusCode::INVALID_ARGUMENT, HasSubstr("serial"));
   ExpectTrainFails(LinearSpec(std::string(65, 'S')), Batches(), grpc::StatusCode::INVALID_ARGUMENT,
                    HasSubstr("65 bytes"));
   ExpectTrainFails(LinearSpec(""), Batches(), grpc::StatusCode::INVALID_ARGUMENT,

@@ -50,7 +50,8 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
   // come from racing calls.
   const std::vector<std::string> trained = {"GYRO-CT-1", "GYRO-CT-2", "GYRO-CT-3", "GYRO-CT-4"};
   std::vector<std::vector<v1::SampleBatch>> train_batches;
-  for (const std::string& serial : trained) train_batches.push_back(ToBatches(SimRecords(serial, 2, 3), 200));
+  for (const std::string& serial : trained)
+    train_batches.push_back(ToBatches(SimRecords(serial, 2, 3), 200));
   std::vector<TrainCall> train_calls(8);
   std::vector<std::thread> threads;
   for (int t = 0; t < 8; ++t) {

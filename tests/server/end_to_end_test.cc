@@ -4,9 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/live/evaluate.h"
 #include "core/live/live_score.h"
 #include "core/model/compensator.h"
-#include "core/live/evaluate.h"
 #include "core/model/model_codec.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
@@ -40,8 +40,7 @@ class EndToEndTest : public ::testing::Test {
     return model.ok() ? *model : Model{};
   }
 
-  grpc::Status SetAlias(const std::string& serial, const std::string& alias,
-                        std::int64_t version) {
+  grpc::Status SetAlias(const std::string& serial, const std::string& alias, std::int64_t version) {
     grpc::ClientContext context;
     v1::SetAliasRequest request;
     request.set_serial(serial);
@@ -77,11 +76,13 @@ TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
   // No alias yet: the default selector (production) is NOT_FOUND.
   const std::vector<Record> test = SimRecords(serial, 2, 99);
   const std::vector<v1::SampleBatch> test_batches = ToBatches(test, 100);
-  CompensateCall before = Compensate(*compensation_, CompensateRequests(Header(serial), test_batches));
+  CompensateCall before =
+      Compensate(*compensation_, CompensateRequests(Header(serial), test_batches));
   EXPECT_EQ(before.status.error_code(), grpc::StatusCode::NOT_FOUND);
 
   ASSERT_TRUE(SetAlias(serial, "production", 1).ok());
-  CompensateCall comp = Compensate(*compensation_, CompensateRequests(Header(serial), test_batches));
+  CompensateCall comp =
+      Compensate(*compensation_, CompensateRequests(Header(serial), test_batches));
   ASSERT_TRUE(comp.status.ok()) << comp.status.error_message();
   ASSERT_TRUE(comp.has_opened);
   EXPECT_EQ(comp.opened.version(), 1);
@@ -129,7 +130,8 @@ TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
     ASSERT_EQ(got.allan_size(), static_cast<int>(want.adev_before.size()));
     for (int p = 0; p < got.allan_size(); ++p) {
       EXPECT_EQ(got.allan(p).tau_s(), want.adev_before[static_cast<std::size_t>(p)].tau_s);
-      EXPECT_EQ(got.allan(p).adev_before_hz(), want.adev_before[static_cast<std::size_t>(p)].adev_hz);
+      EXPECT_EQ(got.allan(p).adev_before_hz(),
+                want.adev_before[static_cast<std::size_t>(p)].adev_hz);
       EXPECT_EQ(got.allan(p).adev_after_hz(), want.adev_after[static_cast<std::size_t>(p)].adev_hz);
     }
   }
@@ -171,7 +173,8 @@ TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
     ASSERT_TRUE(stream->Write(request));
     ASSERT_TRUE(stream->Read(&response));
     for (double c : response.batch().compensated_bias_hz()) {
-      ASSERT_EQ(c, expected.compensated_bias_hz[static_cast<std::size_t>(i)]) << "sample " << i << " batch " << b;
+      ASSERT_EQ(c, expected.compensated_bias_hz[static_cast<std::size_t>(i)])
+          << "sample " << i << " batch " << b;
       ++i;
     }
   }
@@ -199,7 +202,8 @@ TEST_F(EndToEndTest, NewRecordResetsTheCompensationState) {
     EXPECT_EQ(comp.batches[b].record_index(), 0u);
     EXPECT_EQ(comp.batches[half + b].record_index(), 1u);
     for (int j = 0; j < comp.batches[b].compensated_bias_hz_size(); ++j) {
-      ASSERT_EQ(comp.batches[b].compensated_bias_hz(j), comp.batches[half + b].compensated_bias_hz(j));
+      ASSERT_EQ(comp.batches[b].compensated_bias_hz(j),
+                comp.batches[half + b].compensated_bias_hz(j));
     }
   }
 }

@@ -13,8 +13,8 @@
 #include "registry/sqlite_registry.h"
 #include "server/engine/model_cache.h"
 #include "server/engine/worker_pool.h"
-#include "tests/server/test_server.h"
 #include "sim/fixtures/models.h"
+#include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {

@@ -6,10 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/metrics/noise_coefficients.h"
 #include "core/live/evaluate.h"
-#include "core/model/model_codec.h"
+#include "core/metrics/noise_coefficients.h"
 #include "core/model/export_file.h"
+#include "core/model/model_codec.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/status_matchers.h"
 

@@ -1,10 +1,10 @@
 #include "server/engine/stream_cursor.h"
 
-#include <cmath>
-#include <vector>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
 
 #include "server/engine/record_assembler.h"
 #include "tests/testutil/status_matchers.h"

@@ -51,9 +51,8 @@ std::vector<Record> SimRecords(const std::string& serial, int count, std::uint64
   sim::SimOptions options;
   options.duration_s = duration_s;
   for (int k = 0; k < count; ++k) {
-    absl::StatusOr<sim::SimulatedRecord> r =
-        sim::Simulate(serial, sim::Scenario::kStartup, seed + static_cast<std::uint64_t>(k),
-                      options);
+    absl::StatusOr<sim::SimulatedRecord> r = sim::Simulate(
+        serial, sim::Scenario::kStartup, seed + static_cast<std::uint64_t>(k), options);
     EXPECT_TRUE(r.ok()) << r.status();
     if (!r.ok()) continue;
     r->record.name = serial + "-run" + std::to_string(k);
@@ -179,8 +178,7 @@ std::vector<v1::EvaluateRequest> EvaluateRequests(const v1::StreamHeader& header
 }
 
 EvaluateCall Evaluate(v1::Compensation::Stub& stub,
-                      const std::vector<v1::EvaluateRequest>& requests,
-                      const std::string& token) {
+                      const std::vector<v1::EvaluateRequest>& requests, const std::string& token) {
   EvaluateCall call;
   grpc::ClientContext context;
   AddToken(context, token);

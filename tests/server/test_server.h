@@ -5,12 +5,12 @@
 // on a free TCP loopback port, simulated records, and blocking client calls
 // that collect what a stream returned.
 
+#include <grpcpp/grpcpp.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <grpcpp/grpcpp.h>
 
 #include "core/data/record.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"

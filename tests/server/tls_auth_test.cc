@@ -118,8 +118,7 @@ TEST(TlsTest, ClientsRefuseAServerOfAnotherCaOrWithAnExpiredCertificate) {
   options.tls_key_path = dir.File("server-expired.key");
   TestServer expired(options);
   ASSERT_TRUE(expired.ok()) << expired.start_status();
-  EXPECT_EQ(ListGyros(TlsChannel(expired, dir, false)).error_code(),
-            grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(ListGyros(TlsChannel(expired, dir, false)).error_code(), grpc::StatusCode::UNAVAILABLE);
 }
 
 TEST(TlsTest, MutualTlsRefusesExpiredAndStrangerClientCertificates) {

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "server/rpc/auth.h"
 #include "core/base/private_file.h"
+#include "server/rpc/auth.h"
 #include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
@@ -61,12 +61,12 @@ TEST(SecretFileModeTest, TheMessageNamesTheFileItsSecretAndBothFixes) {
                       .secret = "the server's private key",
                       .allow_flag = "--allow-readable-tls-key"};
   };
-  EXPECT_THAT(CheckPrivateFileMode(key(path)),
-              StatusIs(absl::StatusCode::kFailedPrecondition,
-                       AllOf(HasSubstr("TLS key " + path + " has mode 0660"),
-                             HasSubstr("the server's private key"),
-                             HasSubstr("\"chmod 600 " + path + "\""),
-                             HasSubstr("--allow-readable-tls-key to only warn"))));
+  EXPECT_THAT(
+      CheckPrivateFileMode(key(path)),
+      StatusIs(absl::StatusCode::kFailedPrecondition,
+               AllOf(HasSubstr("TLS key " + path + " has mode 0660"),
+                     HasSubstr("the server's private key"), HasSubstr("\"chmod 600 " + path + "\""),
+                     HasSubstr("--allow-readable-tls-key to only warn"))));
   ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
   EXPECT_THAT(CheckPrivateFileMode(key(path)), IsOk());
   // A link to a private file is the file's mode that counts.

@@ -54,8 +54,8 @@ TEST(TrainStreamTest, ProgressFlowsAndCancelStoresNothing) {
   v1::ListModelsResponse models;
   EXPECT_EQ(registry->ListModels(&list_context, list, &models).error_code(),
             grpc::StatusCode::NOT_FOUND);
-  TrainCall next = Train(*compensation, LinearSpec("GYRO-NEXT"),
-                         ToBatches(SimRecords("GYRO-NEXT", 2, 2), 600));
+  TrainCall next =
+      Train(*compensation, LinearSpec("GYRO-NEXT"), ToBatches(SimRecords("GYRO-NEXT", 2, 2), 600));
   EXPECT_TRUE(next.status.ok()) << next.status.error_message();
   EXPECT_EQ(next.result.version(), 1);
 }

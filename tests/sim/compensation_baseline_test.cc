@@ -60,11 +60,9 @@ IntensityScale FitScale(const std::vector<Record>& records) {
 }
 
 // Rows [1, Ī_t, ΔĪ_t, Δ²Ī_t] and targets Δb_t for t = 2 .. n-1.
-void AppendRows(const Record& r, const IntensityScale& s,
-                std::vector<Eigen::Vector4d>& x, std::vector<double>& y) {
-  auto norm = [&](std::size_t t) {
-    return (r.intensity_v[t] - s.min_v) / s.span_v;
-  };
+void AppendRows(const Record& r, const IntensityScale& s, std::vector<Eigen::Vector4d>& x,
+                std::vector<double>& y) {
+  auto norm = [&](std::size_t t) { return (r.intensity_v[t] - s.min_v) / s.span_v; };
   for (std::size_t t = 2; t < r.size(); ++t) {
     const double i = norm(t), d = i - norm(t - 1);
     const double d2 = d - (norm(t - 1) - norm(t - 2));
@@ -74,8 +72,7 @@ void AppendRows(const Record& r, const IntensityScale& s,
 }
 
 // Least-squares weights of the bias step on [1, Ī, ΔĪ, Δ²Ī].
-Eigen::Vector4d FitLinear(const std::vector<Record>& records,
-                          const IntensityScale& s) {
+Eigen::Vector4d FitLinear(const std::vector<Record>& records, const IntensityScale& s) {
   std::vector<Eigen::Vector4d> rows;
   std::vector<double> y;
   for (const Record& r : records) AppendRows(r, s, rows, y);
@@ -90,8 +87,7 @@ Eigen::Vector4d FitLinear(const std::vector<Record>& records,
 
 // Std of b - Σ Δb̂ over std of b (the paper's compensation: accumulate the
 // predicted steps into a drift curve and subtract it).
-double CompensatedRatio(const Record& r, const IntensityScale& s,
-                        const Eigen::Vector4d& w) {
+double CompensatedRatio(const Record& r, const IntensityScale& s, const Eigen::Vector4d& w) {
   std::vector<Eigen::Vector4d> rows;
   std::vector<double> unused;
   AppendRows(r, s, rows, unused);
@@ -134,8 +130,7 @@ Ratios MeanRatios(Scenario scenario) {
     for (const SimulatedRecord& sim : test) {
       const Record& r = sim.record;
       const IntensityScale own_scale = FitScale({r});
-      mean.in_sample +=
-          CompensatedRatio(r, own_scale, FitLinear({r}, own_scale));
+      mean.in_sample += CompensatedRatio(r, own_scale, FitLinear({r}, own_scale));
       mean.held_out += CompensatedRatio(r, train_scale, held_out_w);
       std::vector<double> residual(r.size());
       for (std::size_t i = 0; i < r.size(); ++i) {
@@ -165,8 +160,8 @@ TEST_P(CompensationBaselineTest, LinearModelFallsShortTruthGoesWellBelow) {
   std::printf(
       "%s: linear in-sample %.3f, linear held-out %.3f, truth %.3f, "
       "paper %.3f\n",
-      std::string(ScenarioName(GetParam().scenario)).c_str(), r.in_sample,
-      r.held_out, r.truth, paper);
+      std::string(ScenarioName(GetParam().scenario)).c_str(), r.in_sample, r.held_out, r.truth,
+      paper);
   EXPECT_GT(r.in_sample, paper);
   EXPECT_GT(r.held_out, 1.3 * paper);
   EXPECT_LT(r.truth, 0.75 * paper);
@@ -177,8 +172,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, CompensationBaselineTest,
                                            Case{Scenario::kModeHop, 0.313},
                                            Case{Scenario::kCurrentStep, 0.152}),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(
-                               ScenarioName(info.param.scenario));
+                           return std::string(ScenarioName(info.param.scenario));
                          });
 
 }  // namespace

@@ -92,8 +92,7 @@ TEST(ParamsForSerialTest, ModesAreSeparatedAndOneNeighbourFlips) {
     EXPECT_LE(p.modes[2].intensity_offset_rel, 0.004);
     for (int m = 1; m < kNumModes; ++m) {
       const double d = p.modes[m].intensity_offset_rel;
-      EXPECT_NEAR(p.modes[m].bias_offset_hz, p.lamb_hz * d + p.lamb2_hz * d * d,
-                  0.02);
+      EXPECT_NEAR(p.modes[m].bias_offset_hz, p.lamb_hz * d + p.lamb2_hz * d * d, 0.02);
       EXPECT_GE(std::fabs(p.modes[m].lamb_hz), 0.8 * p.lamb_hz);
       EXPECT_LT(std::fabs(p.modes[m].lamb_hz), 1.5 * p.lamb_hz);
     }

@@ -11,8 +11,7 @@ namespace {
 
 class GyroPhysicsTest : public ::testing::Test {
  protected:
-  GyroPhysicsTest()
-      : params_(ParamsForSerial("4FLG-0001")), physics_(params_) {}
+  GyroPhysicsTest() : params_(ParamsForSerial("4FLG-0001")), physics_(params_) {}
 
   PhysicsInputs Nominal(int mode = 0) const {
     return PhysicsInputs{params_.current_nominal_ma, kReferenceAmbientC, mode};
@@ -42,12 +41,9 @@ TEST_F(GyroPhysicsTest, WarmReferenceObservablesAreTheModeOffsets) {
     const Observables o = physics_.Observe(s, Nominal(m));
     EXPECT_NEAR(o.intensity_rel, params_.modes[m].intensity_offset_rel, 1e-12);
     EXPECT_NEAR(o.intensity_v,
-                params_.intensity_nominal_v *
-                    (1.0 + params_.modes[m].intensity_offset_rel),
-                1e-12);
+                params_.intensity_nominal_v * (1.0 + params_.modes[m].intensity_offset_rel), 1e-12);
     EXPECT_NEAR(o.block_rate_k_per_min, 0.0, 1e-9);
-    EXPECT_NEAR(o.drift_hz,
-                params_.null_bias_hz + params_.modes[m].bias_offset_hz, 1e-9);
+    EXPECT_NEAR(o.drift_hz, params_.null_bias_hz + params_.modes[m].bias_offset_hz, 1e-9);
   }
 }
 
@@ -82,12 +78,9 @@ TEST_F(GyroPhysicsTest, StartupIntensityHasIgnitionTransientAndWarmupFall) {
   double x_max = -1.0;
   for (int t = 0; t <= 600; ++t) {
     const double x = physics_.Observe(s, Nominal()).intensity_rel;
-    const double x_thermal =
-        thermal_only.Observe(s_thermal, Nominal()).intensity_rel;
-    ASSERT_NEAR(
-        x - x_thermal,
-        -params_.ignition_gain_rel * std::exp(-t / params_.ignition_tau_s),
-        1e-12)
+    const double x_thermal = thermal_only.Observe(s_thermal, Nominal()).intensity_rel;
+    ASSERT_NEAR(x - x_thermal, -params_.ignition_gain_rel * std::exp(-t / params_.ignition_tau_s),
+                1e-12)
         << "t = " << t;
     x_max = std::max(x_max, x);
     physics_.Advance(Nominal(), 1.0, s);
@@ -117,18 +110,14 @@ TEST_F(GyroPhysicsTest, CurrentStepMovesIntensityThenBlock) {
   PhysicsInputs in = Nominal();
   in.current_ma += 0.2;
   physics_.Advance(in, params_.current_lag_s, s);
-  EXPECT_NEAR(s.current_lag_ma - params_.current_nominal_ma,
-              0.2 * (1.0 - std::exp(-1.0)), 1e-9);
+  EXPECT_NEAR(s.current_lag_ma - params_.current_nominal_ma, 0.2 * (1.0 - std::exp(-1.0)), 1e-9);
   physics_.Advance(in, 1800.0, s);
   const Observables o = physics_.Observe(s, in);
-  const double heat_ratio =
-      (params_.current_nominal_ma + 0.2) / params_.current_nominal_ma;
-  EXPECT_NEAR(s.block_c - kReferenceAmbientC, params_.block_rise_k * heat_ratio,
-              0.01);
+  const double heat_ratio = (params_.current_nominal_ma + 0.2) / params_.current_nominal_ma;
+  EXPECT_NEAR(s.block_c - kReferenceAmbientC, params_.block_rise_k * heat_ratio, 0.01);
   const double dt_k = s.block_c - kReferenceAmbientC - params_.block_rise_k;
-  const double expected_x =
-      params_.intensity_per_ma * 0.2 + params_.intensity_per_ma2 * 0.04 +
-      params_.intensity_per_k * dt_k + params_.intensity_per_k2 * dt_k * dt_k;
+  const double expected_x = params_.intensity_per_ma * 0.2 + params_.intensity_per_ma2 * 0.04 +
+                            params_.intensity_per_k * dt_k + params_.intensity_per_k2 * dt_k * dt_k;
   EXPECT_NEAR(o.intensity_rel, expected_x, 1e-6);
 }
 

@@ -12,8 +12,7 @@ using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
 TEST(ScenarioTest, ParsesEveryNameAndRoundTrips) {
-  for (const Scenario s :
-       {Scenario::kStartup, Scenario::kModeHop, Scenario::kCurrentStep}) {
+  for (const Scenario s : {Scenario::kStartup, Scenario::kModeHop, Scenario::kCurrentStep}) {
     const absl::StatusOr<Scenario> parsed = ParseScenario(ScenarioName(s));
     ASSERT_TRUE(parsed.ok()) << parsed.status();
     EXPECT_EQ(*parsed, s);
@@ -25,12 +24,10 @@ TEST(ScenarioTest, ParsesEveryNameAndRoundTrips) {
 
 TEST(ScenarioTest, RejectsUnknownNames) {
   EXPECT_THAT(ParseScenario("Startup"),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("startup, modehop, current")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("startup, modehop, current")));
   EXPECT_THAT(ParseScenario(""), StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(
-      ParseScenario("mode hop"),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'mode hop'")));
+  EXPECT_THAT(ParseScenario("mode hop"),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'mode hop'")));
 }
 
 TEST(ScenarioTest, StartTimesAndDefaultDurations) {

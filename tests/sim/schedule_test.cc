@@ -31,8 +31,7 @@ TEST(SpreadEventTimesTest, EventsAreOrderedSpacedAndClearOfTheEnds) {
 TEST(BuildScheduleTest, ModeHopsGoToANeighbourAndBack) {
   const GyroParams p = ParamsForSerial("4FLG-0001");
   Rng events(3), ambient(4);
-  const Schedule s =
-      BuildSchedule(p, Scenario::kModeHop, 3600, 1.0, 5, events, ambient);
+  const Schedule s = BuildSchedule(p, Scenario::kModeHop, 3600, 1.0, 5, events, ambient);
   ASSERT_EQ(s.event_indices.size(), 5u);
   ASSERT_EQ(s.mode.size(), 3600u);
   EXPECT_EQ(s.mode[0], 0);
@@ -51,8 +50,7 @@ TEST(BuildScheduleTest, ModeHopsGoToANeighbourAndBack) {
 TEST(BuildScheduleTest, CurrentStepsAreBoundedAndDistinct) {
   const GyroParams p = ParamsForSerial("4FLG-0002");
   Rng events(5), ambient(6);
-  const Schedule s =
-      BuildSchedule(p, Scenario::kCurrentStep, 3600, 1.0, 6, events, ambient);
+  const Schedule s = BuildSchedule(p, Scenario::kCurrentStep, 3600, 1.0, 6, events, ambient);
   ASSERT_EQ(s.event_indices.size(), 6u);
   EXPECT_EQ(s.current_ma[0], p.current_nominal_ma);
   int changes = 0;
@@ -74,8 +72,7 @@ TEST(BuildScheduleTest, CurrentStepsAreBoundedAndDistinct) {
 TEST(BuildScheduleTest, AmbientIsNearReferenceAndSmoothlyWandering) {
   const GyroParams p = ParamsForSerial("4FLG-0003");
   Rng events(7), ambient(8);
-  const Schedule s =
-      BuildSchedule(p, Scenario::kStartup, 3600, 1.0, 0, events, ambient);
+  const Schedule s = BuildSchedule(p, Scenario::kStartup, 3600, 1.0, 0, events, ambient);
   EXPECT_TRUE(s.event_indices.empty());
   for (std::size_t n = 0; n < s.ambient_c.size(); ++n) {
     // Mean within ±0.3 K of the reference, wander std <= 0.4 K.

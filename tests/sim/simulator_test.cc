@@ -19,8 +19,7 @@ using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
 const char* const kSerials[] = {"4FLG-0001", "4FLG-0002", "4FLG-0003"};
-constexpr Scenario kScenarios[] = {Scenario::kStartup, Scenario::kModeHop,
-                                   Scenario::kCurrentStep};
+constexpr Scenario kScenarios[] = {Scenario::kStartup, Scenario::kModeHop, Scenario::kCurrentStep};
 
 double Mean(const std::vector<double>& v) {
   double s = 0.0;
@@ -45,8 +44,8 @@ std::vector<double> DeglitchedBias(const SimulatedRecord& sim) {
   return b;
 }
 
-SimulatedRecord MustSimulate(const std::string& serial, Scenario scenario,
-                             std::uint64_t seed, const SimOptions& o = {}) {
+SimulatedRecord MustSimulate(const std::string& serial, Scenario scenario, std::uint64_t seed,
+                             const SimOptions& o = {}) {
   absl::StatusOr<SimulatedRecord> r = Simulate(serial, scenario, seed, o);
   EXPECT_TRUE(r.ok()) << r.status();
   return r.ok() ? *std::move(r) : SimulatedRecord{};
@@ -88,14 +87,11 @@ TEST(SimulateTest, DifferentSeedsAreFreshRecordsOfTheSameGyro) {
   SimOptions quiet;
   quiet.noise_scale = 0.0;
   quiet.glitch_rate_per_sample = 0.0;
-  const SimulatedRecord c =
-      MustSimulate("4FLG-0001", Scenario::kStartup, 1, quiet);
-  const SimulatedRecord d =
-      MustSimulate("4FLG-0001", Scenario::kStartup, 2, quiet);
+  const SimulatedRecord c = MustSimulate("4FLG-0001", Scenario::kStartup, 1, quiet);
+  const SimulatedRecord d = MustSimulate("4FLG-0001", Scenario::kStartup, 2, quiet);
   double max_diff = 0.0;
   for (std::size_t i = 0; i < c.truth.drift_hz.size(); ++i) {
-    max_diff = std::max(max_diff,
-                        std::fabs(c.truth.drift_hz[i] - d.truth.drift_hz[i]));
+    max_diff = std::max(max_diff, std::fabs(c.truth.drift_hz[i] - d.truth.drift_hz[i]));
   }
   EXPECT_GT(max_diff, 0.0);
   EXPECT_LT(max_diff, 0.5 * Std(c.truth.drift_hz));
@@ -105,13 +101,11 @@ TEST(SimulateTest, RecordShapeTimesAndFiniteness) {
   for (const Scenario sc : kScenarios) {
     const SimulatedRecord s = MustSimulate("4FLG-0002", sc, 3);
     const Record& r = s.record;
-    const std::size_t n =
-        static_cast<std::size_t>(ScenarioDefaultDurationS(sc));
+    const std::size_t n = static_cast<std::size_t>(ScenarioDefaultDurationS(sc));
     ASSERT_EQ(r.size(), n);
-    for (const auto* v :
-         {&r.bias_hz, &r.intensity_v, &r.temperature_c, &r.current_ma,
-          &s.truth.drift_hz, &s.truth.random_walk_hz, &s.truth.white_noise_hz,
-          &s.truth.intensity_true_v, &s.truth.block_temperature_c}) {
+    for (const auto* v : {&r.bias_hz, &r.intensity_v, &r.temperature_c, &r.current_ma,
+                          &s.truth.drift_hz, &s.truth.random_walk_hz, &s.truth.white_noise_hz,
+                          &s.truth.intensity_true_v, &s.truth.block_temperature_c}) {
       ASSERT_EQ(v->size(), n);
       for (const double x : *v) ASSERT_TRUE(std::isfinite(x));
     }
@@ -141,12 +135,10 @@ TEST(SimulateTest, TruthComponentsSumToTheBias) {
     const GroundTruth& t = s.truth;
     ASSERT_FALSE(t.bias_glitch_indices.empty());
     for (std::size_t i = 0; i < s.record.size(); ++i) {
-      if (std::binary_search(t.bias_glitch_indices.begin(),
-                             t.bias_glitch_indices.end(), i)) {
+      if (std::binary_search(t.bias_glitch_indices.begin(), t.bias_glitch_indices.end(), i)) {
         continue;
       }
-      ASSERT_NEAR(s.record.bias_hz[i],
-                  t.drift_hz[i] + t.random_walk_hz[i] + t.white_noise_hz[i],
+      ASSERT_NEAR(s.record.bias_hz[i], t.drift_hz[i] + t.random_walk_hz[i] + t.white_noise_hz[i],
                   0.5e-4 + 1e-12)
           << "sample " << i;
     }
@@ -157,16 +149,14 @@ TEST(SimulateTest, TruthComponentsSumToTheBias) {
 TEST(SimulateTest, GlitchesAreIsolatedSpikesAtTheTruthIndices) {
   SimOptions o;
   o.glitch_rate_per_sample = 0.005;
-  const SimulatedRecord s =
-      MustSimulate("4FLG-0001", Scenario::kCurrentStep, 6, o);
+  const SimulatedRecord s = MustSimulate("4FLG-0001", Scenario::kCurrentStep, 6, o);
   const GroundTruth& t = s.truth;
   ASSERT_GE(t.bias_glitch_indices.size(), 3u);
   ASSERT_GE(t.intensity_glitch_indices.size(), 3u);
   const double i0 = ParamsForSerial("4FLG-0001").intensity_nominal_v;
   for (const std::size_t i : t.bias_glitch_indices) {
     const double excess =
-        s.record.bias_hz[i] -
-        (t.drift_hz[i] + t.random_walk_hz[i] + t.white_noise_hz[i]);
+        s.record.bias_hz[i] - (t.drift_hz[i] + t.random_walk_hz[i] + t.white_noise_hz[i]);
     EXPECT_GE(std::fabs(excess), 0.15 - 1e-4);
     EXPECT_LE(std::fabs(excess), 0.6 + 1e-4);
   }
@@ -178,28 +168,24 @@ TEST(SimulateTest, GlitchesAreIsolatedSpikesAtTheTruthIndices) {
   // Every intensity sample off the glitch list is within 6 read-noise sigma.
   const double read_v = ParamsForSerial("4FLG-0001").intensity_read_noise_v;
   for (std::size_t i = 0; i < s.record.size(); ++i) {
-    if (std::binary_search(t.intensity_glitch_indices.begin(),
-                           t.intensity_glitch_indices.end(), i)) {
+    if (std::binary_search(t.intensity_glitch_indices.begin(), t.intensity_glitch_indices.end(),
+                           i)) {
       continue;
     }
-    ASSERT_LT(std::fabs(s.record.intensity_v[i] - t.intensity_true_v[i]),
-              6.0 * read_v);
+    ASSERT_LT(std::fabs(s.record.intensity_v[i] - t.intensity_true_v[i]), 6.0 * read_v);
   }
   // Isolated: at least 20 samples between glitch events.
   std::vector<std::size_t> all = t.bias_glitch_indices;
-  all.insert(all.end(), t.intensity_glitch_indices.begin(),
-             t.intensity_glitch_indices.end());
+  all.insert(all.end(), t.intensity_glitch_indices.begin(), t.intensity_glitch_indices.end());
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
-  for (std::size_t k = 1; k < all.size(); ++k)
-    EXPECT_GE(all[k] - all[k - 1], 20u);
+  for (std::size_t k = 1; k < all.size(); ++k) EXPECT_GE(all[k] - all[k - 1], 20u);
 }
 
 TEST(SimulateTest, DefaultGlitchRateIsAboutOneIn2000) {
   std::size_t events = 0, samples = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const SimulatedRecord s =
-        MustSimulate("4FLG-0002", Scenario::kModeHop, seed);
+    const SimulatedRecord s = MustSimulate("4FLG-0002", Scenario::kModeHop, seed);
     std::vector<std::size_t> all = s.truth.bias_glitch_indices;
     all.insert(all.end(), s.truth.intensity_glitch_indices.begin(),
                s.truth.intensity_glitch_indices.end());
@@ -234,12 +220,9 @@ TEST(SimulateTest, StdBeforeIsNearThePapersValues) {
     for (const char* serial : kSerials) {
       double mean_std = 0.0;
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-        mean_std +=
-            0.5 *
-            Std(DeglitchedBias(MustSimulate(serial, kScenarios[k], seed)));
+        mean_std += 0.5 * Std(DeglitchedBias(MustSimulate(serial, kScenarios[k], seed)));
       }
-      SCOPED_TRACE(std::string(serial) + " " +
-                   std::string(ScenarioName(kScenarios[k])));
+      SCOPED_TRACE(std::string(serial) + " " + std::string(ScenarioName(kScenarios[k])));
       EXPECT_GT(mean_std, 0.5 * paper_hz[k]);
       EXPECT_LT(mean_std, 2.0 * paper_hz[k]);
     }
@@ -270,8 +253,7 @@ TEST(SimulateTest, ModeHopsAreVisibleInIntensity) {
   for (const int hops : {3, 4, 5}) {
     SimOptions o;
     o.mode_hops = hops;
-    const SimulatedRecord s =
-        MustSimulate("4FLG-0002", Scenario::kModeHop, 10 + hops, o);
+    const SimulatedRecord s = MustSimulate("4FLG-0002", Scenario::kModeHop, 10 + hops, o);
     const std::vector<double>& in = s.record.intensity_v;
     std::vector<double> med(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) {
@@ -297,18 +279,16 @@ TEST(SimulateTest, ModeHopsAreVisibleInIntensity) {
 
 TEST(SimulateTest, DefaultEventCountsAreDrawnFromTheSeed) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const std::size_t hops = MustSimulate("4FLG-0001", Scenario::kModeHop, seed)
-                                 .truth.event_indices.size();
+    const std::size_t hops =
+        MustSimulate("4FLG-0001", Scenario::kModeHop, seed).truth.event_indices.size();
     EXPECT_GE(hops, 3u);
     EXPECT_LE(hops, 5u);
     const std::size_t steps =
-        MustSimulate("4FLG-0001", Scenario::kCurrentStep, seed)
-            .truth.event_indices.size();
+        MustSimulate("4FLG-0001", Scenario::kCurrentStep, seed).truth.event_indices.size();
     EXPECT_GE(steps, 4u);
     EXPECT_LE(steps, 6u);
   }
-  EXPECT_TRUE(MustSimulate("4FLG-0001", Scenario::kStartup, 1)
-                  .truth.event_indices.empty());
+  EXPECT_TRUE(MustSimulate("4FLG-0001", Scenario::kStartup, 1).truth.event_indices.empty());
 }
 
 // Current steps show in current_ma; intensity follows them with the lag and
@@ -316,35 +296,28 @@ TEST(SimulateTest, DefaultEventCountsAreDrawnFromTheSeed) {
 TEST(SimulateTest, CurrentStepsDriveIntensityAndTemperature) {
   SimOptions o;
   o.current_steps = 4;
-  const SimulatedRecord s =
-      MustSimulate("4FLG-0003", Scenario::kCurrentStep, 11, o);
+  const SimulatedRecord s = MustSimulate("4FLG-0003", Scenario::kCurrentStep, 11, o);
   const GyroParams p = ParamsForSerial("4FLG-0003");
   ASSERT_EQ(s.truth.event_indices.size(), 4u);
   for (const std::size_t e : s.truth.event_indices) {
-    const double di_ma =
-        s.record.current_ma[e + 1] - s.record.current_ma[e - 1];
+    const double di_ma = s.record.current_ma[e + 1] - s.record.current_ma[e - 1];
     EXPECT_GE(std::fabs(di_ma), 0.099);
     // 60 s later the intensity has moved in the current's direction.
-    const double dv =
-        s.truth.intensity_true_v[e + 60] - s.truth.intensity_true_v[e - 1];
+    const double dv = s.truth.intensity_true_v[e + 60] - s.truth.intensity_true_v[e - 1];
     EXPECT_GT(dv * di_ma, 0.0);
-    EXPECT_GT(std::fabs(dv), 0.5 * p.intensity_per_ma * std::fabs(di_ma) *
-                                 p.intensity_nominal_v);
+    EXPECT_GT(std::fabs(dv), 0.5 * p.intensity_per_ma * std::fabs(di_ma) * p.intensity_nominal_v);
     // The block warms when the current goes up, cools when it goes down.
-    const double dt_c = s.truth.block_temperature_c[e + 100] -
-                        s.truth.block_temperature_c[e - 1];
+    const double dt_c = s.truth.block_temperature_c[e + 100] - s.truth.block_temperature_c[e - 1];
     EXPECT_GT(dt_c * di_ma, 0.0);
   }
-  EXPECT_NEAR(Mean(s.record.temperature_c), Mean(s.truth.block_temperature_c),
-              0.01);
+  EXPECT_NEAR(Mean(s.record.temperature_c), Mean(s.truth.block_temperature_c), 0.01);
 }
 
 TEST(SimulateTest, SamplePeriodSetsSpacingAndNoiseScalesWithIt) {
   SimOptions o;
   o.sample_period_s = 0.1;
   o.duration_s = 300.0;
-  const SimulatedRecord fast =
-      MustSimulate("4FLG-0001", Scenario::kStartup, 12, o);
+  const SimulatedRecord fast = MustSimulate("4FLG-0001", Scenario::kStartup, 12, o);
   ASSERT_EQ(fast.record.size(), 3000u);
   EXPECT_NEAR(fast.record.t_s[1] - fast.record.t_s[0], 0.1, 1e-12);
   const double sigma = ParamsForSerial("4FLG-0001").white_noise_hz;
@@ -358,13 +331,11 @@ TEST(SimulateTest, RejectsBadSerials) {
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("empty")));
   EXPECT_THAT(Simulate(std::string(129, 'x'), Scenario::kStartup, 1),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("129")));
-  EXPECT_THAT(
-      Simulate("bad\nserial", Scenario::kStartup, 1),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("non-printable")));
+  EXPECT_THAT(Simulate("bad\nserial", Scenario::kStartup, 1),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("non-printable")));
   GyroParams p = ParamsForSerial("x");
   p.serial = "";
-  EXPECT_THAT(SimulateGyro(p, Scenario::kStartup, 1),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(SimulateGyro(p, Scenario::kStartup, 1), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(SimulateTest, RejectsBadOptions) {
@@ -378,37 +349,23 @@ TEST(SimulateTest, RejectsBadOptions) {
     SimOptions options;
     const char* message;
   } cases[] = {
-      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 0.0; }),
-       "duration_s"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = -5.0; }),
-       "duration_s"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = NAN; }),
-       "duration_s"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 20.0; }),
-       "samples"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 1e9; }),
-       "samples"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.sample_period_s = 0.0; }),
+      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 0.0; }), "duration_s"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = -5.0; }), "duration_s"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = NAN; }), "duration_s"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 20.0; }), "samples"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.duration_s = 1e9; }), "samples"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.sample_period_s = 0.0; }), "sample_period_s"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.sample_period_s = 11.0; }),
        "sample_period_s"},
-      {Scenario::kStartup,
-       with([](SimOptions& o) { o.sample_period_s = 11.0; }),
-       "sample_period_s"},
-      {Scenario::kStartup,
-       with([](SimOptions& o) { o.glitch_rate_per_sample = 0.5; }),
+      {Scenario::kStartup, with([](SimOptions& o) { o.glitch_rate_per_sample = 0.5; }),
        "glitch_rate"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.noise_scale = -1.0; }),
-       "noise_scale"},
-      {Scenario::kStartup,
-       with([](SimOptions& o) { o.bias_resolution_hz = -1e-4; }),
+      {Scenario::kStartup, with([](SimOptions& o) { o.noise_scale = -1.0; }), "noise_scale"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.bias_resolution_hz = -1e-4; }),
        "bias_resolution_hz"},
-      {Scenario::kStartup, with([](SimOptions& o) { o.mode_hops = 3; }),
-       "mode_hops"},
-      {Scenario::kModeHop, with([](SimOptions& o) { o.current_steps = 3; }),
-       "current_steps"},
-      {Scenario::kModeHop, with([](SimOptions& o) { o.mode_hops = -1; }),
-       "mode_hops"},
-      {Scenario::kModeHop, with([](SimOptions& o) { o.mode_hops = 21; }),
-       "mode_hops"},
+      {Scenario::kStartup, with([](SimOptions& o) { o.mode_hops = 3; }), "mode_hops"},
+      {Scenario::kModeHop, with([](SimOptions& o) { o.current_steps = 3; }), "current_steps"},
+      {Scenario::kModeHop, with([](SimOptions& o) { o.mode_hops = -1; }), "mode_hops"},
+      {Scenario::kModeHop, with([](SimOptions& o) { o.mode_hops = 21; }), "mode_hops"},
       {Scenario::kModeHop, with([](SimOptions& o) {
          o.mode_hops = 5;
          o.duration_s = 600.0;
@@ -421,21 +378,19 @@ TEST(SimulateTest, RejectsBadOptions) {
        "at least 480"},
   };
   for (const auto& c : cases) {
-    EXPECT_THAT(
-        Simulate("4FLG-0001", c.scenario, 1, c.options),
-        StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr(c.message)))
+    EXPECT_THAT(Simulate("4FLG-0001", c.scenario, 1, c.options),
+                StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr(c.message)))
         << c.message;
   }
   // The boundary cases are accepted.
-  EXPECT_THAT(
-      Simulate("4FLG-0001", Scenario::kModeHop, 1, with([](SimOptions& o) {
-                 o.mode_hops = 5;
-                 o.duration_s = 840.0;
-               })),
-      IsOk());
-  EXPECT_THAT(Simulate("4FLG-0001", Scenario::kModeHop, 1,
-                       with([](SimOptions& o) { o.mode_hops = 0; })),
+  EXPECT_THAT(Simulate("4FLG-0001", Scenario::kModeHop, 1, with([](SimOptions& o) {
+                         o.mode_hops = 5;
+                         o.duration_s = 840.0;
+                       })),
               IsOk());
+  EXPECT_THAT(
+      Simulate("4FLG-0001", Scenario::kModeHop, 1, with([](SimOptions& o) { o.mode_hops = 0; })),
+      IsOk());
   EXPECT_THAT(Simulate("4FLG-0001", Scenario::kStartup, 1,
                        with([](SimOptions& o) { o.duration_s = 32.0; })),
               IsOk());

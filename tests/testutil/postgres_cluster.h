@@ -44,8 +44,7 @@ class PostgresCluster {
     static PostgresCluster* const shared = [] {
       absl::StatusOr<std::unique_ptr<PostgresCluster>> started = Start();
       if (!started.ok()) {
-        std::fprintf(stderr, "cannot start PostgreSQL: %s\n",
-                     started.status().ToString().c_str());
+        std::fprintf(stderr, "cannot start PostgreSQL: %s\n", started.status().ToString().c_str());
         std::abort();
       }
       static std::unique_ptr<PostgresCluster> owner = *std::move(started);
@@ -66,11 +65,8 @@ class PostgresCluster {
   // Creates an empty database and returns its URI.
   absl::StatusOr<std::string> NewDatabase() {
     static std::atomic<int> counter{0};
-    const std::string name =
-        absl::StrCat("test_", ::getpid(), "_", counter.fetch_add(1));
-    if (absl::Status s =
-            Exec(Uri("postgres"), absl::StrCat("CREATE DATABASE ", name));
-        !s.ok()) {
+    const std::string name = absl::StrCat("test_", ::getpid(), "_", counter.fetch_add(1));
+    if (absl::Status s = Exec(Uri("postgres"), absl::StrCat("CREATE DATABASE ", name)); !s.ok()) {
       return s;
     }
     return Uri(name);
@@ -95,8 +91,7 @@ class PostgresCluster {
       PGresult* r = PQexec(conn, sql.c_str());
       const ExecStatusType st = PQresultStatus(r);
       if (st != PGRES_COMMAND_OK && st != PGRES_TUPLES_OK) {
-        status = absl::InternalError(
-            absl::StrCat(sql, ": ", PQresultErrorMessage(r)));
+        status = absl::InternalError(absl::StrCat(sql, ": ", PQresultErrorMessage(r)));
       }
       PQclear(r);
     }
@@ -104,18 +99,15 @@ class PostgresCluster {
     return status;
   }
   // The first column of the first row of a query, as text.
-  static absl::StatusOr<std::string> QueryText(const std::string& uri,
-                                               const std::string& sql) {
+  static absl::StatusOr<std::string> QueryText(const std::string& uri, const std::string& sql) {
     PGconn* conn = PQconnectdb(uri.c_str());
-    absl::StatusOr<std::string> out =
-        absl::UnavailableError(PQerrorMessage(conn));
+    absl::StatusOr<std::string> out = absl::UnavailableError(PQerrorMessage(conn));
     if (PQstatus(conn) == CONNECTION_OK) {
       PGresult* r = PQexec(conn, sql.c_str());
       if (PQresultStatus(r) == PGRES_TUPLES_OK && PQntuples(r) > 0) {
         out = std::string(PQgetvalue(r, 0, 0));
       } else {
-        out = absl::InternalError(
-            absl::StrCat(sql, ": ", PQresultErrorMessage(r)));
+        out = absl::InternalError(absl::StrCat(sql, ": ", PQresultErrorMessage(r)));
       }
       PQclear(r);
     }
@@ -148,28 +140,22 @@ class PostgresCluster {
   }
   static bool IsRoot() { return ::geteuid() == 0; }
   // initdb and postgres refuse to run as root.
-  static std::string AsPostgres() {
-    return IsRoot() ? "runuser -u postgres -- " : "";
-  }
-  static int RunCommand(const std::string& command) {
-    return std::system(command.c_str());
-  }
+  static std::string AsPostgres() { return IsRoot() ? "runuser -u postgres -- " : ""; }
+  static int RunCommand(const std::string& command) { return std::system(command.c_str()); }
   // The initdb output shared by this user's clusters, made once.
   static absl::StatusOr<std::string> Template() {
-    const std::string path =
-        (std::filesystem::temp_directory_path() /
-         absl::StrCat("gyrocomp-pg15-template-", ::geteuid()))
-            .string();
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              absl::StrCat("gyrocomp-pg15-template-", ::geteuid()))
+                                 .string();
     if (std::filesystem::exists(path + "/PG_VERSION")) return path;
     std::string staging = path + ".XXXXXX";
     if (::mkdtemp(staging.data()) == nullptr) {
       return absl::UnavailableError("mkdtemp failed for the template");
     }
     if (IsRoot()) RunCommand(absl::StrCat("chown postgres ", staging));
-    const int rc = RunCommand(
-        absl::StrCat(AsPostgres(), Bin("initdb"), " -D ", staging,
-                     " -A trust -U postgres --no-sync -E UTF8 --locale=C >",
-                     staging, ".log 2>&1"));
+    const int rc = RunCommand(absl::StrCat(AsPostgres(), Bin("initdb"), " -D ", staging,
+                                           " -A trust -U postgres --no-sync -E UTF8 --locale=C >",
+                                           staging, ".log 2>&1"));
     if (rc != 0) {
       return absl::UnavailableError(
           absl::StrCat("initdb failed (exit ", rc, "), see ", staging, ".log"));
@@ -184,9 +170,7 @@ class PostgresCluster {
   absl::Status DoStart() {
     absl::StatusOr<std::string> templ = Template();
     if (!templ.ok()) return templ.status();
-    std::string dir =
-        (std::filesystem::temp_directory_path() / "gyrocomp-pg-XXXXXX")
-            .string();
+    std::string dir = (std::filesystem::temp_directory_path() / "gyrocomp-pg-XXXXXX").string();
     if (::mkdtemp(dir.data()) == nullptr) {
       return absl::UnavailableError("mkdtemp failed");
     }
@@ -197,16 +181,14 @@ class PostgresCluster {
     if (IsRoot()) RunCommand(absl::StrCat("chown -R postgres ", dir_));
     for (int attempt = 0; attempt < 3; ++attempt) {
       port_ = FreePort();
-      const int rc = RunCommand(
-          absl::StrCat(AsPostgres(), Bin("pg_ctl"), " -D ", dir_, "/data -l ",
-                       dir_, "/log -w -t 30 -o \"-p ", port_, " -k ", dir_,
-                       " -c listen_addresses=127.0.0.1 -c fsync=off"
-                       " -c synchronous_commit=off -c full_page_writes=off"
-                       " -c max_connections=200\" start >/dev/null 2>&1"));
+      const int rc = RunCommand(absl::StrCat(AsPostgres(), Bin("pg_ctl"), " -D ", dir_, "/data -l ",
+                                             dir_, "/log -w -t 30 -o \"-p ", port_, " -k ", dir_,
+                                             " -c listen_addresses=127.0.0.1 -c fsync=off"
+                                             " -c synchronous_commit=off -c full_page_writes=off"
+                                             " -c max_connections=200\" start >/dev/null 2>&1"));
       if (rc == 0) return absl::OkStatus();
     }
-    return absl::UnavailableError(
-        absl::StrCat("pg_ctl start failed; see ", dir_, "/log"));
+    return absl::UnavailableError(absl::StrCat("pg_ctl start failed; see ", dir_, "/log"));
   }
 
   std::string dir_;

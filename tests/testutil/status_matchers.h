@@ -34,8 +34,7 @@ MATCHER_P2(StatusIs, code, message_matcher, "has code and message") {
   const absl::Status& s = GetStatus(arg);
   *result_listener << "status is " << s.ToString();
   return s.code() == code &&
-         ::testing::ExplainMatchResult(message_matcher, std::string(s.message()),
-                                       result_listener);
+         ::testing::ExplainMatchResult(message_matcher, std::string(s.message()), result_listener);
 }
 
 // An OK StatusOr whose value matches `value_matcher`.
@@ -49,9 +48,9 @@ MATCHER_P(IsOkAndHolds, value_matcher, "is OK and holds a matching value") {
 
 }  // namespace gyrocomp::testing
 
-#define GYRO_ASSERT_OK_AND_ASSIGN(lhs, expr)                    \
-  auto GYRO_CONCAT_(_statusor_, __LINE__) = (expr);             \
-  ASSERT_TRUE(GYRO_CONCAT_(_statusor_, __LINE__).ok())          \
+#define GYRO_ASSERT_OK_AND_ASSIGN(lhs, expr)                     \
+  auto GYRO_CONCAT_(_statusor_, __LINE__) = (expr);              \
+  ASSERT_TRUE(GYRO_CONCAT_(_statusor_, __LINE__).ok())           \
       << GYRO_CONCAT_(_statusor_, __LINE__).status().ToString(); \
   lhs = std::move(GYRO_CONCAT_(_statusor_, __LINE__)).value()
 #define GYRO_CONCAT_INNER_(a, b) a##b

@@ -29,9 +29,8 @@ int main(int argc, char** argv) {
     std::cerr << "navigation: " << compensator.status() << '\n';
     return 1;
   }
-  std::cout << "model " << compensator->info().serial << " version "
-            << compensator->info().version << " (" << compensator->info().recipe
-            << ")\n";
+  std::cout << "model " << compensator->info().serial << " version " << compensator->info().version
+            << " (" << compensator->info().recipe << ")\n";
 
   auto records = gyrocomp::ReadCsvFile(argv[2]);
   if (!records.ok()) {
@@ -69,11 +68,8 @@ int main(int argc, char** argv) {
     }
   }
   std::fclose(out);
-  auto stddev = [n](double s, double s2) {
-    return std::sqrt((s2 - s * s / n) / (n - 1));
-  };
-  std::cout << "compensated " << n << " samples: bias std "
-            << stddev(raw_sum, raw_sum2) << " Hz -> " << stddev(sum, sum2)
-            << " Hz\n";
+  auto stddev = [n](double s, double s2) { return std::sqrt((s2 - s * s / n) / (n - 1)); };
+  std::cout << "compensated " << n << " samples: bias std " << stddev(raw_sum, raw_sum2)
+            << " Hz -> " << stddev(sum, sum2) << " Hz\n";
   return 0;
 }

@@ -71,18 +71,16 @@ int main(int argc, char** argv) {
             << trained->architecture << ")\n";
 
   // 2. Evaluate the candidate, and production if there is one.
-  auto candidate = (*client)->Evaluate(
-      serial, gyrocomp::ModelSelector::Version(trained->version), *test);
+  auto candidate =
+      (*client)->Evaluate(serial, gyrocomp::ModelSelector::Version(trained->version), *test);
   if (!candidate.ok()) return Fail("evaluate", candidate.status());
   std::cout << "candidate std ratio " << candidate->overall.ratio << '\n';
-  auto production =
-      (*client)->GetModel(serial, gyrocomp::ModelSelector::Production());
+  auto production = (*client)->GetModel(serial, gyrocomp::ModelSelector::Production());
   std::optional<std::int64_t> current;  // where production points now
   bool promote = true;
   if (production.ok()) {
     current = production->info.version;
-    auto scored = (*client)->Evaluate(
-        serial, gyrocomp::ModelSelector::Version(*current), *test);
+    auto scored = (*client)->Evaluate(serial, gyrocomp::ModelSelector::Version(*current), *test);
     if (!scored.ok()) return Fail("evaluate production", scored.status());
     promote = candidate->overall.ratio < scored->overall.ratio;
   } else if (production.status().code() == absl::StatusCode::kNotFound) {
@@ -93,23 +91,17 @@ int main(int argc, char** argv) {
 
   // 3. Promote with compare-and-set, so two stations cannot race.
   if (promote) {
-    auto moved =
-        (*client)->SetAlias(serial, "production", trained->version, current);
+    auto moved = (*client)->SetAlias(serial, "production", trained->version, current);
     if (!moved.ok()) return Fail("promote", moved.status());
     std::cout << "production -> version " << moved->to_version << '\n';
   }
 
   // 4. Export production for the navigation computer.
-  auto exported =
-      (*client)->ExportModel(serial, gyrocomp::ModelSelector::Production());
+  auto exported = (*client)->ExportModel(serial, gyrocomp::ModelSelector::Production());
   if (!exported.ok()) return Fail("export", exported.status());
   std::ofstream out(export_path, std::ios::binary);
-  out.write(exported->file_bytes.data(),
-            static_cast<std::streamsize>(exported->file_bytes.size()));
-  if (!out.flush())
-    return Fail("export",
-                absl::UnavailableError("cannot write " + export_path));
-  std::cout << "exported version " << exported->info.version << " to "
-            << export_path << '\n';
+  out.write(exported->file_bytes.data(), static_cast<std::streamsize>(exported->file_bytes.size()));
+  if (!out.flush()) return Fail("export", absl::UnavailableError("cannot write " + export_path));
+  std::cout << "exported version " << exported->info.version << " to " << export_path << '\n';
   return 0;
 }

@@ -21,9 +21,9 @@ namespace {
 std::string Slurp(const std::string& path) { return ReadFile(path).value_or(""); }
 
 std::string TempPath(const char* tag) {
-  std::string pattern = (std::filesystem::temp_directory_path() /
-                         (std::string("gyrocomp-cli-") + tag + "-XXXXXX"))
-                            .string();
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / (std::string("gyrocomp-cli-") + tag + "-XXXXXX"))
+          .string();
   const int fd = mkstemp(pattern.data());
   if (fd >= 0) close(fd);
   return pattern;
@@ -38,9 +38,7 @@ CliProcess::CliProcess(const std::vector<std::string>& args, const Env& env)
   std::vector<std::string> env_s;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string kv = *e;
-    if (kv.rfind("GYROCOMP_SERVER=", 0) == 0 ||
-        kv.rfind("GYROCOMP_TOKEN=", 0) == 0)
-      continue;
+    if (kv.rfind("GYROCOMP_SERVER=", 0) == 0 || kv.rfind("GYROCOMP_TOKEN=", 0) == 0) continue;
     env_s.push_back(kv);
   }
   for (const auto& [k, v] : env) env_s.push_back(k + "=" + v);
@@ -75,8 +73,7 @@ CliResult CliProcess::Wait() {
   CliResult r;
   int status = 0;
   if (pid_ > 0 && waitpid(pid_, &status, 0) == pid_) {
-    r.exit_code =
-        WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   pid_ = -1;
   r.out = Slurp(out_path_);

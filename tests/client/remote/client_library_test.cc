@@ -14,12 +14,12 @@
 #include "client/sample_batch.h"
 #include "core/live/live_score.h"
 #include "core/model/compensator.h"
+#include "core/model/export_file.h"
 #include "core/model/model_codec.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "core/model/export_file.h"
-#include "tests/client/remote/server_process.h"
 #include "sim/fixtures/models.h"
+#include "tests/client/remote/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {
@@ -36,55 +36,44 @@ TEST(ModelSelectorTest, ParsesVersionsAliasesAndLatest) {
   EXPECT_EQ(v3, ModelSelector::Version(12));
   GYRO_ASSERT_OK_AND_ASSIGN(ModelSelector latest, ParseModelSelector("latest"));
   EXPECT_EQ(latest.kind(), ModelSelector::Kind::kLatest);
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelSelector alias,
-                            ParseModelSelector("candidate"));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelSelector alias, ParseModelSelector("candidate"));
   EXPECT_EQ(alias, ModelSelector::Alias("candidate"));
-  GYRO_ASSERT_OK_AND_ASSIGN(ModelSelector vword,
-                            ParseModelSelector("validated"));
+  GYRO_ASSERT_OK_AND_ASSIGN(ModelSelector vword, ParseModelSelector("validated"));
   EXPECT_EQ(vword, ModelSelector::Alias("validated"));
   EXPECT_EQ(ModelSelector().ToString(), "alias production");
   EXPECT_EQ(ModelSelector::Version(4).ToString(), "version 4");
-  EXPECT_THAT(ParseModelSelector(""),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(ParseModelSelector("0"),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(ParseModelSelector("-2"),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(ParseModelSelector(""), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(ParseModelSelector("0"), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(ParseModelSelector("-2"), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(ParseModelSelector("99999999999999999999"),
               StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(ClientOptionsTest, ValidationNamesTheField) {
   ClientOptions o;
-  EXPECT_THAT(
-      ValidateClientOptions(o),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("address")));
+  EXPECT_THAT(ValidateClientOptions(o),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("address")));
   o.addresses = {"127.0.0.1:1"};
   EXPECT_THAT(ValidateClientOptions(o), IsOk());
   ClientOptions bad = o;
   bad.retry.jitter = 1.0;
-  EXPECT_THAT(
-      ValidateClientOptions(bad),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("jitter")));
+  EXPECT_THAT(ValidateClientOptions(bad),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("jitter")));
   bad = o;
   bad.retry.max_attempts = 0;
-  EXPECT_THAT(ValidateClientOptions(bad),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(ValidateClientOptions(bad), StatusIs(absl::StatusCode::kInvalidArgument));
   bad = o;
   bad.use_tls = true;
   bad.tls_client_cert_pem = "-----BEGIN CERTIFICATE-----";
-  EXPECT_THAT(
-      ValidateClientOptions(bad),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("go together")));
+  EXPECT_THAT(ValidateClientOptions(bad),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("go together")));
   bad = o;
   bad.tls_root_certs_pem = "-----BEGIN CERTIFICATE-----";
-  EXPECT_THAT(
-      ValidateClientOptions(bad),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("use_tls")));
+  EXPECT_THAT(ValidateClientOptions(bad),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("use_tls")));
   bad = o;
   bad.call_deadline = absl::ZeroDuration();
-  EXPECT_THAT(ValidateClientOptions(bad),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(ValidateClientOptions(bad), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(ClientOptionsTest, LoadTlsFilesReportsMissingAndMalformedFiles) {
@@ -94,9 +83,8 @@ TEST(ClientOptionsTest, LoadTlsFilesReportsMissingAndMalformedFiles) {
               StatusIs(absl::StatusCode::kNotFound));
   EXPECT_FALSE(o.use_tls);  // unchanged on failure
   std::ofstream(dir.File("junk.pem")) << "not a certificate\n";
-  EXPECT_THAT(
-      LoadTlsFiles(dir.File("junk.pem"), "", "", &o),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("no PEM")));
+  EXPECT_THAT(LoadTlsFiles(dir.File("junk.pem"), "", "", &o),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("no PEM")));
   EXPECT_THAT(LoadTlsFiles("", dir.File("c.pem"), "", &o),
               StatusIs(absl::StatusCode::kInvalidArgument));
   std::ofstream(dir.File("ca.pem"))
@@ -128,13 +116,11 @@ TEST(SampleBatchTest, SplitRecordKeepsOrderChannelsAndName) {
 
 TEST(GrpcStatusTest, KeepsCodeAndMessage) {
   EXPECT_THAT(FromGrpcStatus(grpc::Status::OK), IsOk());
-  const absl::Status s =
-      FromGrpcStatus(grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
-                                  "alias production points at 4, not 3"));
+  const absl::Status s = FromGrpcStatus(
+      grpc::Status(grpc::StatusCode::FAILED_PRECONDITION, "alias production points at 4, not 3"));
   EXPECT_EQ(s.code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(s.message(), "alias production points at 4, not 3");
-  EXPECT_EQ(FromGrpcStatus(grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "x"))
-                .code(),
+  EXPECT_EQ(FromGrpcStatus(grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "x")).code(),
             absl::StatusCode::kUnauthenticated);
 }
 
@@ -154,12 +140,10 @@ TEST(RetryPauseTest, GrowsGeometricallyUpToTheCap) {
   }
 }
 
-void ExpectBitIdentical(const std::vector<double>& a,
-                        const std::vector<double>& b) {
+void ExpectBitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(a[i]),
-              std::bit_cast<std::uint64_t>(b[i]))
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a[i]), std::bit_cast<std::uint64_t>(b[i]))
         << "sample " << i;
   }
 }
@@ -181,8 +165,7 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
   testing::TempDir dir;
   const std::string path = dir.File("m.gyroexp");
   std::ofstream(path, std::ios::binary) << EncodeExportFile(Exported(model));
-  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local,
-                            LocalCompensator::LoadExportFile(path));
+  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local, LocalCompensator::LoadExportFile(path));
   EXPECT_EQ(local.info().serial, "TEST-0001");
   EXPECT_EQ(local.info().version, 7);
   EXPECT_EQ(local.info().parent_version, 6);
@@ -202,8 +185,7 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
     for (const SampleBatch& b : SplitRecord(r, rec, 33)) {
       GYRO_ASSERT_OK_AND_ASSIGN(CompensatedBatch out, stream.Process(b));
       EXPECT_EQ(out.record_index, rec);
-      got.insert(got.end(), out.compensated_bias_hz.begin(),
-                 out.compensated_bias_hz.end());
+      got.insert(got.end(), out.compensated_bias_hz.begin(), out.compensated_bias_hz.end());
     }
     ExpectBitIdentical(got, expected.compensated_bias_hz);
   }
@@ -215,9 +197,8 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
               std::bit_cast<std::uint64_t>(expected.predicted_drift_hz[i]));
   }
 
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      LocalCompensator from_bytes,
-      LocalCompensator::FromModelBytes(EncodeModel(model)));
+  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator from_bytes,
+                            LocalCompensator::FromModelBytes(EncodeModel(model)));
   EXPECT_EQ(from_bytes.info().serial, "TEST-0001");
   GYRO_ASSERT_OK_AND_ASSIGN(Compensation again, from_bytes.CompensateRecord(r));
   ExpectBitIdentical(again.compensated_bias_hz, expected.compensated_bias_hz);
@@ -225,49 +206,42 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
 
 TEST(LocalCompensatorTest, RefusesMissingCorruptAndTruncatedFiles) {
   testing::TempDir dir;
-  EXPECT_THAT(
-      LocalCompensator::LoadExportFile(dir.File("missing.gyroexp")),
-      StatusIs(absl::StatusCode::kNotFound, HasSubstr("missing.gyroexp")));
-  const std::string file =
-      EncodeExportFile(Exported(testing::RandomModel({3}, 1, 2)));
+  EXPECT_THAT(LocalCompensator::LoadExportFile(dir.File("missing.gyroexp")),
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("missing.gyroexp")));
+  const std::string file = EncodeExportFile(Exported(testing::RandomModel({3}, 1, 2)));
   std::string flipped = file;
   flipped[flipped.size() / 2] ^= 0x40;
-  EXPECT_THAT(LocalCompensator::FromExportFile(flipped),
-              StatusIs(absl::StatusCode::kDataLoss));
+  EXPECT_THAT(LocalCompensator::FromExportFile(flipped), StatusIs(absl::StatusCode::kDataLoss));
   EXPECT_THAT(LocalCompensator::FromExportFile(file.substr(0, file.size() - 5)),
               StatusIs(absl::StatusCode::kDataLoss));
-  EXPECT_THAT(LocalCompensator::FromExportFile("hello"),
-              StatusIs(absl::StatusCode::kDataLoss));
-  EXPECT_THAT(LocalCompensator::FromModelBytes("GYROMDL"),
-              StatusIs(absl::StatusCode::kDataLoss));
+  EXPECT_THAT(LocalCompensator::FromExportFile("hello"), StatusIs(absl::StatusCode::kDataLoss));
+  EXPECT_THAT(LocalCompensator::FromModelBytes("GYROMDL"), StatusIs(absl::StatusCode::kDataLoss));
 }
 
 TEST(LocalCompensatorTest, StreamChecksBatchesLikeTheServer) {
-  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local,
-                            LocalCompensator::FromModelBytes(
-                                EncodeModel(testing::RandomModel({3}, 1, 5))));
+  GYRO_ASSERT_OK_AND_ASSIGN(
+      LocalCompensator local,
+      LocalCompensator::FromModelBytes(EncodeModel(testing::RandomModel({3}, 1, 5))));
   const Record r = testing::SmoothRecord(100);
   const std::vector<SampleBatch> batches = SplitRecord(r, 0, 40);
   LocalCompensator::Stream stream = local.OpenStream();
   SampleBatch skip = batches[0];
   skip.record_index = 1;
-  EXPECT_THAT(stream.Process(skip), StatusIs(absl::StatusCode::kInvalidArgument,
-                                             HasSubstr("record_index 1")));
+  EXPECT_THAT(stream.Process(skip),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("record_index 1")));
   ASSERT_THAT(stream.Process(batches[0]), IsOk());
   SampleBatch nan = batches[1];
   nan.bias_hz[3] = std::nan("");
   EXPECT_THAT(stream.Process(nan),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("sample 43: bias_hz is NaN")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 43: bias_hz is NaN")));
   SampleBatch back = batches[1];
   back.t_s[0] = r.t_s[39];  // repeats the previous batch's last time
-  EXPECT_THAT(stream.Process(back), StatusIs(absl::StatusCode::kInvalidArgument,
-                                             HasSubstr("sample 40: t_s")));
+  EXPECT_THAT(stream.Process(back),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 40: t_s")));
   SampleBatch ragged = batches[1];
   ragged.intensity_v.pop_back();
-  EXPECT_THAT(
-      stream.Process(ragged),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("length")));
+  EXPECT_THAT(stream.Process(ragged),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("length")));
   SampleBatch empty;
   EXPECT_THAT(stream.Process(empty),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("empty")));
@@ -279,8 +253,7 @@ TEST(LocalCompensatorTest, StreamChecksBatchesLikeTheServer) {
             std::bit_cast<std::uint64_t>(whole.predicted_drift_hz.back()));
   Record invalid = r;
   invalid.intensity_v[7] = INFINITY;
-  EXPECT_THAT(local.CompensateRecord(invalid),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(local.CompensateRecord(invalid), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -36,8 +36,7 @@ class HealthTest : public ::testing::Test {
     options.addresses = {address};
     options.call_deadline = absl::Seconds(2);
     options.connect_timeout = absl::Seconds(2);
-    absl::StatusOr<std::unique_ptr<Client>> client =
-        Client::Create(std::move(options));
+    absl::StatusOr<std::unique_ptr<Client>> client = Client::Create(std::move(options));
     EXPECT_TRUE(client.ok()) << client.status();
     return client.ok() ? *std::move(client) : nullptr;
   }
@@ -51,8 +50,7 @@ TEST_F(HealthTest, ServerAndItsServicesAreServingWithoutAToken) {
   absl::StatusOr<ServingStatus> whole = client->CheckHealth();
   ASSERT_TRUE(whole.ok()) << whole.status();
   EXPECT_EQ(*whole, ServingStatus::kServing);
-  for (const char* service :
-       {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"}) {
+  for (const char* service : {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"}) {
     absl::StatusOr<ServingStatus> s = client->CheckHealth(service);
     ASSERT_TRUE(s.ok()) << service << ": " << s.status();
     EXPECT_EQ(*s, ServingStatus::kServing) << service;
@@ -71,8 +69,7 @@ TEST_F(HealthTest, NoServerIsUnavailable) {
       Connect("127.0.0.1:" + std::to_string(testing::UnusedLoopbackPort()));
   ASSERT_NE(client, nullptr);
   const absl::StatusCode code = client->CheckHealth().status().code();
-  EXPECT_TRUE(code == absl::StatusCode::kUnavailable ||
-              code == absl::StatusCode::kDeadlineExceeded)
+  EXPECT_TRUE(code == absl::StatusCode::kUnavailable || code == absl::StatusCode::kDeadlineExceeded)
       << code;
 }
 
@@ -81,8 +78,8 @@ TEST_F(HealthTest, CliPrintsServingAndExitsZero) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "SERVING\n");
 
-  CliResult j = RunCli({"health", "--server", server_->address(), "--json",
-                        "--service", "gyrocomp.v1.Registry"});
+  CliResult j = RunCli(
+      {"health", "--server", server_->address(), "--json", "--service", "gyrocomp.v1.Registry"});
   EXPECT_EQ(j.exit_code, 0) << j.err;
   nlohmann::json parsed = nlohmann::json::parse(j.out, nullptr, false);
   ASSERT_FALSE(parsed.is_discarded()) << j.out;
@@ -91,12 +88,11 @@ TEST_F(HealthTest, CliPrintsServingAndExitsZero) {
 }
 
 TEST_F(HealthTest, CliExitCodesForUnknownServiceAndNoServer) {
-  CliResult unknown = RunCli({"health", "--server", server_->address(),
-                              "--service", "gyrocomp.v1.NoSuchService"});
+  CliResult unknown =
+      RunCli({"health", "--server", server_->address(), "--service", "gyrocomp.v1.NoSuchService"});
   EXPECT_EQ(unknown.exit_code, 3) << unknown.err;
 
-  const std::string nobody =
-      "127.0.0.1:" + std::to_string(testing::UnusedLoopbackPort());
+  const std::string nobody = "127.0.0.1:" + std::to_string(testing::UnusedLoopbackPort());
   CliResult down = RunCli({"health", "--server", nobody, "--timeout", "1"});
   EXPECT_EQ(down.exit_code, 5) << down.err;
   EXPECT_THAT(down.err, HasSubstr("gyrocomp: error:"));

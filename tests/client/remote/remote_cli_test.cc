@@ -35,13 +35,11 @@ using ::testing::HasSubstr;
 
 nlohmann::json Json(const CliResult& r) {
   nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
-  EXPECT_FALSE(j.is_discarded())
-      << "stdout is not JSON: " << r.out << "\nstderr: " << r.err;
+  EXPECT_FALSE(j.is_discarded()) << "stdout is not JSON: " << r.out << "\nstderr: " << r.err;
   return j;
 }
 
-std::string WriteRecord(const TempDir& dir, const std::string& name,
-                        const Record& r) {
+std::string WriteRecord(const TempDir& dir, const std::string& name, const Record& r) {
   const std::string path = dir.File(name);
   EXPECT_TRUE(WriteCsvFile(path, r).ok());
   return path;
@@ -96,10 +94,9 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   const std::string b = WriteRecord(dir_, "b.csv", recs[1]);
   const std::string c = WriteRecord(dir_, "c.csv", recs[2]);
 
-  CliResult r =
-      RunCli({"train", "--serial", "GYRO-L1", "--recipe", "linear", "--alias",
-              "candidate", "--station", "bench-1", "--json", a, b},
-             env_);
+  CliResult r = RunCli({"train", "--serial", "GYRO-L1", "--recipe", "linear", "--alias",
+                        "candidate", "--station", "bench-1", "--json", a, b},
+                       env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = Json(r);
   EXPECT_EQ(j["version"], 1);
@@ -107,9 +104,7 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   EXPECT_EQ(j["alias_set"], "candidate");
   EXPECT_EQ(j["num_records"], 2);
 
-  r = RunCli(
-      {"evaluate", "--serial", "GYRO-L1", "--alias", "candidate", "--json", c},
-      env_);
+  r = RunCli({"evaluate", "--serial", "GYRO-L1", "--alias", "candidate", "--json", c}, env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = Json(r);
   EXPECT_EQ(j["version"], 1);
@@ -117,8 +112,7 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   EXPECT_EQ(j["records"][0]["num_samples"], 600);
   EXPECT_LT(j["overall"]["ratio"].get<double>(), 1.0);
 
-  r = RunCli({"models", "promote", "GYRO-L1", "1", "--expect", "0", "--json"},
-             env_);
+  r = RunCli({"models", "promote", "GYRO-L1", "1", "--expect", "0", "--json"}, env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = Json(r);
   EXPECT_EQ(j["alias"], "production");
@@ -156,9 +150,7 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   EXPECT_EQ(j["gyros"][0]["serial"], "GYRO-L1");
 
   const std::string file = dir_.File("l1.gyroexp");
-  r = RunCli({"models", "export", "GYRO-L1", "--version", "1", "--out", file,
-              "--json"},
-             env_);
+  r = RunCli({"models", "export", "GYRO-L1", "--version", "1", "--out", file, "--json"}, env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(Json(r)["bytes"].get<std::size_t>(), ReadText(file).size());
   r = RunCli({"models", "import", "GYRO-L1", file, "--json"}, env_);
@@ -184,17 +176,15 @@ TEST_F(RemoteCliTest, CompensateWritesTheServersNumbersExactly) {
   const std::string in = WriteRecord(dir_, "in.csv", recs[1]);
   const std::string out = dir_.File("out.csv");
 
-  CliResult r = RunCli({"compensate", "--server", server_->address(),
-                        "--serial", "GYRO-L2", "--latest", in, "--out", out,
-                        "--batch-samples", "64", "--json"});
+  CliResult r = RunCli({"compensate", "--server", server_->address(), "--serial", "GYRO-L2",
+                        "--latest", in, "--out", out, "--batch-samples", "64", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = Json(r);
   EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["samples"], 600);
   EXPECT_EQ(j["records"], 1);
 
-  auto local =
-      client->FetchLocalCompensator("GYRO-L2", ModelSelector::Latest());
+  auto local = client->FetchLocalCompensator("GYRO-L2", ModelSelector::Latest());
   ASSERT_TRUE(local.ok()) << local.status();
   auto expected = local->CompensateRecord(recs[1]);
   ASSERT_TRUE(expected.ok());
@@ -202,8 +192,7 @@ TEST_F(RemoteCliTest, CompensateWritesTheServersNumbersExactly) {
   ASSERT_EQ(rows.size(), 601u);
   const int col = Column(rows[0], "compensated_bias_hz");
   for (std::size_t i = 0; i < 600; ++i) {
-    ASSERT_EQ(rows[i + 1][col], FormatDouble(expected->compensated_bias_hz[i]))
-        << "row " << i;
+    ASSERT_EQ(rows[i + 1][col], FormatDouble(expected->compensated_bias_hz[i])) << "row " << i;
   }
   // Without --out the CSV goes to stdout.
   r = RunCli({"compensate", "--serial", "GYRO-L2", "--version", "1", in}, env_);
@@ -212,14 +201,11 @@ TEST_F(RemoteCliTest, CompensateWritesTheServersNumbersExactly) {
 }
 
 TEST_F(RemoteCliTest, ExitCodesForUsageInputNotFoundAndUnavailable) {
-  const std::string good =
-      WriteRecord(dir_, "good.csv", testing::StartupRecords("GYRO-L3", 1)[0]);
+  const std::string good = WriteRecord(dir_, "good.csv", testing::StartupRecords("GYRO-L3", 1)[0]);
   const std::string bad = dir_.File("bad.csv");
-  std::ofstream(bad)
-      << "t_s,bias_hz,intensity_v\n0,0.1,2.5\n1,x,2.5\n2,0.1,2.5\n";
+  std::ofstream(bad) << "t_s,bias_hz,intensity_v\n0,0.1,2.5\n1,x,2.5\n2,0.1,2.5\n";
 
-  CliResult r =
-      RunCli({"gyros", "list"});  // neither --server nor GYROCOMP_SERVER
+  CliResult r = RunCli({"gyros", "list"});  // neither --server nor GYROCOMP_SERVER
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("GYROCOMP_SERVER"));
 
@@ -234,8 +220,7 @@ TEST_F(RemoteCliTest, ExitCodesForUsageInputNotFoundAndUnavailable) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
 
   r = RunCli({"gyros", "list", "--server",
-              "127.0.0.1:" + std::to_string(testing::UnusedLoopbackPort()),
-              "--timeout", "1"});
+              "127.0.0.1:" + std::to_string(testing::UnusedLoopbackPort()), "--timeout", "1"});
   EXPECT_EQ(r.exit_code, 5) << r.err;  // kExitUnavailable
   EXPECT_THAT(r.err, HasSubstr("unavailable"));
 }
@@ -257,9 +242,7 @@ TEST(RemoteCliTokenTest, TokensFromFlagOrEnvironment) {
               "station-token-0123456789", csv},
              env);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"models", "promote", "GYRO-K1", "1", "--token",
-              "station-token-0123456789"},
-             env);
+  r = RunCli({"models", "promote", "GYRO-K1", "1", "--token", "station-token-0123456789"}, env);
   EXPECT_EQ(r.exit_code, 6) << r.err;  // a station may not move production
   Env admin = env;
   admin["GYROCOMP_TOKEN"] = "admin-token-0123456789ab";
@@ -274,8 +257,7 @@ void Append(const std::string& path, const std::string& text) {
   out << text;
 }
 
-std::string CsvRow(const Record& r, std::size_t i,
-                   const std::string& record_id) {
+std::string CsvRow(const Record& r, std::size_t i, const std::string& record_id) {
   std::string row;
   AppendDouble(r.t_s[i], &row);
   row += ',';
@@ -305,12 +287,10 @@ TEST_F(RemoteCliTest, FollowCompensatesAFileWhileABenchWritesIt) {
   const std::string out = dir_.File("live_out.csv");
   Append(in, "t_s,bias_hz,intensity_v,record\n");
   std::size_t written = 0;
-  for (; written < 100; ++written)
-    Append(in, CsvRow(recs[1], written, "run-a"));
-  CliProcess follow(
-      {"compensate", "--serial", "GYRO-F1", in, "--out", out, "--follow",
-       "--poll-s", "0.05", "--idle-timeout-s", "5", "--json"},
-      env_);
+  for (; written < 100; ++written) Append(in, CsvRow(recs[1], written, "run-a"));
+  CliProcess follow({"compensate", "--serial", "GYRO-F1", in, "--out", out, "--follow", "--poll-s",
+                     "0.05", "--idle-timeout-s", "5", "--json"},
+                    env_);
   // The rest of record run-a arrives in uneven chunks, one row split across
   // two writes, then record run-b.
   for (std::size_t i = written; i < recs[1].size(); i += 37) {
@@ -323,8 +303,7 @@ TEST_F(RemoteCliTest, FollowCompensatesAFileWhileABenchWritesIt) {
     Append(in, chunk.substr(half));
     absl::SleepFor(absl::Milliseconds(20));
   }
-  for (std::size_t i = 0; i < recs[2].size(); ++i)
-    Append(in, CsvRow(recs[2], i, "run-b"));
+  for (std::size_t i = 0; i < recs[2].size(); ++i) Append(in, CsvRow(recs[2], i, "run-b"));
   CliResult r = follow.Wait();  // ends after 5 s without new rows
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = Json(r);
@@ -336,13 +315,11 @@ TEST_F(RemoteCliTest, FollowCompensatesAFileWhileABenchWritesIt) {
   ASSERT_EQ(rows.size(), 1201u);
   const int col = Column(rows[0], "compensated_bias_hz");
   const int rec_col = Column(rows[0], "record");
-  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local,
-                            client->FetchLocalCompensator("GYRO-F1"));
+  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local, client->FetchLocalCompensator("GYRO-F1"));
   for (int k = 0; k < 2; ++k) {
     const Record& rec = recs[static_cast<std::size_t>(k) + 1];
     // The CSV round trip is exact, so the local result must match the text.
-    GYRO_ASSERT_OK_AND_ASSIGN(Compensation expected,
-                              local.CompensateRecord(rec));
+    GYRO_ASSERT_OK_AND_ASSIGN(Compensation expected, local.CompensateRecord(rec));
     for (std::size_t i = 0; i < rec.size(); ++i) {
       const auto& row = rows[1 + static_cast<std::size_t>(k) * 600 + i];
       ASSERT_EQ(row[rec_col], k == 0 ? "run-a" : "run-b");
@@ -363,8 +340,8 @@ TEST_F(RemoteCliTest, FollowEndsCleanlyOnInterrupt) {
   const std::string out = dir_.File("live_out.csv");
   Append(in, "t_s,bias_hz,intensity_v,record\n");
   for (std::size_t i = 0; i < 250; ++i) Append(in, CsvRow(recs[1], i, "r"));
-  CliProcess follow({"compensate", "--serial", "GYRO-F2", "--latest", in,
-                     "--out", out, "--follow", "--poll-s", "0.05"},
+  CliProcess follow({"compensate", "--serial", "GYRO-F2", "--latest", in, "--out", out, "--follow",
+                     "--poll-s", "0.05"},
                     env_);
   // Wait (bounded) until every row so far is compensated, then interrupt.
   for (int tries = 0; tries < 600 && LineCount(out) < 251; ++tries)
@@ -384,10 +361,9 @@ TEST_F(RemoteCliTest, FollowReportsABadRowWithFileAndLine) {
   spec.recipe = "linear";
   ASSERT_TRUE(client->Train(spec, testing::StartupRecords("GYRO-F3", 1)).ok());
   Append(in, "t_s,bias_hz,intensity_v\n0,0.1,2.5\n1,0.1,2.6\n2,0.1,oops\n");
-  CliResult r =
-      RunCli({"compensate", "--serial", "GYRO-F3", "--latest", in, "--follow",
-              "--poll-s", "0.05", "--idle-timeout-s", "2"},
-             env_);
+  CliResult r = RunCli({"compensate", "--serial", "GYRO-F3", "--latest", in, "--follow", "--poll-s",
+                        "0.05", "--idle-timeout-s", "2"},
+                       env_);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("line 4, column 'intensity_v'"));
 }

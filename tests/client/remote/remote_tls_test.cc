@@ -25,25 +25,22 @@ class Pki {
  public:
   Pki() {
     const std::string d = dir_.path();
-    const std::string script = absl::StrCat(
-        "set -e; cd '", d, "';",
-        "openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem "
-        "-days 2 -subj /CN=test-ca;",
-        "openssl req -x509 -newkey rsa:2048 -nodes -keyout other.key -out "
-        "other.pem -days 2 -subj /CN=other-ca;",
-        "printf 'subjectAltName=DNS:localhost,IP:127.0.0.1\\n' > san.ext;",
-        "openssl req -newkey rsa:2048 -nodes -keyout server.key -out "
-        "server.csr -subj /CN=localhost;",
-        "openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key "
-        "-CAcreateserial -out server.pem -days 2 -extfile san.ext;",
-        "openssl req -newkey rsa:2048 -nodes -keyout client.key -out "
-        "client.csr -subj /CN=station-1;",
-        "openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key "
-        "-CAcreateserial -out client.pem -days 2;");
-    ok_ =
-        std::system(
-            absl::StrCat("bash -c \"", script, "\" >/dev/null 2>&1").c_str()) ==
-        0;
+    const std::string script =
+        absl::StrCat("set -e; cd '", d, "';",
+                     "openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem "
+                     "-days 2 -subj /CN=test-ca;",
+                     "openssl req -x509 -newkey rsa:2048 -nodes -keyout other.key -out "
+                     "other.pem -days 2 -subj /CN=other-ca;",
+                     "printf 'subjectAltName=DNS:localhost,IP:127.0.0.1\\n' > san.ext;",
+                     "openssl req -newkey rsa:2048 -nodes -keyout server.key -out "
+                     "server.csr -subj /CN=localhost;",
+                     "openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key "
+                     "-CAcreateserial -out server.pem -days 2 -extfile san.ext;",
+                     "openssl req -newkey rsa:2048 -nodes -keyout client.key -out "
+                     "client.csr -subj /CN=station-1;",
+                     "openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key "
+                     "-CAcreateserial -out client.pem -days 2;");
+    ok_ = std::system(absl::StrCat("bash -c \"", script, "\" >/dev/null 2>&1").c_str()) == 0;
   }
   bool ok() const { return ok_; }
   std::string File(const std::string& name) const { return dir_.File(name); }
@@ -66,15 +63,14 @@ TEST(RemoteTlsTest, MutualTlsNeedsTheRightCaAndAClientCertificate) {
   Pki pki;
   ASSERT_TRUE(pki.ok()) << "openssl failed";
   ServerProcess::Options server_options;
-  server_options.extra_args = {"--tls-cert",      pki.File("server.pem"),
-                               "--tls-key",       pki.File("server.key"),
-                               "--tls-client-ca", pki.File("ca.pem")};
+  server_options.extra_args = {"--tls-cert",           pki.File("server.pem"), "--tls-key",
+                               pki.File("server.key"), "--tls-client-ca",      pki.File("ca.pem")};
   GYRO_ASSERT_OK_AND_ASSIGN(auto server, ServerProcess::Start(server_options));
 
   ClientOptions good = Options(*server);
-  ASSERT_THAT(LoadTlsFiles(pki.File("ca.pem"), pki.File("client.pem"),
-                           pki.File("client.key"), &good),
-              IsOk());
+  ASSERT_THAT(
+      LoadTlsFiles(pki.File("ca.pem"), pki.File("client.pem"), pki.File("client.key"), &good),
+      IsOk());
   GYRO_ASSERT_OK_AND_ASSIGN(auto client, Client::Create(good));
   EXPECT_THAT(client->ListGyros(), IsOk());
 
@@ -90,12 +86,11 @@ TEST(RemoteTlsTest, MutualTlsNeedsTheRightCaAndAClientCertificate) {
   EXPECT_THAT(anonymous->ListGyros(), StatusIs(absl::StatusCode::kUnavailable));
 
   ClientOptions wrong_ca = Options(*server);
-  ASSERT_THAT(LoadTlsFiles(pki.File("other.pem"), pki.File("client.pem"),
-                           pki.File("client.key"), &wrong_ca),
+  ASSERT_THAT(LoadTlsFiles(pki.File("other.pem"), pki.File("client.pem"), pki.File("client.key"),
+                           &wrong_ca),
               IsOk());
   GYRO_ASSERT_OK_AND_ASSIGN(auto untrusting, Client::Create(wrong_ca));
-  EXPECT_THAT(untrusting->ListGyros(),
-              StatusIs(absl::StatusCode::kUnavailable));
+  EXPECT_THAT(untrusting->ListGyros(), StatusIs(absl::StatusCode::kUnavailable));
 
   GYRO_ASSERT_OK_AND_ASSIGN(auto plaintext, Client::Create(Options(*server)));
   EXPECT_THAT(plaintext->ListGyros(), StatusIs(absl::StatusCode::kUnavailable));
@@ -105,8 +100,8 @@ TEST(RemoteTlsTest, ServerNameOverrideChecksTheCertificateName) {
   Pki pki;
   ASSERT_TRUE(pki.ok()) << "openssl failed";
   ServerProcess::Options server_options;
-  server_options.extra_args = {"--tls-cert", pki.File("server.pem"),
-                               "--tls-key", pki.File("server.key")};
+  server_options.extra_args = {"--tls-cert", pki.File("server.pem"), "--tls-key",
+                               pki.File("server.key")};
   GYRO_ASSERT_OK_AND_ASSIGN(auto server, ServerProcess::Start(server_options));
   ClientOptions o = Options(*server);
   ASSERT_THAT(LoadTlsFiles(pki.File("ca.pem"), "", "", &o), IsOk());
@@ -115,8 +110,7 @@ TEST(RemoteTlsTest, ServerNameOverrideChecksTheCertificateName) {
   EXPECT_THAT(client->ListGyros(), IsOk());
   o.tls_server_name = "some-other-host";
   GYRO_ASSERT_OK_AND_ASSIGN(auto mismatched, Client::Create(o));
-  EXPECT_THAT(mismatched->ListGyros(),
-              StatusIs(absl::StatusCode::kUnavailable));
+  EXPECT_THAT(mismatched->ListGyros(), StatusIs(absl::StatusCode::kUnavailable));
 }
 
 }  // namespace

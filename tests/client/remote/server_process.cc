@@ -31,8 +31,7 @@ int UnusedLoopbackPort() {
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   addr.sin_port = 0;
   socklen_t len = sizeof(addr);
-  if (fd < 0 ||
-      bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
       getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
     if (fd >= 0) close(fd);
     throw std::runtime_error("cannot pick a loopback port");
@@ -60,13 +59,11 @@ std::string CliBinary() {
 #endif
 }
 
-absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
-    const Options& options) {
+absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(const Options& options) {
   std::unique_ptr<ServerProcess> p(new ServerProcess());
   p->host_ = options.host;
-  p->registry_path_ = options.registry_path.empty()
-                          ? p->dir_.File("registry.db")
-                          : options.registry_path;
+  p->registry_path_ =
+      options.registry_path.empty() ? p->dir_.File("registry.db") : options.registry_path;
   const std::string port_file = p->dir_.File("port");
   const std::string log_file = p->dir_.File("server.log");
   std::vector<std::string> args = {ServerBinary(),
@@ -107,8 +104,8 @@ absl::StatusOr<std::unique_ptr<ServerProcess>> ServerProcess::Start(
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid) {
       p->pid_ = -1;
-      return absl::UnavailableError(absl::StrCat(
-          "gyrocomp-server exited during start-up: ", ReadAll(log_file)));
+      return absl::UnavailableError(
+          absl::StrCat("gyrocomp-server exited during start-up: ", ReadAll(log_file)));
     }
     const std::string port = ReadAll(port_file);
     if (!port.empty()) {

@@ -27,19 +27,16 @@ class ServerProcess {
  public:
   struct Options {
     std::string host = "127.0.0.1";  // a loopback address to listen on
-    int port = 0;               // 0: any free port (read from --port-file)
-    std::string registry_path;  // empty: <dir>/registry.db
-    std::string tokens_text;    // non-empty: written to a tokens file
+    int port = 0;                    // 0: any free port (read from --port-file)
+    std::string registry_path;       // empty: <dir>/registry.db
+    std::string tokens_text;         // non-empty: written to a tokens file
     std::vector<std::string> extra_args;
   };
 
   // Starts the server and waits (up to 60 s) until it listens.
   // UNAVAILABLE with its stderr when it exits or does not come up.
-  static absl::StatusOr<std::unique_ptr<ServerProcess>> Start(
-      const Options& options);
-  static absl::StatusOr<std::unique_ptr<ServerProcess>> Start() {
-    return Start(Options{});
-  }
+  static absl::StatusOr<std::unique_ptr<ServerProcess>> Start(const Options& options);
+  static absl::StatusOr<std::unique_ptr<ServerProcess>> Start() { return Start(Options{}); }
   ~ServerProcess();  // SIGTERM, then waits
 
   int port() const { return port_; }

@@ -17,12 +17,11 @@ inline std::vector<Record> StartupRecords(const std::string& serial, int count,
                                           std::uint64_t first_seed = 1) {
   std::vector<Record> records;
   for (int k = 0; k < count; ++k) {
-    auto sim = sim::Simulate(serial, sim::Scenario::kStartup,
-                             first_seed + static_cast<std::uint64_t>(k));
+    auto sim =
+        sim::Simulate(serial, sim::Scenario::kStartup, first_seed + static_cast<std::uint64_t>(k));
     if (!sim.ok()) return {};
     sim->record.name =
-        serial + "-startup-" +
-        std::to_string(first_seed + static_cast<std::uint64_t>(k));
+        serial + "-startup-" + std::to_string(first_seed + static_cast<std::uint64_t>(k));
     records.push_back(std::move(sim->record));
   }
   return records;

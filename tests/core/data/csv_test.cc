@@ -28,8 +28,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-absl::StatusOr<std::vector<Record>> Parse(const std::string& text,
-                                          std::size_t min_rows = 1) {
+absl::StatusOr<std::vector<Record>> Parse(const std::string& text, std::size_t min_rows = 1) {
   CsvReadOptions options;
   options.min_rows = min_rows;
   return ParseCsv(text, "bench.csv", options);
@@ -49,16 +48,14 @@ void ExpectError(const std::string& text, int line, const std::string& column,
 
 bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() &&
-         (a.empty() ||
-          std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 TEST(CsvReadTest, ReadsRequiredColumnsInAnyOrderIgnoringOthers) {
-  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<Record> records,
-                            Parse("note,intensity_v,t_s,bias_hz\n"
-                                  "start,2.5,0,0.125\n"
-                                  "x y z,2.75,1,-0.5\n"
-                                  "?,3,2.5,1e-3\n"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<Record> records, Parse("note,intensity_v,t_s,bias_hz\n"
+                                                               "start,2.5,0,0.125\n"
+                                                               "x y z,2.75,1,-0.5\n"
+                                                               "?,3,2.5,1e-3\n"));
   ASSERT_EQ(records.size(), 1u);
   const Record& r = records[0];
   EXPECT_EQ(r.name, "bench.csv");
@@ -70,11 +67,10 @@ TEST(CsvReadTest, ReadsRequiredColumnsInAnyOrderIgnoringOthers) {
 }
 
 TEST(CsvReadTest, ReadsOptionalColumns) {
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      std::vector<Record> records,
-      Parse("t_s,bias_hz,intensity_v,temperature_c,current_ma\n"
-            "0,1,2,20.5,1.25\n"
-            "1,1,2,21.5,1.5\n"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<Record> records,
+                            Parse("t_s,bias_hz,intensity_v,temperature_c,current_ma\n"
+                                  "0,1,2,20.5,1.25\n"
+                                  "1,1,2,21.5,1.5\n"));
   ASSERT_EQ(records.size(), 1u);
   EXPECT_THAT(records[0].temperature_c, ElementsAre(20.5, 21.5));
   EXPECT_THAT(records[0].current_ma, ElementsAre(1.25, 1.5));
@@ -97,28 +93,25 @@ TEST(CsvReadTest, ToleratesCrlfSpacesBomPlusSignAndTrailingBlankLines) {
 }
 
 TEST(CsvReadTest, ParsesNumbersExactly) {
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      std::vector<Record> records,
-      Parse("t_s,bias_hz,intensity_v\n"
-            "0,0.1,2.2250738585072014e-308\n"
-            "1,0.30000000000000004,4.9406564584124654e-324\n"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<Record> records,
+                            Parse("t_s,bias_hz,intensity_v\n"
+                                  "0,0.1,2.2250738585072014e-308\n"
+                                  "1,0.30000000000000004,4.9406564584124654e-324\n"));
   EXPECT_EQ(records[0].bias_hz[0], 0.1);
   EXPECT_EQ(records[0].bias_hz[1], 0.1 + 0.2);
   EXPECT_EQ(records[0].intensity_v[0], std::numeric_limits<double>::min());
-  EXPECT_EQ(records[0].intensity_v[1],
-            std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(records[0].intensity_v[1], std::numeric_limits<double>::denorm_min());
 }
 
 TEST(CsvReadTest, RecordColumnSplitsInOrderOfFirstAppearance) {
-  GYRO_ASSERT_OK_AND_ASSIGN(
-      std::vector<Record> records,
-      Parse("record,t_s,bias_hz,intensity_v\n"
-            "run-b,0,1,10\n"
-            "run-b,1,2,11\n"
-            "run-a,0,3,12\n"  // time restarts in a new record
-            "run-a,1,4,13\n"
-            "run-a,2,5,14\n"
-            "7,5,6,15\n"));
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<Record> records,
+                            Parse("record,t_s,bias_hz,intensity_v\n"
+                                  "run-b,0,1,10\n"
+                                  "run-b,1,2,11\n"
+                                  "run-a,0,3,12\n"  // time restarts in a new record
+                                  "run-a,1,4,13\n"
+                                  "run-a,2,5,14\n"
+                                  "7,5,6,15\n"));
   ASSERT_EQ(records.size(), 3u);
   EXPECT_EQ(records[0].name, "bench.csv#run-b");
   EXPECT_EQ(records[1].name, "bench.csv#run-a");
@@ -137,32 +130,26 @@ TEST(CsvReadTest, ErrorEmptyFileOrNoHeader) {
 }
 
 TEST(CsvReadTest, ErrorMissingColumn) {
-  ExpectError("t_s,intensity_v\n0,1\n", 1, "",
-              "missing required column 'bias_hz'");
-  ExpectError("t_s,bias_hz,Intensity_V\n0,1,2\n", 1, "",
-              "missing required column 'intensity_v'");
+  ExpectError("t_s,intensity_v\n0,1\n", 1, "", "missing required column 'bias_hz'");
+  ExpectError("t_s,bias_hz,Intensity_V\n0,1,2\n", 1, "", "missing required column 'intensity_v'");
   ExpectError("t_s,bias_hz,intensity_v,bias_hz\n0,1,2,3\n", 1, "",
               "column 'bias_hz' appears more than once");
 }
 
 TEST(CsvReadTest, ErrorNonNumericCell) {
   const std::string header = "t_s,bias_hz,intensity_v\n";
-  ExpectError(header + "0,1,2\n1,abc,2\n", 3, "bias_hz",
-              "cell 'abc' is not a number");
-  ExpectError(header + "0,1,2\n1,1.5x,2\n", 3, "bias_hz",
-              "cell '1.5x' is not a number");
+  ExpectError(header + "0,1,2\n1,abc,2\n", 3, "bias_hz", "cell 'abc' is not a number");
+  ExpectError(header + "0,1,2\n1,1.5x,2\n", 3, "bias_hz", "cell '1.5x' is not a number");
   ExpectError(header + "0,1,2\n1,1,\"2\"\n", 3, "intensity_v", "not a number");
   ExpectError(header + "0,1,2\n1,+-1,2\n", 3, "bias_hz", "not a number");
   ExpectError(header + "0,1,2\n1,1, \n", 3, "intensity_v", "empty cell");
-  ExpectError(header + "0,1,2\n1,1e999,2\n", 3, "bias_hz",
-              "'1e999' is outside the double range");
+  ExpectError(header + "0,1,2\n1,1e999,2\n", 3, "bias_hz", "'1e999' is outside the double range");
 }
 
 TEST(CsvReadTest, ErrorNanOrInf) {
   const std::string header = "intensity_v,t_s,bias_hz,temperature_c\n";
   ExpectError(header + "2,0,1,20\n2,1,nan,20\n", 3, "bias_hz", "value is NaN");
-  ExpectError(header + "2,0,1,20\n2,1,1,20\ninf,2,1,20\n", 4, "intensity_v",
-              "value is +Inf");
+  ExpectError(header + "2,0,1,20\n2,1,1,20\ninf,2,1,20\n", 4, "intensity_v", "value is +Inf");
   ExpectError(header + "2,0,1,-inf\n", 2, "temperature_c", "value is -Inf");
 }
 
@@ -173,8 +160,8 @@ TEST(CsvReadTest, ErrorNonIncreasingTime) {
   ExpectError(header + "0,1,2\n1,1,2\n0.5,1,2\n", 4, "t_s",
               "0.5 is not greater than the previous row's 1");
   // Inside a split record too.
-  ExpectError("record,t_s,bias_hz,intensity_v\nA,0,1,2\nB,5,1,2\nB,4,1,2\n", 4,
-              "t_s", "4 is not greater");
+  ExpectError("record,t_s,bias_hz,intensity_v\nA,0,1,2\nB,5,1,2\nB,4,1,2\n", 4, "t_s",
+              "4 is not greater");
 }
 
 TEST(CsvReadTest, ErrorTooFewRows) {
@@ -193,9 +180,8 @@ TEST(CsvReadTest, ErrorTooFewRows) {
 
 TEST(CsvReadTest, ErrorRaggedRow) {
   const std::string header = "t_s,bias_hz,intensity_v\n";
-  ExpectError(
-      header + "0,1,2\n1,1\n", 3, "",
-      "2 cells but the header has 3 columns; column 'intensity_v' is missing");
+  ExpectError(header + "0,1,2\n1,1\n", 3, "",
+              "2 cells but the header has 3 columns; column 'intensity_v' is missing");
   ExpectError(header + "0,1,2\n1,1,2,\n", 3, "",
               "4 cells but the header has 3 columns; extra cell after column "
               "'intensity_v'");
@@ -207,10 +193,9 @@ TEST(CsvReadTest, ErrorBlankLineInsideData) {
 }
 
 TEST(CsvReadTest, ErrorRecordIds) {
-  ExpectError("t_s,record,bias_hz,intensity_v\n0,A,1,2\n1,B,1,2\n2,A,1,2\n", 4,
-              "record", "record 'A' reappears after record 'B'");
-  ExpectError("t_s,record,bias_hz,intensity_v\n0,A,1,2\n1,,1,2\n", 3, "record",
-              "empty record id");
+  ExpectError("t_s,record,bias_hz,intensity_v\n0,A,1,2\n1,B,1,2\n2,A,1,2\n", 4, "record",
+              "record 'A' reappears after record 'B'");
+  ExpectError("t_s,record,bias_hz,intensity_v\n0,A,1,2\n1,,1,2\n", 3, "record", "empty record id");
 }
 
 Record MakeRandomRecord(bool optional_channels) {
@@ -272,9 +257,7 @@ class FailingBuffer : public std::streambuf {
   }
 
  protected:
-  int_type underflow() override {
-    throw std::ios_base::failure("device error");
-  }
+  int_type underflow() override { throw std::ios_base::failure("device error"); }
 
  private:
   std::string good_;
@@ -286,8 +269,7 @@ TEST(CsvReadTest, StreamFailures) {
   EXPECT_THAT(ReadCsv(broken, "dev.csv"),
               StatusIs(absl::StatusCode::kDataLoss, HasSubstr("dev.csv")));
   std::ifstream unopened("/nonexistent/dir/x.csv");
-  EXPECT_THAT(ReadCsv(unopened, "x.csv"),
-              StatusIs(absl::StatusCode::kFailedPrecondition));
+  EXPECT_THAT(ReadCsv(unopened, "x.csv"), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 
 class CsvFileTest : public ::testing::Test {
@@ -298,9 +280,7 @@ class CsvFileTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const {
-    return (dir_ / name).string();
-  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
 
   std::filesystem::path dir_;
 };
@@ -324,8 +304,7 @@ TEST_F(CsvFileTest, ReadMissingFileIsNotFound) {
 
 TEST_F(CsvFileTest, ReadDirectoryFails) {
   EXPECT_THAT(ReadCsvFile(dir_.string()),
-              StatusIs(absl::StatusCode::kFailedPrecondition,
-                       HasSubstr("cannot read file")));
+              StatusIs(absl::StatusCode::kFailedPrecondition, HasSubstr("cannot read file")));
 }
 
 TEST_F(CsvFileTest, ParseErrorsNameThePath) {
@@ -334,30 +313,27 @@ TEST_F(CsvFileTest, ParseErrorsNameThePath) {
   ASSERT_NE(f, nullptr);
   std::fputs("t_s,bias_hz,intensity_v\n0,1,2\n1,x,2\n2,1,2\n", f);
   std::fclose(f);
-  EXPECT_THAT(
-      ReadCsvFile(path),
-      StatusIs(absl::StatusCode::kInvalidArgument,
-               StartsWith("file '" + path + "', line 3, column 'bias_hz'")));
+  EXPECT_THAT(ReadCsvFile(path),
+              StatusIs(absl::StatusCode::kInvalidArgument,
+                       StartsWith("file '" + path + "', line 3, column 'bias_hz'")));
 }
 
 TEST_F(CsvFileTest, WriteRejectsUnreadableContent) {
   Record r = MakeRandomRecord(false);
   const std::string path = Path("never.csv");
   const std::vector<double> short_extra(3, 1.0);
-  EXPECT_THAT(WriteCsvFile(path, r, {{"extra", &short_extra}}),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("extra column 'extra' has 3 values")));
+  EXPECT_THAT(
+      WriteCsvFile(path, r, {{"extra", &short_extra}}),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("extra column 'extra' has 3 values")));
   EXPECT_THAT(WriteCsvFile(path, r, {{"extra", nullptr}}),
               StatusIs(absl::StatusCode::kInvalidArgument));
   std::vector<double> nan_extra(r.size(), 1.0);
   nan_extra[7] = std::nan("");
-  EXPECT_THAT(
-      WriteCsvFile(path, r, {{"extra", &nan_extra}}),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 7")));
+  EXPECT_THAT(WriteCsvFile(path, r, {{"extra", &nan_extra}}),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 7")));
   r.bias_hz[3] = std::numeric_limits<double>::infinity();
   EXPECT_THAT(WriteCsvFile(path, r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("sample 3: bias_hz")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 3: bias_hz")));
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 

@@ -12,8 +12,7 @@ using ::testing::DoubleEq;
 using ::testing::ElementsAre;
 using ::testing::Pointwise;
 
-Record MakeRecord(std::vector<double> bias_hz,
-                  std::vector<double> intensity_v) {
+Record MakeRecord(std::vector<double> bias_hz, std::vector<double> intensity_v) {
   Record r;
   for (std::size_t i = 0; i < bias_hz.size(); ++i) r.t_s.push_back(i);
   r.bias_hz = std::move(bias_hz);
@@ -59,8 +58,7 @@ TEST(FeaturesTest, NeverCrossesRecords) {
   EXPECT_THAT(set.y, ElementsAre(0.25, 0.25, 0.5));
   // Same as computing each record on its own and concatenating.
   const FeatureSet only_b = MakeFeatures({b}, TestNormaliser());
-  EXPECT_THAT(std::vector<double>(set.x.begin() + 3, set.x.end()),
-              Pointwise(DoubleEq(), only_b.x));
+  EXPECT_THAT(std::vector<double>(set.x.begin() + 3, set.x.end()), Pointwise(DoubleEq(), only_b.x));
 }
 
 TEST(FeaturesTest, ShortRecordsContributeNothing) {

@@ -15,8 +15,7 @@ namespace {
 
 double ReadBack(const std::string& text) {
   double value = 0.0;
-  const auto result =
-      std::from_chars(text.data(), text.data() + text.size(), value);
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   EXPECT_EQ(result.ec, std::errc()) << text;
   EXPECT_EQ(result.ptr, text.data() + text.size()) << text;
   return value;
@@ -39,12 +38,10 @@ TEST(FormatDoubleTest, RoundTripsBitExactly) {
     std::memcpy(&value, &pattern, sizeof(value));
     if (!std::isfinite(value)) continue;
     const double back = ReadBack(FormatDouble(value));
-    ASSERT_EQ(std::memcmp(&back, &value, sizeof(value)), 0)
-        << FormatDouble(value);
+    ASSERT_EQ(std::memcmp(&back, &value, sizeof(value)), 0) << FormatDouble(value);
     ++checked;
   }
-  for (double v : {std::numeric_limits<double>::denorm_min(),
-                   std::numeric_limits<double>::min(),
+  for (double v : {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
                    std::numeric_limits<double>::max(), -0.0}) {
     const double back = ReadBack(FormatDouble(v));
     EXPECT_EQ(std::memcmp(&back, &v, sizeof(v)), 0) << FormatDouble(v);

@@ -12,8 +12,7 @@ namespace {
 using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
-Record MakeRecord(std::vector<double> bias_hz,
-                  std::vector<double> intensity_v) {
+Record MakeRecord(std::vector<double> bias_hz, std::vector<double> intensity_v) {
   Record r;
   for (std::size_t i = 0; i < bias_hz.size(); ++i) r.t_s.push_back(i);
   r.bias_hz = std::move(bias_hz);
@@ -22,9 +21,8 @@ Record MakeRecord(std::vector<double> bias_hz,
 }
 
 TEST(NormaliserTest, FitsMinMaxOverAllRecords) {
-  const std::vector<Record> records = {
-      MakeRecord({1.0, 3.0}, {5.0, 4.0}), MakeRecord({}, {}),
-      MakeRecord({-1.0, 2.0, 0.0}, {6.0, 4.5, 5.0})};
+  const std::vector<Record> records = {MakeRecord({1.0, 3.0}, {5.0, 4.0}), MakeRecord({}, {}),
+                                       MakeRecord({-1.0, 2.0, 0.0}, {6.0, 4.5, 5.0})};
   GYRO_ASSERT_OK_AND_ASSIGN(Normaliser n, Normaliser::Fit(records));
   EXPECT_EQ(n.bias_min_hz, -1.0);
   EXPECT_EQ(n.bias_max_hz, 3.0);
@@ -39,20 +37,16 @@ TEST(NormaliserTest, FitsMinMaxOverAllRecords) {
 }
 
 TEST(NormaliserTest, RejectsNoSamples) {
-  EXPECT_THAT(Normaliser::Fit({}), StatusIs(absl::StatusCode::kInvalidArgument,
-                                            HasSubstr("no samples")));
-  EXPECT_THAT(Normaliser::Fit({MakeRecord({}, {})}),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Normaliser::Fit({}),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("no samples")));
+  EXPECT_THAT(Normaliser::Fit({MakeRecord({}, {})}), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(NormaliserTest, RejectsZeroSpan) {
-  EXPECT_THAT(Normaliser::Fit({MakeRecord({2.0, 2.0}, {1.0, 3.0}),
-                               MakeRecord({2.0}, {2.0})}),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("bias_hz is constant")));
+  EXPECT_THAT(Normaliser::Fit({MakeRecord({2.0, 2.0}, {1.0, 3.0}), MakeRecord({2.0}, {2.0})}),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("bias_hz is constant")));
   EXPECT_THAT(Normaliser::Fit({MakeRecord({1.0, 2.0}, {3.0, 3.0})}),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("intensity_v is constant")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("intensity_v is constant")));
 }
 
 }  // namespace

@@ -31,9 +31,7 @@ TEST(HampelFilterTest, ReplacesInjectedSpikesWithWindowMedian) {
   const int spikes[] = {0, 57, 58, 200, 399};  // both ends and a double spike
   for (int i : spikes) values[i] += (i % 2 == 0 ? 1.0 : -1.0);
   const PreprocessOptions defaults;
-  EXPECT_EQ(HampelFilter(values, defaults.hampel_half_window,
-                         defaults.hampel_threshold),
-            5);
+  EXPECT_EQ(HampelFilter(values, defaults.hampel_half_window, defaults.hampel_threshold), 5);
   for (int i = 0; i < 400; ++i) {
     if (i == 0 || i == 57 || i == 58 || i == 200 || i == 399) {
       EXPECT_NEAR(values[i], clean[i], 0.05) << i;  // near the true value
@@ -182,8 +180,7 @@ TEST(PreprocessTest, DeglitchesBothChannels) {
   r.bias_hz[13] = 50.0;
   r.intensity_v[21] = -7.0;
   PreprocessReport report;
-  GYRO_ASSERT_OK_AND_ASSIGN(Record out,
-                            Preprocess(r, PreprocessOptions{}, &report));
+  GYRO_ASSERT_OK_AND_ASSIGN(Record out, Preprocess(r, PreprocessOptions{}, &report));
   EXPECT_EQ(report.bias_replaced, 1);
   EXPECT_EQ(report.intensity_replaced, 1);
   // The spike takes one end of the sorted window, so the median is the ramp
@@ -234,28 +231,22 @@ TEST(PreprocessTest, RejectsBadOptions) {
   PreprocessOptions options;
   options.hampel_half_window = 0;
   EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("hampel_half_window")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("hampel_half_window")));
   options.hampel_half_window = kMaxHampelHalfWindow + 1;
-  EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Preprocess(r, options), StatusIs(absl::StatusCode::kInvalidArgument));
   options = {};
   options.hampel_threshold = 0.0;
   EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("hampel_threshold")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("hampel_threshold")));
   options.hampel_threshold = std::nan("");
-  EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Preprocess(r, options), StatusIs(absl::StatusCode::kInvalidArgument));
   options = {};
   options.average_factor = 0;
   EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("average_factor")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("average_factor")));
   options.average_factor = 21;
   EXPECT_THAT(Preprocess(r, options),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("record 'ramp': 20 samples")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("record 'ramp': 20 samples")));
 }
 
 }  // namespace

@@ -44,49 +44,44 @@ TEST(ValidateRecordTest, AcceptsValidRecord) {
 TEST(ValidateRecordTest, RejectsLengthMismatch) {
   Record r = MakeRecord();
   r.intensity_v.pop_back();
-  EXPECT_THAT(ValidateRecord(r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("record 'a.csv': intensity_v has 3 samples")));
+  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
+                                          HasSubstr("record 'a.csv': intensity_v has 3 samples")));
   r = MakeRecord();
   r.current_ma = {1.0};
-  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
-                                          HasSubstr("current_ma has 1")));
+  EXPECT_THAT(ValidateRecord(r),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("current_ma has 1")));
 }
 
 TEST(ValidateRecordTest, RejectsTooFewSamples) {
-  EXPECT_THAT(ValidateRecord(MakeRecord(), 5),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("4 samples, at least 5 required")));
+  EXPECT_THAT(
+      ValidateRecord(MakeRecord(), 5),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("4 samples, at least 5 required")));
 }
 
 TEST(ValidateRecordTest, NamesFirstNonFiniteSample) {
   Record r = MakeRecord();
   r.intensity_v[2] = std::nan("");
   r.t_s[3] = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(ValidateRecord(r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       "record 'a.csv', sample 2: intensity_v is NaN"));
+  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
+                                          "record 'a.csv', sample 2: intensity_v is NaN"));
   r = MakeRecord();
   r.temperature_c = {1.0, 2.0, -std::numeric_limits<double>::infinity(), 4.0};
-  EXPECT_THAT(ValidateRecord(r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       "record 'a.csv', sample 2: temperature_c is -Inf"));
+  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
+                                          "record 'a.csv', sample 2: temperature_c is -Inf"));
 }
 
 TEST(ValidateRecordTest, RejectsNonIncreasingTime) {
   Record r = MakeRecord();
   r.t_s[2] = 1.0;
-  EXPECT_THAT(ValidateRecord(r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("record 'a.csv', sample 2: t_s 1 is not "
-                                 "greater than the previous sample's 1")));
+  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
+                                          HasSubstr("record 'a.csv', sample 2: t_s 1 is not "
+                                                    "greater than the previous sample's 1")));
   // Times that differ only in the 16th digit are still told apart.
   r = MakeRecord();
   r.t_s = {0.0, 1000000.0000000001, 1000000.0, 4.0e6};
-  EXPECT_THAT(ValidateRecord(r),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("t_s 1e+06 is not greater than the "
-                                 "previous sample's 1000000.0000000001")));
+  EXPECT_THAT(ValidateRecord(r), StatusIs(absl::StatusCode::kInvalidArgument,
+                                          HasSubstr("t_s 1e+06 is not greater than the "
+                                                    "previous sample's 1000000.0000000001")));
 }
 
 }  // namespace

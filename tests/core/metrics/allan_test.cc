@@ -15,8 +15,7 @@ using ::gyrocomp::testing::StatusIs;
 using ::testing::ElementsAre;
 
 // NBS14 frequency data set (NIST SP 1065, Table 31).
-const std::vector<double> kNbs14 = {892, 809, 823, 798, 671,
-                                    644, 883, 903, 677};
+const std::vector<double> kNbs14 = {892, 809, 823, 798, 671, 644, 883, 903, 677};
 
 TEST(AllanTest, Nbs14NonOverlapping) {
   GYRO_ASSERT_OK_AND_ASSIGN(double adev1, AllanDeviation(kNbs14, 1));
@@ -60,8 +59,7 @@ TEST(AllanTest, OverlappingMatchesFormulaAndIgnoresOffset) {
     GYRO_ASSERT_OK_AND_ASSIGN(double adev, OverlappingAllanDeviation(y, m));
     const double expected = BruteOverlapping(y, m);
     EXPECT_NEAR(adev, expected, expected * 1e-10) << m;
-    GYRO_ASSERT_OK_AND_ASSIGN(double adev_shifted,
-                              OverlappingAllanDeviation(shifted, m));
+    GYRO_ASSERT_OK_AND_ASSIGN(double adev_shifted, OverlappingAllanDeviation(shifted, m));
     // The offset costs the input its low digits (ulp(1e6) = 1.2e-10), not
     // the algorithm.
     EXPECT_NEAR(adev_shifted, expected, expected * 1e-6) << m;
@@ -83,20 +81,16 @@ TEST(AllanTest, WhiteNoiseFallsAsOneOverSqrtTau) {
 }
 
 TEST(AllanTest, Errors) {
-  EXPECT_THAT(AllanDeviation(kNbs14, 0),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(OverlappingAllanDeviation(kNbs14, -1),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(AllanDeviation(kNbs14, 0), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(OverlappingAllanDeviation(kNbs14, -1), StatusIs(absl::StatusCode::kInvalidArgument));
   // Non-overlapping needs two blocks: n >= 2m.
   EXPECT_TRUE(AllanDeviation(kNbs14, 4).ok());
-  EXPECT_THAT(AllanDeviation(kNbs14, 5),
-              StatusIs(absl::StatusCode::kOutOfRange));
+  EXPECT_THAT(AllanDeviation(kNbs14, 5), StatusIs(absl::StatusCode::kOutOfRange));
   // Overlapping needs n >= 2m + 1.
   EXPECT_TRUE(OverlappingAllanDeviation(kNbs14, 4).ok());
   EXPECT_THAT(OverlappingAllanDeviation(std::vector<double>(8, 1.0), 4),
               StatusIs(absl::StatusCode::kOutOfRange));
-  EXPECT_THAT(AllanDeviation(std::vector<double>{}, 1),
-              StatusIs(absl::StatusCode::kOutOfRange));
+  EXPECT_THAT(AllanDeviation(std::vector<double>{}, 1), StatusIs(absl::StatusCode::kOutOfRange));
 }
 
 TEST(AllanTest, OctaveGrid) {
@@ -105,8 +99,7 @@ TEST(AllanTest, OctaveGrid) {
   EXPECT_THAT(OctaveTauGrid(3), ElementsAre(1));
   EXPECT_THAT(OctaveTauGrid(8), ElementsAre(1, 2));
   EXPECT_THAT(OctaveTauGrid(9), ElementsAre(1, 2, 4));
-  EXPECT_THAT(OctaveTauGrid(1000),
-              ElementsAre(1, 2, 4, 8, 16, 32, 64, 128, 256));
+  EXPECT_THAT(OctaveTauGrid(1000), ElementsAre(1, 2, 4, 8, 16, 32, 64, 128, 256));
 }
 
 TEST(AllanTest, CurveOnNbs14) {
@@ -123,8 +116,7 @@ TEST(AllanTest, CurveOnNbs14) {
   EXPECT_EQ(curve[2].num_terms, 2);
   GYRO_ASSERT_OK_AND_ASSIGN(double adev4, OverlappingAllanDeviation(kNbs14, 4));
   EXPECT_EQ(curve[2].adev_hz, adev4);
-  EXPECT_TRUE(
-      OverlappingAllanCurve(std::vector<double>{1.0, 2.0}, 1.0).empty());
+  EXPECT_TRUE(OverlappingAllanCurve(std::vector<double>{1.0, 2.0}, 1.0).empty());
 }
 
 }  // namespace

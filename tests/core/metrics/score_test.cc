@@ -37,10 +37,8 @@ Synthetic MakeSynthetic(int n, double offset_hz = 0.0) {
 TEST(ScoreCompensationTest, SyntheticRampKnownAnswer) {
   const int n = 1000;
   const Synthetic s = MakeSynthetic(n);
-  ASSERT_THAT(ValidateScoreInputs(s.t_s, s.bias_hz, s.compensated_hz, 0.0),
-              IsOk());
-  const RecordScore score =
-      ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 0.0);
+  ASSERT_THAT(ValidateScoreInputs(s.t_s, s.bias_hz, s.compensated_hz, 0.0), IsOk());
+  const RecordScore score = ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 0.0);
   EXPECT_EQ(score.num_samples, n);
   EXPECT_EQ(score.sample_period_s, 1.0);  // estimated from t_s
 
@@ -48,8 +46,7 @@ TEST(ScoreCompensationTest, SyntheticRampKnownAnswer) {
   // Σ t alt_t = -a n / 2 for even n.
   const double nn = n;
   const double before_var =
-      (kR * kR * nn * (nn * nn - 1.0) / 12.0 - kR * kA * nn + nn * kA * kA) /
-      (nn - 1.0);
+      (kR * kR * nn * (nn * nn - 1.0) / 12.0 - kR * kA * nn + nn * kA * kA) / (nn - 1.0);
   EXPECT_NEAR(score.std_before_hz, std::sqrt(before_var), 1e-12);
   const double after = kA * std::sqrt(nn / (nn - 1.0));
   EXPECT_NEAR(score.std_after_hz, after, 1e-12);
@@ -63,13 +60,11 @@ TEST(ScoreCompensationTest, SyntheticRampKnownAnswer) {
   // to exactly zero over an even block.
   ASSERT_TRUE(score.stability_10s_before_hz.has_value());
   ASSERT_TRUE(score.stability_10s_after_hz.has_value());
-  EXPECT_NEAR(*score.stability_10s_before_hz,
-              10 * kR * std::sqrt(100.0 * 101.0 / 12.0), 1e-12);
+  EXPECT_NEAR(*score.stability_10s_before_hz, 10 * kR * std::sqrt(100.0 * 101.0 / 12.0), 1e-12);
   EXPECT_EQ(*score.stability_10s_after_hz, 0.0);
   EXPECT_EQ(score.stability_10s_blocks, 100);
   ASSERT_TRUE(score.stability_100s_before_hz.has_value());
-  EXPECT_NEAR(*score.stability_100s_before_hz,
-              100 * kR * std::sqrt(10.0 * 11.0 / 12.0), 1e-12);
+  EXPECT_NEAR(*score.stability_100s_before_hz, 100 * kR * std::sqrt(10.0 * 11.0 / 12.0), 1e-12);
   EXPECT_EQ(*score.stability_100s_after_hz, 0.0);
   EXPECT_EQ(score.stability_100s_blocks, 10);
 
@@ -95,8 +90,7 @@ TEST(ScoreCompensationTest, SyntheticRampKnownAnswer) {
 TEST(ScoreCompensationTest, ExplicitSamplePeriodScalesTauAndStability) {
   const Synthetic s = MakeSynthetic(1000);
   // Say the samples are 0.1 s apart: 10 s blocks hold 100 samples.
-  const RecordScore score =
-      ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 0.1);
+  const RecordScore score = ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 0.1);
   EXPECT_EQ(score.sample_period_s, 0.1);
   EXPECT_EQ(score.stability_10s_blocks, 10);
   EXPECT_FALSE(score.stability_100s_before_hz.has_value());
@@ -106,8 +100,7 @@ TEST(ScoreCompensationTest, ExplicitSamplePeriodScalesTauAndStability) {
 
 TEST(ScoreCompensationTest, ShortRecordsHaveNoStability) {
   const Synthetic s = MakeSynthetic(19);
-  RecordScore score =
-      ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 1.0);
+  RecordScore score = ScoreCompensation(s.t_s, s.bias_hz, s.compensated_hz, 1.0);
   EXPECT_FALSE(score.stability_10s_before_hz.has_value());
   EXPECT_FALSE(score.stability_10s_after_hz.has_value());
   EXPECT_FALSE(score.stability_100s_before_hz.has_value());
@@ -128,8 +121,7 @@ TEST(ScoreCompensationTest, RatioIsNeverNaN) {
   const std::vector<double> flat = {1, 1, 1, 1};
   const std::vector<double> moving = {1, 2, 1, 2};
   EXPECT_EQ(ScoreCompensation(t, flat, flat, 1.0).ratio, 1.0);
-  EXPECT_EQ(ScoreCompensation(t, flat, moving, 1.0).ratio,
-            std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ScoreCompensation(t, flat, moving, 1.0).ratio, std::numeric_limits<double>::infinity());
 }
 
 TEST(ValidateScoreInputsTest, Errors) {
@@ -137,22 +129,19 @@ TEST(ValidateScoreInputsTest, Errors) {
   std::vector<double> short_comp = s.compensated_hz;
   short_comp.pop_back();
   EXPECT_THAT(ValidateScoreInputs(s.t_s, s.bias_hz, short_comp, 1.0),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("lengths differ")));
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("lengths differ")));
   const std::vector<double> two = {0.0, 1.0};
-  EXPECT_THAT(
-      ValidateScoreInputs(two, two, two, 1.0),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("at least 3")));
+  EXPECT_THAT(ValidateScoreInputs(two, two, two, 1.0),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("at least 3")));
   std::vector<double> bad = s.compensated_hz;
   bad[4] = std::nan("");
-  EXPECT_THAT(ValidateScoreInputs(s.t_s, s.bias_hz, bad, 1.0),
-              StatusIs(absl::StatusCode::kInvalidArgument,
-                       HasSubstr("sample 4: compensated_bias_hz")));
+  EXPECT_THAT(
+      ValidateScoreInputs(s.t_s, s.bias_hz, bad, 1.0),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 4: compensated_bias_hz")));
   std::vector<double> t = s.t_s;
   t[6] = t[5];
-  EXPECT_THAT(
-      ValidateScoreInputs(t, s.bias_hz, s.compensated_hz, 1.0),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 6: t_s")));
+  EXPECT_THAT(ValidateScoreInputs(t, s.bias_hz, s.compensated_hz, 1.0),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("sample 6: t_s")));
   EXPECT_THAT(ValidateScoreInputs(s.t_s, s.bias_hz, s.compensated_hz,
                                   std::numeric_limits<double>::infinity()),
               StatusIs(absl::StatusCode::kInvalidArgument));
@@ -193,15 +182,13 @@ TEST(AggregateScoresTest, PoolsByHand) {
   EXPECT_EQ(o.num_steps, 28);
   EXPECT_DOUBLE_EQ(o.step_rmse_hz, std::sqrt((9.0 * 9.0 + 19.0 * 1.0) / 28.0));
   // Weights blocks - 1 = 2 and 4.
-  EXPECT_DOUBLE_EQ(*o.stability_10s_before_hz,
-                   std::sqrt((2 * 4.0 + 4 * 1.0) / 6));
+  EXPECT_DOUBLE_EQ(*o.stability_10s_before_hz, std::sqrt((2 * 4.0 + 4 * 1.0) / 6));
   EXPECT_DOUBLE_EQ(*o.stability_10s_after_hz, 0.5);
   EXPECT_DOUBLE_EQ(*o.stability_100s_before_hz, 7.0);
   EXPECT_DOUBLE_EQ(*o.stability_100s_after_hz, 6.0);
   ASSERT_EQ(o.adev_before.size(), 2u);
   EXPECT_EQ(o.adev_before[0].tau_s, 1.0);
-  EXPECT_DOUBLE_EQ(o.adev_before[0].adev_hz,
-                   std::sqrt((8 * 4.0 + 18 * 1.0) / 26));
+  EXPECT_DOUBLE_EQ(o.adev_before[0].adev_hz, std::sqrt((8 * 4.0 + 18 * 1.0) / 26));
   EXPECT_EQ(o.adev_before[0].num_terms, 26);
   EXPECT_EQ(o.adev_before[1].tau_s, 2.0);
   EXPECT_DOUBLE_EQ(o.adev_before[1].adev_hz, 3.0);
@@ -214,10 +201,8 @@ TEST(AggregateScoresTest, OffsetsBetweenRecordsDoNotCount) {
   // would be ~50 Hz; pooled it is the residual alone.
   const Synthetic low = MakeSynthetic(400, 0.0);
   const Synthetic high = MakeSynthetic(400, 100.0);
-  const RecordScore a =
-      ScoreCompensation(low.t_s, low.bias_hz, low.compensated_hz, 1.0);
-  const RecordScore b =
-      ScoreCompensation(high.t_s, high.bias_hz, high.compensated_hz, 1.0);
+  const RecordScore a = ScoreCompensation(low.t_s, low.bias_hz, low.compensated_hz, 1.0);
+  const RecordScore b = ScoreCompensation(high.t_s, high.bias_hz, high.compensated_hz, 1.0);
   const OverallScore o = AggregateScores({a, b});
   EXPECT_NEAR(o.std_after_hz, kA * std::sqrt(400.0 / 399.0), 1e-9);
   EXPECT_NEAR(o.std_before_hz, a.std_before_hz, 1e-9);

@@ -28,8 +28,7 @@ TEST(BiasStabilityTest, TenSecondAveragingOfAlternatingNoise) {
   // ±a alternating averages to exactly 0 over any even block, while a slow
   // ramp of 0.01 Hz per sample survives: block means 10 apart * 0.01.
   std::vector<double> v;
-  for (int i = 0; i < 1000; ++i)
-    v.push_back((i % 2 == 0 ? 0.5 : -0.5) + 0.01 * i);
+  for (int i = 0; i < 1000; ++i) v.push_back((i % 2 == 0 ? 0.5 : -0.5) + 0.01 * i);
   GYRO_ASSERT_OK_AND_ASSIGN(BiasStabilityResult r,
                             BiasStability(v, 1.0, kShortStabilityAveragingS));
   EXPECT_EQ(r.num_blocks, 100);
@@ -53,20 +52,16 @@ TEST(BiasStabilityTest, RoundsBlockToWholeSamples) {
 
 TEST(BiasStabilityTest, Errors) {
   const std::vector<double> v(100, 1.0);
-  EXPECT_THAT(BiasStability(v, 0.0, 10.0),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(BiasStability(v, std::nan(""), 10.0),
-              StatusIs(absl::StatusCode::kInvalidArgument));
-  EXPECT_THAT(BiasStability(v, 1.0, -1.0),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(BiasStability(v, 0.0, 10.0), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(BiasStability(v, std::nan(""), 10.0), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(BiasStability(v, 1.0, -1.0), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(BiasStability(v, 1.0, std::numeric_limits<double>::infinity()),
               StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(BiasStability(v, 10.0, 4.0),  // rounds to 0 samples
               StatusIs(absl::StatusCode::kInvalidArgument));
   // 100 samples hold two 50 s blocks but not two 51 s blocks.
   EXPECT_TRUE(BiasStability(v, 1.0, 50.0).ok());
-  EXPECT_THAT(BiasStability(v, 1.0, 51.0),
-              StatusIs(absl::StatusCode::kOutOfRange));
+  EXPECT_THAT(BiasStability(v, 1.0, 51.0), StatusIs(absl::StatusCode::kOutOfRange));
   EXPECT_THAT(BiasStability(std::vector<double>{}, 1.0, 1.0),
               StatusIs(absl::StatusCode::kOutOfRange));
 }

@@ -13,11 +13,11 @@
 namespace gyrocomp {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::IsOk;
 using testing::RandomModel;
 using testing::SmoothRecord;
 using testing::StatusIs;
-using ::testing::HasSubstr;
 
 TEST(ModelCodecTest, RoundTripIsBitExact) {
   Model model = RandomModel({2, 3}, 3, 42);

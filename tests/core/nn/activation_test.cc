@@ -67,8 +67,7 @@ TEST(TanhTest, NeverStepsBackMoreThanOneUlpAcrossReductionSteps) {
     for (int i = 0; i < 20000; ++i) {
       z = std::nextafter(z, 100.0);
       const double value = Tanh(z);
-      ASSERT_GE(value, std::nextafter(previous, -1.0))
-          << "k " << k << " z " << z;
+      ASSERT_GE(value, std::nextafter(previous, -1.0)) << "k " << k << " z " << z;
       if (value < previous) ++steps_back;
       previous = value;
     }

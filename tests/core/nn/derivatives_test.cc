@@ -58,9 +58,7 @@ TEST_P(DerivativesTest, MseGradientMatchesCentralDifferences) {
   const double mse = MeanSquaredErrorGradient(net, data.x, data.y, &gradient);
   EXPECT_EQ(mse, MeanSquaredError(net, data.x, data.y));
   ASSERT_EQ(gradient.size(), net.num_params());
-  const auto f = [&](const Network& n) {
-    return MeanSquaredError(n, data.x, data.y);
-  };
+  const auto f = [&](const Network& n) { return MeanSquaredError(n, data.x, data.y); };
   for (int j = 0; j < net.num_params(); ++j) {
     const double numeric = CentralDifference(f, &net, j, 1e-5);
     // Absolute floor for components that are ~0 by cancellation.
@@ -79,15 +77,13 @@ TEST_P(DerivativesTest, JacobianMatchesCentralDifferences) {
   for (Eigen::Index i = 0; i < jac.rows(); i += 7) {
     const Eigen::VectorXd xi = data.x.col(i);
     const auto f = [&](const Network& n) {
-      return n.Forward({xi.data(), static_cast<std::size_t>(xi.size())}) -
-             data.y[i];
+      return n.Forward({xi.data(), static_cast<std::size_t>(xi.size())}) - data.y[i];
     };
     for (int j = 0; j < net.num_params(); ++j) {
       const double numeric = CentralDifference(f, &net, j, 1e-5);
       EXPECT_TRUE(RelativeError(jac(i, j), numeric) < 1e-6 ||
                   std::fabs(jac(i, j) - numeric) < 1e-10)
-          << "sample " << i << " param " << j << ": " << jac(i, j) << " vs "
-          << numeric;
+          << "sample " << i << " param " << j << ": " << jac(i, j) << " vs " << numeric;
     }
   }
 }
@@ -110,15 +106,12 @@ TEST_P(DerivativesTest, NormalEquationsEqualExplicitJacobianProducts) {
   // The MSE gradient is (2/N) J'e.
   Eigen::VectorXd gradient;
   MeanSquaredErrorGradient(net, data.x, data.y, &gradient);
-  EXPECT_LT((gradient - (2.0 / 300.0) * expected_jte).norm(),
-            1e-12 * gradient.norm());
+  EXPECT_LT((gradient - (2.0 / 300.0) * expected_jte).norm(), 1e-12 * gradient.norm());
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, DerivativesTest,
-                         ::testing::Values(std::vector<int>{3, 5, 1},
-                                           std::vector<int>{3, 2, 3, 1},
-                                           std::vector<int>{3, 1},
-                                           std::vector<int>{3, 10, 1}));
+                         ::testing::Values(std::vector<int>{3, 5, 1}, std::vector<int>{3, 2, 3, 1},
+                                           std::vector<int>{3, 1}, std::vector<int>{3, 10, 1}));
 
 TEST(DerivativesSingleTest, MseIsMeanOfSquaredForwardResiduals) {
   GYRO_ASSERT_OK_AND_ASSIGN(Network net, Network::CreateRandom({3, 5, 1}, 41));
@@ -129,8 +122,7 @@ TEST(DerivativesSingleTest, MseIsMeanOfSquaredForwardResiduals) {
     const double e = net.Forward({xi.data(), 3}) - data.y[i];
     sum += e * e;
   }
-  EXPECT_NEAR(MeanSquaredError(net, data.x, data.y), sum / 129.0,
-              1e-14 * sum / 129.0);
+  EXPECT_NEAR(MeanSquaredError(net, data.x, data.y), sum / 129.0, 1e-14 * sum / 129.0);
 }
 
 TEST(DerivativesSingleTest, BoundedMseIsExactBelowBoundAndALowerBoundAbove) {
@@ -152,8 +144,7 @@ TEST(DerivativesSingleTest, BoundedMseIsExactBelowBoundAndALowerBoundAbove) {
 TEST(DerivativesSingleTest, CachedPassesAreBitIdenticalToFreeFunctions) {
   GYRO_ASSERT_OK_AND_ASSIGN(Network a, Network::CreateRandom({3, 5, 1}, 45));
   GYRO_ASSERT_OK_AND_ASSIGN(Network b, Network::CreateRandom({3, 5, 1}, 46));
-  GYRO_ASSERT_OK_AND_ASSIGN(Network deep,
-                            Network::CreateRandom({3, 2, 3, 1}, 47));
+  GYRO_ASSERT_OK_AND_ASSIGN(Network deep, Network::CreateRandom({3, 2, 3, 1}, 47));
   const Problem data = MakeProblem(3, 333, 48);
   CachedPasses passes(data.x, data.y);
   Eigen::MatrixXd jtj_free;
@@ -161,14 +152,12 @@ TEST(DerivativesSingleTest, CachedPassesAreBitIdenticalToFreeFunctions) {
   Eigen::MatrixXd jtj;
   Eigen::VectorXd jte;
   for (const Network* net : {&a, &b, &deep}) {
-    const double sse_free =
-        NormalEquations(*net, data.x, data.y, &jtj_free, &jte_free);
+    const double sse_free = NormalEquations(*net, data.x, data.y, &jtj_free, &jte_free);
     // Miss (nothing cached for this network yet), then hit after an mse pass.
     EXPECT_EQ(passes.NormalEquations(*net, &jtj, &jte), sse_free);
     EXPECT_EQ(jtj, jtj_free);
     EXPECT_EQ(jte, jte_free);
-    EXPECT_EQ(passes.MeanSquaredError(*net),
-              MeanSquaredError(*net, data.x, data.y));
+    EXPECT_EQ(passes.MeanSquaredError(*net), MeanSquaredError(*net, data.x, data.y));
     EXPECT_EQ(passes.NormalEquations(*net, &jtj, &jte), sse_free);
     EXPECT_EQ(jtj, jtj_free);
     EXPECT_EQ(jte, jte_free);

@@ -10,8 +10,7 @@ namespace {
 Eigen::MatrixXd RandomMatrix(int rows, int cols, std::uint64_t seed) {
   SplitMix64 random(seed);
   Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i)
-    m.data()[i] = random.NextSymmetricUnit();
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = random.NextSymmetricUnit();
   return m;
 }
 
@@ -26,8 +25,7 @@ TEST(GramTest, LowerTriangleMatchesProductForManyShapes) {
       for (int c = 0; c < p; ++c) {
         for (int r = 0; r < p; ++r) {
           if (r >= c) {
-            EXPECT_NEAR(a(r, c), expected(r, c), 1e-13 * rows)
-                << p << " " << rows;
+            EXPECT_NEAR(a(r, c), expected(r, c), 1e-13 * rows) << p << " " << rows;
           } else {
             EXPECT_EQ(a(r, c), start(r, c)) << "upper triangle must stay";
           }

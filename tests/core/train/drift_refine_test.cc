@@ -22,8 +22,7 @@ std::vector<Record> Records() {
   std::vector<Record> out;
   sim::SimOptions o;
   o.duration_s = 800;
-  for (sim::Scenario s :
-       {sim::Scenario::kStartup, sim::Scenario::kCurrentStep}) {
+  for (sim::Scenario s : {sim::Scenario::kStartup, sim::Scenario::kCurrentStep}) {
     out.push_back(sim::Simulate("DILAG-1001", s, 3, o).value().record);
   }
   return out;
@@ -65,8 +64,7 @@ TEST(DriftRecordsTest, ShapesAndWeights) {
       EXPECT_EQ(d[r].still.row(0), d[r].x.row(0));
       EXPECT_EQ(d[r].still.bottomRows(2).squaredNorm(), 0.0);
       const double variance = CentredEnergy(d[r].bias) / n;
-      EXPECT_NEAR(d[r].weight, std::pow(variance, -alpha) / n,
-                  1e-12 * d[r].weight);
+      EXPECT_NEAR(d[r].weight, std::pow(variance, -alpha) / n, 1e-12 * d[r].weight);
     }
   }
 }
@@ -119,14 +117,11 @@ TEST(DriftObjectiveTest, NormalMatrixIsGaussNewtonOfTheResiduals) {
     for (int k = 0; k < p; ++k) {
       const double h = 1e-6;
       const auto [plus, minus] = Nudged(net, k, h);
-      j.col(k) =
-          (CentredResidual(plus, r, true) - CentredResidual(minus, r, true)) /
-          (2 * h);
+      j.col(k) = (CentredResidual(plus, r, true) - CentredResidual(minus, r, true)) / (2 * h);
     }
     expected += r.weight * j.transpose() * j;
   }
-  EXPECT_LT((gtg - expected).cwiseAbs().maxCoeff(),
-            1e-6 * expected.cwiseAbs().maxCoeff());
+  EXPECT_LT((gtg - expected).cwiseAbs().maxCoeff(), 1e-6 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST(RefineOnDriftTest, LowersTrainingRatioAndIsDeterministic) {
@@ -138,8 +133,7 @@ TEST(RefineOnDriftTest, LowersTrainingRatioAndIsDeterministic) {
   const DriftRefineResult a = RefineOnDrift(start, data, {}, o).value();
   const DriftRefineResult b = RefineOnDrift(start, data, {}, o).value();
   EXPECT_LT(a.train_ratio, 0.8 * before);
-  EXPECT_DOUBLE_EQ(a.train_ratio,
-                   EvaluateDrift(a.network, data, false).Ratio());
+  EXPECT_DOUBLE_EQ(a.train_ratio, EvaluateDrift(a.network, data, false).Ratio());
   EXPECT_EQ(a.network.params(), b.network.params());
   EXPECT_GT(a.epochs, 0);
 }
@@ -151,26 +145,22 @@ TEST(RefineOnDriftTest, HeldOutRecordsSelectTheReturnedNetwork) {
   DriftRefineOptions o;
   o.epochs = 30;
   std::vector<double> held_ratios;
-  const DriftRefineResult r =
-      RefineOnDrift(Net(5), data, held, o, [&](int, double, double h) {
-        held_ratios.push_back(h);
-      }).value();
+  const DriftRefineResult r = RefineOnDrift(Net(5), data, held, o, [&](int, double, double h) {
+                                held_ratios.push_back(h);
+                              }).value();
   ASSERT_FALSE(held_ratios.empty());
   double best = held_ratios[0];
   for (double h : held_ratios) best = std::min(best, h);
   EXPECT_DOUBLE_EQ(r.held_out_ratio, best);
-  EXPECT_DOUBLE_EQ(r.held_out_ratio,
-                   EvaluateDrift(r.network, held, false).Ratio());
+  EXPECT_DOUBLE_EQ(r.held_out_ratio, EvaluateDrift(r.network, held, false).Ratio());
 }
 
 TEST(RefineOnDriftTest, RejectsEmptyAndMismatchedAndHonoursCancel) {
   const Network net = Net(1);
-  EXPECT_THAT(RefineOnDrift(net, {}, {}, {}),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(RefineOnDrift(net, {}, {}, {}), StatusIs(absl::StatusCode::kInvalidArgument));
   std::vector<DriftRecord> bad = DriftData();
   bad[0].bias.conservativeResize(bad[0].bias.size() - 1);
-  EXPECT_THAT(RefineOnDrift(net, bad, {}, {}),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(RefineOnDrift(net, bad, {}, {}), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(RefineOnDrift(net, DriftData(), {}, {}, {}, [] { return true; }),
               StatusIs(absl::StatusCode::kCancelled));
 }

@@ -18,16 +18,13 @@ Network NetWithBias(double b) {
   return net;
 }
 
-Dataset Origin() {
-  return Dataset{Eigen::MatrixXd::Zero(1, 1), Eigen::VectorXd::Zero(1)};
-}
+Dataset Origin() { return Dataset{Eigen::MatrixXd::Zero(1, 1), Eigen::VectorXd::Zero(1)}; }
 
 TEST(EarlyStoppingTest, CountsFailuresSinceBestAndKeepsBestParams) {
   const Dataset validation = Origin();
   EarlyStopping early(&validation, 3);
   ASSERT_TRUE(early.has_validation());
-  const std::vector<double> biases = {1.0, 0.5, 0.6, 0.5, 0.7,
-                                      0.4, 0.8, 0.9, 0.95};
+  const std::vector<double> biases = {1.0, 0.5, 0.6, 0.5, 0.7, 0.4, 0.8, 0.9, 0.95};
   const std::vector<int> failures = {0, 0, 1, 1, 2, 0, 1, 2, 3};
   for (std::size_t e = 0; e < biases.size(); ++e) {
     early.Observe(static_cast<int>(e), NetWithBias(biases[e]), 10.0 - e, true);
@@ -66,8 +63,7 @@ TEST(EarlyStoppingTest, UnchangedParamsReuseValidationPerf) {
 
 TEST(EarlyStoppingTest, WithoutValidationTracksLowestTrainingPerf) {
   const Dataset empty{Eigen::MatrixXd(1, 0), Eigen::VectorXd(0)};
-  for (const Dataset* validation :
-       {static_cast<const Dataset*>(nullptr), &empty}) {
+  for (const Dataset* validation : {static_cast<const Dataset*>(nullptr), &empty}) {
     EarlyStopping early(validation, 1);
     EXPECT_FALSE(early.has_validation());
     early.Observe(0, NetWithBias(1.0), 3.0, true);

@@ -22,15 +22,13 @@ using ::gyrocomp::testing::IsOk;
 using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
-std::vector<Record> Simulated(std::uint64_t first_seed,
-                              double duration_s = 900) {
+std::vector<Record> Simulated(std::uint64_t first_seed, double duration_s = 900) {
   sim::SimOptions o;
   o.duration_s = duration_s;
   std::vector<Record> out;
-  for (sim::Scenario s : {sim::Scenario::kStartup, sim::Scenario::kModeHop,
-                          sim::Scenario::kCurrentStep}) {
-    sim::SimulatedRecord r =
-        sim::Simulate("DILAG-1002", s, first_seed, o).value();
+  for (sim::Scenario s :
+       {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
+    sim::SimulatedRecord r = sim::Simulate("DILAG-1002", s, first_seed, o).value();
     r.record.name = std::string(sim::ScenarioName(s));
     out.push_back(std::move(r.record));
   }
@@ -41,8 +39,7 @@ Recipe Quick(const std::string& spec) { return RecipeFromSpec(spec).value(); }
 
 TEST(FitTest, SameRecordsAndRecipeGiveTheSameBits) {
   const std::vector<Record> train = Simulated(1);
-  for (const char* spec :
-       {"oe:restarts=4:ensemble=4", "lm:restarts=2:max_epochs=20", "linear"}) {
+  for (const char* spec : {"oe:restarts=4:ensemble=4", "lm:restarts=2:max_epochs=20", "linear"}) {
     const FitResult a = Fit("DILAG-1002", train, Quick(spec)).value();
     const FitResult b = Fit("DILAG-1002", train, Quick(spec)).value();
     EXPECT_EQ(EncodeModel(a.model), EncodeModel(b.model)) << spec;
@@ -52,8 +49,7 @@ TEST(FitTest, SameRecordsAndRecipeGiveTheSameBits) {
 
 TEST(FitTest, ReportDescribesTheModel) {
   const std::vector<Record> train = Simulated(1);
-  const FitResult f =
-      Fit("DILAG-1002", train, Quick("oe:restarts=6:ensemble=3")).value();
+  const FitResult f = Fit("DILAG-1002", train, Quick("oe:restarts=6:ensemble=3")).value();
   EXPECT_EQ(f.model.serial, "DILAG-1002");
   EXPECT_EQ(f.report.recipe, "oe:restarts=6:ensemble=3");
   EXPECT_EQ(f.report.ensemble_size, 3);
@@ -79,8 +75,8 @@ TEST(FitTest, AGapInATrainingRecordDoesNotShiftTheSamplePeriod) {
   const auto drop = [](std::vector<double>& column) {
     if (!column.empty()) column.erase(column.begin() + 100, column.begin() + 191);
   };
-  for (std::vector<double>* column : {&first.t_s, &first.bias_hz, &first.intensity_v,
-                                      &first.temperature_c, &first.current_ma}) {
+  for (std::vector<double>* column :
+       {&first.t_s, &first.bias_hz, &first.intensity_v, &first.temperature_c, &first.current_ma}) {
     drop(*column);
   }
   const FitResult f = Fit("DILAG-1002", train, Quick("linear")).value();
@@ -95,14 +91,10 @@ TEST(FitTest, DefaultRecipeCompensatesFreshRecords) {
   const std::vector<Record> train = Simulated(1, 1800);
   const std::vector<Record> test = Simulated(2001, 1800);
   const FitResult best =
-      Fit("DILAG-1002", train, RecipeByName(DefaultRecipeName()).value())
-          .value();
-  const FitResult linear =
-      Fit("DILAG-1002", train, RecipeByName("linear").value()).value();
-  const double best_ratio =
-      EvaluateModel(best.model, test).value().overall.ratio;
-  const double linear_ratio =
-      EvaluateModel(linear.model, test).value().overall.ratio;
+      Fit("DILAG-1002", train, RecipeByName(DefaultRecipeName()).value()).value();
+  const FitResult linear = Fit("DILAG-1002", train, RecipeByName("linear").value()).value();
+  const double best_ratio = EvaluateModel(best.model, test).value().overall.ratio;
+  const double linear_ratio = EvaluateModel(linear.model, test).value().overall.ratio;
   EXPECT_LT(best_ratio, 0.5);
   EXPECT_LT(best_ratio, linear_ratio);
 }
@@ -112,9 +104,7 @@ TEST(FitTest, ProgressIsReportedAndCancelStopsWithoutAModel) {
   std::vector<std::string> phases;
   FitHooks hooks;
   hooks.on_progress = [&](const FitProgress& p) { phases.push_back(p.phase); };
-  ASSERT_TRUE(
-      Fit("DILAG-1002", train, Quick("lm:restarts=2:max_epochs=5"), hooks)
-          .ok());
+  ASSERT_TRUE(Fit("DILAG-1002", train, Quick("lm:restarts=2:max_epochs=5"), hooks).ok());
   EXPECT_EQ(phases.front(), "preprocess");
   EXPECT_EQ(phases.back(), "select");
   EXPECT_NE(std::find(phases.begin(), phases.end(), "train"), phases.end());
@@ -127,36 +117,28 @@ TEST(FitTest, ProgressIsReportedAndCancelStopsWithoutAModel) {
 
 TEST(FitTest, BadInputIsRejectedWithTheRecordNamed) {
   std::vector<Record> train = Simulated(1);
-  EXPECT_THAT(Fit("DILAG-1002", {}, Quick("oe")),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Fit("DILAG-1002", {}, Quick("oe")), StatusIs(absl::StatusCode::kInvalidArgument));
   train[1].bias_hz[17] = std::nan("");
-  EXPECT_THAT(
-      Fit("DILAG-1002", train, Quick("oe")),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("modehop")));
+  EXPECT_THAT(Fit("DILAG-1002", train, Quick("oe")),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("modehop")));
   Recipe bad = Quick("oe");
   bad.hidden = {0};
-  EXPECT_THAT(Fit("DILAG-1002", Simulated(1), bad),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(Fit("DILAG-1002", Simulated(1), bad), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 TEST(RecipeSpecTest, ParsesOverridesAndNamesTheBadPart) {
-  const Recipe r =
-      RecipeFromSpec("oe:hidden=2,3:restarts=7:ensemble=7:oe_level_scale=12")
-          .value();
+  const Recipe r = RecipeFromSpec("oe:hidden=2,3:restarts=7:ensemble=7:oe_level_scale=12").value();
   EXPECT_EQ(r.name, "oe:hidden=2,3:restarts=7:ensemble=7:oe_level_scale=12");
   EXPECT_EQ(r.hidden, (std::vector<int>{2, 3}));
   EXPECT_EQ(r.restarts, 7);
   EXPECT_EQ(r.oe_level_scale, 12.0);
   EXPECT_THAT(RecipeFromSpec("nope"), StatusIs(absl::StatusCode::kNotFound));
-  EXPECT_THAT(
-      RecipeFromSpec("oe:restarts"),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'restarts'")));
-  EXPECT_THAT(
-      RecipeFromSpec("oe:restarts=0"),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("restarts")));
-  EXPECT_THAT(
-      RecipeFromSpec("oe:oe_rate_min=10:oe_rate_max=5"),
-      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("oe_rate_min")));
+  EXPECT_THAT(RecipeFromSpec("oe:restarts"),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'restarts'")));
+  EXPECT_THAT(RecipeFromSpec("oe:restarts=0"),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("restarts")));
+  EXPECT_THAT(RecipeFromSpec("oe:oe_rate_min=10:oe_rate_max=5"),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("oe_rate_min")));
 }
 
 }  // namespace

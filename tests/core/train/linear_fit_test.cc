@@ -39,8 +39,7 @@ TEST(LinearFitTest, MatchesNormalEquationsOnNoisyData) {
   Eigen::MatrixXd a(2000, 4);
   a.leftCols(3) = data.x.transpose();
   a.col(3).setOnes();
-  const Eigen::VectorXd normal =
-      (a.transpose() * a).ldlt().solve(a.transpose() * data.y);
+  const Eigen::VectorXd normal = (a.transpose() * a).ldlt().solve(a.transpose() * data.y);
   EXPECT_LT((net.params() - normal).norm(), 1e-10);
   // Least squares: the residual is orthogonal to every column.
   const Eigen::VectorXd residual = net.ForwardBatch(data.x) - data.y;
@@ -61,16 +60,13 @@ TEST(LinearFitTest, RidgeShrinksAndMinimisesThePenalisedObjective) {
 TEST(LinearFitTest, RejectsCollinearInputsTooFewSamplesAndBadDecay) {
   Dataset collinear = LinearDataset(100, 4, 0.0);
   collinear.x.row(2) = 2.0 * collinear.x.row(0);
-  EXPECT_THAT(FitLinear(collinear),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(FitLinear(collinear), StatusIs(absl::StatusCode::kInvalidArgument));
   Dataset constant = LinearDataset(100, 5, 0.0);
   constant.x.row(1).setConstant(0.5);  // collinear with the bias column
-  EXPECT_THAT(FitLinear(constant),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(FitLinear(constant), StatusIs(absl::StatusCode::kInvalidArgument));
   // The ridge makes the same problem well posed.
   EXPECT_TRUE(FitLinear(constant, 1e-3).ok());
-  EXPECT_THAT(FitLinear(LinearDataset(3, 6, 0.0)),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(FitLinear(LinearDataset(3, 6, 0.0)), StatusIs(absl::StatusCode::kInvalidArgument));
   EXPECT_THAT(FitLinear(LinearDataset(10, 7, 0.0), -1.0),
               StatusIs(absl::StatusCode::kInvalidArgument));
   const Dataset ragged{Eigen::MatrixXd::Zero(3, 10), Eigen::VectorXd::Zero(9)};
@@ -90,10 +86,8 @@ TEST(LinearFitTest, TrainLinearReportsLikeTheIterativeTrainers) {
   // Uniform noise of half-width 0.2 has variance 0.04 / 3.
   EXPECT_NEAR(r.train_perf, 0.04 / 3.0, 0.003);
   EXPECT_LT(r.gradient_norm, 1e-12);
-  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10),
-                           Eigen::VectorXd::Zero(10)};
-  EXPECT_THAT(TrainLinear(train, &two_inputs),
-              StatusIs(absl::StatusCode::kInvalidArgument));
+  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10), Eigen::VectorXd::Zero(10)};
+  EXPECT_THAT(TrainLinear(train, &two_inputs), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -22,15 +22,12 @@ Dataset SmoothDataset(Eigen::Index n, std::uint64_t seed, double sign = 1.0) {
   Dataset d{Eigen::MatrixXd(3, n), Eigen::VectorXd(n)};
   for (Eigen::Index i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) d.x(k, i) = random.NextSymmetricUnit();
-    d.y[i] =
-        sign * (0.5 * std::sin(2.0 * d.x(0, i)) + 0.3 * d.x(1, i) * d.x(2, i));
+    d.y[i] = sign * (0.5 * std::sin(2.0 * d.x(0, i)) + 0.3 * d.x(1, i) * d.x(2, i));
   }
   return d;
 }
 
-Network RandomNet(std::uint64_t seed) {
-  return Network::CreateRandom({3, 5, 1}, seed).value();
-}
+Network RandomNet(std::uint64_t seed) { return Network::CreateRandom({3, 5, 1}, seed).value(); }
 
 // Every epoch report, with a copy of the parameters.
 struct Recorded {
@@ -91,10 +88,8 @@ TEST(TrainGdxTest, SameInputsGiveBitIdenticalResults) {
   EXPECT_EQ(a.train_perf, b.train_perf);
   ASSERT_EQ(first_run.reports.size(), second_run.reports.size());
   for (std::size_t i = 0; i < first_run.reports.size(); ++i) {
-    EXPECT_EQ(first_run.reports[i].train_perf,
-              second_run.reports[i].train_perf);
-    EXPECT_EQ(first_run.reports[i].learning_rate,
-              second_run.reports[i].learning_rate);
+    EXPECT_EQ(first_run.reports[i].train_perf, second_run.reports[i].train_perf);
+    EXPECT_EQ(first_run.reports[i].learning_rate, second_run.reports[i].learning_rate);
   }
   GYRO_ASSERT_OK_AND_ASSIGN(TrainerResult c, TrainGdx(RandomNet(6), train, &validation, o));
   EXPECT_NE(a.network.params(), c.network.params());
@@ -121,17 +116,15 @@ TEST(TrainGdxTest, ReportsEveryEpochAndAdaptsLearningRateAsMatlab) {
       EXPECT_EQ(cur.train_perf, prev.train_perf);
     } else {
       EXPECT_LE(cur.train_perf / prev.train_perf, 1.04);
-      const double expected_lr = cur.train_perf < prev.train_perf
-                                     ? prev.learning_rate * 1.05
-                                     : prev.learning_rate;
+      const double expected_lr =
+          cur.train_perf < prev.train_perf ? prev.learning_rate * 1.05 : prev.learning_rate;
       EXPECT_EQ(cur.learning_rate, expected_lr);
     }
   }
   EXPECT_GT(rejected, 0);
   // Without validation the lowest training perf seen is returned.
   double lowest = rec.reports[0].train_perf;
-  for (const EpochReport& report : rec.reports)
-    lowest = std::min(lowest, report.train_perf);
+  for (const EpochReport& report : rec.reports) lowest = std::min(lowest, report.train_perf);
   EXPECT_EQ(r.train_perf, lowest);
   EXPECT_EQ(r.network.params(), rec.params[r.best_epoch]);
 }
@@ -256,27 +249,21 @@ TEST(TrainGdxTest, RejectsBadOptions) {
   EXPECT_THAT(bad([](GdxOptions& o) { o.lr = -0.1; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.lr_inc = 0.9; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.lr_dec = 1.5; }), StatusIs(kInvalid));
-  EXPECT_THAT(bad([](GdxOptions& o) { o.max_perf_inc = 0.5; }),
-              StatusIs(kInvalid));
+  EXPECT_THAT(bad([](GdxOptions& o) { o.max_perf_inc = 0.5; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.mc = 1.1; }), StatusIs(kInvalid));
-  EXPECT_THAT(bad([](GdxOptions& o) { o.mc = std::nan(""); }),
-              StatusIs(kInvalid));
+  EXPECT_THAT(bad([](GdxOptions& o) { o.mc = std::nan(""); }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.min_grad = -1; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.goal = -1; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](GdxOptions& o) { o.max_fail = 0; }), StatusIs(kInvalid));
-  EXPECT_THAT(bad([](GdxOptions& o) { o.weight_decay = -1; }),
-              StatusIs(kInvalid));
+  EXPECT_THAT(bad([](GdxOptions& o) { o.weight_decay = -1; }), StatusIs(kInvalid));
 }
 
 TEST(TrainGdxTest, RejectsBadShapes) {
   const Dataset train = SmoothDataset(50, 21);
   const auto kInvalid = absl::StatusCode::kInvalidArgument;
-  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10),
-                           Eigen::VectorXd::Zero(10)};
-  EXPECT_THAT(TrainGdx(RandomNet(1), two_inputs, nullptr, {}),
-              StatusIs(kInvalid));
-  EXPECT_THAT(TrainGdx(RandomNet(1), train, &two_inputs, {}),
-              StatusIs(kInvalid));
+  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10), Eigen::VectorXd::Zero(10)};
+  EXPECT_THAT(TrainGdx(RandomNet(1), two_inputs, nullptr, {}), StatusIs(kInvalid));
+  EXPECT_THAT(TrainGdx(RandomNet(1), train, &two_inputs, {}), StatusIs(kInvalid));
   const Dataset ragged{Eigen::MatrixXd::Zero(3, 10), Eigen::VectorXd::Zero(9)};
   EXPECT_THAT(TrainGdx(RandomNet(1), ragged, nullptr, {}), StatusIs(kInvalid));
   const Dataset empty{Eigen::MatrixXd(3, 0), Eigen::VectorXd(0)};

@@ -23,8 +23,7 @@ Dataset SmoothDataset(Eigen::Index n, std::uint64_t seed, double sign = 1.0) {
   Dataset d{Eigen::MatrixXd(3, n), Eigen::VectorXd(n)};
   for (Eigen::Index i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) d.x(k, i) = random.NextSymmetricUnit();
-    d.y[i] =
-        sign * (0.5 * std::sin(2.0 * d.x(0, i)) + 0.3 * d.x(1, i) * d.x(2, i));
+    d.y[i] = sign * (0.5 * std::sin(2.0 * d.x(0, i)) + 0.3 * d.x(1, i) * d.x(2, i));
   }
   return d;
 }
@@ -165,8 +164,8 @@ TEST(TrainLmTest, NoImprovingStepRaisesMuPastMaxAndStops) {
   Dataset train{Eigen::MatrixXd(3, 50), Eigen::VectorXd(50)};
   for (int i = 0; i < 50; ++i) {
     for (int k = 0; k < 3; ++k) train.x(k, i) = random.NextSymmetricUnit();
-    train.y[i] = 0.5 * train.x(0, i) - 0.25 * train.x(1, i) + 0.125 +
-                 1e-3 * std::sin(7.0 * train.x(2, i));
+    train.y[i] =
+        0.5 * train.x(0, i) - 0.25 * train.x(1, i) + 0.125 + 1e-3 * std::sin(7.0 * train.x(2, i));
   }
   LmOptions o;
   o.min_grad = 0.0;
@@ -216,19 +215,13 @@ TEST(TrainLmTest, RejectsBadOptionsAndShapes) {
   EXPECT_THAT(bad([](LmOptions& o) { o.mu_inc = 1.0; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](LmOptions& o) { o.mu_max = -1.0; }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](LmOptions& o) { o.min_grad = -1.0; }), StatusIs(kInvalid));
-  EXPECT_THAT(bad([](LmOptions& o) { o.goal = std::nan(""); }),
-              StatusIs(kInvalid));
+  EXPECT_THAT(bad([](LmOptions& o) { o.goal = std::nan(""); }), StatusIs(kInvalid));
   EXPECT_THAT(bad([](LmOptions& o) { o.max_fail = 0; }), StatusIs(kInvalid));
-  EXPECT_THAT(bad([](LmOptions& o) { o.weight_decay = -0.5; }),
-              StatusIs(kInvalid));
-  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10),
-                           Eigen::VectorXd::Zero(10)};
-  EXPECT_THAT(TrainLm(RandomNet(1), two_inputs, nullptr, {}),
-              StatusIs(kInvalid));
-  EXPECT_THAT(TrainLm(RandomNet(1), train, &two_inputs, {}),
-              StatusIs(kInvalid));
-  EXPECT_THAT(TrainLm(RandomNet(1, {3, 4, 2}), train, nullptr, {}),
-              StatusIs(kInvalid));
+  EXPECT_THAT(bad([](LmOptions& o) { o.weight_decay = -0.5; }), StatusIs(kInvalid));
+  const Dataset two_inputs{Eigen::MatrixXd::Zero(2, 10), Eigen::VectorXd::Zero(10)};
+  EXPECT_THAT(TrainLm(RandomNet(1), two_inputs, nullptr, {}), StatusIs(kInvalid));
+  EXPECT_THAT(TrainLm(RandomNet(1), train, &two_inputs, {}), StatusIs(kInvalid));
+  EXPECT_THAT(TrainLm(RandomNet(1, {3, 4, 2}), train, nullptr, {}), StatusIs(kInvalid));
 }
 
 }  // namespace
