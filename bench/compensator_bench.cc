@@ -124,13 +124,19 @@ BENCHMARK(BM_HopModelBatch1000)->ArgNames({"blockwise"})->Arg(0)->Arg(1);
 // (core/live/live_compensator.h: checks done by the caller, intensity guard,
 // gap test, then the compensator's block path): what a Compensate stream
 // runs now. Compare with BM_HopModelBatch1000/blockwise:1 of the same run.
+// confidence:1 gives the model a confidence scale, so the members' drift
+// spread is tracked and every answer carries its sigma (confidence:0 is the
+// path without).
 void BM_LiveHopModelBatch1000(benchmark::State& state) {
   const Recipe oe = RecipeFromSpec("oe").value();
   Model m = testing::HopModel(oe.hidden, oe.ensemble, 3);
   m.anchored = oe.anchored;
+  const bool confidence = state.range(0) != 0;
+  if (confidence) m.confidence_scale = 1.5;
   auto model = std::make_shared<const Model>(std::move(m));
   const Record rec = testing::HoppingRecord(10000);
   std::vector<double> comp(rec.size()), drift(rec.size());
+  std::vector<double> sigma(confidence ? rec.size() : 0);
   std::vector<std::uint32_t> flags(rec.size());
   auto live = std::make_unique<LiveCompensator>(model);
   constexpr std::size_t kBatch = 1000;
@@ -139,7 +145,8 @@ void BM_LiveHopModelBatch1000(benchmark::State& state) {
     live->StepBatch(
         std::span(rec.t_s).subspan(t, kBatch), std::span(rec.bias_hz).subspan(t, kBatch),
         std::span(rec.intensity_v).subspan(t, kBatch), std::span(comp).subspan(t, kBatch),
-        std::span(drift).subspan(t, kBatch), std::span(flags).subspan(t, kBatch));
+        std::span(drift).subspan(t, kBatch), std::span(flags).subspan(t, kBatch),
+        confidence ? std::span(sigma).subspan(t, kBatch) : std::span<double>());
     benchmark::DoNotOptimize(comp.data());
     benchmark::DoNotOptimize(drift.data());
     t += kBatch;
@@ -150,7 +157,7 @@ void BM_LiveHopModelBatch1000(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
 }
-BENCHMARK(BM_LiveHopModelBatch1000);
+BENCHMARK(BM_LiveHopModelBatch1000)->ArgNames({"confidence"})->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace gyrocomp

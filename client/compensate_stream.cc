@@ -59,6 +59,7 @@ absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
   info->recipe = opened.recipe();
   info->sample_period_s = opened.sample_period_s();
   info->scale_factor_hz_per_deg_per_h = opened.scale_factor_hz_per_deg_per_h();
+  info->has_confidence = opened.has_confidence();
   call->address = endpoint.address;
   return call;
 }

@@ -22,6 +22,8 @@ struct CompensateStreamInfo {
   // The gyro's scale factor, Hz of beat frequency per deg/h; 0 when the
   // registry has none.
   double scale_factor_hz_per_deg_per_h = 0.0;
+  // The model gives a confidence: every batch carries drift_sigma_hz.
+  bool has_confidence = false;
 };
 
 // An open Compensate stream to gyrocomp-server (Client::OpenCompensateStream):

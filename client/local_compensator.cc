@@ -81,12 +81,15 @@ void LocalCompensator::Stream::StartRecord() { live_->StartRecord(); }
 
 StreamingCompensator::Output LocalCompensator::Stream::Step(double t_s, double bias_hz,
                                                             double intensity_v,
-                                                            std::uint32_t* flags) {
+                                                            std::uint32_t* flags,
+                                                            double* drift_sigma_hz) {
   StreamingCompensator::Output o;
   std::uint32_t f = 0;
+  double sigma = 0.0;
   live_->StepBatch({&t_s, 1}, {&bias_hz, 1}, {&intensity_v, 1}, {&o.compensated_bias_hz, 1},
-                   {&o.predicted_drift_hz, 1}, {&f, 1});
+                   {&o.predicted_drift_hz, 1}, {&f, 1}, {&sigma, 1});
   if (flags != nullptr) *flags = f;
+  if (drift_sigma_hz != nullptr) *drift_sigma_hz = sigma;
   return o;
 }
 
@@ -109,8 +112,9 @@ absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, Compens
   out->compensated_bias_hz.resize(n);
   out->predicted_drift_hz.resize(n);
   out->flags.resize(n);
+  out->drift_sigma_hz.resize(live_->model().has_confidence() ? n : 0);
   live_->StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, out->compensated_bias_hz,
-                   out->predicted_drift_hz, out->flags);
+                   out->predicted_drift_hz, out->flags, out->drift_sigma_hz);
   return absl::OkStatus();
 }
 

@@ -80,11 +80,14 @@ class LocalCompensator {
 
     // The per-sample path for callers that check their own samples: starts
     // a new record, or compensates the next sample of the current one (the
-    // live path, so t_s is needed for gaps). Never fails, never allocates.
+    // live path, so t_s is needed for gaps). flags and drift_sigma_hz, when
+    // not null, get the sample's flag word and confidence (0 for a model
+    // without). Never fails, never allocates.
     // REQUIRES: values finite, t_s increasing within the record.
     void StartRecord();
     StreamingCompensator::Output Step(double t_s, double bias_hz, double intensity_v,
-                                      std::uint32_t* flags = nullptr);
+                                      std::uint32_t* flags = nullptr,
+                                      double* drift_sigma_hz = nullptr);
 
     // Index of the current record, -1 before the first batch.
     std::int64_t record_index() const { return record_index_; }

@@ -90,6 +90,7 @@ CompensatedBatch FromProto(const v1::CompensatedBatch& batch) {
   out.compensated_bias_hz = Doubles(batch.compensated_bias_hz());
   out.predicted_drift_hz = Doubles(batch.predicted_drift_hz());
   out.flags.assign(batch.flags().begin(), batch.flags().end());
+  out.drift_sigma_hz.assign(batch.drift_sigma_hz().begin(), batch.drift_sigma_hz().end());
   return out;
 }
 
@@ -130,6 +131,9 @@ TrainResult FromProto(const v1::TrainResult& r) {
   out.glitches_replaced = r.glitches_replaced();
   out.hops_found = r.hops_found();
   out.modes_tracked = r.modes_tracked();
+  out.confidence_scale = r.confidence_scale();
+  out.confidence_coverage = r.confidence_coverage();
+  out.confidence_samples = r.confidence_samples();
   out.alias_set = r.alias_set();
   out.elapsed_s = r.elapsed_s();
   if (r.has_training_score()) out.training_score = FromProto(r.training_score());

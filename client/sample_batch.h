@@ -42,6 +42,9 @@ struct CompensatedBatch {
   // Per sample, what the live path did (core/live/sample_flags.h bits:
   // held, glitch bridged, stuck, gap bridged, ...).
   std::vector<std::uint32_t> flags;
+  // Per sample, the answer's confidence: 1-sigma of the predicted drift's
+  // error, Hz; empty when the model gives none.
+  std::vector<double> drift_sigma_hz;
 
   std::size_t size() const { return t_s.size(); }
 };

@@ -70,8 +70,12 @@ struct TrainResult {
   int num_records = 0;
   std::int64_t num_samples = 0;
   int glitches_replaced = 0;
-  int hops_found = 0;      // mode hops in the training records
-  int modes_tracked = 0;   // modes besides the start mode the model tracks
+  int hops_found = 0;     // mode hops in the training records
+  int modes_tracked = 0;  // modes besides the start mode the model tracks
+  // Confidence calibration (TrainResult.confidence_*): 0 scale = none.
+  double confidence_scale = 0.0;
+  double confidence_coverage = 0.0;
+  long confidence_samples = 0;
   std::string alias_set;   // empty when none
   double elapsed_s = 0.0;  // server-side training time, s
   // The stored model scored on all its training records, pooled, with the

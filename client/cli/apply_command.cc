@@ -45,11 +45,12 @@ int RunApply(const ApplyArgs& a) {
   const LiveRun run = RunLive(*model, rec, options);
   const Compensation& c = run.compensation;
   const std::vector<double> flags(run.flags.begin(), run.flags.end());
-  if (absl::Status s = WriteCsvFile(a.out, rec,
-                                    {{"compensated_bias_hz", &c.compensated_bias_hz},
-                                     {"predicted_drift_hz", &c.predicted_drift_hz},
-                                     {"live_flags", &flags}});
-      !s.ok()) {
+  std::vector<CsvExtraColumn> columns = {{"compensated_bias_hz", &c.compensated_bias_hz},
+                                         {"predicted_drift_hz", &c.predicted_drift_hz},
+                                         {"live_flags", &flags}};
+  // A model with confidence adds each answer's 1-sigma.
+  if (!run.drift_sigma_hz.empty()) columns.push_back({"drift_sigma_hz", &run.drift_sigma_hz});
+  if (absl::Status s = WriteCsvFile(a.out, rec, columns); !s.ok()) {
     return Fail(s);
   }
   std::cerr << "compensated " << rec.size() << " samples into " << a.out << " ("
@@ -66,7 +67,7 @@ void AddApplyCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "apply",
       "compensate a CSV record with a model as a live stream does (adds compensated_bias_hz, "
-      "predicted_drift_hz, live_flags)");
+      "predicted_drift_hz, live_flags, and drift_sigma_hz for a model with confidence)");
   cmd->add_option("--model", args->model, "model file")->required();
   cmd->add_option("input", args->input, "input CSV")->required();
   cmd->add_option("--out", args->out, "output CSV")->required();

@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "client/cli/confidence_output.h"
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
@@ -34,6 +35,9 @@ nlohmann::json ReportJson(const FitReport& r) {
           {"glitches_replaced", r.glitches_replaced},
           {"hops_found", r.hops_found},
           {"modes_tracked", r.modes_tracked},
+          {"confidence_scale", r.confidence_scale},
+          {"confidence_coverage", r.confidence_coverage},
+          {"confidence_samples", r.confidence_samples},
           {"num_records", r.num_records},
           {"num_samples", r.num_samples},
           {"data_fingerprint", r.data_fingerprint}};
@@ -74,6 +78,7 @@ int RunFit(const FitArgs& a) {
     std::cout << ", " << r.hops_found << " mode hops into " << r.modes_tracked << " other modes";
   }
   std::cout << ")\n";
+  std::cout << ConfidenceLine(r.confidence_scale, r.confidence_coverage, r.confidence_samples);
   return kExitOk;
 }
 

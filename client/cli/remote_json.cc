@@ -42,6 +42,9 @@ nlohmann::json ToJson(const TrainResult& r) {
           {"glitches_replaced", r.glitches_replaced},
           {"hops_found", r.hops_found},
           {"modes_tracked", r.modes_tracked},
+          {"confidence_scale", r.confidence_scale},
+          {"confidence_coverage", r.confidence_coverage},
+          {"confidence_samples", r.confidence_samples},
           {"alias_set", r.alias_set},
           {"elapsed_s", r.elapsed_s}};
 }

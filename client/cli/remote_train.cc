@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "absl/strings/str_join.h"
+#include "client/cli/confidence_output.h"
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
 #include "client/cli/noise_output.h"
@@ -50,6 +51,7 @@ void PrintResult(const TrainResult& r, const UnitsChoice& units) {
     }
     s.Print(std::cout);
   }
+  std::cout << ConfidenceLine(r.confidence_scale, r.confidence_coverage, r.confidence_samples);
   if (r.training_score.has_value()) {
     std::cout << '\n';
     PrintNoiseTable(std::cout,

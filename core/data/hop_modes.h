@@ -34,6 +34,10 @@ struct HopModes {
     }
     return best;
   }
+
+  // Whether hop state h is a mode the training records reached: the start
+  // mode (|h| <= tolerance) or one of `levels`.
+  bool Known(double h) const { return (h < 0.0 ? -h : h) <= tolerance || ModeOf(h) >= 0; }
 };
 
 }  // namespace gyrocomp

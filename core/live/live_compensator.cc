@@ -56,8 +56,11 @@ LiveCounts LiveCompensator::record_counts() const {
 }
 
 void LiveCompensator::AdvanceDecided(std::size_t count) {
+  StreamingCompensator::Trace trace;
+  trace.untracked = std::span<std::uint8_t>(untracked_after_.data(), count);
+  if (model_->has_confidence()) trace.spread_hz = std::span<double>(spread_after_.data(), count);
   compensator_.AdvanceBatch(std::span<const double>(decided_.data(), count),
-                            std::span<double>(drift_after_.data(), count));
+                            std::span<double>(drift_after_.data(), count), trace);
 }
 
 std::uint32_t LiveCompensator::HandleGap(double t_s, double intensity_v, bool* accepted) {
@@ -100,17 +103,22 @@ void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const dou
                                 std::span<const double> intensity_v,
                                 std::span<double> compensated_bias_hz,
                                 std::span<double> predicted_drift_hz,
-                                std::span<std::uint32_t> flags) {
+                                std::span<std::uint32_t> flags, std::span<double> drift_sigma_hz) {
   const std::size_t n = t_s.size();
   const double gap_s = options_.gap_factor * model_->sample_period_s;
   const std::int64_t warm_up =
       std::max<std::int64_t>(kFirstFeatureSample, options_.intensity.warm_up);
   const auto max_emit = static_cast<std::size_t>(guard_.max_emit());
+  const Normaliser& norm = model_->normaliser;
+  const double margin = options_.intensity_range_margin;
+  const double sigma_scale = model_->has_confidence() ? model_->confidence_scale : 0.0;
   std::size_t i = 0;
   while (i < n) {
     std::size_t count = 0;  // decided values this pass
     std::size_t k = 0;      // raw samples this pass
     double drift_before = compensator_.drift_hz();
+    bool untracked_before = compensator_.mode_untracked();
+    double spread_before = compensator_.drift_spread_hz();
     while (i + k < n && k < kChunk && count + max_emit <= decided_.size()) {
       const std::size_t s = i + k;
       std::uint32_t f = 0;
@@ -119,6 +127,8 @@ void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const dou
         if (k > 0) break;  // decide this pass first; the gap starts the next one
         f |= HandleGap(t_s[s], intensity_v[s], &accepted);
         drift_before = compensator_.drift_hz();
+        untracked_before = compensator_.mode_untracked();
+        spread_before = compensator_.drift_spread_hz();
         if (accepted) decided_[count++] = intensity_v[s];
       }
       if (!accepted) {
@@ -129,18 +139,27 @@ void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const dou
       }
       through_[k] = static_cast<std::uint32_t>(count);
       if (samples_ < warm_up) f |= sample_flags::kWarmUp;
+      const double level = norm.NormaliseIntensity(intensity_v[s]);
+      if (level < -margin || level > 1.0 + margin) f |= sample_flags::kIntensityOutOfRange;
       if (!flags.empty()) flags[s] = f;
       last_t_s_ = t_s[s];
       ++samples_;
       ++k;
     }
     AdvanceDecided(count);
-    // Sample j is answered with the drift after the values decided through
-    // it (the drift before this pass if none yet).
+    // Sample j is answered with the drift (and mode) after the values
+    // decided through it (those before this pass if none yet).
     for (std::size_t j = 0; j < k; ++j) {
-      const double d = through_[j] > 0 ? drift_after_[through_[j] - 1] : drift_before;
+      const bool decided = through_[j] > 0;
+      const double d = decided ? drift_after_[through_[j] - 1] : drift_before;
       compensated_bias_hz[i + j] = bias_hz[i + j] - d;
       predicted_drift_hz[i + j] = d;
+      const bool untracked = decided ? untracked_after_[through_[j] - 1] != 0 : untracked_before;
+      if (untracked && !flags.empty()) flags[i + j] |= sample_flags::kModeUntracked;
+      if (!drift_sigma_hz.empty()) {
+        drift_sigma_hz[i + j] =
+            sigma_scale * (decided ? spread_after_[through_[j] - 1] : spread_before);
+      }
     }
     i += k;
   }

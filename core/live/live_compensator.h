@@ -27,6 +27,10 @@ struct LiveOptions {
   // Longest gap bridged, s; a longer one restarts the record's feature and
   // guard state (the drift carries on) and flags kGapReset.
   double max_bridged_gap_s = 1800.0;
+  // A measured intensity more than this fraction of the training range's
+  // span below its minimum or above its maximum (the model's Normaliser) is
+  // flagged kIntensityOutOfRange.
+  double intensity_range_margin = 0.1;
 };
 
 // Counts of what the live path did in the current record.
@@ -50,7 +54,7 @@ struct LiveCounts {
 //      most max_hold (3) / max_stuck (60) samples, then bridged or replayed;
 //   3. the decided intensity samples drive the model's StreamingCompensator
 //      (features, hop tracking, ensemble, drift sum);
-//   4. the sample is answered at once with
+//   4. the sample is answered at once (flags: core/live/sample_flags.h) with
 //        compensated_bias_hz = bias_hz - D,   D the drift after the last
 //      decided sample; while a decision is held, D lags by the held samples
 //      and the later answers carry the correction. The bias itself is never
@@ -69,12 +73,17 @@ class LiveCompensator {
   void StartRecord();
 
   // The next t_s.size() samples of the current record. flags may be empty
-  // (not wanted) or the same size (core/live/sample_flags.h bits).
+  // (not wanted) or the same size (core/live/sample_flags.h bits), and so
+  // may drift_sigma_hz: the answer's confidence, the 1-sigma of the
+  // predicted drift's error (Model::confidence_scale times the members'
+  // drift spread after the values the answer used; 0 for a model without
+  // confidence).
   // REQUIRES: equal sizes; values finite and t_s strictly increasing within
   // the record (RecordCursor checks both).
   void StepBatch(std::span<const double> t_s, std::span<const double> bias_hz,
                  std::span<const double> intensity_v, std::span<double> compensated_bias_hz,
-                 std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags);
+                 std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags,
+                 std::span<double> drift_sigma_hz = {});
 
   LiveCounts record_counts() const;
   const Model& model() const { return compensator_.model(); }
@@ -100,6 +109,8 @@ class LiveCompensator {
   double max_gap_samples_ = 0.0;
   std::array<double, kDecidedCapacity> decided_{};
   std::array<double, kDecidedCapacity> drift_after_{};
+  std::array<std::uint8_t, kDecidedCapacity> untracked_after_{};
+  std::array<double, kDecidedCapacity> spread_after_{};
   std::array<std::uint32_t, kChunk> through_{};  // decided values through raw j
 };
 

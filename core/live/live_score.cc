@@ -10,12 +10,13 @@ LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& opt
   run.compensation.compensated_bias_hz.resize(n);
   run.compensation.predicted_drift_hz.resize(n);
   run.flags.resize(n);
+  if (model.has_confidence()) run.drift_sigma_hz.resize(n);
   // Non-owning pointer: the caller's model outlives this call.
   LiveCompensator live(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model),
                        options);
   live.StepBatch(record.t_s, record.bias_hz, record.intensity_v,
                  run.compensation.compensated_bias_hz, run.compensation.predicted_drift_hz,
-                 run.flags);
+                 run.flags, run.drift_sigma_hz);
   run.counts = live.record_counts();
   return run;
 }

@@ -17,6 +17,9 @@ namespace gyrocomp {
 struct LiveRun {
   Compensation compensation;
   std::vector<std::uint32_t> flags;  // core/live/sample_flags.h
+  // The answers' confidence, Hz (LiveCompensator::StepBatch); empty for a
+  // model without confidence.
+  std::vector<double> drift_sigma_hz;
   LiveCounts counts;
 };
 // REQUIRES: the record is valid (ValidateRecord).

@@ -34,6 +34,15 @@ inline constexpr std::uint32_t kGapBridged = 1u << 6;
 // A gap longer than the bridging limit preceded this sample: the record's
 // feature and guard state restarted here (the drift carries on).
 inline constexpr std::uint32_t kGapReset = 1u << 7;
+// The sample's measured intensity lies outside the range the model was
+// trained on, widened by LiveOptions::intensity_range_margin of its span on
+// each side: the model extrapolates.
+inline constexpr std::uint32_t kIntensityOutOfRange = 1u << 8;
+// The gyro is in a laser mode no training record reached (a model with hop
+// tracking only): the drift carries the start mode's level there.
+inline constexpr std::uint32_t kModeUntracked = 1u << 9;
+// Every bit above; a client can reject or mask words with others.
+inline constexpr std::uint32_t kAll = (1u << 10) - 1;
 }  // namespace sample_flags
 
 }  // namespace gyrocomp

@@ -1,6 +1,7 @@
 #include "core/model/compensator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "core/data/features.h"
@@ -35,21 +36,58 @@ StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
     }
     member_evaluator_.push_back(e);
   }
+  if (model_->has_confidence()) {
+    track_spread_ = true;
+    const std::size_t members = model_->ensemble.size();
+    member_drift_hz_.assign(members, 0.0);
+    member_step_.assign(members, 0.0);
+    member_block_ = Eigen::MatrixXd::Zero(kBlock, static_cast<Eigen::Index>(members));
+  }
+}
+
+double StreamingCompensator::drift_spread_hz() const {
+  if (!track_spread_) return 0.0;
+  const double members = static_cast<double>(member_drift_hz_.size());
+  double mean = 0.0;
+  for (double d : member_drift_hz_) mean += d;
+  mean /= members;
+  double sq = 0.0;
+  for (double d : member_drift_hz_) sq += (d - mean) * (d - mean);
+  return std::sqrt(sq / (members - 1.0));
+}
+
+void StreamingCompensator::AddStep(double mean_step, const double* member_steps,
+                                   std::size_t stride) {
+  const double span = model_->normaliser.bias_span_hz();
+  drift_hz_ += span * mean_step;
+  if (!track_spread_) return;
+  for (std::size_t k = 0; k < member_drift_hz_.size(); ++k) {
+    member_drift_hz_[k] += span * member_steps[k * stride];
+  }
+}
+
+const double* StreamingCompensator::BlockMembers(int column) const {
+  return track_spread_ ? member_block_.data() + column : nullptr;
+}
+
+void StreamingCompensator::WriteTrace(const Trace& trace, std::size_t t) const {
+  if (!trace.untracked.empty()) trace.untracked[t] = mode_untracked_;
+  if (!trace.spread_hz.empty()) trace.spread_hz[t] = drift_spread_hz();
 }
 
 void StreamingCompensator::StartRecord() {
-  index_ = 0;
-  prev_i_ = 0.0;
-  prev_di_ = 0.0;
+  RestartFeatures();
   drift_hz_ = 0.0;
-  hop_filter_.Reset();
-  mode_level_ = 0.0;
+  std::fill(member_drift_hz_.begin(), member_drift_hz_.end(), 0.0);
 }
 
 void StreamingCompensator::RestartFeatures() {
-  const double drift_hz = drift_hz_;
-  StartRecord();
-  drift_hz_ = drift_hz;
+  index_ = 0;
+  prev_i_ = 0.0;
+  prev_di_ = 0.0;
+  hop_filter_.Reset();
+  mode_level_ = 0.0;
+  mode_untracked_ = false;
 }
 
 double StreamingCompensator::AdvanceWithHops(double intensity_v) {
@@ -59,9 +97,10 @@ double StreamingCompensator::AdvanceWithHops(double intensity_v) {
   for (int k = 0; k < count; ++k) {
     const double features[kNumFeatures] = {decided[k].u, decided[k].du, decided[k].d2u};
     const double level = model_->ModeLevel(decided[k]);
-    const double step = model_->PredictStep(features) + (level - mode_level_);
+    double* members = track_spread_ ? member_step_.data() : nullptr;
+    AddStep(model_->PredictStep(features, members) + (level - mode_level_), members, 1);
     mode_level_ = level;
-    drift_hz_ += norm.bias_span_hz() * step;
+    mode_untracked_ = !model_->hops.Known(decided[k].h);
   }
   ++index_;
   return drift_hz_;
@@ -85,7 +124,8 @@ double StreamingCompensator::Advance(double intensity_v) {
       const double features[kNumFeatures] = {i, di, di - prev_di_};
       // PredictStep sums the members in order then divides, exactly as the
       // batch path does.
-      drift_hz_ += norm.bias_span_hz() * model_->PredictStep(features);
+      double* members = track_spread_ ? member_step_.data() : nullptr;
+      AddStep(model_->PredictStep(features, members), members, 1);
     }
     prev_i_ = i;
     prev_di_ = di;
@@ -105,7 +145,7 @@ void StreamingCompensator::StepBatch(std::span<const double> bias_hz,
 }
 
 void StreamingCompensator::AdvanceBatch(std::span<const double> intensity_v,
-                                        std::span<double> drift_after_hz) {
+                                        std::span<double> drift_after_hz, const Trace& trace) {
   // A block costs about as much as kBlock / 2.5 single Forward() calls
   // (nn_bench: 39 M samples/s batched, 16 M/s one by one), so runs shorter
   // than half a block go through Step(); the numbers are the same.
@@ -113,13 +153,16 @@ void StreamingCompensator::AdvanceBatch(std::span<const double> intensity_v,
   const std::size_t n = intensity_v.size();
   std::size_t t = 0;
   const auto step_scalar = [&](std::size_t end) {
-    for (; t < end; ++t) drift_after_hz[t] = Advance(intensity_v[t]);
+    for (; t < end; ++t) {
+      drift_after_hz[t] = Advance(intensity_v[t]);
+      WriteTrace(trace, t);
+    }
   };
   // The first samples of a record carry no features, so no network runs.
   while (t < n && index_ < kFirstFeatureSample) step_scalar(t + 1);
 
   if (model_->hops.enabled()) {
-    t = StepBlocksWithHops(t, kMinBlock, intensity_v, drift_after_hz);
+    t = StepBlocksWithHops(t, kMinBlock, intensity_v, drift_after_hz, trace);
     step_scalar(n);
     return;
   }
@@ -140,8 +183,9 @@ void StreamingCompensator::AdvanceBatch(std::span<const double> intensity_v,
     BlockSteps(count, step);
     // D_t = D_{t-1} + (b_max - b_min) * mean step.
     for (int j = 0; j < count; ++j, ++t) {
-      drift_hz_ += norm.bias_span_hz() * step[j];
+      AddStep(step[j], BlockMembers(j), kBlock);
       drift_after_hz[t] = drift_hz_;
+      WriteTrace(trace, t);
     }
     index_ += count;
   }
@@ -159,15 +203,21 @@ void StreamingCompensator::BlockSteps(int count, double* step) {
     BlockEvaluator& evaluator = evaluators_[member_evaluator_[k]];
     evaluator.Bind(model_->ensemble[k]);
     evaluator.Forward(block_x_, 0, count);
+    double* member =
+        track_spread_ ? member_block_.data() + k * static_cast<std::size_t>(kBlock) : nullptr;
     if (!anchored) {
       const double* y = evaluator.outputs();
       for (int j = 0; j < count; ++j) step[j] += y[j];
+      if (member != nullptr) std::copy(y, y + count, member);
       continue;
     }
     std::copy(evaluator.outputs(), evaluator.outputs() + count, y_x);
     evaluator.Forward(block_still_, 0, count);
     const double* y_still = evaluator.outputs();
     for (int j = 0; j < count; ++j) step[j] += y_x[j] - y_still[j];
+    if (member != nullptr) {
+      for (int j = 0; j < count; ++j) member[j] = y_x[j] - y_still[j];
+    }
   }
   const double members = static_cast<double>(model_->ensemble.size());
   for (int j = 0; j < count; ++j) step[j] /= members;
@@ -175,7 +225,8 @@ void StreamingCompensator::BlockSteps(int count, double* step) {
 
 std::size_t StreamingCompensator::StepBlocksWithHops(std::size_t t, std::size_t min_block,
                                                      std::span<const double> intensity_v,
-                                                     std::span<double> drift_after_hz) {
+                                                     std::span<double> drift_after_hz,
+                                                     const Trace& trace) {
   const Normaliser& norm = model_->normaliser;
   const std::size_t n = intensity_v.size();
   HopSample decided[kBlock];    // the block's columns
@@ -203,10 +254,12 @@ std::size_t StreamingCompensator::StepBlocksWithHops(std::size_t t, std::size_t 
     for (int j = 0; j < samples; ++j, ++t) {
       for (; c < columns_through[j]; ++c) {
         const double level = model_->ModeLevel(decided[c]);
-        drift_hz_ += norm.bias_span_hz() * (step[c] + (level - mode_level_));
+        AddStep(step[c] + (level - mode_level_), BlockMembers(c), kBlock);
         mode_level_ = level;
+        mode_untracked_ = !model_->hops.Known(decided[c].h);
       }
       drift_after_hz[t] = drift_hz_;
+      WriteTrace(trace, t);
     }
     index_ += samples;
   }

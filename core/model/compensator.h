@@ -1,6 +1,7 @@
 #ifndef GYROCOMP_CORE_MODEL_COMPENSATOR_H_
 #define GYROCOMP_CORE_MODEL_COMPENSATOR_H_
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -66,12 +67,28 @@ class StreamingCompensator {
   // sample(s) of the record and returns (writes) the drift D after each,
   // bit-identical to the predicted_drift_hz those would give. For callers
   // that decide the intensity sequence themselves (core/live).
-  // REQUIRES (AdvanceBatch): both spans have the same size.
+  // AdvanceBatch also writes, per sample, what `trace` asks for.
+  // REQUIRES (AdvanceBatch): drift_after_hz the size of intensity_v, each
+  // span of `trace` empty (not wanted) or that size too.
+  struct Trace {
+    std::span<std::uint8_t> untracked;  // mode_untracked() after the sample
+    std::span<double> spread_hz;        // drift_spread_hz() after the sample
+  };
   double Advance(double intensity_v);
-  void AdvanceBatch(std::span<const double> intensity_v, std::span<double> drift_after_hz);
+  void AdvanceBatch(std::span<const double> intensity_v, std::span<double> drift_after_hz,
+                    const Trace& trace = {});
 
   // D after the last sample fed (0 at a record's start).
   double drift_hz() const { return drift_hz_; }
+  // The last decided sample's hop state is no mode the training records
+  // reached (HopModes::Known), so its drift carries the start mode's level
+  // (Model::ModeLevel). Always false for a model without hop tracking.
+  bool mode_untracked() const { return mode_untracked_; }
+  // For a model with confidence (Model::has_confidence), each member's own
+  // steps are also summed into its own drift D_k, de-normalised like D; the
+  // spread is the sample std over members of D_k, Hz (0 at a record's start
+  // and for a model without confidence). It does not change D.
+  double drift_spread_hz() const;
 
   const Model& model() const { return *model_; }
   long samples_in_record() const { return index_; }
@@ -93,10 +110,19 @@ class StreamingCompensator {
   // `min_block` are left to Step()).
   std::size_t StepBlocksWithHops(std::size_t t, std::size_t min_block,
                                  std::span<const double> intensity_v,
-                                 std::span<double> drift_after_hz);
+                                 std::span<double> drift_after_hz, const Trace& trace);
+  // D += span * mean step (and, tracking the spread, D_k += span * step_k)
+  // for one decided sample; member_steps as Model::PredictStep writes them.
+  void AddStep(double mean_step, const double* member_steps, std::size_t stride);
+  // Column `column`'s member steps in member_block_ (stride kBlock), or
+  // null without spread tracking.
+  const double* BlockMembers(int column) const;
+  // Writes what `trace` asks for at sample t.
+  void WriteTrace(const Trace& trace, std::size_t t) const;
 
   // The ensemble's mean step (Model::PredictStep's operations, lane by
-  // lane) for columns [0, count) of block_x_, into step[0..count).
+  // lane) for columns [0, count) of block_x_, into step[0..count); tracking
+  // the spread, member k's own step of column j into member_block_(j, k).
   // REQUIRES: 0 < count <= kBlock.
   void BlockSteps(int count, double* step);
 
@@ -113,6 +139,12 @@ class StreamingCompensator {
   double drift_hz_ = 0.0;    // D_{t-1}
   HopFilter hop_filter_;     // hop tracking only
   double mode_level_ = 0.0;  // mode level of the last decided sample
+  bool mode_untracked_ = false;
+  // Spread tracking (a model with confidence) only.
+  bool track_spread_ = false;
+  std::vector<double> member_drift_hz_;  // D_k
+  std::vector<double> member_step_;      // one sample's member steps
+  Eigen::MatrixXd member_block_;         // kBlock x members: a block's member steps
 };
 
 }  // namespace gyrocomp

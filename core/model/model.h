@@ -39,6 +39,14 @@ struct Model {
   HopModes hops;
   std::vector<double> mode_offset;
   std::vector<double> mode_slope;
+  // Confidence (core/train/confidence.h): the 1-sigma of the predicted
+  // drift's error is confidence_scale times the spread (sample std) of the
+  // members' own drift sums, the scale calibrated on held-out records at
+  // training time. 0: the model gives no confidence (one member, or trained
+  // before confidence existed).
+  double confidence_scale = 0.0;
+
+  bool has_confidence() const { return confidence_scale > 0.0 && ensemble.size() >= 2; }
 
   // The mode level of a decided sample (0 in the start mode). Does not
   // allocate.
@@ -49,13 +57,16 @@ struct Model {
     return mode_offset[k] + mode_slope[k] * s.u;
   }
 
-  // Mean member output for one feature vector. Does not allocate.
-  double PredictStep(const double features[3]) const {
+  // Mean member output for one feature vector; each member's own output
+  // goes to member_steps[k] when it is not null (ensemble.size() values).
+  // Does not allocate.
+  double PredictStep(const double features[3], double* member_steps = nullptr) const {
     const double still[3] = {features[0], 0.0, 0.0};
     double sum = 0.0;
-    for (const Network& net : ensemble) {
-      double y = net.Forward({features, 3});
-      if (anchored) y -= net.Forward({still, 3});
+    for (std::size_t k = 0; k < ensemble.size(); ++k) {
+      double y = ensemble[k].Forward({features, 3});
+      if (anchored) y -= ensemble[k].Forward({still, 3});
+      if (member_steps != nullptr) member_steps[k] = y;
       sum += y;
     }
     return sum / static_cast<double>(ensemble.size());

@@ -139,7 +139,17 @@ absl::StatusOr<Model> DecodePayload(ByteReader& r, std::uint32_t version) {
     GYRO_ASSIGN_OR_RETURN(auto net, DecodeNetwork(r, k));
     m.ensemble.push_back(std::move(net));
   }
-  if (version >= 2) GYRO_RETURN_IF_ERROR(DecodeHops(r, m));
+  if (version == 2) GYRO_RETURN_IF_ERROR(DecodeHops(r, m));
+  if (version >= 3) {
+    GYRO_ASSIGN_OR_RETURN(auto has_hops, r.U8("hops present"));
+    if (has_hops > 1) return absl::DataLossError("hops-present flag is neither 0 nor 1");
+    if (has_hops == 1) GYRO_RETURN_IF_ERROR(DecodeHops(r, m));
+    GYRO_ASSIGN_OR_RETURN(auto scale, r.F64("confidence_scale"));
+    if (!std::isfinite(scale) || scale < 0) {
+      return absl::DataLossError("confidence scale is not a finite number >= 0");
+    }
+    m.confidence_scale = scale;
+  }
   if (r.remaining() != 0) {
     return absl::DataLossError(absl::StrCat(r.remaining(), " unexpected bytes after the model"));
   }
@@ -164,12 +174,24 @@ std::string EncodeModel(const Model& model) {
   payload.U8(model.anchored ? 1 : 0);
   payload.U32(static_cast<std::uint32_t>(model.ensemble.size()));
   for (const Network& net : model.ensemble) EncodeNetwork(net, payload);
+  // The oldest version that holds the model, so that a model without
+  // confidence (or without hop tracking) has the bytes it always had.
   const bool hops = model.hops.enabled();
-  if (hops) EncodeHops(model, payload);
+  const bool confidence = model.confidence_scale != 0.0;
+  std::uint32_t version = kOldestModelFormatVersion;
+  if (confidence) {
+    payload.U8(hops ? 1 : 0);
+    if (hops) EncodeHops(model, payload);
+    payload.F64(model.confidence_scale);
+    version = 3;
+  } else if (hops) {
+    EncodeHops(model, payload);
+    version = 2;
+  }
 
   ByteWriter file;
   file.Bytes(kMagic);
-  file.U32(hops ? kModelFormatVersion : kOldestModelFormatVersion);
+  file.U32(version);
   file.U64(payload.out().size());
   file.Bytes(payload.out());
   const std::string digest = Sha256(file.out());

@@ -18,9 +18,12 @@ namespace gyrocomp {
 //
 // Version 2 appends the mode-hop tracking (threshold, settle ratio,
 // tolerance, then level, offset and slope per mode) to the version 1
-// payload. A model without hop tracking is written as version 1, so its
-// bytes are the same as before; both versions are read.
-inline constexpr int kModelFormatVersion = 2;
+// payload. Version 3 appends instead a u8 "hops present", the hop tracking
+// if present, and the confidence scale (f64, Model::confidence_scale). A
+// model is written in the oldest version that holds it (1 without hop
+// tracking and confidence, 2 with hop tracking only), so its bytes are the
+// same as before; every version is read.
+inline constexpr int kModelFormatVersion = 3;
 inline constexpr int kOldestModelFormatVersion = 1;
 
 std::string EncodeModel(const Model& model);

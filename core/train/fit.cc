@@ -11,6 +11,7 @@
 #include "core/live/live_score.h"
 #include "core/metrics/pooled.h"
 #include "core/model/compensator.h"
+#include "core/train/confidence.h"
 #include "core/train/drift_refine.h"
 #include "core/train/hop_fit.h"
 #include "core/train/recipe_options.h"
@@ -74,6 +75,50 @@ double CompensatedRatio(const Model& model, const std::vector<Record>& records) 
     pooled.Add(score.std_before_hz, score.std_after_hz, static_cast<double>(r.size()) - 1.0);
   }
   return pooled.Ratio();
+}
+
+// The confidence scale from leave-one-record-out drift curves: record r's
+// residual is its bias less the chosen members' mean curve solved without
+// it, its spread the members' sample std of those curves (normalised
+// units; the scale is a ratio).
+ConfidenceCalibration CalibrateOnLeaveOneOut(const std::vector<DriftRecord>& records,
+                                             const std::vector<const Candidate*>& members) {
+  std::vector<std::vector<double>> residual(records.size()), spread(records.size());
+  std::vector<HeldOutTrace> traces;
+  const double m = static_cast<double>(members.size());
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    const Eigen::Index n = records[r].bias.size();
+    residual[r].resize(static_cast<std::size_t>(n));
+    spread[r].resize(static_cast<std::size_t>(n));
+    for (Eigen::Index t = 0; t < n; ++t) {
+      double mean = 0.0;
+      for (const Candidate* c : members) mean += c->held_out_drift[r][t];
+      mean /= m;
+      double sq = 0.0;
+      for (const Candidate* c : members) {
+        const double d = c->held_out_drift[r][t] - mean;
+        sq += d * d;
+      }
+      residual[r][static_cast<std::size_t>(t)] = records[r].bias[t] - mean;
+      spread[r][static_cast<std::size_t>(t)] = std::sqrt(sq / (m - 1.0));
+    }
+    traces.push_back({residual[r], spread[r]});
+  }
+  return CalibrateConfidence(traces);
+}
+
+// The confidence scale from the model's own live path over records: its
+// compensated bias and its members' spread (the model at scale 1).
+ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<Record>& records) {
+  Model unit = model;
+  unit.confidence_scale = 1.0;
+  std::vector<LiveRun> runs;
+  for (const Record& r : records) runs.push_back(RunLive(unit, r));
+  std::vector<HeldOutTrace> traces;
+  for (const LiveRun& run : runs) {
+    traces.push_back({run.compensation.compensated_bias_hz, run.drift_sigma_hz});
+  }
+  return CalibrateConfidence(traces);
 }
 
 // The members' networks and, with hop tracking, the mean of their mode
@@ -250,6 +295,15 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   } else {
     report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
     report.validation_ratio = CompensatedRatio(model, selection);
+  }
+  if (model.ensemble.size() >= 2) {
+    const ConfidenceCalibration cal = !candidates.front().held_out_drift.empty()
+                                          ? CalibrateOnLeaveOneOut(data.drift_train, chosen)
+                                          : CalibrateOnLivePath(model, selection);
+    model.confidence_scale = cal.scale;
+    report.confidence_scale = cal.scale;
+    report.confidence_coverage = cal.coverage;
+    report.confidence_samples = cal.samples;
   }
   return FitResult{std::move(model), std::move(report)};
 }

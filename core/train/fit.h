@@ -50,6 +50,14 @@ struct FitReport {
   int num_records = 0;
   long num_samples = 0;
   std::string data_fingerprint;  // hex SHA-256 of the raw training data
+  // Confidence calibration (core/train/confidence.h), for an ensemble of at
+  // least 2: Model::confidence_scale, the share of held-out drift errors
+  // within +-1 sigma at that scale, and how many held-out samples it was
+  // fitted on (leave-one-record-out curves when the recipe holds records
+  // out whole, else the selection records through the live path).
+  double confidence_scale = 0.0;
+  double confidence_coverage = 0.0;
+  long confidence_samples = 0;
 };
 
 struct FitResult {

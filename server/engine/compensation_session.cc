@@ -38,12 +38,13 @@ CompensationSession::CompensationSession(std::string serial, std::int64_t versio
 absl::Status CompensationSession::Process(const SampleBatchView& batch,
                                           std::span<double> compensated_bias_hz,
                                           std::span<double> predicted_drift_hz,
-                                          std::span<std::uint32_t> flags) {
+                                          std::span<std::uint32_t> flags,
+                                          std::span<double> drift_sigma_hz) {
   StreamCursor::Step step;
   if (absl::Status s = cursor_.Accept(batch, &step); !s.ok()) return s;
   if (step.starts_record) live_.StartRecord();
   live_.StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, compensated_bias_hz,
-                  predicted_drift_hz, flags);
+                  predicted_drift_hz, flags, drift_sigma_hz);
   return absl::OkStatus();
 }
 

@@ -37,9 +37,12 @@ class CompensationSession {
   // RESOURCE_EXHAUSTED for a batch over the limit) and writes one output
   // and one flag word (core/live/sample_flags.h) per sample. On error
   // nothing is written and the state is unchanged.
-  // REQUIRES: the outputs have batch.size() entries (flags may be empty).
+  // drift_sigma_hz gets each answer's confidence (LiveCompensator).
+  // REQUIRES: the outputs have batch.size() entries (flags and
+  // drift_sigma_hz may be empty).
   absl::Status Process(const SampleBatchView& batch, std::span<double> compensated_bias_hz,
-                       std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags = {});
+                       std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags = {},
+                       std::span<double> drift_sigma_hz = {});
 
   const std::string& serial() const { return serial_; }
   std::int64_t version() const { return version_; }

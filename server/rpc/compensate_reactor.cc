@@ -63,6 +63,7 @@ absl::Status CompensateReactor::HandleRequest() {
       opened->set_recipe(session_->model().recipe);
       opened->set_sample_period_s(session_->model().sample_period_s);
       opened->set_scale_factor_hz_per_deg_per_h(*scale);
+      opened->set_has_confidence(session_->model().has_confidence());
       return absl::OkStatus();
     }
     case v1::CompensateRequest::kBatch: {
@@ -79,10 +80,15 @@ absl::Status CompensateReactor::HandleRequest() {
       out->mutable_predicted_drift_hz()->Resize(n, 0.0);
       out->mutable_flags()->Resize(n, 0);
       const auto size = static_cast<std::size_t>(n);
+      std::span<double> sigma;
+      if (session_->model().has_confidence()) {
+        out->mutable_drift_sigma_hz()->Resize(n, 0.0);
+        sigma = {out->mutable_drift_sigma_hz()->mutable_data(), size};
+      }
       GYRO_RETURN_IF_ERROR(
           session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
                             {out->mutable_predicted_drift_hz()->mutable_data(), size},
-                            {out->mutable_flags()->mutable_data(), size}));
+                            {out->mutable_flags()->mutable_data(), size}, sigma));
       services_.metrics->AddSamplesCompensated(n);
       if (tap_)
         tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});

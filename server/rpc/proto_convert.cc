@@ -157,6 +157,9 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
   out->set_glitches_replaced(r.glitches_replaced);
   out->set_hops_found(r.hops_found);
   out->set_modes_tracked(r.modes_tracked);
+  out->set_confidence_scale(r.confidence_scale);
+  out->set_confidence_coverage(r.confidence_coverage);
+  out->set_confidence_samples(r.confidence_samples);
   out->set_alias_set(outcome.alias_set);
   out->set_elapsed_s(outcome.elapsed_s);
   for (const SweepRow& row : outcome.sweep) {

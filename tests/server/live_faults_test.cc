@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/live/live_score.h"
 #include "core/live/sample_flags.h"
 #include "core/model/model_codec.h"
@@ -80,6 +82,87 @@ TEST_F(LiveFaultsTest, FaultyRecordOverTcpEqualsTheCoreLivePath) {
   }
   EXPECT_EQ(i, faulty.size());
   EXPECT_TRUE(gap_flagged);
+}
+
+// An intensity that leaves the training range (a monitor drifting, a bench
+// run hotter than training) is flagged over the wire on exactly the samples
+// outside the range plus the 10 % margin, as core's live path flags them.
+TEST_F(LiveFaultsTest, IntensityOutsideTheTrainingRangeIsFlaggedOverTcp) {
+  const Model model = StoredModel();
+  const double top = model.normaliser.intensity_max_v;
+  const double span = model.normaliser.intensity_span_v();
+  Record rec = SimRecords(kSerial, 1, 79, 1200.0).front();
+  // From sample 800 on, a slow rise to half a span above the training top.
+  for (std::size_t t = 800; t < rec.size(); ++t) {
+    const double x = std::min(1.0, static_cast<double>(t - 800) / 300.0);
+    rec.intensity_v[t] += x * (top + 0.5 * span - rec.intensity_v[800]);
+  }
+  CompensateCall call =
+      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({rec}, 64)));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  const LiveRun expected = RunLive(model, rec);
+  std::size_t i = 0, flagged = 0;
+  for (const v1::CompensatedBatch& got : call.batches) {
+    for (int j = 0; j < got.t_s_size(); ++j, ++i) {
+      ASSERT_EQ(got.flags(j), expected.flags[i]) << i;
+      const bool outside = rec.intensity_v[i] > top + 0.1 * span ||
+                           rec.intensity_v[i] < model.normaliser.intensity_min_v - 0.1 * span;
+      ASSERT_EQ((got.flags(j) & sample_flags::kIntensityOutOfRange) != 0, outside) << i;
+      flagged += outside;
+    }
+  }
+  EXPECT_EQ(i, rec.size());
+  EXPECT_GT(flagged, 100u);
+}
+
+// An ensemble model gives a confidence: the stream says so when it opens,
+// and every batch carries the same drift_sigma_hz as core's live path; the
+// training result reports the calibration.
+TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
+  constexpr char kEnsemble[] = "GYRO-LIVE-02";
+  v1::TrainSpec spec = LinearSpec(kEnsemble);
+  spec.set_recipe("oe");
+  (*spec.mutable_recipe_options())["restarts"] = "4";
+  (*spec.mutable_recipe_options())["ensemble"] = "4";
+  TrainCall trained = Train(*compensation_, spec, ToBatches(SimRecords(kEnsemble, 3, 21), 128));
+  ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
+  EXPECT_GT(trained.result.confidence_scale(), 0.0);
+  EXPECT_NEAR(trained.result.confidence_coverage(), 0.6827, 0.01);
+  EXPECT_GT(trained.result.confidence_samples(), 0);
+
+  grpc::ClientContext context;
+  v1::GetModelRequest request;
+  request.set_serial(kEnsemble);
+  request.mutable_selector()->set_version(1);
+  request.set_include_model(true);
+  v1::GetModelResponse response;
+  ASSERT_TRUE(registry_->GetModel(&context, request, &response).ok());
+  const Model model = DecodeModel(response.model()).value();
+  EXPECT_EQ(model.confidence_scale, trained.result.confidence_scale());
+
+  const Record rec = SimRecords(kEnsemble, 1, 22, 1200.0).front();
+  CompensateCall call =
+      Compensate(*compensation_, CompensateRequests(Header(kEnsemble, 1), ToBatches({rec}, 50)));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  EXPECT_TRUE(call.opened.has_confidence());
+  const LiveRun expected = RunLive(model, rec);
+  ASSERT_EQ(expected.drift_sigma_hz.size(), rec.size());
+  std::size_t i = 0;
+  for (const v1::CompensatedBatch& got : call.batches) {
+    ASSERT_EQ(got.drift_sigma_hz_size(), got.t_s_size());
+    for (int j = 0; j < got.t_s_size(); ++j, ++i) {
+      ASSERT_EQ(got.drift_sigma_hz(j), expected.drift_sigma_hz[i]) << i;
+    }
+  }
+  EXPECT_EQ(i, rec.size());
+  EXPECT_GT(expected.drift_sigma_hz.back(), 0.0);
+
+  // A one-member model gives none.
+  CompensateCall plain =
+      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({rec}, 50)));
+  ASSERT_TRUE(plain.status.ok());
+  EXPECT_FALSE(plain.opened.has_confidence());
+  EXPECT_EQ(plain.batches.front().drift_sigma_hz_size(), 0);
 }
 
 TEST_F(LiveFaultsTest, AnotherSamplePeriodIsRefusedUnlessAllowed) {

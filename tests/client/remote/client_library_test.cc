@@ -204,6 +204,38 @@ TEST(LocalCompensatorTest, LoadsExportFilesAndMatchesTheCoreCompensator) {
   ExpectBitIdentical(again.compensated_bias_hz, expected.compensated_bias_hz);
 }
 
+// A model with confidence: the stream's and the per-sample path's
+// drift_sigma_hz and flags are core's live path's, bit for bit.
+TEST(LocalCompensatorTest, GivesTheLivePathsConfidenceAndFlags) {
+  Model model = testing::HopModel({5}, 3, 11);
+  model.confidence_scale = 1.5;
+  const Record r = testing::HoppingRecord(900);
+  const LiveRun expected = RunLive(model, r);
+  ASSERT_EQ(expected.drift_sigma_hz.size(), r.size());
+  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local,
+                            LocalCompensator::FromModelBytes(EncodeModel(model)));
+  LocalCompensator::Stream stream = local.OpenStream();
+  std::vector<double> sigma;
+  std::vector<std::uint32_t> flags;
+  for (const SampleBatch& b : SplitRecord(r, 0, 41)) {
+    GYRO_ASSERT_OK_AND_ASSIGN(CompensatedBatch out, stream.Process(b));
+    sigma.insert(sigma.end(), out.drift_sigma_hz.begin(), out.drift_sigma_hz.end());
+    flags.insert(flags.end(), out.flags.begin(), out.flags.end());
+  }
+  ExpectBitIdentical(sigma, expected.drift_sigma_hz);
+  EXPECT_EQ(flags, expected.flags);
+  stream.StartRecord();
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    std::uint32_t f = 0;
+    double s = -1.0;
+    stream.Step(r.t_s[i], r.bias_hz[i], r.intensity_v[i], &f, &s);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(s),
+              std::bit_cast<std::uint64_t>(expected.drift_sigma_hz[i]))
+        << i;
+    ASSERT_EQ(f, expected.flags[i]) << i;
+  }
+}
+
 TEST(LocalCompensatorTest, RefusesMissingCorruptAndTruncatedFiles) {
   testing::TempDir dir;
   EXPECT_THAT(LocalCompensator::LoadExportFile(dir.File("missing.gyroexp")),

@@ -108,6 +108,27 @@ TEST(ModelCodecTest, ModelWithoutHopsIsVersion1) {
   EXPECT_EQ(EncodeModel(RandomModel({5}, 1, 1))[8], 1);
 }
 
+// A confidence scale makes version 3, with or without hop tracking.
+TEST(ModelCodecTest, ConfidenceRoundTripsAsVersion3) {
+  for (bool hops : {false, true}) {
+    Model model = hops ? testing::HopModel({5}, 3, 4) : RandomModel({5}, 3, 4);
+    model.confidence_scale = 1.75;
+    const std::string bytes = EncodeModel(model);
+    EXPECT_EQ(bytes[8], 3) << hops;
+    auto decoded = DecodeModel(bytes);
+    ASSERT_TRUE(decoded.ok()) << decoded.status();
+    EXPECT_EQ(decoded->confidence_scale, 1.75);
+    EXPECT_EQ(decoded->hops.enabled(), hops);
+    EXPECT_EQ(decoded->hops.levels, model.hops.levels);
+    EXPECT_EQ(decoded->mode_offset, model.mode_offset);
+    EXPECT_EQ(EncodeModel(*decoded), bytes);
+    for (std::size_t n = 0; n < bytes.size(); n += 5) {
+      EXPECT_THAT(DecodeModel(std::string_view(bytes).substr(0, n)),
+                  StatusIs(absl::StatusCode::kDataLoss));
+    }
+  }
+}
+
 TEST(ModelCodecTest, GarbageIsDataLoss) {
   EXPECT_THAT(DecodeModel(""), StatusIs(absl::StatusCode::kDataLoss));
   EXPECT_THAT(DecodeModel(std::string(1000, '\xff')),

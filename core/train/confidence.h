@@ -1,0 +1,52 @@
+#ifndef GYROCOMP_CORE_TRAIN_CONFIDENCE_H_
+#define GYROCOMP_CORE_TRAIN_CONFIDENCE_H_
+
+#include <span>
+#include <vector>
+
+namespace gyrocomp {
+
+// The confidence of an answer (docs/METHOD.md "Confidence") is
+//   sigma(t) = scale * s(t),
+// s(t) the spread (sample std) of the ensemble members' own drift sums and
+// `scale` fitted here on held-out records, so that sigma is the 1-sigma of
+// the predicted drift's error: the error actually made on a held-out record
+// is estimated from its compensated bias c as
+//   e(t) = mean(c over the w samples ending at t) - mean(c over its first w),
+// the drift error accumulated since the record's start (the means take the
+// white noise down by sqrt(w)); `scale` is the 68.27th percentile of
+// |e(t)| / s(t) over t >= 2w - 1, so about 68 % of the held-out errors fall
+// within +-sigma.
+inline constexpr int kConfidenceWindow = 100;  // w, samples
+inline constexpr double kOneSigmaCoverage = 0.6827;
+
+struct ConfidenceCalibration {
+  double scale = 0.0;     // 0: not enough held-out samples (no confidence)
+  double coverage = 0.0;  // share of held-out |e| <= scale * s
+  long samples = 0;       // held-out samples the scale was fitted on
+};
+
+// One held-out record: its compensated bias and the members' spread after
+// each sample, in the same units, the same length.
+struct HeldOutTrace {
+  std::span<const double> compensated;
+  std::span<const double> spread;
+};
+
+// The drift-error estimate e(t) of a compensated series, for
+// t >= 2w - 1 (empty for a shorter series): out[t - (2w - 1)].
+std::vector<double> DriftErrorEstimate(std::span<const double> compensated);
+
+// Fits `scale` on the traces. Needs at least kMinCalibrationSamples samples
+// with t >= 2w - 1; otherwise scale 0.
+inline constexpr long kMinCalibrationSamples = 200;
+ConfidenceCalibration CalibrateConfidence(const std::vector<HeldOutTrace>& traces);
+
+// Share of the traces' samples t >= 2w - 1 with |e(t)| <= sigma(t), where
+// sigma is given per sample in `traces[r].spread` (already scaled): how well
+// a confidence covers the errors on records it was not fitted on.
+double ConfidenceCoverage(const std::vector<HeldOutTrace>& traces);
+
+}  // namespace gyrocomp
+
+#endif  // GYROCOMP_CORE_TRAIN_CONFIDENCE_H_
