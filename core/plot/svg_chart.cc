@@ -16,7 +16,8 @@ namespace {
 // Plot area inside the drawing, CSS pixels.
 constexpr double kLeft = 88.0;
 constexpr double kRight = 24.0;
-constexpr double kTop = 64.0;  // title, then the legend row
+constexpr double kTop = 64.0;          // title, then the legend row
+constexpr double kLegendRowPx = 20.0;  // each further legend row moves the plot down
 constexpr double kBottom = 64.0;
 constexpr int kFontPx = 14;
 // More points than this per horizontal pixel are drawn as min/max columns.
@@ -161,6 +162,50 @@ std::string SeriesPath(const PlotSeries& s, const Axis& x, const Axis& y, double
   return d;
 }
 
+// Where each legend entry starts (x of its line sample) and on which row:
+// entries fill rows of the width [left, right] in order, each row
+// right-aligned; ~7.5 px per character at the 14 px font.
+// ` stroke-dasharray="..."` for a dashed series, else nothing.
+std::string DashAttribute(const PlotSeries& s) {
+  return s.dash.empty() ? std::string() : " stroke-dasharray=\"" + Escape(s.dash) + "\"";
+}
+
+struct LegendLayout {
+  std::vector<double> x;
+  std::vector<int> row;
+  int rows = 1;
+};
+
+LegendLayout LayoutLegend(const std::vector<PlotSeries>& series, double left, double right) {
+  auto width = [&](std::size_t i) {
+    return 34.0 + 7.5 * static_cast<double>(series[i].name.size()) + 16.0;
+  };
+  LegendLayout layout;
+  layout.x.resize(series.size());
+  layout.row.resize(series.size());
+  std::vector<std::vector<std::size_t>> rows(1);
+  double used = 0.0;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (!rows.back().empty() && used + width(i) > right - left) {
+      rows.emplace_back();
+      used = 0.0;
+    }
+    rows.back().push_back(i);
+    used += width(i);
+  }
+  layout.rows = static_cast<int>(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    double x_pos = right;
+    for (std::size_t k = rows[r].size(); k-- > 0;) {
+      const std::size_t i = rows[r][k];
+      x_pos -= width(i);
+      layout.x[i] = x_pos;
+      layout.row[i] = static_cast<int>(r);
+    }
+  }
+  return layout;
+}
+
 }  // namespace
 
 std::string TickText(double value) {
@@ -181,6 +226,8 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
   const double height = spec.height_px;
   const double plot_right = width - kRight;
   const double plot_bottom = height - kBottom;
+  const LegendLayout legend = LayoutLegend(series, kLeft, plot_right);
+  const double top = kTop + kLegendRowPx * (legend.rows - 1);
 
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = -x_min;
@@ -202,7 +249,7 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
     y_max = spec.log_y ? 10.0 : 1.0;
   }
   const Axis x = MakeAxis(x_min, x_max, spec.log_x, kLeft, plot_right);
-  const Axis y = MakeAxis(y_min, y_max, spec.log_y, plot_bottom, kTop);
+  const Axis y = MakeAxis(y_min, y_max, spec.log_y, plot_bottom, top);
 
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   absl::StrAppend(
@@ -231,7 +278,7 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
             absl::StrFormat(
                 "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>"
                 "<text class=\"tick\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%s</text>\n",
-                p, kTop, p, plot_bottom, p, plot_bottom + 20, TickText(t)));
+                p, top, p, plot_bottom, p, plot_bottom + 20, TickText(t)));
       } else {
         absl::StrAppend(
             &svg, absl::StrFormat(
@@ -247,7 +294,7 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
               "<text class=\"label\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%s</text>\n",
               (kLeft + plot_right) / 2, height - 18, Escape(spec.x_label)));
     } else {
-      const double cy = (kTop + plot_bottom) / 2;
+      const double cy = (top + plot_bottom) / 2;
       absl::StrAppend(
           &svg, absl::StrFormat("<text class=\"label\" x=\"20\" y=\"%.1f\" text-anchor=\"middle\" "
                                 "transform=\"rotate(-90 20 %.1f)\">%s</text>\n",
@@ -261,13 +308,13 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
       &svg,
       absl::StrFormat("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
                       "stroke=\"#333\"/>\n",
-                      kLeft, kTop, plot_right - kLeft, plot_bottom - kTop));
+                      kLeft, top, plot_right - kLeft, plot_bottom - top));
   if (empty) {
     absl::StrAppend(
         &svg,
         absl::StrFormat(
             "<text class=\"empty\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">no data</text>\n",
-            (kLeft + plot_right) / 2, (kTop + plot_bottom) / 2));
+            (kLeft + plot_right) / 2, (top + plot_bottom) / 2));
   }
 
   // Series, clipped to the plot area. The clip's id is unique per chart key
@@ -277,7 +324,7 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
   absl::StrAppend(&svg,
                   absl::StrFormat("<clipPath id=\"%s\"><rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" "
                                   "height=\"%.1f\"/></clipPath>\n",
-                                  clip_id, kLeft, kTop, plot_right - kLeft, plot_bottom - kTop));
+                                  clip_id, kLeft, top, plot_right - kLeft, plot_bottom - top));
   for (const PlotSeries& s : series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     absl::StrAppend(
@@ -285,8 +332,9 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
         absl::StrFormat(
             "<g class=\"series\" data-series=\"%s\" data-points=\"%d\" clip-path=\"url(#%s)\">"
             "<path d=\"%s\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" "
-            "stroke-linejoin=\"round\"/>",
-            Escape(s.key), n, clip_id, SeriesPath(s, x, y, plot_right - kLeft), Escape(s.color)));
+            "stroke-linejoin=\"round\"%s/>",
+            Escape(s.key), n, clip_id, SeriesPath(s, x, y, plot_right - kLeft), Escape(s.color),
+            DashAttribute(s)));
     if (s.markers) {
       for (std::size_t i = 0; i < n; ++i) {
         if (!Drawable(s.x[i], spec.log_x) || !Drawable(s.y[i], spec.log_y)) continue;
@@ -298,25 +346,19 @@ std::string RenderSvgChart(const ChartSpec& spec, const std::vector<PlotSeries>&
     absl::StrAppend(&svg, "</g>\n");
   }
 
-  // Legend: one row between the title and the plot area, right-aligned, so
-  // it never hides data. ~7.5 px per character at the 14 px font.
+  // Legend: rows between the title and the plot area, so it never hides
+  // data.
   if (!series.empty()) {
-    double x_pos = plot_right;
-    std::vector<double> starts(series.size());
-    for (std::size_t i = series.size(); i-- > 0;) {
-      x_pos -= 34.0 + 7.5 * static_cast<double>(series[i].name.size()) + 16.0;
-      starts[i] = x_pos;
-    }
-    const double ly = kTop - 10;
     absl::StrAppend(&svg, "<g class=\"legend\">\n");
     for (std::size_t i = 0; i < series.size(); ++i) {
-      const double bx = std::max(kLeft, starts[i]);
+      const double bx = std::max(kLeft, legend.x[i]);
+      const double ly = kTop - 10 + kLegendRowPx * legend.row[i];
       absl::StrAppend(
           &svg,
           absl::StrFormat("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                          "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
-                          bx, ly - 5, bx + 26, ly - 5, Escape(series[i].color), bx + 32, ly,
-                          Escape(series[i].name)));
+                          "stroke-width=\"3\"%s/><text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
+                          bx, ly - 5, bx + 26, ly - 5, Escape(series[i].color),
+                          DashAttribute(series[i]), bx + 32, ly, Escape(series[i].name)));
     }
     absl::StrAppend(&svg, "</g>\n");
   }

@@ -14,6 +14,9 @@ struct PlotSeries {
   std::vector<double> x = {};
   std::vector<double> y = {};  // same length as x
   bool markers = false;        // a dot on every point (short curves, Allan)
+  // SVG stroke-dasharray ("6 3"), for the line and its legend sample; empty:
+  // a solid line.
+  std::string dash = "";
 };
 
 // What the chart shows. Labels carry the unit ("t (s)", "bias (Hz)").
@@ -33,7 +36,8 @@ struct ChartSpec {
 // A complete standalone SVG document (XML declaration, xmlns) of the chart:
 // frame, axis ticks with labels, axis titles, one <path> per series inside
 // <g class="series" data-series="KEY" data-points="N">, and a legend
-// row between the title and the plot area.
+// between the title and the plot area: one right-aligned row, or as many
+// rows as its entries need (the plot area then starts lower).
 // Non-finite points (and, on a log axis, non-positive ones) break the line
 // instead of being drawn. A series with more points than 4 per horizontal
 // pixel is drawn from the minimum and maximum of each pixel column, which

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,41 @@ TEST(SvgChartTest, HasFrameAxesSeriesAndLegend) {
   EXPECT_THAT(svg, HasSubstr(">raw bias</text>"));
   EXPECT_EQ(Count(PathOf(svg, "raw"), "L"), 2);
   EXPECT_THAT(svg, Not(HasSubstr("no data")));
+}
+
+TEST(SvgChartTest, ALegendWiderThanThePlotWrapsAndMovesThePlotDown) {
+  const auto frame_top = [](const std::string& svg) {
+    const std::regex frame(
+        "<rect x=\"88.0\" y=\"([0-9.]+)\" width=\"[0-9.]+\" height=\"[0-9.]+\" "
+        "fill=\"none\"");
+    std::smatch m;
+    return std::regex_search(svg, m, frame) ? std::stod(m[1]) : -1.0;
+  };
+  std::vector<PlotSeries> two = {PlotSeries{.name = "a", .key = "a", .x = {0, 1}, .y = {0, 1}},
+                                 PlotSeries{.name = "b", .key = "b", .x = {0, 1}, .y = {1, 0}}};
+  EXPECT_EQ(frame_top(RenderSvgChart({.key = "k"}, two)), 64.0);  // one row
+  std::vector<PlotSeries> many;
+  for (int i = 0; i < 9; ++i) {
+    const std::string n = std::to_string(i);
+    many.push_back(PlotSeries{.name = std::string("a fairly long legend entry ").append(n),
+                              .key = std::string("s").append(n),
+                              .x = {0, 1},
+                              .y = {0, 1.0 * i},
+                              .dash = i % 2 ? "4 2" : ""});
+  }
+  const std::string svg = RenderSvgChart({.key = "k"}, many);
+  EXPECT_TRUE(Balanced(svg));
+  // 260 px per entry in a 788 px row: three per row, three rows.
+  EXPECT_EQ(frame_top(svg), 64.0 + 2 * 20.0);
+  std::set<std::string> rows;
+  const std::string legend = svg.substr(svg.find("<g class=\"legend\">"));
+  const std::regex text("<text x=\"[0-9.]+\" y=\"([0-9.]+)\">");
+  for (std::sregex_iterator it(legend.begin(), legend.end(), text), end; it != end; ++it) {
+    rows.insert((*it)[1]);
+  }
+  EXPECT_EQ(rows, (std::set<std::string>{"54.0", "74.0", "94.0"}));
+  // A dashed series is dashed in the plot and in its legend sample.
+  EXPECT_EQ(Count(svg, "stroke-dasharray=\"4 2\""), 2 * 4);
 }
 
 TEST(SvgChartTest, NonFiniteAndLogNonPositivePointsBreakTheLine) {
