@@ -41,8 +41,14 @@ struct HeldOutFigures {
   double step_mse = 0.0;
 };
 
+// With `per_record`, also each record's std before and after in Hz
+// (normalised std times span_hz; b̄ - mean b̄ = (b - mean b) / span), named
+// after names[r] when given for every record.
 HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
-                                  const std::vector<const Candidate*>& members) {
+                                  const std::vector<const Candidate*>& members,
+                                  std::vector<HeldOutRecordScore>* per_record = nullptr,
+                                  const std::vector<Record>* names = nullptr,
+                                  double span_hz = 1.0) {
   double before = 0.0, after = 0.0, step_sq = 0.0;
   long steps = 0;
   for (std::size_t r = 0; r < records.size(); ++r) {
@@ -50,8 +56,21 @@ HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
     for (const Candidate* c : members) drift += c->held_out_drift[r];
     drift /= static_cast<double>(members.size());
     const Eigen::VectorXd raw = records[r].bias.array() - records[r].bias.mean();
-    before += raw.squaredNorm();
-    after += (raw - drift).squaredNorm();
+    const double record_before = raw.squaredNorm();
+    const double record_after = (raw - drift).squaredNorm();
+    before += record_before;
+    after += record_after;
+    if (per_record != nullptr) {
+      const auto n = static_cast<long>(raw.size());
+      const double dof = std::max(1.0, static_cast<double>(n - 1));
+      per_record->push_back(HeldOutRecordScore{
+          .name = names != nullptr && names->size() == records.size() ? (*names)[r].name : "",
+          .index = static_cast<int>(r),
+          .num_samples = n,
+          .std_before_hz = std::sqrt(record_before / dof) * span_hz,
+          .std_after_hz = std::sqrt(record_after / dof) * span_hz,
+          .ratio = record_before > 0.0 ? std::sqrt(record_after / record_before) : 1.0});
+    }
     for (Eigen::Index t = kFirstFeatureSample; t < raw.size(); ++t) {
       const double e = (raw[t] - raw[t - 1]) - (drift[t] - drift[t - 1]);
       step_sq += e * e;
@@ -66,12 +85,22 @@ HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
 
 // Pooled (degrees-of-freedom weighted) std ratio of a model over records,
 // each run through the live path and scored as `gyrocomp score` scores it:
-// the figure that selects models.
-double CompensatedRatio(const Model& model, const std::vector<Record>& records) {
+// the figure that selects models. With `per_record`, also each record's
+// score.
+double CompensatedRatio(const Model& model, const std::vector<Record>& records,
+                        std::vector<HeldOutRecordScore>* per_record = nullptr) {
   PooledRatio pooled;
   for (const Record& r : records) {
     const RecordScore score = ScoreLiveRun(model, r, RunLive(model, r));
     pooled.Add(score.std_before_hz, score.std_after_hz, static_cast<double>(r.size()) - 1.0);
+    if (per_record != nullptr) {
+      per_record->push_back(HeldOutRecordScore{.name = r.name,
+                                               .index = static_cast<int>(per_record->size()),
+                                               .num_samples = static_cast<long>(r.size()),
+                                               .std_before_hz = score.std_before_hz,
+                                               .std_after_hz = score.std_after_hz,
+                                               .ratio = score.ratio});
+    }
   }
   return pooled.Ratio();
 }
@@ -244,12 +273,15 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   if (!candidates.front().held_out_drift.empty()) {
     // Records held out whole: the ensemble of the chosen members, each
     // solved without the record it is scored on.
-    const HeldOutFigures f = LeaveOneOutFigures(data.drift_train, chosen);
+    const HeldOutFigures f = LeaveOneOutFigures(data.drift_train, chosen, &report.heldout_records,
+                                                &split.train, span_hz);
     report.validation_ratio = f.ratio;
     report.validation_rmse_hz = std::sqrt(f.step_mse) * span_hz;
+    report.heldout_basis = kHeldOutWhole;
   } else {
     report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
-    report.validation_ratio = CompensatedRatio(model, selection);
+    report.validation_ratio = CompensatedRatio(model, selection, &report.heldout_records);
+    report.heldout_basis = split.held_out.empty() ? kHeldOutTraining : kHeldOutTails;
   }
   return FitResult{std::move(model), std::move(report)};
 }

@@ -36,6 +36,22 @@ struct SweepRow {
   double heldout_ratio = 0.0;  // compensated std / raw std on test
 };
 
+// One record's held-out score at training time: the figures the report's
+// validation_ratio pools, record by record.
+struct HeldOutRecordScore {
+  std::string name;      // the record's name (its tail's, for a held-out tail)
+  int index = 0;         // 0-based position among the scored records
+  long num_samples = 0;  // samples scored
+  double std_before_hz = 0.0;
+  double std_after_hz = 0.0;
+  double ratio = 0.0;  // std_after_hz / std_before_hz
+};
+
+// What the held-out records of a report are (FitReport::heldout_basis).
+inline constexpr char kHeldOutTails[] = "tail";          // each record's held-out tail
+inline constexpr char kHeldOutWhole[] = "whole_record";  // leave-one-record-out
+inline constexpr char kHeldOutTraining[] = "training";   // no tail was long enough: in-sample
+
 struct FitReport {
   std::string recipe;
   std::vector<int> layer_sizes;  // of the (first) network, e.g. {3,5,1}
@@ -50,6 +66,15 @@ struct FitReport {
   int num_records = 0;
   long num_samples = 0;
   std::string data_fingerprint;  // hex SHA-256 of the raw training data
+  // validation_ratio record by record, from the same scoring: with records
+  // held out whole, each record compensated by the chosen members solved
+  // without it (normalised drift curves, in Hz); otherwise each selection
+  // record (held-out tails, or the training records when none could be
+  // held out) through the live path and scored as `gyrocomp score` does.
+  // The dof-weighted pool of std_before_hz / std_after_hz over these
+  // (weights num_samples - 1) is validation_ratio.
+  std::string heldout_basis;  // kHeldOutTails, kHeldOutWhole or kHeldOutTraining
+  std::vector<HeldOutRecordScore> heldout_records;
 };
 
 struct FitResult {
