@@ -21,6 +21,19 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
       {"num_samples", report.num_samples},
       {"data_fingerprint", report.data_fingerprint},
   };
+  if (!report.heldout_basis.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const HeldOutRecordScore& r : report.heldout_records) {
+      rows.push_back({{"name", r.name},
+                      {"index", r.index},
+                      {"num_samples", r.num_samples},
+                      {"std_before_hz", r.std_before_hz},
+                      {"std_after_hz", r.std_after_hz},
+                      {"ratio", r.ratio}});
+    }
+    j["heldout_basis"] = report.heldout_basis;
+    j["heldout_records"] = std::move(rows);
+  }
   if (!sweep.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : sweep) {

@@ -11,7 +11,11 @@ namespace gyrocomp {
 // The training report as stored in the registry: a JSON object with the
 // FitReport's fields under the same names (units in the names, Hz), plus
 // "sweep" (rows with hidden, train_rmse_hz, test_rmse_hz, heldout_ratio)
-// and "sweep_picked" when a sweep ran.
+// and "sweep_picked" when a sweep ran, and "heldout_basis" with
+// "heldout_records" (rows with name, index, num_samples, std_before_hz,
+// std_after_hz, ratio: FitReport::heldout_records) when the report has them.
+// Reports stored before these keys existed have none of them; readers treat
+// them as optional.
 std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep = {},
                             int sweep_picked = 0);
 

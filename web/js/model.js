@@ -1,6 +1,6 @@
 // Model card: a version's metadata, its training report (recipe,
-// architecture, members, errors, data fingerprint, sweep table) and plots
-// of validation records evaluated against it.
+// architecture, members, errors, data fingerprint, per-record held-out
+// scores, sweep table) and plots of validation records evaluated against it.
 'use strict';
 
 const serial = param('serial');
@@ -20,6 +20,31 @@ function kv(id, pairs) {
     el('tr', { 'data-field': key || k }, el('th', {}, k), el('td', {}, v)))));
 }
 
+const HELDOUT_BASIS = {
+  tail: 'the held-out tail of each training record',
+  whole_record: 'each training record, compensated by members solved without it',
+  training: 'the training records themselves (none was long enough to hold a tail out: in-sample)'};
+
+// The report's per-record held-out scores; a report stored before they were
+// recorded (or imported without them) has none, and says so.
+function heldoutSection(report) {
+  const title = el('h2', {}, 'Held-out records');
+  if (!Array.isArray(report.heldout_records)) {
+    return [title, el('p', { class: 'muted', id: 'heldout-missing' },
+      'This training report has no per-record held-out scores (stored before they were recorded).')];
+  }
+  const rows = report.heldout_records.map((r) => el('tr', { 'data-record': r.name },
+    el('td', { class: 'num' }, r.index + 1), el('td', { class: 'name' }, r.name || '–'),
+    el('td', { class: 'num samples' }, r.num_samples),
+    el('td', { class: 'num std-before' }, num(r.std_before_hz)),
+    el('td', { class: 'num std-after' }, num(r.std_after_hz)),
+    el('td', { class: 'num ratio' }, num(r.ratio))));
+  return [title,
+    el('p', { class: 'muted' }, 'Scored on ' + (HELDOUT_BASIS[report.heldout_basis] || report.heldout_basis) +
+      '; pooled (weights samples - 1) they give the held-out std ratio above.'),
+    table('heldout-table', ['#', 'record', 'samples', 'std before (Hz)', 'std after (Hz)', 'ratio'], rows)];
+}
+
 function show(card) {
   const i = card.info;
   document.getElementById('title').textContent = 'Model card: ' + serial + ' v' + version;
@@ -34,6 +59,7 @@ function show(card) {
   document.getElementById('report').replaceChildren(kv('report-table', REPORT_FIELDS
     .filter(([key]) => key in report)
     .map(([key, label]) => [label, Array.isArray(report[key]) ? report[key].join('-') : num(report[key], 6), key])));
+  document.getElementById('heldout').replaceChildren(...heldoutSection(report));
   if (Array.isArray(report.sweep) && report.sweep.length) {
     const cols = Object.keys(report.sweep[0]);
     document.getElementById('sweep').replaceChildren(el('h2', {}, 'Sweep'),

@@ -1,0 +1,121 @@
+// The model card's training report through ConsoleApi over a real SQLite
+// registry: a version trained now carries its per-record held-out scores
+// (server/engine/report_json.h), and a version stored with an older report
+// without them still loads with the report as it was stored.
+
+#include <memory>
+#include <string>
+
+#include "core/model/model_codec.h"
+#include "core/train/fit.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "nlohmann/json.hpp"
+#include "registry/sqlite_registry.h"
+#include "server/engine/engine.h"
+#include "server/engine/open_streams.h"
+#include "server/engine/report_json.h"
+#include "server/http/console_api.h"
+#include "sim/fixtures/models.h"
+#include "tests/testutil/status_matchers.h"
+#include "tests/testutil/temp_dir.h"
+
+namespace gyrocomp {
+namespace {
+
+// An old report: the keys every stored report had before the per-record
+// held-out scores were added.
+constexpr char kOldReport[] =
+    R"({"data_fingerprint":"00","ensemble_size":1,"epochs":7,"glitches_replaced":0,)"
+    R"("hops_found":0,"layer_sizes":[3,5,1],"modes_tracked":0,"num_records":2,)"
+    R"("num_samples":1200,"recipe":"lm","train_rmse_hz":0.001,"validation_ratio":0.5,)"
+    R"("validation_rmse_hz":0.002})";
+
+FitReport NewReport() {
+  FitReport r;
+  r.recipe = "lm";
+  r.layer_sizes = {3, 5, 1};
+  r.validation_ratio = 0.25;
+  r.heldout_basis = kHeldOutTails;
+  r.heldout_records = {{.name = "a.csv",
+                        .index = 0,
+                        .num_samples = 120,
+                        .std_before_hz = 0.4,
+                        .std_after_hz = 0.1,
+                        .ratio = 0.25},
+                       {.name = "b.csv",
+                        .index = 1,
+                        .num_samples = 90,
+                        .std_before_hz = 0.2,
+                        .std_after_hz = 0.05,
+                        .ratio = 0.25}};
+  return r;
+}
+
+std::int64_t Put(ModelRegistry& registry, const std::string& report_json) {
+  Model model = testing::RandomModel({3}, 1, 7);
+  model.serial = "CARD-1";
+  NewModelVersion v;
+  v.serial = "CARD-1";
+  v.model_bytes = EncodeModel(model);
+  v.recipe = "lm";
+  v.report_json = report_json;
+  v.data_fingerprint = std::string(64, '0');
+  absl::StatusOr<ModelVersionInfo> info = registry.PutVersion(v);
+  EXPECT_TRUE(info.ok()) << info.status();
+  return info.ok() ? info->version : 0;
+}
+
+TEST(ReportJsonTest, HeldOutRecordsAreStoredWithTheirBasis) {
+  const nlohmann::json j = nlohmann::json::parse(FitReportToJson(NewReport()));
+  EXPECT_EQ(j["heldout_basis"], "tail");
+  ASSERT_EQ(j["heldout_records"].size(), 2u);
+  const nlohmann::json& b = j["heldout_records"][1];
+  EXPECT_EQ(b["name"], "b.csv");
+  EXPECT_EQ(b["index"], 1);
+  EXPECT_EQ(b["num_samples"], 90);
+  EXPECT_EQ(b["std_before_hz"].get<double>(), 0.2);
+  EXPECT_EQ(b["std_after_hz"].get<double>(), 0.05);
+  EXPECT_EQ(b["ratio"].get<double>(), 0.25);
+  EXPECT_EQ(j["validation_ratio"].get<double>(), 0.25);
+}
+
+TEST(ReportJsonTest, AReportWithoutHeldOutRecordsHasTheOldKeysOnly) {
+  FitReport r = NewReport();
+  r.heldout_basis.clear();
+  r.heldout_records.clear();
+  const nlohmann::json j = nlohmann::json::parse(FitReportToJson(r));
+  EXPECT_FALSE(j.contains("heldout_basis"));
+  EXPECT_FALSE(j.contains("heldout_records"));
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  const nlohmann::json old = nlohmann::json::parse(kOldReport);
+  std::vector<std::string> old_keys;
+  for (const auto& [key, value] : old.items()) old_keys.push_back(key);
+  EXPECT_EQ(keys, old_keys);
+}
+
+TEST(ConsoleModelCardTest, NewAndOldReportsBothLoad) {
+  testing::TempDir dir;
+  GYRO_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ModelRegistry> registry,
+                            OpenSqliteRegistry(dir.File("r.db")));
+  const std::int64_t old_version = Put(*registry, kOldReport);
+  const std::int64_t new_version = Put(*registry, FitReportToJson(NewReport()));
+  Engine engine(std::move(registry), EngineOptions{});
+  OpenStreams streams;
+  ConsoleApi api(&engine, &streams);
+
+  GYRO_ASSERT_OK_AND_ASSIGN(nlohmann::json fresh, api.Model("CARD-1", new_version));
+  ASSERT_EQ(fresh["report"]["heldout_records"].size(), 2u);
+  EXPECT_EQ(fresh["report"]["heldout_records"][0]["name"], "a.csv");
+  EXPECT_EQ(fresh["report"]["heldout_basis"], "tail");
+  EXPECT_EQ(fresh["info"]["heldout_ratio"].get<double>(), 0.25);
+
+  GYRO_ASSERT_OK_AND_ASSIGN(nlohmann::json old, api.Model("CARD-1", old_version));
+  EXPECT_EQ(old["report"], nlohmann::json::parse(kOldReport));
+  EXPECT_FALSE(old["report"].contains("heldout_records"));
+  EXPECT_EQ(old["info"]["heldout_ratio"].get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace gyrocomp
