@@ -19,7 +19,7 @@ struct TermSpec {
   const char* deg_unit;
   const char* deg_key;
   std::function<double(const ScaleFactor&, double)> to_deg;
-  const NoiseTerm NoiseCoefficients::*member;
+  NoiseTerm NoiseCoefficients::*member;
 };
 
 const std::vector<TermSpec>& Terms() {
@@ -135,6 +135,23 @@ void AddNoiseJson(const NoiseSummary& s, const UnitsChoice& units, nlohmann::jso
   (*out)["stability_10s_after_deg_per_h"] = DegOrNull(s.stability_10s_after_hz, sf);
   (*out)["stability_100s_before_deg_per_h"] = DegOrNull(s.stability_100s_before_hz, sf);
   (*out)["stability_100s_after_deg_per_h"] = DegOrNull(s.stability_100s_after_hz, sf);
+}
+
+NoiseCoefficients NoiseCoefficientsFromJson(const nlohmann::json& j) {
+  NoiseCoefficients c;
+  if (!j.is_object()) return c;
+  for (const TermSpec& spec : Terms()) {
+    if (!j.contains(spec.key) || !j[spec.key].is_object()) continue;
+    const nlohmann::json& t = j[spec.key];
+    NoiseTerm& term = c.*spec.member;
+    term.identified = t.value("identified", false);
+    term.value = t.value(spec.hz_key, 0.0);
+    term.relative_uncertainty = t.value("relative_uncertainty", 0.0);
+    term.tau_min_s = t.value("tau_min_s", 0.0);
+    term.tau_max_s = t.value("tau_max_s", 0.0);
+    term.num_points = t.value("num_points", 0);
+  }
+  return c;
 }
 
 }  // namespace gyrocomp::cli

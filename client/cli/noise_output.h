@@ -50,6 +50,12 @@ void PrintNoiseTable(std::ostream& out, const std::string& title, const NoiseSum
 // and the like beside the Hz keys, which are always there.
 void AddNoiseJson(const NoiseSummary& s, const UnitsChoice& units, nlohmann::json* out);
 
+// The coefficients back from one "noise_before" / "noise_after" object of
+// AddNoiseJson (the Hz values, which are always there). A term missing or
+// not an object, and a non-object `j` (old output without them), read as not
+// identified. Throws nlohmann::json::exception for a wrongly typed field.
+NoiseCoefficients NoiseCoefficientsFromJson(const nlohmann::json& j);
+
 }  // namespace gyrocomp::cli
 
 #endif  // GYROCOMP_CLIENT_CLI_NOISE_OUTPUT_H_

@@ -13,7 +13,9 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "client/cli/exit_codes.h"
+#include "client/cli/noise_output.h"
 #include "client/cli/offline_verbs.h"
+#include "client/cli/units_flags.h"
 #include "core/base/file_io.h"
 #include "core/data/csv.h"
 #include "core/live/evaluate.h"
@@ -31,6 +33,7 @@ struct PlotArgs {
   std::string evaluate_json;
   std::string out_dir = ".";
   bool png = false;
+  UnitsFlags units;
 };
 
 // A file name stem from a record name ("runs/a.csv#2" -> "a.csv_2").
@@ -78,18 +81,37 @@ struct Figures {
   std::vector<std::pair<std::string, std::string>> svgs = {};  // suffix, document
 };
 
-Figures TraceFigures(const std::string& name, const RecordTrace& trace, const RecordScore& score) {
+// The Allan figures of one record, with the fitted IEEE Std 952 lines of
+// both curves: "allan" in Hz when Hz is chosen, "allan-deg_per_h" in deg/h
+// when deg/h is (--units both writes both).
+void AddAllanFigures(const std::string& name, const std::vector<AllanPoint>& before,
+                     const std::vector<AllanPoint>& after, const NoiseCoefficients& fit_before,
+                     const NoiseCoefficients& fit_after, const UnitsChoice& units, Figures* f) {
+  AllanFigureOptions options{.fit_before = &fit_before, .fit_after = &fit_after};
+  if (units.hz) {
+    f->svgs.emplace_back(
+        "allan", AllanFigureSvg("allan", "Allan deviation: " + name, before, after, options));
+  }
+  if (units.deg_per_h && units.scale) {
+    options.scale = units.scale;
+    f->svgs.emplace_back("allan-deg_per_h", AllanFigureSvg("allan", "Allan deviation: " + name,
+                                                           before, after, options));
+  }
+}
+
+Figures TraceFigures(const std::string& name, const RecordTrace& trace, const RecordScore& score,
+                     const UnitsChoice& units) {
   Figures f{.stem = Stem(name), .name = name};
   f.svgs.emplace_back("bias", BiasFigureSvg("bias", "Bias: " + name, trace.t_s, trace.bias_hz,
                                             trace.compensated_bias_hz));
   f.svgs.emplace_back("drift", DriftFigureSvg("drift", "Predicted drift: " + name, trace.t_s,
                                               trace.bias_hz, trace.predicted_drift_hz));
-  f.svgs.emplace_back("allan", AllanFigureSvg("allan", "Allan deviation: " + name,
-                                              score.adev_before, score.adev_after));
+  AddAllanFigures(name, score.adev_before, score.adev_after, score.noise_before, score.noise_after,
+                  units, &f);
   return f;
 }
 
-absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a) {
+absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a, const UnitsChoice& units) {
   absl::StatusOr<Model> model = LoadModelFile(a.model);
   if (!model.ok()) return model.status();
   std::vector<Record> records;
@@ -104,12 +126,13 @@ absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a) {
   std::vector<Figures> out;
   for (std::size_t i = 0; i < traces.size(); ++i) {
     out.push_back(
-        TraceFigures(evaluation->records[i].name, traces[i], evaluation->records[i].score));
+        TraceFigures(evaluation->records[i].name, traces[i], evaluation->records[i].score, units));
   }
   return out;
 }
 
-absl::StatusOr<std::vector<Figures>> FromCompensatedCsv(const PlotArgs& a) {
+absl::StatusOr<std::vector<Figures>> FromCompensatedCsv(const PlotArgs& a,
+                                                        const UnitsChoice& units) {
   std::vector<Figures> out;
   for (const std::string& path : a.inputs) {
     absl::StatusOr<std::string> text = ReadFile(path);
@@ -132,7 +155,7 @@ absl::StatusOr<std::vector<Figures>> FromCompensatedCsv(const PlotArgs& a) {
                         .predicted_drift_hz = columns[1][r].bias_hz};
       const RecordScore score = ScoreCompensation(
           trace.t_s, trace.bias_hz, trace.compensated_bias_hz, MedianSamplePeriod(rec));
-      out.push_back(TraceFigures(rec.name, trace, score));
+      out.push_back(TraceFigures(rec.name, trace, score, units));
     }
   }
   return out;
@@ -148,12 +171,19 @@ std::vector<AllanPoint> AllanFromJson(const nlohmann::json& allan, const char* f
   return points;
 }
 
+// From `evaluate --json` output: its records' Allan curves and fitted
+// terms; the scale factor it printed (with --units deg_per_h or both) unless
+// a flag gives one.
 absl::StatusOr<std::vector<Figures>> FromEvaluateJson(const PlotArgs& a) {
   absl::StatusOr<std::string> text = ReadFile(a.evaluate_json);
   if (!text.ok()) return text.status();
   std::vector<Figures> out;
   try {
     const nlohmann::json j = nlohmann::json::parse(*text);
+    const double printed_scale =
+        j.contains("overall") ? j["overall"].value("scale_factor_hz_per_deg_per_h", 0.0) : 0.0;
+    absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, printed_scale);
+    if (!units.ok()) return units.status();
     std::vector<nlohmann::json> entries(j.at("records").begin(), j.at("records").end());
     if (j.contains("overall")) {
       nlohmann::json overall = j["overall"];
@@ -163,9 +193,12 @@ absl::StatusOr<std::vector<Figures>> FromEvaluateJson(const PlotArgs& a) {
     for (const nlohmann::json& rec : entries) {
       const std::string name = rec.value("name", std::string("record"));
       Figures f{.stem = Stem(name), .name = name};
-      f.svgs.emplace_back("allan", AllanFigureSvg("allan", "Allan deviation: " + name,
-                                                  AllanFromJson(rec.at("allan"), "adev_before_hz"),
-                                                  AllanFromJson(rec.at("allan"), "adev_after_hz")));
+      const NoiseCoefficients before =
+          NoiseCoefficientsFromJson(rec.value("noise_before", nlohmann::json()));
+      const NoiseCoefficients after =
+          NoiseCoefficientsFromJson(rec.value("noise_after", nlohmann::json()));
+      AddAllanFigures(name, AllanFromJson(rec.at("allan"), "adev_before_hz"),
+                      AllanFromJson(rec.at("allan"), "adev_after_hz"), before, after, *units, &f);
       out.push_back(std::move(f));
     }
   } catch (const nlohmann::json::exception& e) {
@@ -186,9 +219,16 @@ int RunPlot(const PlotArgs& a) {
     return Fail(absl::FailedPreconditionError(
         "--png needs rsvg-convert (Debian package librsvg2-bin); the SVGs need nothing"));
   }
-  absl::StatusOr<std::vector<Figures>> figures = !a.evaluate_json.empty() ? FromEvaluateJson(a)
-                                                 : !a.model.empty()       ? FromModel(a)
-                                                                          : FromCompensatedCsv(a);
+  absl::StatusOr<std::vector<Figures>> figures;
+  if (!a.evaluate_json.empty()) {
+    figures = FromEvaluateJson(a);
+  } else {
+    // A model file or a compensated CSV carries no scale factor: only the
+    // flags can give one.
+    absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
+    if (!units.ok()) return Fail(units.status());
+    figures = !a.model.empty() ? FromModel(a, *units) : FromCompensatedCsv(a, *units);
+  }
   if (!figures.ok()) return Fail(figures.status());
   std::error_code error;
   std::filesystem::create_directories(a.out_dir, error);
@@ -225,6 +265,7 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
                   "output of `gyrocomp evaluate --json`: Allan figures per record and overall");
   cmd->add_option("--out-dir", args->out_dir, "folder for the figures (default: .)");
   cmd->add_flag("--png", args->png, "also write PNGs (needs rsvg-convert)");
+  AddUnitsFlags(cmd, &args->units);
   cmd->callback([args, exit_code] { *exit_code = RunPlot(*args); });
 }
 

@@ -264,15 +264,18 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
     const RecordTrace& t = traces[i];
     json row = ScoreJson(r.name, r.score);
     const std::string n = std::to_string(i);
+    const AllanFigureOptions fits{.fit_before = &r.score.noise_before,
+                                  .fit_after = &r.score.noise_after};
     row["figures"] = {{"bias", BiasFigureSvg("bias-" + n, "Bias: " + r.name, t.t_s, t.bias_hz,
                                              t.compensated_bias_hz)},
                       {"drift", DriftFigureSvg("drift-" + n, "Predicted drift: " + r.name, t.t_s,
                                                t.bias_hz, t.predicted_drift_hz)},
                       {"allan", AllanFigureSvg("allan-" + n, "Allan deviation: " + r.name,
-                                               r.score.adev_before, r.score.adev_after)}};
+                                               r.score.adev_before, r.score.adev_after, fits)}};
     out_records.push_back(std::move(row));
   }
   const OverallScore& o = evaluation->overall;
+  const AllanFigureOptions fits{.fit_before = &o.noise_before, .fit_after = &o.noise_after};
   return json{{"serial", serial},
               {"version", resolved->version},
               {"resolved_from", resolved->resolved_from},
@@ -285,7 +288,7 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
                 {"ratio", o.ratio},
                 {"step_rmse_hz", o.step_rmse_hz}}},
               {"overall_allan", AllanFigureSvg("allan-overall", "Allan deviation: all records",
-                                               o.adev_before, o.adev_after)}};
+                                               o.adev_before, o.adev_after, fits)}};
 }
 
 json ConsoleApi::Streams() const {

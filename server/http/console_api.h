@@ -56,7 +56,9 @@ class ConsoleApi {
   // Scores CSV records (each {name, csv}: the text of a gyrocomp CSV
   // file) against the version `selector` picks ("latest", a number or an
   // alias): the score table per record and overall, and per record the
-  // bias, drift and Allan figures as SVG documents (core/plot).
+  // bias, drift and Allan figures as SVG documents (core/plot), the Allan
+  // figures (per record and overall) with the fitted IEEE Std 952 lines of
+  // both curves, in Hz.
   // INVALID_ARGUMENT naming file, line and column for a bad CSV.
   absl::StatusOr<nlohmann::json> Evaluate(const std::string& serial, const std::string& selector,
                                           const nlohmann::json& records);

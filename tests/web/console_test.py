@@ -252,12 +252,56 @@ def test_model_card(c):
           % fields.get("layer_sizes"))
     check(len(fields.get("data_fingerprint", "")) == 64, "model card: data fingerprint")
     check(fields.get("num_records") == "2", "model card: trained on 2 records")
+    # The per-record held-out scores stored with the training report, as the
+    # registry gives them through gRPC.
+    stored = json.loads(c.bench.gyro("models", "show", "WEB-0001", "--version", "2",
+                                     "--json").stdout)["report"]
+    expected = stored["heldout_records"]
+    check(len(expected) == 2, "report of v2 holds 2 held-out records: %s" % expected)
+    names = c.texts("#heldout-table tbody tr td.name")
+    check(names == [r["name"] for r in expected], "model card held-out records: %s" % names)
+    ratios = [float(t) for t in c.texts("#heldout-table tbody tr td.ratio")]
+    check(all(abs(a - r["ratio"]) <= 1e-3 * abs(r["ratio"]) for a, r in zip(ratios, expected)),
+          "model card held-out ratios %s = report %s" % (ratios, [r["ratio"] for r in expected]))
+    samples = [int(t) for t in c.texts("#heldout-table tbody tr td.samples")]
+    check(samples == [r["num_samples"] for r in expected], "held-out samples %s" % samples)
     c.b.find_element(By.ID, "files").send_keys(os.path.join(c.bench.tmp, "test.csv"))
     c.b.find_element(By.CSS_SELECTOR, "#plot-form button").click()
     c.wait.until(lambda b: b.find_element(By.TAG_NAME, "body").get_attribute("data-evaluated"))
     charts = [e.get_attribute("data-chart") for e in c.b.find_elements(By.CSS_SELECTOR, "svg[data-chart]")]
     check(charts == ["bias-0", "drift-0", "allan-0"], "model card plots: %s" % charts)
+    check_fitted_lines(c, "allan-0", "model card")
     c.shot("model")
+
+
+def check_fitted_lines(c, chart, where, record=None):
+    """The Allan figure draws the fitted IEEE 952 terms as dashed lines named in the legend;
+    with `record` (evaluate --json of the same data), exactly its identified terms."""
+    fits = c.b.execute_script("""
+        return Array.from(document.querySelectorAll(
+            "svg[data-chart='" + arguments[0] + "'] g.series[data-series^='fit-']"),
+          (g) => [g.getAttribute('data-series'), g.querySelector('path').getAttribute('d'),
+                  g.querySelector('path').getAttribute('stroke-dasharray')]);""", chart)
+    keys = [k for k, _, _ in fits]
+    check(any(k.startswith("fit-before-") for k in keys) and
+          any(k.startswith("fit-after-") for k in keys),
+          "%s Allan figure has fitted lines before and after: %s" % (where, keys))
+    check(all(d.startswith("M") and "L" in d and dash for _, d, dash in fits),
+          "%s fitted lines are dashed straight segments" % where)
+    legend = c.b.execute_script("""
+        return Array.from(document.querySelectorAll(
+            "svg[data-chart='" + arguments[0] + "'] g.legend text"), (t) => t.textContent);""",
+        chart)
+    named = ["%s %s:" % (k.split("-")[2], k.split("-")[1]) for k in keys]
+    check(all(any(t.startswith(n) for t in legend) for n in named),
+          "%s legend names every fitted line with its value: %s" % (where, legend))
+    if record is not None:
+        letters = {"angle_random_walk": "N", "bias_instability": "B", "rate_random_walk": "K",
+                   "rate_ramp": "R"}
+        want = sorted("fit-%s-%s" % (side, letters[term])
+                      for side in ("before", "after")
+                      for term, t in record["noise_" + side].items() if t["identified"])
+        check(sorted(keys) == want, "%s fitted lines = identified terms %s" % (where, want))
 
 
 def test_evaluate(c):
@@ -277,7 +321,8 @@ def test_evaluate(c):
           % (ratio, expected))
     series = [e.get_attribute("data-series") for e in
               c.b.find_elements(By.CSS_SELECTOR, "svg[data-chart='allan-0'] g.series")]
-    check(series == ["before", "after"], "Allan figure has before and after: %s" % series)
+    check(series[:2] == ["before", "after"], "Allan figure has before and after: %s" % series)
+    check_fitted_lines(c, "allan-0", "Evaluate page", cli["records"][0])
     scale = c.b.find_element(By.CSS_SELECTOR, "svg[data-chart='allan-0'] g[data-axis='x']")
     check(scale.get_attribute("data-scale") == "log", "Allan x axis is logarithmic")
     c.shot("evaluate")
