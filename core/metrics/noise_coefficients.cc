@@ -159,7 +159,10 @@ std::vector<double> Weights(const std::vector<FitPoint>& points, const Coefficie
 NoiseTerm ReadTerm(const std::vector<FitPoint>& points, const Coefficients& x,
                    const Coefficients& variance, int j) {
   // Allan points of the red noises (flicker, rate random walk) at
-  // neighbouring τ share their slow fluctuations; see the header.
+  // neighbouring τ share their slow fluctuations, so both error figures
+  // below understate their spread. The factor 2 is calibrated by
+  // simulation, not derived: docs/METRICS.md "Uncertainty" gives the
+  // measured coverage and the derivations tried.
   constexpr std::array<double, kTerms> kRedNoiseFactor = {1.0, 2.0, 2.0, 1.0};
   NoiseTerm term;
   term.value = std::sqrt(x[j]);

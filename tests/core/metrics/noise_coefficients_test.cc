@@ -176,7 +176,8 @@ TEST(NoiseCoefficientsTest, ModelDeviationAddsTheTerms) {
 // docs/METRICS.md).
 struct CoverageCase {
   const char* name;
-  int kind;  // 0 white (N), 1 flicker (B), 2 random walk (K)
+  int kind;               // 0 white (N), 1 flicker (B), 2 random walk (K)
+  int log2_samples = 12;  // record length 2^log2_samples
 };
 
 class NoiseCoverageTest : public ::testing::TestWithParam<CoverageCase> {};
@@ -186,7 +187,7 @@ TEST_P(NoiseCoverageTest, IntervalsCoverTheTruth) {
   int identified = 0, covered = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
     std::mt19937_64 rng(5000 + seed);
-    std::vector<double> y(1 << 12, 0.0);
+    std::vector<double> y(std::size_t{1} << GetParam().log2_samples, 0.0);
     double truth = 0.0;
     const NoiseTerm* term = nullptr;
     NoiseCoefficients c;
@@ -226,14 +227,25 @@ TEST_P(NoiseCoverageTest, IntervalsCoverTheTruth) {
   EXPECT_LT(rate, 0.99) << GetParam().name;
 }
 
+// "N", "B", "K"; "B_2e16" for a record of other than 2^12 samples.
+std::string CaseName(const ::testing::TestParamInfo<CoverageCase>& info) {
+  std::string name = info.param.kind == 0 ? "N" : info.param.kind == 1 ? "B" : "K";
+  if (info.param.log2_samples != 12) name += "_2e" + std::to_string(info.param.log2_samples);
+  return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Terms, NoiseCoverageTest,
                          ::testing::Values(CoverageCase{"white N", 0}, CoverageCase{"flicker B", 1},
                                            CoverageCase{"random walk K", 2}),
-                         [](const auto& info) {
-                           return std::string(info.param.kind == 0   ? "N"
-                                              : info.param.kind == 1 ? "B"
-                                                                     : "K");
-                         });
+                         CaseName);
+// The same on longer records, for docs/METRICS.md (about two minutes; run
+// with --gtest_also_run_disabled_tests --gtest_filter='*LongRecords*').
+INSTANTIATE_TEST_SUITE_P(
+    DISABLED_LongRecords, NoiseCoverageTest,
+    ::testing::Values(CoverageCase{"white N", 0, 14}, CoverageCase{"flicker B", 1, 14},
+                      CoverageCase{"random walk K", 2, 14}, CoverageCase{"white N", 0, 16},
+                      CoverageCase{"flicker B", 1, 16}, CoverageCase{"random walk K", 2, 16}),
+    CaseName);
 
 }  // namespace
 }  // namespace gyrocomp
