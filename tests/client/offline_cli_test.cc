@@ -8,22 +8,47 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
+#include "tests/client/units_json_checks.h"
 
 namespace gyrocomp {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct CliRun {
   int exit_code;
   std::string out;  // stdout and stderr
 };
+
+// The first line of `text` that starts with `first_word`.
+std::string Line(const std::string& text, const std::string& first_word) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t eol = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, eol - at);
+    if (line.compare(0, first_word.size(), first_word) == 0) return line;
+    at = eol + 1;
+  }
+  return "";
+}
+
+// Whitespace-separated words.
+std::vector<std::string> Words(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
 
 class OfflineCliTest : public ::testing::Test {
  protected:
@@ -97,6 +122,98 @@ TEST_F(OfflineCliTest, SimulateFitApplyScoreRoundTrip) {
   EXPECT_EQ(table.exit_code, 0);
   EXPECT_THAT(table.out, HasSubstr("overall"));
   EXPECT_THAT(table.out, HasSubstr("Allan"));
+}
+
+// --units on `score`: Hz by default, deg/h only with a scale factor (the
+// flags', exactly 1 / arcsec_per_pulse), every deg/h figure the Hz one
+// divided by it in the same double operations as core/metrics/units.h.
+TEST_F(OfflineCliTest, ScoreUnitsConvertExactlyAndRefuseDegreesWithoutAScaleFactor) {
+  Simulate("current", 1, "train.csv");
+  Simulate("current", 1001, "test.csv");
+  ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=1 --out m.gcm train.csv").exit_code,
+            0);
+  const auto json = [&](const std::string& flags) {
+    const CliRun r = Gyro("score --model m.gcm test.csv --json " + flags, false);
+    EXPECT_EQ(r.exit_code, 0) << flags << ": " << r.out;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  };
+  const nlohmann::json hz = json("");
+  ASSERT_FALSE(hz.is_null());
+  EXPECT_EQ(json("--units hz"), hz);
+  EXPECT_FALSE(hz["overall"].contains("std_before_deg_per_h"));
+  EXPECT_FALSE(hz["overall"].contains("scale_factor_hz_per_deg_per_h"));
+  EXPECT_FALSE(hz["overall"]["noise_before"]["angle_random_walk"].contains("value_deg_per_sqrt_h"));
+
+  // deg/h without a scale factor: refused, exit 2, saying how to give one.
+  for (const char* units : {"deg_per_h", "both"}) {
+    const CliRun r = Gyro(std::string("score --model m.gcm test.csv --json --units ") + units);
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("needs the gyro's scale factor"));
+    EXPECT_THAT(r.out, HasSubstr("--scale-factor"));
+    EXPECT_THAT(r.out, Not(HasSubstr("std_before")));  // nothing half-written
+  }
+  // Both forms at once, or a non-positive one: refused too.
+  EXPECT_EQ(
+      Gyro("score --model m.gcm test.csv --units both --scale-factor 2 --arcsec-per-pulse 0.5")
+          .exit_code,
+      2);
+  EXPECT_EQ(Gyro("score --model m.gcm test.csv --units both --scale-factor -3").exit_code, 2);
+
+  for (const auto& [flag, s] : std::vector<std::pair<std::string, double>>{
+           {"--arcsec-per-pulse 0.5", 2.0}, {"--scale-factor 3.7", 3.7}}) {
+    for (const char* units : {"deg_per_h", "both"}) {
+      const nlohmann::json deg = json(std::string("--units ") + units + " " + flag);
+      ASSERT_FALSE(deg.is_null());
+      for (const nlohmann::json* part : {&deg["overall"], &deg["records"][0]}) {
+        const nlohmann::json& d = *part;
+        const nlohmann::json& h = part == &deg["overall"] ? hz["overall"] : hz["records"][0];
+        testing::ExpectDegreesPerHourExactly(d, s);
+        // The Hz keys stay, unchanged.
+        EXPECT_EQ(d["std_before_hz"], h["std_before_hz"]);
+        EXPECT_EQ(d["noise_after"]["angle_random_walk"]["value_hz_sqrt_s"],
+                  h["noise_after"]["angle_random_walk"]["value_hz_sqrt_s"]);
+        EXPECT_TRUE(d["stability_10s_before_deg_per_h"].is_number()) << flag;
+        const nlohmann::json& point = d["adev_before"][0];
+        EXPECT_EQ(point["adev_deg_per_h"].get<double>(), point["adev_hz"].get<double>() / s);
+      }
+    }
+  }
+
+  // Tables: Hz columns, deg/h columns, or both; the noise table's units.
+  const CliRun table_hz = Gyro("score --model m.gcm test.csv --units hz");
+  ASSERT_EQ(table_hz.exit_code, 0) << table_hz.out;
+  EXPECT_THAT(table_hz.out, HasSubstr("std_before_hz"));
+  EXPECT_THAT(table_hz.out, Not(HasSubstr("deg_h")));
+  EXPECT_THAT(table_hz.out, Not(HasSubstr("deg/h")));
+  const CliRun table_deg =
+      Gyro("score --model m.gcm test.csv --units deg_per_h --scale-factor 3.7");
+  ASSERT_EQ(table_deg.exit_code, 0) << table_deg.out;
+  EXPECT_THAT(table_deg.out, HasSubstr("std_before_deg_h"));
+  EXPECT_THAT(table_deg.out, Not(HasSubstr("std_before_hz")));
+  EXPECT_THAT(table_deg.out, HasSubstr("deg/sqrt(h)"));
+  EXPECT_THAT(table_deg.out, HasSubstr("scale factor 3.7 Hz per deg/h"));
+  const CliRun table_both =
+      Gyro("score --model m.gcm test.csv --units both --arcsec-per-pulse 0.5");
+  ASSERT_EQ(table_both.exit_code, 0) << table_both.out;
+  EXPECT_THAT(table_both.out, HasSubstr("std_before_hz"));
+  EXPECT_THAT(table_both.out, HasSubstr("std_before_deg_h"));
+  EXPECT_THAT(table_both.out, HasSubstr("Hz*sqrt(s)"));
+  EXPECT_THAT(table_both.out, HasSubstr("deg/sqrt(h)"));
+  EXPECT_THAT(table_both.out, HasSubstr("(0.5 arcsec/pulse)"));
+  // The overall row's std_before in deg/h is the Hz one / 2, to the table's
+  // 4 significant digits.
+  const std::vector<std::string> header = Words(Line(table_both.out, "record"));
+  const std::vector<std::string> overall = Words(Line(table_both.out, "overall"));
+  const auto cell = [&](const std::string& column) {
+    for (std::size_t c = 0; c < header.size() && c < overall.size(); ++c) {
+      if (header[c] == column) return std::stod(overall[c]);
+    }
+    ADD_FAILURE() << "no column " << column;
+    return 0.0;
+  };
+  const double std_hz = hz["overall"]["std_before_hz"].get<double>();
+  EXPECT_NEAR(cell("std_before_hz"), std_hz, 1e-3 * std_hz);
+  EXPECT_NEAR(cell("std_before_deg_h"), std_hz / 2.0, 1e-3 * std_hz / 2.0);
 }
 
 TEST_F(OfflineCliTest, FitIsDeterministic) {
@@ -200,6 +317,43 @@ TEST_F(OfflineCliTest, PlotWritesBiasDriftAndAllanFigures) {
   EXPECT_EQ(allan["labels"], nlohmann::json({"averaging time tau (s)", "Allan deviation (Hz)"}));
   EXPECT_GT(allan["series"]["before"].get<int>(), 3);
   EXPECT_EQ(allan["series"]["before"], allan["series"]["after"]);
+  // The fitted IEEE Std 952 lines: the score's identified terms, two points
+  // each (score --json gives the same fits).
+  const nlohmann::json scored =
+      nlohmann::json::parse(Gyro("score --model m.gcm test.csv --json", false).out);
+  nlohmann::json fitted = nlohmann::json::object();
+  for (const char* side : {"before", "after"}) {
+    for (const auto& [term, letter] :
+         std::vector<std::pair<std::string, std::string>>{{"angle_random_walk", "N"},
+                                                          {"bias_instability", "B"},
+                                                          {"rate_random_walk", "K"},
+                                                          {"rate_ramp", "R"}}) {
+      if (scored["records"][0][std::string("noise_") + side][term]["identified"].get<bool>()) {
+        fitted[std::string("fit-") + side + "-" + letter] = 2;
+      }
+    }
+  }
+  ASSERT_FALSE(fitted.empty());
+  nlohmann::json expected_series = fitted;
+  expected_series["before"] = allan["series"]["before"];
+  expected_series["after"] = allan["series"]["after"];
+  EXPECT_EQ(allan["series"], expected_series);
+  EXPECT_FALSE(fs::exists(dir_ / "figs" / "test.csv-allan-deg_per_h.svg"));
+
+  // In deg/h: with a scale factor only, as its own file.
+  const CliRun refused = Gyro("plot --model m.gcm test.csv --out-dir figs3 --units deg_per_h");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.out, HasSubstr("needs the gyro's scale factor"));
+  EXPECT_FALSE(fs::exists(dir_ / "figs3"));
+  const CliRun deg =
+      Gyro("plot --model m.gcm test.csv --out-dir figs3 --units deg_per_h --arcsec-per-pulse 0.5",
+           false);
+  ASSERT_EQ(deg.exit_code, 0) << deg.out;
+  EXPECT_FALSE(fs::exists(dir_ / "figs3" / "test.csv-allan.svg"));
+  const nlohmann::json allan_deg = SvgStructure(dir_ / "figs3" / "test.csv-allan-deg_per_h.svg");
+  EXPECT_EQ(allan_deg["labels"],
+            nlohmann::json({"averaging time tau (s)", "Allan deviation (\u00b0/h)"}));
+  EXPECT_EQ(allan_deg["series"], allan["series"]);
 
   // The same figures from an `apply --out` file, without the model.
   ASSERT_EQ(Gyro("apply --model m.gcm test.csv --out out.csv").exit_code, 0);
@@ -224,6 +378,31 @@ TEST_F(OfflineCliTest, PlotReadsEvaluateJson) {
   const nlohmann::json r1 = SvgStructure(dir_ / "f" / "r1.csv-allan.svg");
   EXPECT_EQ(r1["series"], nlohmann::json({{"after", 2}, {"before", 2}}));
   EXPECT_FALSE(SvgStructure(dir_ / "f" / "overall-allan.svg").is_null());
+  EXPECT_EQ(Gyro("plot --evaluate-json eval.json --out-dir g --units both").exit_code, 2);
+
+  // With the fits and the scale factor `evaluate --units both --json` prints.
+  std::ofstream(dir_ / "fits.json") << R"({"serial":"S","version":1,"records":[],
+    "overall":{"name":"overall","scale_factor_hz_per_deg_per_h":2,
+      "allan":[{"tau_s":1,"adev_before_hz":0.1,"adev_after_hz":0.01},
+               {"tau_s":4,"adev_before_hz":0.05,"adev_after_hz":0.005}],
+      "noise_before":{"angle_random_walk":{"identified":true,"value_hz_sqrt_s":0.1,
+        "relative_uncertainty":0.1,"tau_min_s":1,"tau_max_s":4,"num_points":3},
+        "rate_ramp":{"identified":false,"value_hz_per_s":0.2}},
+      "noise_after":{"bias_instability":{"identified":true,"value_hz":0.01,
+        "relative_uncertainty":0.2,"tau_min_s":2,"tau_max_s":4,"num_points":2}}}})";
+  const CliRun both = Gyro("plot --evaluate-json fits.json --out-dir h --units both", false);
+  ASSERT_EQ(both.exit_code, 0) << both.out;
+  const nlohmann::json lines =
+      nlohmann::json({{"after", 2}, {"before", 2}, {"fit-after-B", 2}, {"fit-before-N", 2}});
+  EXPECT_EQ(SvgStructure(dir_ / "h" / "overall-allan.svg")["series"], lines);
+  const nlohmann::json deg = SvgStructure(dir_ / "h" / "overall-allan-deg_per_h.svg");
+  EXPECT_EQ(deg["series"], lines);
+  EXPECT_EQ(deg["labels"][1], "Allan deviation (\u00b0/h)");
+  // N = 0.1 Hz·√s at S = 2 Hz per deg/h: 0.1 / (60 · 2) deg/√h in the legend.
+  std::ifstream svg(dir_ / "h" / "overall-allan-deg_per_h.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_THAT(text, HasSubstr(">N before: 0.000833 \u00b0/\u221ah</text>"));
+  EXPECT_THAT(text, HasSubstr(">B after: 0.005 \u00b0/h</text>"));
   std::ofstream(dir_ / "bad.json") << "{\"records\": 3}";
   EXPECT_EQ(Gyro("plot --evaluate-json bad.json").exit_code, 2);
 }
