@@ -17,10 +17,12 @@ Exit 77 (skipped) when selenium or chromium is missing.
 """
 
 import argparse
+import hashlib
 import json
 import os
 import shutil
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -304,6 +306,41 @@ def check_fitted_lines(c, chart, where, record=None):
         check(sorted(keys) == want, "%s fitted lines = identified terms %s" % (where, want))
 
 
+def without_heldout_records(src, dst):
+    """An export file (core/model/export_file.h) like one written before the training report had
+    per-record held-out scores: the same file with those keys taken out of its report and the
+    SHA-256 trailer recomputed."""
+    data = open(src, "rb").read()
+    head, (meta_len,) = data[:12], struct.unpack("<Q", data[12:20])
+    meta = json.loads(data[20:20 + meta_len])
+    report = json.loads(meta["report_json"])
+    report.pop("heldout_basis")
+    report.pop("heldout_records")
+    meta["report_json"] = json.dumps(report, separators=(",", ":"))
+    new_meta = json.dumps(meta, separators=(",", ":")).encode()
+    body = head + struct.pack("<Q", len(new_meta)) + new_meta + data[20 + meta_len:-32]
+    open(dst, "wb").write(body + hashlib.sha256(body).digest())
+
+
+def test_old_report_model_card(c):
+    """A version whose stored report predates the per-record held-out scores (imported from an
+    older export) still shows its report, and the card says it has no held-out rows."""
+    c.bench.gyro("models", "export", "WEB-0002", "--version", "1", "--out", "v1.gyroexp")
+    without_heldout_records(os.path.join(c.bench.tmp, "v1.gyroexp"),
+                            os.path.join(c.bench.tmp, "old.gyroexp"))
+    imported = json.loads(c.bench.gyro("models", "import", "WEB-0002", "old.gyroexp",
+                                       "--json").stdout)
+    version = imported["model"]["version"]
+    c.open("model.html?serial=WEB-0002&version=%d" % version, "model")
+    fields = {tr.get_attribute("data-field"): tr.find_element(By.TAG_NAME, "td").text
+              for tr in c.b.find_elements(By.CSS_SELECTOR, "#report-table tr")}
+    check(fields.get("recipe") == "lm" and "validation_ratio" in fields,
+          "old report still shown: %s" % sorted(fields))
+    check(c.b.find_elements(By.ID, "heldout-missing") and
+          not c.b.find_elements(By.ID, "heldout-table"),
+          "old report: the card says it has no per-record held-out scores")
+
+
 def test_evaluate(c):
     c.open("evaluate.html", "evaluate")
     c.b.find_element(By.ID, "serial").send_keys("WEB-0001")
@@ -393,6 +430,7 @@ def main():
         test_gyro_promote(c)
         test_navigation_cannot(c)
         test_model_card(c)
+        test_old_report_model_card(c)
         test_evaluate(c)
         test_live(c)
         print("web console: all checks passed; screenshots in", args.screenshots)
