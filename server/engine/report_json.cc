@@ -17,13 +17,30 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
       {"glitches_replaced", report.glitches_replaced},
       {"hops_found", report.hops_found},
       {"modes_tracked", report.modes_tracked},
-      {"confidence_scale", report.confidence_scale},
-      {"confidence_coverage", report.confidence_coverage},
-      {"confidence_samples", report.confidence_samples},
       {"num_records", report.num_records},
       {"num_samples", report.num_samples},
       {"data_fingerprint", report.data_fingerprint},
   };
+  // Only a model with confidence has the keys, so older readers and
+  // reports keep their key set.
+  if (report.confidence_scale > 0.0) {
+    j["confidence_scale"] = report.confidence_scale;
+    j["confidence_coverage"] = report.confidence_coverage;
+    j["confidence_samples"] = report.confidence_samples;
+  }
+  if (!report.heldout_basis.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const HeldOutRecordScore& r : report.heldout_records) {
+      rows.push_back({{"name", r.name},
+                      {"index", r.index},
+                      {"num_samples", r.num_samples},
+                      {"std_before_hz", r.std_before_hz},
+                      {"std_after_hz", r.std_after_hz},
+                      {"ratio", r.ratio}});
+    }
+    j["heldout_basis"] = report.heldout_basis;
+    j["heldout_records"] = std::move(rows);
+  }
   if (!sweep.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : sweep) {
