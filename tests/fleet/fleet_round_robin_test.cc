@@ -24,10 +24,10 @@
 #include "gtest/gtest.h"
 #include "httplib.h"
 #include "tests/client/remote/cli_runner.h"
-#include "tests/client/remote/server_process.h"
 #include "tests/client/remote/test_data.h"
 #include "tests/testutil/fake_dns_server.h"
 #include "tests/testutil/postgres_cluster.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

@@ -26,9 +26,9 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "registry/postgres_registry.h"
-#include "tests/client/remote/server_process.h"
 #include "tests/client/remote/test_data.h"
 #include "tests/testutil/postgres_cluster.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

@@ -15,9 +15,9 @@
 #include "client/client.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/client/remote/server_process.h"
 #include "tests/testutil/pg_fault_proxy.h"
 #include "tests/testutil/postgres_cluster.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

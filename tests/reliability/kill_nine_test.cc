@@ -19,8 +19,8 @@
 #include "absl/strings/str_cat.h"
 #include "core/model/model_codec.h"
 #include "registry/sqlite_registry.h"
-#include "tests/server/server_process.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

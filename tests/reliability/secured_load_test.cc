@@ -16,9 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/server_process.h"
 
 namespace gyrocomp::testing {
 namespace {

@@ -12,8 +12,8 @@
 
 #include "core/model/model_codec.h"
 #include "registry/sqlite_registry.h"
-#include "tests/server/server_process.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

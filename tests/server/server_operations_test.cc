@@ -26,8 +26,8 @@
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "nlohmann/json.hpp"
 #include "server/rpc/server_exit_codes.h"
-#include "tests/server/server_process.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/server_process.h"
 #include "version/version.h"
 
 namespace gyrocomp::testing {

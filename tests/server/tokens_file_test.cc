@@ -14,10 +14,10 @@
 
 #include "core/base/private_file.h"
 #include "server/rpc/auth.h"
-#include "tests/server/server_process.h"
 #include "tests/server/test_certificates.h"
 #include "tests/server/test_server.h"
 #include "tests/testutil/file_mode.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp::testing {

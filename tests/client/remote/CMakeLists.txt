@@ -4,12 +4,11 @@ if(NOT TARGET gyrocomp_client OR NOT TARGET gyrocomp-server)
   return()
 endif()
 
-add_library(client_remote_testutil STATIC server_process.cc cli_runner.cc)
-target_link_libraries(client_remote_testutil PUBLIC gyrocomp_testutil absl::status absl::statusor
+add_library(client_remote_testutil STATIC cli_runner.cc)
+target_link_libraries(client_remote_testutil PUBLIC gyrocomp_testutil gyrocomp_server_process absl::status absl::statusor
                       absl::strings absl::time)
 target_compile_options(client_remote_testutil PRIVATE ${GYROCOMP_WARNINGS})
 target_compile_definitions(client_remote_testutil PRIVATE
-  GYROCOMP_SERVER_PATH="$<TARGET_FILE:gyrocomp-server>"
   GYROCOMP_CLI_PATH="$<TARGET_FILE:gyrocomp>")
 
 gyrocomp_test(client_remote_tests DEPS gyrocomp_client gyrocomp_sim client_remote_testutil)

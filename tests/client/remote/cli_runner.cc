@@ -6,12 +6,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/base/file_io.h"
-#include "tests/client/remote/server_process.h"
 
 extern char** environ;
 
@@ -30,6 +30,15 @@ std::string TempPath(const char* tag) {
 }
 
 }  // namespace
+
+std::string CliBinary() {
+#ifdef GYROCOMP_CLI_PATH
+  return GYROCOMP_CLI_PATH;
+#else
+  const char* env = std::getenv("GYROCOMP_CLI_PATH");
+  return env != nullptr ? env : "";
+#endif
+}
 
 CliProcess::CliProcess(const std::vector<std::string>& args, const Env& env)
     : out_path_(TempPath("out")), err_path_(TempPath("err")) {

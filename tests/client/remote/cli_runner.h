@@ -11,6 +11,9 @@
 
 namespace gyrocomp::testing {
 
+// Path of the gyrocomp CLI under test (GYROCOMP_CLI_PATH).
+std::string CliBinary();
+
 struct CliResult {
   int exit_code = -1;  // 128 + signal when killed by one
   std::string out;     // stdout

@@ -19,7 +19,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "sim/fixtures/models.h"
-#include "tests/client/remote/server_process.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {

@@ -10,8 +10,8 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/client/remote/cli_runner.h"
-#include "tests/client/remote/server_process.h"
 #include "tests/testutil/file_mode.h"
+#include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
 
 namespace gyrocomp {
