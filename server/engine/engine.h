@@ -75,23 +75,6 @@ class Engine {
   // queued trainings.
   void Shutdown();
 
-  // Shorthands for the parts' members of the same meaning.
-  ModelRegistry& registry() { return models_.registry(); }
-  absl::StatusOr<ResolvedModel> LoadModel(const std::string& serial,
-                                          const VersionSelection& selection) {
-    return models_.LoadModel(serial, selection);
-  }
-  absl::Status CheckTrainingSpec(const TrainingSpec& spec) { return training_.CheckSpec(spec); }
-  absl::StatusOr<std::shared_ptr<TrainingJob>> StartTraining(TrainingSpec spec,
-                                                             std::vector<Record> records) {
-    return training_.Start(std::move(spec), std::move(records));
-  }
-  ModelCache::Stats cache_stats() const { return models_.cache_stats(); }
-  bool resolution_cache_live() const { return models_.resolution_cache_live(); }
-  std::size_t trainings_queued() const { return training_.queued(); }
-  std::size_t trainings_running() const { return training_.running(); }
-  const TrainingStats& training_stats() const { return training_.stats(); }
-
  private:
   EngineOptions options_;
   // Destroyed in reverse: the queues join their workers while the store

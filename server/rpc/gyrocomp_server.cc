@@ -141,7 +141,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   // user on this port would then silently take a share of its clients. Off,
   // a port in use makes Start fail instead.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
-  ModelRegistry* registry_ptr = &server->engine_->registry();
+  ModelRegistry* registry_ptr = &server->engine_->models().registry();
   const std::string location = options.registry_path;
   server->health_ = std::make_unique<RegistryHealth>(
       [registry_ptr, location] { return ProbeRegistry(*registry_ptr, location); },
@@ -165,8 +165,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   if (!options.metrics_listen.empty()) {
     GyrocompServer* self = server.get();
     absl::StatusOr<std::unique_ptr<MetricsHttpServer>> http = MetricsHttpServer::Start(
-        options.metrics_listen,
-        [self] { return self->metrics_.Render(*self->engine_, self->engine_->registry()); });
+        options.metrics_listen, [self] { return self->metrics_.Render(*self->engine_); });
     if (!http.ok()) {
       return WithStartStage(
           http.status(), absl::IsInvalidArgument(http.status()) ? Stage::kConfig : Stage::kListen);

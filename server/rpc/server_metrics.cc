@@ -112,7 +112,7 @@ std::int64_t ServerMetrics::open_streams(Stream kind) const {
   return open_streams_[static_cast<int>(kind)].load(std::memory_order_relaxed);
 }
 
-std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry) const {
+std::string ServerMetrics::Render(Engine& engine) const {
   std::vector<prometheus::MetricFamily> families = registry_->Collect();
   MetricFamilies out;
 
@@ -133,13 +133,13 @@ std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry)
       .Sample({}, static_cast<double>(samples_compensated_.load(std::memory_order_relaxed)));
 
   out.Gauge("gyrocomp_training_queue_depth", "Trainings waiting for a worker.")
-      .Sample({}, static_cast<double>(engine.trainings_queued()));
+      .Sample({}, static_cast<double>(engine.training().queued()));
   out.Gauge("gyrocomp_training_queue_capacity",
             "Trainings that may wait (--training-queue); one more is RESOURCE_EXHAUSTED.")
       .Sample({}, static_cast<double>(engine.options().training_queue));
   out.Gauge("gyrocomp_trainings_running", "Trainings running on a worker now.")
-      .Sample({}, static_cast<double>(engine.trainings_running()));
-  const TrainingStats& training = engine.training_stats();
+      .Sample({}, static_cast<double>(engine.training().running()));
+  const TrainingStats& training = engine.training().stats();
   out.Counter("gyrocomp_trainings_total", "Finished trainings by status code.");
   for (int code = 0; code < StatusCodeCounts::kNumCodes; ++code) {
     const std::uint64_t n = training.outcomes.count(code);
@@ -148,7 +148,7 @@ std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry)
   out.Histogram("gyrocomp_training_duration_seconds", "Training duration from queueing to its end.")
       .Series({}, training.duration_s.snapshot());
 
-  const ModelCache::Stats cache = engine.cache_stats();
+  const ModelCache::Stats cache = engine.models().cache_stats();
   out.Counter("gyrocomp_model_cache_hits_total",
               "Model loads answered from the decoded-model cache.")
       .Sample({}, static_cast<double>(cache.hits));
@@ -163,7 +163,7 @@ std::string ServerMetrics::Render(const Engine& engine, ModelRegistry& registry)
             "reached (the health service then says NOT_SERVING).");
   if (registry_up_) out.Sample({}, registry_up_() ? 1 : 0);
   // A registry that cannot answer now leaves its families without samples.
-  const absl::StatusOr<RegistrySize> size = registry.Size();
+  const absl::StatusOr<RegistrySize> size = engine.models().registry().Size();
   out.Gauge("gyrocomp_registry_size_bytes",
             "Bytes the registry occupies: the SQLite database file (db) and its write-ahead "
             "log (wal), or the registry tables on PostgreSQL (db).");

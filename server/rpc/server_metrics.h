@@ -101,9 +101,10 @@ class ServerMetrics {
   // (server/rpc/registry_health.h). Without one the family has no sample.
   void SetRegistryUp(std::function<bool()> registry_up) { registry_up_ = std::move(registry_up); }
 
-  // The exposition text: everything above plus the engine's and the
-  // registry's numbers (ModelRegistry::Size) read now.
-  std::string Render(const Engine& engine, ModelRegistry& registry) const;
+  // The exposition text: everything above plus the numbers of the engine's
+  // parts (training queue, model cache, and the registry's
+  // ModelRegistry::Size) read now.
+  std::string Render(Engine& engine) const;
 
  private:
   std::shared_ptr<prometheus::Registry> registry_;

@@ -126,17 +126,19 @@ TEST(EngineTest, TrainingJobStoresOnceAndReportsProgress) {
   spec.notes = "engine test";
   spec.actor = "tester";
   GYRO_ASSERT_OK_AND_ASSIGN(std::shared_ptr<TrainingJob> job,
-                            engine.StartTraining(spec, testing::SimRecords("GYRO-ENG", 2, 4)));
+                            engine.training().Start(spec, testing::SimRecords("GYRO-ENG", 2, 4)));
   while (!job->done()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_THAT(job->outcome(), IsOk());
   EXPECT_EQ(job->outcome()->info.version, 1);
   EXPECT_EQ(job->outcome()->alias_set, "candidate");
   EXPECT_TRUE(job->snapshot().done);
-  GYRO_ASSERT_OK_AND_ASSIGN(ResolvedModel resolved,
-                            engine.LoadModel("GYRO-ENG", VersionSelection::Alias("candidate")));
+  GYRO_ASSERT_OK_AND_ASSIGN(
+      ResolvedModel resolved,
+      engine.models().LoadModel("GYRO-ENG", VersionSelection::Alias("candidate")));
   EXPECT_EQ(resolved.version, 1);
   EXPECT_EQ(resolved.model->serial, "GYRO-ENG");
-  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel stored, engine.registry().GetVersion("GYRO-ENG", 1, false));
+  GYRO_ASSERT_OK_AND_ASSIGN(StoredModel stored,
+                            engine.models().registry().GetVersion("GYRO-ENG", 1, false));
   EXPECT_EQ(stored.info.notes, "engine test");
   EXPECT_THAT(stored.info.report_json, HasSubstr("\"recipe\":\"linear\""));
 }
@@ -153,14 +155,14 @@ TEST(EngineTest, CancelledJobStoresNothing) {
   spec.recipe_name = "paper";
   spec.recipe_options = {{"max_epochs", "100000"}, {"max_fail", "100000"}, {"min_grad", "0"}};
   GYRO_ASSERT_OK_AND_ASSIGN(std::shared_ptr<TrainingJob> job,
-                            engine.StartTraining(spec, testing::SimRecords("GYRO-ENG-C", 2, 4)));
+                            engine.training().Start(spec, testing::SimRecords("GYRO-ENG-C", 2, 4)));
   while (job->snapshot().progress.epoch == 0 && !job->done()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   job->Cancel();
   while (!job->done()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   EXPECT_THAT(job->outcome(), StatusIs(absl::StatusCode::kCancelled));
-  EXPECT_THAT(engine.registry().ListModels("GYRO-ENG-C", {}),
+  EXPECT_THAT(engine.models().registry().ListModels("GYRO-ENG-C", {}),
               StatusIs(absl::StatusCode::kNotFound));
 }
 
@@ -171,20 +173,20 @@ TEST(EngineTest, RejectsBadSpecsBeforeQueueing) {
   Engine engine(std::move(registry), EngineOptions{});
   TrainingSpec spec;
   spec.serial = "GYRO-OK";
-  EXPECT_THAT(engine.CheckTrainingSpec(spec), IsOk());
+  EXPECT_THAT(engine.training().CheckSpec(spec), IsOk());
   spec.station_id = "bench\n7";
-  EXPECT_THAT(engine.CheckTrainingSpec(spec),
+  EXPECT_THAT(engine.training().CheckSpec(spec),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("station_id")));
   spec.station_id = "";
   spec.notes = std::string(5000, 'n');
-  EXPECT_THAT(engine.CheckTrainingSpec(spec),
+  EXPECT_THAT(engine.training().CheckSpec(spec),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("notes")));
   spec.notes = "";
   spec.recipe_options = {{"no_such_option", "1"}};
-  EXPECT_THAT(engine.CheckTrainingSpec(spec), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(engine.training().CheckSpec(spec), StatusIs(absl::StatusCode::kInvalidArgument));
   spec.recipe_options = {};
   spec.set_alias = "7up";
-  EXPECT_THAT(engine.CheckTrainingSpec(spec), StatusIs(absl::StatusCode::kInvalidArgument));
+  EXPECT_THAT(engine.training().CheckSpec(spec), StatusIs(absl::StatusCode::kInvalidArgument));
 }
 
 }  // namespace

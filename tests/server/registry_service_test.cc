@@ -115,7 +115,7 @@ TEST_F(RegistryServiceTest, GetModelIsServedFromTheModelCacheAndSeesAliasMoves) 
   };
   const auto alias = [](const char* a) { return [a](v1::VersionSelector* s) { s->set_alias(a); }; };
   const auto latest = [](v1::VersionSelector* s) { s->set_latest(true); };
-  const auto stats = [&] { return server_->server().engine().cache_stats(); };
+  const auto stats = [&] { return server_->server().engine().models().cache_stats(); };
 
   const ModelCache::Stats before = stats();
   const Got first = get(version(1));
