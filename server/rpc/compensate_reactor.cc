@@ -11,22 +11,19 @@ namespace gyrocomp {
 
 CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
                                      const ServiceContext& services)
-    : context_(context),
-      services_(services),
-      open_stream_(services.metrics, ServerMetrics::Stream::kCompensate) {
-  absl::StatusOr<Caller> caller =
-      AdmitStream(services_, *context_, Permission::kCompensate, &slot_);
+    : call_(context, services, ServerMetrics::Stream::kCompensate) {
+  absl::StatusOr<Caller> caller = call_.Admit(Permission::kCompensate);
   if (!caller.ok()) {
     End(caller.status());
     return;
   }
-  client_ = ClientIdentity(*context_, *caller, !services_.authorizer->open());
+  client_ = ClientIdentity(call_.context(), *caller, !call_.services().authorizer->open());
   StartRead(&request_);
 }
 
 void CompensateReactor::End(const absl::Status& status) {
   tap_ = OpenStreams::Handle();
-  EndStream(*this, slot_, status);
+  call_.End(*this, status);
 }
 
 absl::Status CompensateReactor::HandleRequest() {
@@ -40,21 +37,22 @@ absl::Status CompensateReactor::HandleRequest() {
           FromProto(header.selector(), header.has_selector());
       if (!selection.ok()) return selection.status();
       absl::StatusOr<std::unique_ptr<CompensationSession>> session =
-          services_.engine->OpenCompensation(header.serial(), *selection,
-                                             header.allow_period_mismatch());
+          call_.services().engine->OpenCompensation(header.serial(), *selection,
+                                                    header.allow_period_mismatch());
       if (!session.ok()) return session.status();
       absl::StatusOr<double> scale =
-          services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
+          call_.services().engine->models().ScaleFactorHzPerDegPerHour(header.serial());
       if (!scale.ok()) return scale.status();
       session_ = *std::move(session);
-      if (services_.open_streams != nullptr) {
-        tap_ = services_.open_streams->Open(session_->serial(), session_->version(), client_);
+      if (call_.services().open_streams != nullptr) {
+        tap_ =
+            call_.services().open_streams->Open(session_->serial(), session_->version(), client_);
       }
       spdlog::info("{}", LogEvent("compensate.open")
                              .With("serial", session_->serial())
                              .With("version", session_->version())
                              .With("resolved_from", session_->resolved_from())
-                             .With("peer", context_->peer())
+                             .With("peer", call_.context().peer())
                              .line());
       v1::StreamOpened* opened = response_.mutable_opened();
       opened->set_serial(session_->serial());
@@ -83,7 +81,7 @@ absl::Status CompensateReactor::HandleRequest() {
           session_->Process(view, {out->mutable_compensated_bias_hz()->mutable_data(), size},
                             {out->mutable_predicted_drift_hz()->mutable_data(), size},
                             {out->mutable_flags()->mutable_data(), size}));
-      services_.metrics->AddSamplesCompensated(n);
+      call_.services().metrics->AddSamplesCompensated(n);
       if (tap_)
         tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
       return absl::OkStatus();
@@ -96,7 +94,7 @@ absl::Status CompensateReactor::HandleRequest() {
 
 void CompensateReactor::OnReadDone(bool ok) {
   if (!ok) {
-    if (context_->IsCancelled()) {
+    if (call_.context().IsCancelled()) {
       End(absl::CancelledError("Compensate cancelled by the client"));
     } else if (session_ == nullptr) {
       End(absl::InvalidArgumentError("Compensate stream ended without a header"));

@@ -8,6 +8,7 @@
 #include "gyrocomp/v1/compensation.pb.h"
 #include "server/engine/compensation_session.h"
 #include "server/rpc/service_context.h"
+#include "server/rpc/stream_call.h"
 
 namespace gyrocomp {
 
@@ -30,10 +31,7 @@ class CompensateReactor
   // Releases the stream slot and finishes the call with `status`.
   void End(const absl::Status& status);
 
-  grpc::CallbackServerContext* const context_;
-  const ServiceContext services_;
-  const ServerMetrics::OpenStream open_stream_;
-  ClientStreamQuota::Slot slot_;
+  StreamCall call_;
   v1::CompensateRequest request_;
   v1::CompensateResponse response_;
   std::unique_ptr<CompensationSession> session_;

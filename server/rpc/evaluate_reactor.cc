@@ -13,12 +13,10 @@ constexpr std::size_t kMinScoredSamplesPerRecord = 3;
 
 EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
                                  const ServiceContext& services, v1::EvaluateResponse* response)
-    : context_(context),
-      services_(services),
-      open_stream_(services.metrics, ServerMetrics::Stream::kEvaluate),
+    : call_(context, services, ServerMetrics::Stream::kEvaluate),
       response_(response),
       assembler_(services.engine->options().limits) {
-  absl::StatusOr<Caller> caller = AdmitStream(services_, *context_, Permission::kEvaluate, &slot_);
+  absl::StatusOr<Caller> caller = call_.Admit(Permission::kEvaluate);
   if (!caller.ok()) {
     End(caller.status());
     return;
@@ -26,7 +24,7 @@ EvaluateReactor::EvaluateReactor(grpc::CallbackServerContext* context,
   StartRead(&request_);
 }
 
-void EvaluateReactor::End(const absl::Status& status) { EndStream(*this, slot_, status); }
+void EvaluateReactor::End(const absl::Status& status) { call_.End(*this, status); }
 
 absl::Status EvaluateReactor::HandleRequest() {
   switch (request_.kind_case()) {
@@ -37,11 +35,11 @@ absl::Status EvaluateReactor::HandleRequest() {
           FromProto(header.selector(), header.has_selector());
       if (!selection.ok()) return selection.status();
       absl::StatusOr<ResolvedModel> model =
-          services_.engine->models().LoadModel(header.serial(), *selection);
+          call_.services().engine->models().LoadModel(header.serial(), *selection);
       if (!model.ok()) return model.status();
       model_ = *std::move(model);
       absl::StatusOr<double> scale =
-          services_.engine->models().ScaleFactorHzPerDegPerHour(header.serial());
+          call_.services().engine->models().ScaleFactorHzPerDegPerHour(header.serial());
       if (!scale.ok()) return scale.status();
       scale_factor_hz_per_deg_per_h_ = *scale;
       serial_ = header.serial();
@@ -67,7 +65,7 @@ absl::Status EvaluateReactor::StartScoring() {
       std::move(assembler_).Finish(kMinScoredSamplesPerRecord);
   if (!records.ok()) return records.status();
   auto shared = std::make_shared<std::vector<Record>>(*std::move(records));
-  return services_.engine->evaluations().Run([this, shared] {
+  return call_.services().engine->evaluations().Run([this, shared] {
     absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model_.model, *shared);
     if (evaluation.ok()) {
       response_->set_serial(serial_);
@@ -80,7 +78,7 @@ absl::Status EvaluateReactor::StartScoring() {
 
 void EvaluateReactor::OnReadDone(bool ok) {
   if (!ok) {
-    if (context_->IsCancelled()) {
+    if (call_.context().IsCancelled()) {
       End(absl::CancelledError("Evaluate cancelled by the client"));
       return;
     }

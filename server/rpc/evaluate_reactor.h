@@ -7,6 +7,7 @@
 #include "server/engine/engine.h"
 #include "server/engine/record_assembler.h"
 #include "server/rpc/service_context.h"
+#include "server/rpc/stream_call.h"
 
 namespace gyrocomp {
 
@@ -28,10 +29,7 @@ class EvaluateReactor : public grpc::ServerReadReactor<v1::EvaluateRequest> {
   // Releases the stream slot and finishes the call with `status`.
   void End(const absl::Status& status);
 
-  grpc::CallbackServerContext* const context_;
-  const ServiceContext services_;
-  const ServerMetrics::OpenStream open_stream_;
-  ClientStreamQuota::Slot slot_;
+  StreamCall call_;
   v1::EvaluateResponse* const response_;
   v1::EvaluateRequest request_;
   bool have_header_ = false;
