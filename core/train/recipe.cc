@@ -10,7 +10,6 @@ namespace {
 // initialisation, no early stopping beyond MATLAB's own.
 Recipe PaperRecipe() {
   Recipe r;
-  r.name = "paper";
   r.hidden = {5};
   r.trainer = TrainerKind::kTraingdx;
   r.max_epochs = 1000;
@@ -23,7 +22,6 @@ Recipe PaperRecipe() {
 // three features.
 Recipe LinearRecipe() {
   Recipe r;
-  r.name = "linear";
   r.hidden = {};
   r.trainer = TrainerKind::kLinear;
   r.restarts = 1;
@@ -34,7 +32,6 @@ Recipe LinearRecipe() {
 // compensated std ratio.
 Recipe LmRecipe() {
   Recipe r;
-  r.name = "lm";
   r.hidden = {5};
   r.trainer = TrainerKind::kTrainlm;
   r.max_epochs = 200;
@@ -49,7 +46,6 @@ Recipe LmRecipe() {
 // turn into a linear drift.
 Recipe EnsembleRecipe() {
   Recipe r = LmRecipe();
-  r.name = "ensemble";
   r.restarts = 10;
   r.ensemble = 5;
   return r;
@@ -60,7 +56,6 @@ Recipe EnsembleRecipe() {
 // stopped on the held-out ratio.
 Recipe DriftRecipe() {
   Recipe r = LmRecipe();
-  r.name = "drift";
   r.restarts = 6;
   r.drift_epochs = 60;
   return r;
@@ -78,7 +73,6 @@ Recipe DriftRecipe() {
 // docs/REPRODUCTION.md (#members, #mode-hops).
 Recipe OutputErrorRecipe() {
   Recipe r;
-  r.name = "oe";
   r.hidden = {20};
   r.trainer = TrainerKind::kTrainlm;  // not run: the start trains the member
   r.start = MemberStart::kOutputError;
@@ -91,10 +85,23 @@ Recipe OutputErrorRecipe() {
   return r;
 }
 
+// Every recipe by name, in RecipeNames() order; the factories leave the
+// name to this table.
+struct NamedRecipe {
+  const char* name;
+  Recipe (*make)();
+};
+constexpr NamedRecipe kRecipes[] = {
+    {"paper", PaperRecipe},       {"linear", LinearRecipe}, {"lm", LmRecipe},
+    {"ensemble", EnsembleRecipe}, {"drift", DriftRecipe},   {"oe", OutputErrorRecipe},
+};
+
 }  // namespace
 
 std::vector<std::string> RecipeNames() {
-  return {"paper", "linear", "lm", "ensemble", "drift", "oe"};
+  std::vector<std::string> names;
+  for (const NamedRecipe& r : kRecipes) names.push_back(r.name);
+  return names;
 }
 
 // The recipe that measured best on held-out simulated records
@@ -102,12 +109,12 @@ std::vector<std::string> RecipeNames() {
 std::string DefaultRecipeName() { return "oe"; }
 
 absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
-  if (name == "paper") return PaperRecipe();
-  if (name == "linear") return LinearRecipe();
-  if (name == "lm") return LmRecipe();
-  if (name == "ensemble") return EnsembleRecipe();
-  if (name == "drift") return DriftRecipe();
-  if (name == "oe") return OutputErrorRecipe();
+  for (const NamedRecipe& named : kRecipes) {
+    if (name != named.name) continue;
+    Recipe r = named.make();
+    r.name = named.name;
+    return r;
+  }
   return absl::NotFoundError(absl::StrCat("unknown recipe '", name,
                                           "' (known: ", absl::StrJoin(RecipeNames(), ", "), ")"));
 }

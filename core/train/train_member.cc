@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "core/base/status_macros.h"
 #include "core/train/dataset.h"
@@ -11,6 +12,31 @@
 #include "core/train/trainlm.h"
 
 namespace gyrocomp {
+namespace {
+
+// Layer sizes of the recipe's network: the features, the hidden layers, one
+// output.
+std::vector<int> LayerSizes(const Recipe& recipe) {
+  std::vector<int> sizes = {kNumFeatures};
+  sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
+  sizes.push_back(1);
+  return sizes;
+}
+
+// The recipe's stopping rules in either trainer's options (GdxOptions,
+// LmOptions: the fields of the same names); the rest at their defaults.
+template <typename TrainerOptions>
+TrainerOptions StoppingOptions(const Recipe& recipe, double goal_mse) {
+  TrainerOptions o;
+  o.epochs = recipe.max_epochs;
+  o.goal = goal_mse;
+  o.min_grad = recipe.min_grad;
+  o.max_fail = recipe.max_fail;
+  o.weight_decay = recipe.weight_decay;
+  return o;
+}
+
+}  // namespace
 
 absl::StatusOr<TrainedMember> TrainMember(const Recipe& recipe, const FeatureSet& train,
                                           const FeatureSet& validation, double goal_mse,
@@ -35,26 +61,12 @@ absl::StatusOr<TrainedMember> TrainMember(const Recipe& recipe, const FeatureSet
     if (recipe.trainer == TrainerKind::kLinear) {
       return TrainLinear(train_set, val, recipe.weight_decay);
     }
-    std::vector<int> sizes = {kNumFeatures};
-    sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
-    sizes.push_back(1);
-    GYRO_ASSIGN_OR_RETURN(const Network initial, Network::CreateRandom(sizes, seed));
+    GYRO_ASSIGN_OR_RETURN(const Network initial, Network::CreateRandom(LayerSizes(recipe), seed));
     if (recipe.trainer == TrainerKind::kTraingdx) {
-      GdxOptions o;
-      o.epochs = recipe.max_epochs;
-      o.goal = goal_mse;
-      o.min_grad = recipe.min_grad;
-      o.max_fail = recipe.max_fail;
-      o.weight_decay = recipe.weight_decay;
-      return TrainGdx(initial, train_set, val, o, hooks);
+      return TrainGdx(initial, train_set, val, StoppingOptions<GdxOptions>(recipe, goal_mse),
+                      hooks);
     }
-    LmOptions o;
-    o.epochs = recipe.max_epochs;
-    o.goal = goal_mse;
-    o.min_grad = recipe.min_grad;
-    o.max_fail = recipe.max_fail;
-    o.weight_decay = recipe.weight_decay;
-    return TrainLm(initial, train_set, val, o, hooks);
+    return TrainLm(initial, train_set, val, StoppingOptions<LmOptions>(recipe, goal_mse), hooks);
   };
   GYRO_ASSIGN_OR_RETURN(TrainerResult result, train_one());
   return TrainedMember{std::move(result.network), result.epochs, result.train_perf};
@@ -66,9 +78,6 @@ absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& 
                                         std::uint64_t seed, const MemberProgressFn& progress,
                                         const std::function<bool()>& cancelled) {
   if (recipe.start == MemberStart::kOutputError) {
-    std::vector<int> sizes = {kNumFeatures};
-    sizes.insert(sizes.end(), recipe.hidden.begin(), recipe.hidden.end());
-    sizes.push_back(1);
     OutputErrorOptions o;
     o.anchored = recipe.anchored;
     o.level_scale = recipe.oe_level_scale;
@@ -77,7 +86,7 @@ absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& 
     o.second_difference_gain = recipe.oe_second_difference_gain;
     o.ridge = recipe.oe_ridge;
     GYRO_ASSIGN_OR_RETURN(OutputErrorMember start,
-                          StartOutputError(sizes, data.drift_train, o, seed));
+                          StartOutputError(LayerSizes(recipe), data.drift_train, o, seed));
     if (progress) progress("train", 0, 0.0, 0.0);
     return BuiltMember{TrainedMember{std::move(start.network), 0, 0.0},
                        std::move(start.held_out_drift), std::move(start.mode_coefficients)};

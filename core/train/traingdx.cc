@@ -1,31 +1,28 @@
 #include "core/train/traingdx.h"
 
 #include <cmath>
+#include <optional>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
+#include "core/base/status_macros.h"
 #include "core/train/early_stopping.h"
+#include "core/train/epoch_loop.h"
 #include "core/train/objective.h"
 #include "core/train/trainer_checks.h"
 
 namespace gyrocomp {
 
 absl::Status ValidateGdxOptions(const GdxOptions& o) {
-  if (o.epochs < 0) return OptionError("epochs", o.epochs, ">= 0");
-  if (o.max_fail < 1) return OptionError("max_fail", o.max_fail, ">= 1");
-  if (!(o.goal >= 0.0) || !std::isfinite(o.goal)) return OptionError("goal", o.goal, ">= 0");
-  if (!(o.lr >= 0.0) || !std::isfinite(o.lr)) return OptionError("lr", o.lr, ">= 0");
+  GYRO_RETURN_IF_ERROR(CheckEpochOptions(o.epochs, o.max_fail, o.goal));
+  GYRO_RETURN_IF_ERROR(CheckNonNegative("lr", o.lr));
   if (!(o.lr_inc >= 1.0) || !std::isfinite(o.lr_inc))
     return OptionError("lr_inc", o.lr_inc, ">= 1");
   if (!(o.lr_dec >= 0.0 && o.lr_dec <= 1.0)) return OptionError("lr_dec", o.lr_dec, "in [0, 1]");
   if (!(o.max_perf_inc >= 1.0) || !std::isfinite(o.max_perf_inc))
     return OptionError("max_perf_inc", o.max_perf_inc, ">= 1");
   if (!(o.mc >= 0.0 && o.mc <= 1.0)) return OptionError("mc", o.mc, "in [0, 1]");
-  if (!(o.min_grad >= 0.0) || !std::isfinite(o.min_grad))
-    return OptionError("min_grad", o.min_grad, ">= 0");
-  if (!(o.weight_decay >= 0.0) || !std::isfinite(o.weight_decay))
-    return OptionError("weight_decay", o.weight_decay, ">= 0");
-  return absl::OkStatus();
+  GYRO_RETURN_IF_ERROR(CheckNonNegative("min_grad", o.min_grad));
+  return CheckNonNegative("weight_decay", o.weight_decay);
 }
 
 absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& train,
@@ -52,39 +49,24 @@ absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& tr
   EarlyStopping early(validation, options.max_fail);
   early.Observe(0, net, perf, /*params_changed=*/true);
 
+  const StopCriteria criteria{options.epochs, options.goal, options.min_grad};
   StopReason stop = StopReason::kMaxEpochs;
   int epoch = 0;
   for (;; ++epoch) {
-    if (hooks.cancelled && hooks.cancelled()) {
-      return absl::CancelledError(absl::StrCat("traingdx cancelled at epoch ", epoch));
-    }
+    GYRO_RETURN_IF_ERROR(CheckCancelled(hooks, "traingdx", epoch));
     const double gradient_norm = gradient.norm();
-    bool stopping = true;
-    if (perf <= options.goal) {
-      stop = StopReason::kGoal;
-    } else if (epoch == options.epochs) {
-      stop = StopReason::kMaxEpochs;
-    } else if (gradient_norm <= options.min_grad) {
-      stop = StopReason::kMinGrad;
-    } else if (early.ShouldStop()) {
-      stop = StopReason::kValidation;
-    } else {
-      stopping = false;
+    const std::optional<StopReason> stopping =
+        StopTest(criteria, epoch, perf, gradient_norm, early);
+    ReportEpoch(hooks, epoch,
+                EpochReport{.train_perf = perf,
+                            .gradient_norm = gradient_norm,
+                            .learning_rate = lr,
+                            .step_accepted = accepted},
+                early, net);
+    if (stopping.has_value()) {
+      stop = *stopping;
+      break;
     }
-    if (hooks.on_epoch) {
-      hooks.on_epoch(EpochReport{
-          .epoch = epoch,
-          .train_perf = perf,
-          .validation_perf = early.validation_perf(),
-          .gradient_norm = gradient_norm,
-          .learning_rate = lr,
-          .mu = 0.0,
-          .validation_failures = early.failures(),
-          .step_accepted = accepted,
-          .params = &net.params(),
-      });
-    }
-    if (stopping) break;
 
     // dX = mc dX + (1 - mc) lr gX, gX = -gradient.
     const double mc = drop_momentum ? 0.0 : options.mc;
@@ -106,17 +88,7 @@ absl::StatusOr<TrainerResult> TrainGdx(const Network& initial, const Dataset& tr
     early.Observe(epoch + 1, net, perf, accepted);
   }
 
-  net.set_params(early.best_params());
-  return TrainerResult{
-      .network = std::move(net),
-      .stop_reason = stop,
-      .epochs = epoch,
-      .best_epoch = early.best_epoch(),
-      .train_perf = early.best_train_perf(),
-      .validation_perf = early.best_validation_perf(),
-      .has_validation = early.has_validation(),
-      .gradient_norm = gradient.norm(),
-  };
+  return BestResult(std::move(net), stop, epoch, early, gradient.norm());
 }
 
 }  // namespace gyrocomp

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "Eigen/Cholesky"
-#include "absl/strings/str_cat.h"
+#include "core/base/status_macros.h"
 #include "core/nn/derivatives.h"
 #include "core/train/early_stopping.h"
+#include "core/train/epoch_loop.h"
 #include "core/train/objective.h"
 #include "core/train/trainer_checks.h"
 
@@ -46,19 +48,14 @@ LmSystem BuildSystem(const Network& net, Eigen::Index num_samples, double weight
 }  // namespace
 
 absl::Status ValidateLmOptions(const LmOptions& o) {
-  if (o.epochs < 0) return OptionError("epochs", o.epochs, ">= 0");
-  if (o.max_fail < 1) return OptionError("max_fail", o.max_fail, ">= 1");
-  if (!(o.goal >= 0.0) || !std::isfinite(o.goal)) return OptionError("goal", o.goal, ">= 0");
-  if (!(o.min_grad >= 0.0) || !std::isfinite(o.min_grad))
-    return OptionError("min_grad", o.min_grad, ">= 0");
+  GYRO_RETURN_IF_ERROR(CheckEpochOptions(o.epochs, o.max_fail, o.goal));
+  GYRO_RETURN_IF_ERROR(CheckNonNegative("min_grad", o.min_grad));
   if (!(o.mu > 0.0) || !std::isfinite(o.mu)) return OptionError("mu", o.mu, "> 0");
   if (!(o.mu_dec > 0.0 && o.mu_dec <= 1.0)) return OptionError("mu_dec", o.mu_dec, "in (0, 1]");
   // mu_inc = 1 would retry the same failed step forever.
   if (!(o.mu_inc > 1.0) || !std::isfinite(o.mu_inc)) return OptionError("mu_inc", o.mu_inc, "> 1");
   if (!(o.mu_max > 0.0) || !std::isfinite(o.mu_max)) return OptionError("mu_max", o.mu_max, "> 0");
-  if (!(o.weight_decay >= 0.0) || !std::isfinite(o.weight_decay))
-    return OptionError("weight_decay", o.weight_decay, ">= 0");
-  return absl::OkStatus();
+  return CheckNonNegative("weight_decay", o.weight_decay);
 }
 
 absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& train,
@@ -86,40 +83,24 @@ absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& tra
   EarlyStopping early(validation, options.max_fail);
   early.Observe(0, net, sys.perf, /*params_changed=*/true);
 
+  const StopCriteria criteria{options.epochs, options.goal, options.min_grad};
   StopReason stop = StopReason::kMaxEpochs;
   int epoch = 0;
   for (;; ++epoch) {
-    if (hooks.cancelled && hooks.cancelled()) {
-      return absl::CancelledError(absl::StrCat("trainlm cancelled at epoch ", epoch));
+    GYRO_RETURN_IF_ERROR(CheckCancelled(hooks, "trainlm", epoch));
+    const std::optional<StopReason> stopping =
+        StopTest(criteria, epoch, sys.perf, sys.gradient_norm, early,
+                 /*own_stop=*/mu >= options.mu_max, StopReason::kMaxMu);
+    ReportEpoch(hooks, epoch,
+                EpochReport{.train_perf = sys.perf,
+                            .gradient_norm = sys.gradient_norm,
+                            .mu = mu,
+                            .step_accepted = accepted},
+                early, net);
+    if (stopping.has_value()) {
+      stop = *stopping;
+      break;
     }
-    bool stopping = true;
-    if (sys.perf <= options.goal) {
-      stop = StopReason::kGoal;
-    } else if (epoch == options.epochs) {
-      stop = StopReason::kMaxEpochs;
-    } else if (sys.gradient_norm <= options.min_grad) {
-      stop = StopReason::kMinGrad;
-    } else if (mu >= options.mu_max) {
-      stop = StopReason::kMaxMu;
-    } else if (early.ShouldStop()) {
-      stop = StopReason::kValidation;
-    } else {
-      stopping = false;
-    }
-    if (hooks.on_epoch) {
-      hooks.on_epoch(EpochReport{
-          .epoch = epoch,
-          .train_perf = sys.perf,
-          .validation_perf = early.validation_perf(),
-          .gradient_norm = sys.gradient_norm,
-          .learning_rate = 0.0,
-          .mu = mu,
-          .validation_failures = early.failures(),
-          .step_accepted = accepted,
-          .params = &net.params(),
-      });
-    }
-    if (stopping) break;
 
     // Raise mu until a step lowers perf (or mu passes mu_max).
     accepted = false;
@@ -149,17 +130,7 @@ absl::StatusOr<TrainerResult> TrainLm(const Network& initial, const Dataset& tra
     early.Observe(epoch + 1, net, sys.perf, accepted);
   }
 
-  net.set_params(early.best_params());
-  return TrainerResult{
-      .network = std::move(net),
-      .stop_reason = stop,
-      .epochs = epoch,
-      .best_epoch = early.best_epoch(),
-      .train_perf = early.best_train_perf(),
-      .validation_perf = early.best_validation_perf(),
-      .has_validation = early.has_validation(),
-      .gradient_norm = sys.gradient_norm,
-  };
+  return BestResult(std::move(net), stop, epoch, early, sys.gradient_norm);
 }
 
 }  // namespace gyrocomp
