@@ -24,6 +24,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "core/base/status_of.h"
 #include "registry/model_registry.h"
 #include "registry/postgres_change_feed.h"
 #include "registry/postgres_connection.h"
@@ -105,12 +106,6 @@ absl::StatusOr<std::optional<ScaleFactorEvent>> PgChangeScaleFactor(
     PgConnection& c, const std::string& serial, std::optional<double> to, const std::string& actor,
     std::int64_t now_us, bool only_if_changed, absl::string_view what);
 
-inline const absl::Status& PgStatusOf(const absl::Status& s) { return s; }
-template <typename T>
-const absl::Status& PgStatusOf(const absl::StatusOr<T>& s) {
-  return s.status();
-}
-
 template <typename Fn>
 auto PostgresRegistry::Read(absl::string_view what, Fn&& fn)
     -> decltype(fn(std::declval<PgConnection&>())) {
@@ -123,8 +118,7 @@ auto PostgresRegistry::Read(absl::string_view what, Fn&& fn)
       }
       return fn(**lease);
     }();
-    if (result.ok() || !absl::IsUnavailable(PgStatusOf(result)) ||
-        attempt >= options_.max_retries) {
+    if (result.ok() || !absl::IsUnavailable(StatusOf(result)) || attempt >= options_.max_retries) {
       return result;
     }
     // A lost connection usually means the server restarted: the other idle

@@ -1,7 +1,10 @@
 #include "registry/postgres_statements.h"
 
-#include "absl/time/time.h"
-#include "registry/scale_factor_text.h"
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "registry/row_decoding.h"
 
 namespace gyrocomp::registry_internal::pg {
 namespace {
@@ -92,40 +95,27 @@ const std::vector<PgStatement>& RegistryStatements() {
   return *statements;
 }
 
+namespace {
+
+// One row of a result, as row_decoding.h reads it.
+struct PgRow {
+  const PgResult& result;
+  int row;
+  std::string Bytes(int i) const { return result.Bytes(row, i); }
+  std::int64_t Int64(int i) const { return result.Int64(row, i); }
+  std::optional<std::int64_t> OptionalInt64(int i) const { return result.OptionalInt64(row, i); }
+};
+
+}  // namespace
+
 ModelVersionInfo VersionInfoFromRow(const PgResult& r, int row) {
-  ModelVersionInfo info;
-  info.serial = r.Bytes(row, 0);
-  info.version = r.Int64(row, 1);
-  info.recipe = r.Bytes(row, 2);
-  info.report_json = r.Bytes(row, 3);
-  info.data_fingerprint = r.Bytes(row, 4);
-  info.station = r.Bytes(row, 5);
-  info.notes = r.Bytes(row, 6);
-  info.parent_version = r.OptionalInt64(row, 7);
-  info.created_at = absl::FromUnixMicros(r.Int64(row, 8));
-  info.model_size_bytes = r.Int64(row, 9);
-  return info;
+  return DecodeVersionInfo(PgRow{r, row});
 }
 
-AliasEvent AliasEventFromRow(const PgResult& r, int row) {
-  AliasEvent event;
-  event.id = r.Int64(row, 0);
-  event.serial = r.Bytes(row, 1);
-  event.alias = r.Bytes(row, 2);
-  event.from_version = r.OptionalInt64(row, 3);
-  event.to_version = r.OptionalInt64(row, 4);
-  event.actor = r.Bytes(row, 5);
-  event.at = absl::FromUnixMicros(r.Int64(row, 6));
-  return event;
-}
+AliasEvent AliasEventFromRow(const PgResult& r, int row) { return DecodeAliasEvent(PgRow{r, row}); }
 
 absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& r, int row) {
-  const std::string serial = r.Bytes(row, 1);
-  absl::StatusOr<std::optional<double>> from = DecodeScaleFactor(r.Bytes(row, 2), serial);
-  if (!from.ok()) return from.status();
-  absl::StatusOr<std::optional<double>> to = DecodeScaleFactor(r.Bytes(row, 3), serial);
-  if (!to.ok()) return to.status();
-  return ScaleFactorChange(r.Int64(row, 0), serial, *from, *to, r.Bytes(row, 4), r.Int64(row, 5));
+  return DecodeScaleFactorEvent(PgRow{r, row});
 }
 
 }  // namespace gyrocomp::registry_internal::pg

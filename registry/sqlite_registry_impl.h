@@ -24,6 +24,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "core/base/status_of.h"
 #include "registry/model_registry.h"
 #include "registry/request_checks.h"
 #include "registry/sqlite_connection.h"
@@ -94,12 +95,6 @@ bool VersionExists(Connection& c, const std::string& serial, std::int64_t versio
 absl::StatusOr<std::optional<ScaleFactorEvent>> ChangeScaleFactor(
     Connection& c, const std::string& serial, std::optional<double> to, const std::string& actor,
     std::int64_t now_us, bool only_if_changed);
-
-inline const absl::Status& StatusOf(const absl::Status& s) { return s; }
-template <typename T>
-const absl::Status& StatusOf(const absl::StatusOr<T>& s) {
-  return s.status();
-}
 
 template <typename Fn>
 auto SqliteRegistry::Read(absl::string_view what, Fn&& fn)

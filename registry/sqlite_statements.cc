@@ -5,8 +5,7 @@
 
 #include "SQLiteCpp/Column.h"
 #include "absl/strings/str_cat.h"
-#include "absl/time/time.h"
-#include "registry/scale_factor_text.h"
+#include "registry/row_decoding.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
@@ -32,6 +31,16 @@ std::string Bytes(const SQLite::Column& column) {
   if (data == nullptr || size <= 0) return std::string();
   return std::string(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
+
+// The current row of a statement, as row_decoding.h reads it.
+struct SqliteRow {
+  const SQLite::Statement& statement;
+  std::string Bytes(int i) const { return registry_internal::Bytes(statement.getColumn(i)); }
+  std::int64_t Int64(int i) const { return statement.getColumn(i).getInt64(); }
+  std::optional<std::int64_t> OptionalInt64(int i) const {
+    return OptionalInt(statement.getColumn(i));
+  }
+};
 
 }  // namespace
 
@@ -116,18 +125,7 @@ ScopedStatement::~ScopedStatement() {
 }
 
 ModelVersionInfo VersionInfoFromRow(const SQLite::Statement& row) {
-  ModelVersionInfo info;
-  info.serial = Bytes(row.getColumn(0));
-  info.version = row.getColumn(1).getInt64();
-  info.recipe = Bytes(row.getColumn(2));
-  info.report_json = Bytes(row.getColumn(3));
-  info.data_fingerprint = Bytes(row.getColumn(4));
-  info.station = Bytes(row.getColumn(5));
-  info.notes = Bytes(row.getColumn(6));
-  info.parent_version = OptionalInt(row.getColumn(7));
-  info.created_at = absl::FromUnixMicros(row.getColumn(8).getInt64());
-  info.model_size_bytes = row.getColumn(9).getInt64();
-  return info;
+  return DecodeVersionInfo(SqliteRow{row});
 }
 
 std::string ModelBytesFromRow(const SQLite::Statement& row) {
@@ -135,25 +133,11 @@ std::string ModelBytesFromRow(const SQLite::Statement& row) {
 }
 
 AliasEvent AliasEventFromRow(const SQLite::Statement& row) {
-  AliasEvent event;
-  event.id = row.getColumn(0).getInt64();
-  event.serial = Bytes(row.getColumn(1));
-  event.alias = Bytes(row.getColumn(2));
-  event.from_version = OptionalInt(row.getColumn(3));
-  event.to_version = OptionalInt(row.getColumn(4));
-  event.actor = Bytes(row.getColumn(5));
-  event.at = absl::FromUnixMicros(row.getColumn(6).getInt64());
-  return event;
+  return DecodeAliasEvent(SqliteRow{row});
 }
 
 absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const SQLite::Statement& row) {
-  const std::string serial = Bytes(row.getColumn(1));
-  absl::StatusOr<std::optional<double>> from = DecodeScaleFactor(Bytes(row.getColumn(2)), serial);
-  if (!from.ok()) return from.status();
-  absl::StatusOr<std::optional<double>> to = DecodeScaleFactor(Bytes(row.getColumn(3)), serial);
-  if (!to.ok()) return to.status();
-  return ScaleFactorChange(row.getColumn(0).getInt64(), serial, *from, *to, Bytes(row.getColumn(4)),
-                           row.getColumn(5).getInt64());
+  return DecodeScaleFactorEvent(SqliteRow{row});
 }
 
 }  // namespace gyrocomp::registry_internal
