@@ -9,7 +9,6 @@
 #include "SQLiteCpp/Statement.h"
 #include "SQLiteCpp/Transaction.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "registry/migrate/registry_tables.h"
 #include "registry/migrate/table_checksum.h"
 #include "registry/migrate/table_scan.h"
@@ -21,15 +20,9 @@
 namespace gyrocomp::registry_migrate {
 namespace {
 
-using registry_internal::PgConnection;
-using registry_internal::PgParams;
-using registry_internal::PgResult;
-using registry_internal::PgTransaction;
-
-std::string InsertSql(const Table& t) {
-  std::vector<std::string> marks(t.columns.size(), "?");
-  return absl::StrCat("INSERT INTO ", t.name, " (", ColumnList(t), ") VALUES (",
-                      absl::StrJoin(marks, ", "), ")");
+// SQLite's positional parameters.
+std::string SqliteInsertSql(const Table& t) {
+  return InsertSql(t, [](std::size_t, Kind) { return std::string("?"); });
 }
 
 // Copies one table's rows from the source snapshot into the target
@@ -37,7 +30,7 @@ std::string InsertSql(const Table& t) {
 absl::Status CopyRows(PgConnection& source, SQLite::Database& target, const Table& t,
                       TableCopy* copy) {
   TableChecksum sum;
-  SQLite::Statement insert(target, InsertSql(t));
+  SQLite::Statement insert(target, SqliteInsertSql(t));
   absl::Status scanned =
       ScanPgTable(source, t, absl::StrCat("copy ", t.name), [&](const PgResult& r, int row) {
         insert.reset();
@@ -103,11 +96,7 @@ absl::StatusOr<MigrationReport> Copy(const std::string& conninfo, const std::str
     if (!target.ok()) return target.status();
     absl::StatusOr<RegistrySize> size = (*target)->Size();
     if (!size.ok()) return size.status();
-    if (size->gyros != 0) {
-      return absl::FailedPreconditionError(absl::StrCat("the target registry already holds ",
-                                                        size->gyros,
-                                                        " gyros; migrate into an empty registry"));
-    }
+    if (absl::Status s = CheckTargetEmpty(size->gyros); !s.ok()) return s;
   }
   absl::StatusOr<std::unique_ptr<PgConnection>> pg = PgConnection::Connect(conninfo, {});
   if (!pg.ok()) return pg.status();

@@ -63,4 +63,20 @@ std::string SelectSql(const Table& t) {
   return absl::StrCat("SELECT ", ColumnList(t), " FROM ", t.name, " ORDER BY ", t.order_by);
 }
 
+std::string InsertSql(const Table& t,
+                      const std::function<std::string(std::size_t index, Kind kind)>& placeholder) {
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    values.push_back(placeholder(i, t.columns[i].kind));
+  }
+  return absl::StrCat("INSERT INTO ", t.name, " (", ColumnList(t), ") VALUES (",
+                      absl::StrJoin(values, ", "), ")");
+}
+
+absl::Status CheckTargetEmpty(std::int64_t gyros) {
+  if (gyros == 0) return absl::OkStatus();
+  return absl::FailedPreconditionError(absl::StrCat("the target registry already holds ", gyros,
+                                                    " gyros; migrate into an empty registry"));
+}
+
 }  // namespace gyrocomp::registry_migrate

@@ -5,8 +5,13 @@
 // backends): columns with their kind, in foreign-key order, each read in
 // primary-key order so both sides list rows alike.
 
+#include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "absl/status/status.h"
 
 namespace gyrocomp::registry_migrate {
 
@@ -30,6 +35,15 @@ const std::vector<Table>& Tables();
 std::string ColumnList(const Table& t);
 // SELECT every column in primary-key order.
 std::string SelectSql(const Table& t);
+
+// INSERT of one row of every column, the value of column `index` written as
+// placeholder(index, its kind) ("?" for SQLite, "$1::text" for PostgreSQL).
+std::string InsertSql(const Table& t,
+                      const std::function<std::string(std::size_t index, Kind kind)>& placeholder);
+
+// OK when the target registry holds no gyros; FAILED_PRECONDITION naming
+// how many it holds otherwise (a migration writes only into an empty one).
+absl::Status CheckTargetEmpty(std::int64_t gyros);
 
 }  // namespace gyrocomp::registry_migrate
 

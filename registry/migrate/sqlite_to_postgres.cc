@@ -8,7 +8,6 @@
 #include "SQLiteCpp/Database.h"
 #include "SQLiteCpp/Statement.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "registry/migrate/registry_tables.h"
 #include "registry/migrate/table_checksum.h"
 #include "registry/migrate/table_scan.h"
@@ -20,20 +19,12 @@
 namespace gyrocomp::registry_migrate {
 namespace {
 
-using registry_internal::PgConnection;
-using registry_internal::PgParams;
-using registry_internal::PgResult;
-using registry_internal::PgTransaction;
-
-std::string InsertSql(const Table& t) {
-  std::vector<std::string> values;
-  for (std::size_t i = 0; i < t.columns.size(); ++i) {
-    const Kind kind = t.columns[i].kind;
+// PostgreSQL's numbered parameters, cast to the column's type.
+std::string PgInsertSql(const Table& t) {
+  return InsertSql(t, [](std::size_t i, Kind kind) {
     const char* type = kind == Kind::kText ? "text" : kind == Kind::kBytes ? "bytea" : "bigint";
-    values.push_back(absl::StrCat("$", i + 1, "::", type));
-  }
-  return absl::StrCat("INSERT INTO ", t.name, " (", ColumnList(t), ") VALUES (",
-                      absl::StrJoin(values, ", "), ")");
+    return absl::StrCat("$", i + 1, "::", type);
+  });
 }
 
 // Copies one table's rows from the source snapshot into the target
@@ -41,7 +32,7 @@ std::string InsertSql(const Table& t) {
 absl::Status CopyRows(SQLite::Database& source, PgConnection& target, const Table& t,
                       TableCopy* copy) {
   TableChecksum sum;
-  const std::string insert = InsertSql(t);
+  const std::string insert = PgInsertSql(t);
   const std::string what = absl::StrCat("copy ", t.name);
   absl::Status status = registry_internal::GuardSqlite(what, [&]() -> absl::Status {
     SQLite::Statement rows(source, SelectSql(t));
@@ -122,11 +113,7 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   absl::StatusOr<PgResult> existing =
       (*pg)->RunSql("SELECT count(*) FROM gyros", PgParams(), "migrate");
   if (!existing.ok()) return existing.status();
-  if (existing->Int64(0, 0) != 0) {
-    return absl::FailedPreconditionError(absl::StrCat("the target registry already holds ",
-                                                      existing->Int64(0, 0),
-                                                      " gyros; migrate into an empty registry"));
-  }
+  if (absl::Status s = CheckTargetEmpty(existing->Int64(0, 0)); !s.ok()) return s;
 
   MigrationReport report;
   absl::Status copied = registry_internal::GuardSqlite("read source", [&]() -> absl::Status {

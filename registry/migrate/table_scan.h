@@ -16,15 +16,20 @@
 
 namespace gyrocomp::registry_migrate {
 
+// The PostgreSQL client types both directions of the migration use.
+using registry_internal::PgConnection;
+using registry_internal::PgParams;
+using registry_internal::PgResult;
+using registry_internal::PgTransaction;
+
 // Calls row(result, i) for every row of `t` in primary-key order, read
 // through a cursor 64 rows at a time (models are not all in memory at
 // once). REQUIRES: `c` is inside a transaction. Stops at the first error.
-absl::Status ScanPgTable(
-    registry_internal::PgConnection& c, const Table& t, absl::string_view what,
-    const std::function<absl::Status(const registry_internal::PgResult&, int)>& row);
+absl::Status ScanPgTable(PgConnection& c, const Table& t, absl::string_view what,
+                         const std::function<absl::Status(const PgResult&, int)>& row);
 
 // Adds row `i` of `r` (t's columns, in order) to `sum` and ends the row.
-void HashPgRow(const registry_internal::PgResult& r, int i, const Table& t, TableChecksum* sum);
+void HashPgRow(const PgResult& r, int i, const Table& t, TableChecksum* sum);
 
 // Adds the current row of `q` (t's columns, in order) to `sum` and ends the
 // row.
