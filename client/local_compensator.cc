@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/base/file_io.h"
+#include "core/data/sample_channels.h"
 #include "core/live/live_score.h"
 #include "core/model/export_file.h"
 #include "core/model/model_codec.h"
@@ -94,11 +95,7 @@ absl::Status LocalCompensator::Stream::Process(const SampleBatch& batch, Compens
   BatchView view;
   view.record_index = batch.record_index;
   view.record_name = batch.record_name;
-  view.t_s = batch.t_s;
-  view.bias_hz = batch.bias_hz;
-  view.intensity_v = batch.intensity_v;
-  view.temperature_c = batch.temperature_c;
-  view.current_ma = batch.current_ma;
+  CopySampleChannels(batch, view);
   RecordCursor::Step step;
   if (absl::Status s = cursor_.Accept(view, &step); !s.ok()) return s;
   if (step.starts_record) live_->StartRecord();

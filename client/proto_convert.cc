@@ -1,6 +1,7 @@
 #include "client/proto_convert.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "google/protobuf/timestamp.pb.h"
 #include "google/protobuf/wrappers.pb.h"
@@ -33,6 +34,23 @@ void AssignSlice(const std::vector<double>& values, std::size_t begin, std::size
               values.begin() + static_cast<std::ptrdiff_t>(end));
 }
 
+// fn(channel, its field in `out`) for the five sample channels of `from`
+// (a SampleBatch or a Record), in proto field order.
+template <typename Samples, typename Fn>
+void ForEachChannel(const Samples& from, v1::SampleBatch* out, Fn&& fn) {
+  fn(from.t_s, out->mutable_t_s());
+  fn(from.bias_hz, out->mutable_bias_hz());
+  fn(from.intensity_v, out->mutable_intensity_v());
+  fn(from.temperature_c, out->mutable_temperature_c());
+  fn(from.current_ma, out->mutable_current_ma());
+}
+
+// An optional google.protobuf.DoubleValue field: nullopt when unset.
+std::optional<double> OptionalDouble(bool has, const google::protobuf::DoubleValue& value) {
+  if (!has) return std::nullopt;
+  return value.value();
+}
+
 }  // namespace
 
 void ToProto(const ModelSelector& selector, v1::VersionSelector* out) {
@@ -52,22 +70,16 @@ void ToProto(const ModelSelector& selector, v1::VersionSelector* out) {
 void ToProto(const SampleBatch& batch, v1::SampleBatch* out) {
   out->set_record_index(batch.record_index);
   if (!batch.record_name.empty()) out->set_record_name(batch.record_name);
-  Assign(batch.t_s, out->mutable_t_s());
-  Assign(batch.bias_hz, out->mutable_bias_hz());
-  Assign(batch.intensity_v, out->mutable_intensity_v());
-  Assign(batch.temperature_c, out->mutable_temperature_c());
-  Assign(batch.current_ma, out->mutable_current_ma());
+  ForEachChannel(batch, out, [](const std::vector<double>& v, auto* field) { Assign(v, field); });
 }
 
 void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
                         std::size_t end, v1::SampleBatch* out) {
   out->set_record_index(record_index);
   if (begin == 0 && !record.name.empty()) out->set_record_name(record.name);
-  AssignSlice(record.t_s, begin, end, out->mutable_t_s());
-  AssignSlice(record.bias_hz, begin, end, out->mutable_bias_hz());
-  AssignSlice(record.intensity_v, begin, end, out->mutable_intensity_v());
-  AssignSlice(record.temperature_c, begin, end, out->mutable_temperature_c());
-  AssignSlice(record.current_ma, begin, end, out->mutable_current_ma());
+  ForEachChannel(record, out, [&](const std::vector<double>& v, auto* field) {
+    AssignSlice(v, begin, end, field);
+  });
 }
 
 void ToProto(const TrainSpec& spec, v1::TrainSpec* out) {
@@ -166,16 +178,14 @@ EvaluatedRecord FromProto(const v1::RecordScore& s) {
   out.ratio = s.ratio();
   out.num_steps = s.num_steps();
   out.step_rmse_hz = s.step_rmse_hz();
-  if (s.has_stability_10s_before_hz())
-    out.stability_10s_before_hz = s.stability_10s_before_hz().value();
-  if (s.has_stability_10s_after_hz())
-    out.stability_10s_after_hz = s.stability_10s_after_hz().value();
-  if (s.has_stability_100s_before_hz()) {
-    out.stability_100s_before_hz = s.stability_100s_before_hz().value();
-  }
-  if (s.has_stability_100s_after_hz()) {
-    out.stability_100s_after_hz = s.stability_100s_after_hz().value();
-  }
+  out.stability_10s_before_hz =
+      OptionalDouble(s.has_stability_10s_before_hz(), s.stability_10s_before_hz());
+  out.stability_10s_after_hz =
+      OptionalDouble(s.has_stability_10s_after_hz(), s.stability_10s_after_hz());
+  out.stability_100s_before_hz =
+      OptionalDouble(s.has_stability_100s_before_hz(), s.stability_100s_before_hz());
+  out.stability_100s_after_hz =
+      OptionalDouble(s.has_stability_100s_after_hz(), s.stability_100s_after_hz());
   for (const v1::AllanPoint& p : s.allan()) {
     out.allan.push_back({p.tau_s(), p.adev_before_hz(), p.adev_after_hz(), p.num_terms()});
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/data/sample_channels.h"
+
 namespace gyrocomp {
 namespace {
 
@@ -26,11 +28,8 @@ std::vector<SampleBatch> SplitRecord(const Record& record, std::uint32_t record_
     SampleBatch b;
     b.record_index = record_index;
     if (begin == 0) b.record_name = record.name;
-    b.t_s = Slice(record.t_s, begin, end);
-    b.bias_hz = Slice(record.bias_hz, begin, end);
-    b.intensity_v = Slice(record.intensity_v, begin, end);
-    b.temperature_c = Slice(record.temperature_c, begin, end);
-    b.current_ma = Slice(record.current_ma, begin, end);
+    MapSampleChannels(record, b,
+                      [&](const std::vector<double>& v) { return Slice(v, begin, end); });
     batches.push_back(std::move(b));
   }
   return batches;

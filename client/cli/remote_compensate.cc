@@ -15,6 +15,7 @@
 #include "client/cli/remote_interrupt.h"
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
+#include "core/data/sample_channels.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -41,11 +42,7 @@ absl::Status Send(CompensateStream& stream, const SampleBatch& batch, int batch_
                   CompensatedCsvWriter& writer, Totals& totals) {
   Record r;
   r.name = batch.record_name;
-  r.t_s = batch.t_s;
-  r.bias_hz = batch.bias_hz;
-  r.intensity_v = batch.intensity_v;
-  r.temperature_c = batch.temperature_c;
-  r.current_ma = batch.current_ma;
+  CopySampleChannels(batch, r);
   for (const SampleBatch& part : SplitRecord(r, batch.record_index, batch_samples)) {
     absl::StatusOr<CompensatedBatch> answer = stream.Process(part);
     if (!answer.ok()) return answer.status();
@@ -71,11 +68,7 @@ absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, s
     const Record& r = (*records)[k];
     whole.record_index = static_cast<std::uint32_t>(k);
     whole.record_name = r.name;
-    whole.t_s = r.t_s;
-    whole.bias_hz = r.bias_hz;
-    whole.intensity_v = r.intensity_v;
-    whole.temperature_c = r.temperature_c;
-    whole.current_ma = r.current_ma;
+    CopySampleChannels(r, whole);
     absl::Status s = Send(stream, whole, a.batch_samples, writer, totals);
     if (!s.ok()) return s;
   }
