@@ -1,16 +1,15 @@
 // gyrocomp-server: see server/README.md (exit codes:
 // server/rpc/server_exit_codes.h).
 
-#include <pthread.h>
 #include <signal.h>
 
 #include <chrono>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <string>
 
 #include "absl/status/status.h"
+#include "core/base/file_io.h"
+#include "core/base/stop_signals.h"
 #include "server/http/console_http_server.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/gyrocomp_server.h"
@@ -21,16 +20,11 @@
 
 namespace {
 
-// Writes `port` to `path` (no-op for an empty path); renames a temporary
-// file into place so a reader never sees a half-written one.
+// Writes `port` to `path` (no-op for an empty path) with
+// WriteFileAtomically, so a reader never sees a half-written one.
 bool WritePortFile(const std::string& path, int port) {
   if (path.empty()) return true;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << port << "\n";
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (!gyrocomp::WriteFileAtomically(path, std::to_string(port) + "\n").ok()) {
     spdlog::critical("{}", gyrocomp::LogEvent("server.port_file_failed").With("file", path).line());
     return false;
   }
@@ -44,13 +38,8 @@ std::chrono::milliseconds Milliseconds(double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Block SIGINT and SIGTERM before any thread exists, so every thread
-  // inherits the mask and only the main thread takes them (sigwait below).
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // Before any thread exists, so only the main thread takes them (below).
+  gyrocomp::StopSignals stop;
 
   gyrocomp::ParsedCommandLine parsed = gyrocomp::ParseCommandLine(argc, argv);
   if (parsed.exit_now) return parsed.exit_code;
@@ -94,8 +83,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  int signal_number = 0;
-  sigwait(&signals, &signal_number);
+  const int signal_number = stop.Wait();
   spdlog::info("{}", gyrocomp::LogEvent("server.signal")
                          .With("signal", signal_number == SIGINT ? "SIGINT" : "SIGTERM")
                          .line());

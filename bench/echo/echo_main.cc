@@ -7,23 +7,18 @@
 // least a gRPC server can do with gyrocomp's messages.
 
 #include <grpcpp/grpcpp.h>
-#include <pthread.h>
-#include <signal.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include "CLI/CLI.hpp"
 #include "bench/echo/echo_service.h"
+#include "core/base/file_io.h"
+#include "core/base/stop_signals.h"
 
 int main(int argc, char** argv) {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  gyrocomp::StopSignals stop;
 
   std::string listen = "127.0.0.1:50052";
   std::string port_file;
@@ -47,17 +42,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gyrocomp-echo: cannot listen on %s\n", listen.c_str());
     return 1;
   }
-  if (!port_file.empty()) {
-    const std::string tmp = port_file + ".tmp";
-    std::ofstream(tmp) << port << "\n";
-    if (std::rename(tmp.c_str(), port_file.c_str()) != 0) {
-      std::fprintf(stderr, "gyrocomp-echo: cannot write %s\n", port_file.c_str());
-      return 1;
-    }
+  if (!port_file.empty() &&
+      !gyrocomp::WriteFileAtomically(port_file, std::to_string(port) + "\n").ok()) {
+    std::fprintf(stderr, "gyrocomp-echo: cannot write %s\n", port_file.c_str());
+    return 1;
   }
   std::fprintf(stderr, "gyrocomp-echo listening on port %d\n", port);
-  int signal_number = 0;
-  sigwait(&signals, &signal_number);
+  stop.Wait();
   server->Shutdown();
   return 0;
 }
