@@ -31,32 +31,34 @@ std::string ErrorsJson(const std::map<std::string, int>& errors) {
   return out + "}";
 }
 
+// The two renderings of each report (a summary for people, one JSON line)
+// take the same figures in the same order; each report's argument list is
+// written once and given either format.
+constexpr char kCompensateText[] =
+    "compensate: %d streams x %d samples/batch, %.1f s: %lld batches, %lld samples, "
+    "%.0f samples/s\n"
+    "batch latency: p50 %.3f ms, p99 %.3f ms, p99.9 %.3f ms, max %.3f ms\n"
+    "errors: %lld (streams failed %s, mismatched answers %lld)\n";
+constexpr char kCompensateJson[] =
+    "{\"mode\":\"compensate\",\"streams\":%d,\"batch_samples\":%d,\"elapsed_s\":%.3f,"
+    "\"batches\":%lld,\"samples\":%lld,\"samples_per_s\":%.1f,\"p50_ms\":%.4f,"
+    "\"p99_ms\":%.4f,\"p999_ms\":%.4f,\"max_ms\":%.4f,\"errors\":%lld,"
+    "\"errors_by_code\":%s,\"mismatched\":%lld}\n";
+
+void PrintCompensateAs(const char* format, const CompensateReport& r, const LoadOptions& o) {
+  std::printf(format, r.streams, o.batch_samples, r.elapsed_s, static_cast<long long>(r.batches),
+              static_cast<long long>(r.samples), r.samples_per_s, r.batch_latency.p50_s * 1e3,
+              r.batch_latency.p99_s * 1e3, r.batch_latency.p999_s * 1e3,
+              r.batch_latency.max_s * 1e3, static_cast<long long>(r.errors()),
+              ErrorsJson(r.errors_by_code).c_str(), static_cast<long long>(r.mismatched_batches));
+}
+
 int PrintCompensate(const CompensateReport& r, const LoadOptions& o, bool json) {
-  std::printf(
-      "compensate: %d streams x %d samples/batch, %.1f s: %lld batches, %lld samples, "
-      "%.0f samples/s\n"
-      "batch latency: p50 %.3f ms, p99 %.3f ms, p99.9 %.3f ms, max %.3f ms\n"
-      "errors: %lld (streams failed %s, mismatched answers %lld)\n",
-      r.streams, o.batch_samples, r.elapsed_s, static_cast<long long>(r.batches),
-      static_cast<long long>(r.samples), r.samples_per_s, r.batch_latency.p50_s * 1e3,
-      r.batch_latency.p99_s * 1e3, r.batch_latency.p999_s * 1e3, r.batch_latency.max_s * 1e3,
-      static_cast<long long>(r.errors()), ErrorsJson(r.errors_by_code).c_str(),
-      static_cast<long long>(r.mismatched_batches));
+  PrintCompensateAs(kCompensateText, r, o);
   for (const auto& [code, message] : r.first_error_message) {
     std::printf("  first %s: %s\n", code.c_str(), message.c_str());
   }
-  if (json) {
-    std::printf(
-        "{\"mode\":\"compensate\",\"streams\":%d,\"batch_samples\":%d,\"elapsed_s\":%.3f,"
-        "\"batches\":%lld,\"samples\":%lld,\"samples_per_s\":%.1f,\"p50_ms\":%.4f,"
-        "\"p99_ms\":%.4f,\"p999_ms\":%.4f,\"max_ms\":%.4f,\"errors\":%lld,"
-        "\"errors_by_code\":%s,\"mismatched\":%lld}\n",
-        r.streams, o.batch_samples, r.elapsed_s, static_cast<long long>(r.batches),
-        static_cast<long long>(r.samples), r.samples_per_s, r.batch_latency.p50_s * 1e3,
-        r.batch_latency.p99_s * 1e3, r.batch_latency.p999_s * 1e3, r.batch_latency.max_s * 1e3,
-        static_cast<long long>(r.errors()), ErrorsJson(r.errors_by_code).c_str(),
-        static_cast<long long>(r.mismatched_batches));
-  }
+  if (json) PrintCompensateAs(kCompensateJson, r, o);
   return r.errors() == 0 && r.batches > 0 ? 0 : 1;
 }
 
