@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/live/live_score.h"
+
 namespace gyrocomp {
 namespace {
 
@@ -23,6 +25,18 @@ std::vector<double> Ratios(const std::vector<HeldOutTrace>& traces) {
     }
   }
   return ratios;
+}
+
+// `fn` applied to the live-path traces of `model` over `records`.
+template <typename Fn>
+auto OnLiveTraces(const Model& model, const std::vector<Record>& records, Fn fn) {
+  std::vector<LiveRun> runs;
+  for (const Record& r : records) runs.push_back(RunLive(model, r));
+  std::vector<HeldOutTrace> traces;
+  for (const LiveRun& run : runs) {
+    traces.push_back({run.compensation.compensated_bias_hz, run.drift_sigma_hz});
+  }
+  return fn(traces);
 }
 
 }  // namespace
@@ -76,6 +90,17 @@ double ConfidenceCoverage(const std::vector<HeldOutTrace>& traces) {
   const auto inside =
       std::count_if(ratios.begin(), ratios.end(), [](double r) { return r <= 1.0; });
   return static_cast<double>(inside) / static_cast<double>(ratios.size());
+}
+
+ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<Record>& records) {
+  Model unit = model;
+  unit.confidence_scale = 1.0;
+  return OnLiveTraces(unit, records, CalibrateConfidence);
+}
+
+double LiveConfidenceCoverage(const Model& model, const std::vector<Record>& records) {
+  if (!model.has_confidence()) return 0.0;
+  return OnLiveTraces(model, records, ConfidenceCoverage);
 }
 
 }  // namespace gyrocomp

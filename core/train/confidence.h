@@ -4,6 +4,9 @@
 #include <span>
 #include <vector>
 
+#include "core/data/record.h"
+#include "core/model/model.h"
+
 namespace gyrocomp {
 
 // The confidence of an answer (docs/METHOD.md "Confidence") is
@@ -46,6 +49,15 @@ ConfidenceCalibration CalibrateConfidence(const std::vector<HeldOutTrace>& trace
 // sigma is given per sample in `traces[r].spread` (already scaled): how well
 // a confidence covers the errors on records it was not fitted on.
 double ConfidenceCoverage(const std::vector<HeldOutTrace>& traces);
+
+// The same two on the live path (core/live/live_score.h RunLive) of `model`
+// over `records`, from its compensated bias and its answers' sigma:
+// CalibrateOnLivePath fits the scale of the model's spread (the model at
+// scale 1; REQUIRES: at least 2 members), LiveConfidenceCoverage measures
+// how the model's own sigma covers the records (0 for a model without
+// confidence).
+ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<Record>& records);
+double LiveConfidenceCoverage(const Model& model, const std::vector<Record>& records);
 
 }  // namespace gyrocomp
 

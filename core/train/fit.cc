@@ -136,20 +136,6 @@ ConfidenceCalibration CalibrateOnLeaveOneOut(const std::vector<DriftRecord>& rec
   return CalibrateConfidence(traces);
 }
 
-// The confidence scale from the model's own live path over records: its
-// compensated bias and its members' spread (the model at scale 1).
-ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<Record>& records) {
-  Model unit = model;
-  unit.confidence_scale = 1.0;
-  std::vector<LiveRun> runs;
-  for (const Record& r : records) runs.push_back(RunLive(unit, r));
-  std::vector<HeldOutTrace> traces;
-  for (const LiveRun& run : runs) {
-    traces.push_back({run.compensation.compensated_bias_hz, run.drift_sigma_hz});
-  }
-  return CalibrateConfidence(traces);
-}
-
 // The members' networks and, with hop tracking, the mean of their mode
 // terms (the model predicts the members' mean, and the terms are linear).
 void SetMembers(const std::vector<const Candidate*>& members, Model& model) {

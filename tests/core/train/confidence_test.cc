@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "core/live/live_score.h"
 #include "core/model/model_codec.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
@@ -79,18 +78,6 @@ std::vector<Record> Simulated(const std::string& serial, std::uint64_t seed, dou
   return out;
 }
 
-// Coverage on fresh records: the share of their drift errors within the
-// model's +-1 sigma, through the live path.
-double FreshCoverage(const Model& model, const std::vector<Record>& records) {
-  std::vector<LiveRun> runs;
-  for (const Record& r : records) runs.push_back(RunLive(model, r));
-  std::vector<HeldOutTrace> traces;
-  for (const LiveRun& run : runs) {
-    traces.push_back({run.compensation.compensated_bias_hz, run.drift_sigma_hz});
-  }
-  return ConfidenceCoverage(traces);
-}
-
 // The default recipe's ensemble gets a confidence calibrated on its
 // leave-one-record-out curves; on fresh records of the same gyros it covers
 // about the share it was calibrated to. Seeds 401-403 train, 501-503 test;
@@ -111,7 +98,7 @@ TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecords) {
     // The scale survives the model file.
     EXPECT_EQ(DecodeModel(EncodeModel(fit.model)).value().confidence_scale,
               fit.model.confidence_scale);
-    const double coverage = FreshCoverage(fit.model, Simulated(serial, 503, 1800.0));
+    const double coverage = LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0));
     std::printf("%s: scale %.3f, fresh coverage %.3f\n", serial, fit.model.confidence_scale,
                 coverage);
     coverage_sum += coverage;
