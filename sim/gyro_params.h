@@ -33,6 +33,10 @@ struct GyroParams {
   // Light-intensity monitor.
   double intensity_nominal_v = 0.0;     // I0 [2.0, 3.0] V, warm, mode 0
   double intensity_read_noise_v = 0.0;  // per 1 s sample, [1, 2] ppm of I0
+  // Relative drift of the monitor's gain per hour of record time (measured
+  // intensity = true x (1 + rate x t_h)); 0 for every drawn gyro, set by
+  // Aged() (sim/ageing.h).
+  double monitor_gain_drift_per_h = 0.0;
 
   // Lamb-coefficient coupling of bias to intensity (mode 0).
   double lamb_hz = 0.0;   // k1 = k_0: 20 Hz x [0.75, 1.25]

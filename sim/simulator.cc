@@ -206,7 +206,9 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario 
     truth.block_temperature_c[i] = state.block_c;
 
     rec.bias_hz[i] = truth.drift_hz[i] + truth.random_walk_hz[i] + truth.white_noise_hz[i];
-    rec.intensity_v[i] = o.intensity_v + read_std_v * read.Normal();
+    const double monitor_gain =
+        1.0 + params.monitor_gain_drift_per_h * static_cast<double>(i) * dt / 3600.0;
+    rec.intensity_v[i] = o.intensity_v * monitor_gain + read_std_v * read.Normal();
     rec.temperature_c[i] = Quantise(state.block_c + scale * kTemperatureNoiseK * sensors.Normal(),
                                     kTemperatureResolutionK);
     rec.current_ma[i] = Quantise(

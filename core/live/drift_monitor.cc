@@ -1,0 +1,158 @@
+#include "core/live/drift_monitor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "core/live/live_score.h"
+#include "core/live/sample_flags.h"
+
+namespace gyrocomp {
+namespace {
+
+// Samples where the model answers outside what it was trained on: the flags
+// already say not to trust them, so they are no evidence against the model.
+constexpr std::uint32_t kUntrusted =
+    sample_flags::kIntensityOutOfRange | sample_flags::kModeUntracked;
+
+}  // namespace
+
+DriftMonitor::DriftMonitor(double sample_period_s, const DriftMonitorOptions& options)
+    : options_(options),
+      block_samples_(std::max(1L, std::lround(options.block_s / sample_period_s))),
+      guard_(ScoringGuardOptions()),
+      decided_(static_cast<std::size_t>(guard_.max_emit())),
+      diffs_(static_cast<std::size_t>(options.window_blocks)),
+      diff_start_t_s_(static_cast<std::size_t>(options.window_blocks)),
+      scratch_(static_cast<std::size_t>(options.window_blocks)) {}
+
+void DriftMonitor::StartRecord() { BreakChain(); }
+
+void DriftMonitor::BreakChain() {
+  guard_.Reset();
+  pending_ = 0;
+  n_ = 0;
+  sum_c_ = 0.0;
+  sum_p_ = 0.0;
+  have_prev_ = false;
+}
+
+std::optional<DriftAlarmEvent> DriftMonitor::Add(double t_s, double compensated_bias_hz,
+                                                 double predicted_drift_hz, std::uint32_t flags) {
+  t_s_ = t_s;
+  if ((flags & kUntrusted) != 0) {
+    BreakChain();
+    return std::nullopt;
+  }
+  if ((flags & (sample_flags::kGapBridged | sample_flags::kGapReset)) != 0) BreakChain();
+  if ((flags & sample_flags::kIntensityHeld) != 0) return std::nullopt;
+  if (pending_ == static_cast<int>(pending_p_.size())) {
+    // Cannot happen with max_hold <= kMaxHoldLimit; keep the FIFO bounded.
+    BreakChain();
+  }
+  pending_p_[static_cast<std::size_t>(pending_++)] = predicted_drift_hz;
+  SpikeGuard::Decision decision;
+  const int decided = guard_.Push(compensated_bias_hz, decided_.data(), &decision);
+  std::optional<DriftAlarmEvent> event;
+  for (int k = 0; k < decided; ++k) {
+    if (n_ == 0) block_start_t_s_ = t_s;
+    sum_c_ += decided_[static_cast<std::size_t>(k)];
+    sum_p_ += pending_p_[0];
+    std::copy(pending_p_.begin() + 1, pending_p_.begin() + pending_, pending_p_.begin());
+    --pending_;
+    if (++n_ == block_samples_) {
+      if (auto closed = CloseBlock()) event = closed;
+    }
+  }
+  return event;
+}
+
+std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
+  const double c = sum_c_ / static_cast<double>(n_);
+  const double p = sum_p_ / static_cast<double>(n_);
+  const double start = block_start_t_s_;
+  n_ = 0;
+  sum_c_ = 0.0;
+  sum_p_ = 0.0;
+  const bool linked = have_prev_;
+  const double prev_start = prev_start_t_s_;
+  const double prev_c = prev_c_;
+  const double prev_p = prev_p_;
+  have_prev_ = true;
+  prev_c_ = c;
+  prev_p_ = p;
+  prev_start_t_s_ = start;
+  if (!linked) return std::nullopt;
+
+  const auto slot = static_cast<std::size_t>(head_);
+  diffs_[slot] = {c - prev_c, p - prev_p};
+  diff_start_t_s_[slot] = prev_start;
+  head_ = (head_ + 1) % options_.window_blocks;
+  count_ = std::min(count_ + 1, options_.window_blocks);
+
+  DriftEvidence full;
+  if (!Fit(-1, &full)) return std::nullopt;
+  last_ = full;
+  if (!alarmed_) {
+    if (full.z < options_.raise_z) return std::nullopt;
+    // The most informative block left out must still raise it.
+    int strongest = 0;
+    for (int i = 1; i < count_; ++i) {
+      if (std::fabs(diffs_[static_cast<std::size_t>(i)].dp) >
+          std::fabs(diffs_[static_cast<std::size_t>(strongest)].dp)) {
+        strongest = i;
+      }
+    }
+    DriftEvidence without;
+    if (!Fit(strongest, &without) || without.z < options_.raise_z) return std::nullopt;
+    alarmed_ = true;
+    ++alarms_raised_;
+    full.threshold = options_.raise_z;
+    return DriftAlarmEvent{true, full};
+  }
+  if (full.gain_se <= 0.0 ||
+      (options_.gain_tolerance - std::fabs(full.gain)) / full.gain_se < options_.clear_z) {
+    return std::nullopt;
+  }
+  alarmed_ = false;
+  full.threshold = options_.clear_z;
+  return DriftAlarmEvent{false, full};
+}
+
+bool DriftMonitor::Fit(int skip, DriftEvidence* out) {
+  const int used = count_ - (skip >= 0 ? 1 : 0);
+  if (count_ < options_.min_blocks || used < 2) return false;
+  double sxx = 0.0;
+  double sxy = 0.0;
+  for (int i = 0; i < count_; ++i) {
+    if (i == skip) continue;
+    const Diff& d = diffs_[static_cast<std::size_t>(i)];
+    sxx += d.dp * d.dp;
+    sxy += d.dc * d.dp;
+  }
+  if (!(sxx > 0.0)) return false;
+  const double gain = sxy / sxx;
+  int m = 0;
+  for (int i = 0; i < count_; ++i) {
+    if (i == skip) continue;
+    const Diff& d = diffs_[static_cast<std::size_t>(i)];
+    scratch_[static_cast<std::size_t>(m++)] = std::fabs(d.dc - gain * d.dp);
+  }
+  auto mid = scratch_.begin() + m / 2;
+  std::nth_element(scratch_.begin(), mid, scratch_.begin() + m);
+  const double sigma = std::max(1.4826 * *mid, 1e-12);
+
+  const int oldest = count_ < options_.window_blocks ? 0 : head_;
+  out->window_start_t_s = diff_start_t_s_[static_cast<std::size_t>(oldest)];
+  out->window_end_t_s = t_s_;
+  out->blocks = used;
+  out->gain = gain;
+  out->gain_se = sigma / std::sqrt(sxx);
+  out->tolerance = options_.gain_tolerance;
+  out->z = (std::fabs(gain) - options_.gain_tolerance) / out->gain_se;
+  out->excitation_hz = std::sqrt(sxx / used);
+  out->residual_sigma_hz = sigma;
+  return true;
+}
+
+}  // namespace gyrocomp
