@@ -1,7 +1,7 @@
 # gyrocomp_proto: generated protobuf and gRPC code only (quarantined here).
 # Generated headers land in the build tree and are included as
 # "gyrocomp/v1/<name>.pb.h" / "gyrocomp/v1/<name>.grpc.pb.h".
-set(proto_names samples compensation registry server_info)
+set(proto_names samples compensation registry server_info monitoring)
 set(proto_root ${CMAKE_CURRENT_SOURCE_DIR})
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR})
 set(gen_srcs)

@@ -33,7 +33,10 @@ CompensationSession::CompensationSession(std::string serial, std::int64_t versio
       resolved_from_(std::move(resolved_from)),
       live_(model, StreamOptions(allow_period_mismatch)),
       cursor_(limits, /*limit_total_samples=*/false,
-              ModelPeriod(serial_, version_, *model, allow_period_mismatch)) {}
+              ModelPeriod(serial_, version_, *model, allow_period_mismatch)),
+      monitor_(model->sample_period_s) {
+  alarm_events_.reserve(8);
+}
 
 absl::Status CompensationSession::Process(const SampleBatchView& batch,
                                           std::span<double> compensated_bias_hz,
@@ -45,7 +48,19 @@ absl::Status CompensationSession::Process(const SampleBatchView& batch,
   if (step.starts_record) live_.StartRecord();
   live_.StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, compensated_bias_hz,
                   predicted_drift_hz, flags, drift_sigma_hz);
+  if (step.starts_record) monitor_.StartRecord();
+  for (std::size_t i = 0; i < batch.t_s.size(); ++i) {
+    const auto event = monitor_.Add(batch.t_s[i], compensated_bias_hz[i], predicted_drift_hz[i],
+                                    flags.empty() ? 0u : flags[i]);
+    if (event && alarm_events_.size() < alarm_events_.capacity()) alarm_events_.push_back(*event);
+  }
   return absl::OkStatus();
+}
+
+std::vector<DriftAlarmEvent> CompensationSession::TakeAlarmEvents() {
+  std::vector<DriftAlarmEvent> out(alarm_events_.begin(), alarm_events_.end());
+  alarm_events_.clear();
+  return out;
 }
 
 }  // namespace gyrocomp

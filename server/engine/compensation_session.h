@@ -5,8 +5,10 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "absl/status/status.h"
+#include "core/live/drift_monitor.h"
 #include "core/live/live_compensator.h"
 #include "core/model/model.h"
 #include "server/engine/sample_batch.h"
@@ -22,6 +24,9 @@ namespace gyrocomp {
 // including the records' sample period against the model's. A batch that
 // starts a new record resets the state, so the numbers equal RunLive() on
 // each record exactly (what `gyrocomp score` and Evaluate score).
+//
+// A DriftMonitor (core/live/drift_monitor.h) watches the answers; the
+// alarms it raises or clears wait in TakeAlarmEvents().
 //
 // Process() neither locks nor allocates. Not thread-safe: one per stream.
 class CompensationSession {
@@ -50,6 +55,10 @@ class CompensationSession {
   const std::string& resolved_from() const { return resolved_from_; }
   const Model& model() const { return live_.model(); }
   std::int64_t samples_processed() const { return cursor_.total_samples(); }
+  // The drift alarm events of the batches processed since the last call,
+  // oldest first.
+  std::vector<DriftAlarmEvent> TakeAlarmEvents();
+  bool alarmed() const { return monitor_.alarmed(); }
 
  private:
   std::string serial_;
@@ -57,6 +66,8 @@ class CompensationSession {
   std::string resolved_from_;
   LiveCompensator live_;
   StreamCursor cursor_;
+  DriftMonitor monitor_;
+  std::vector<DriftAlarmEvent> alarm_events_;  // reserved: no allocation
 };
 
 }  // namespace gyrocomp

@@ -13,6 +13,7 @@
 #include "core/model/export_file.h"
 #include "core/model/model.h"
 #include "registry/model_registry.h"
+#include "server/engine/alarm_hub.h"
 #include "server/engine/compensation_session.h"
 #include "server/engine/evaluation_queue.h"
 #include "server/engine/model_store.h"
@@ -63,6 +64,8 @@ class Engine {
   ModelStore& models() { return models_; }
   TrainingQueue& training() { return training_; }
   EvaluationQueue& evaluations() { return evaluations_; }
+  // Drift alarms of the Compensate streams (alarm_hub.h).
+  AlarmHub& alarms() { return alarms_; }
 
   // A Compensate stream's session over the selected model with
   // options().limits; allow_period_mismatch as the header's
@@ -82,6 +85,7 @@ class Engine {
   ModelStore models_;
   TrainingQueue training_;
   EvaluationQueue evaluations_;
+  AlarmHub alarms_;
 };
 
 }  // namespace gyrocomp

@@ -29,7 +29,7 @@ bool RoleAllows(Role role, Permission permission) {
     case Role::kStation:
       return permission == Permission::kTrain || permission == Permission::kCompensate ||
              permission == Permission::kEvaluate || permission == Permission::kReadRegistry ||
-             permission == Permission::kSetScaleFactor;
+             permission == Permission::kSetScaleFactor || permission == Permission::kWatchAlarms;
     case Role::kNavigation:
       return permission == Permission::kCompensate || permission == Permission::kReadRegistry ||
              permission == Permission::kExport;
@@ -69,6 +69,8 @@ const char* PermissionName(Permission permission) {
       return "import models";
     case Permission::kSetScaleFactor:
       return "set scale factors";
+    case Permission::kWatchAlarms:
+      return "watch drift alarms";
   }
   return "unknown";
 }

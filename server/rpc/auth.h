@@ -25,11 +25,12 @@ enum class Permission {
   kDelete,
   kImport,
   kSetScaleFactor,  // SetScaleFactor (GetScaleFactor is kReadRegistry)
+  kWatchAlarms,     // WatchAlarms, ListAlarms
 };
 
 // Roles of the tokens file:
-//   station     train, compensate, evaluate, read the registry, set a
-//               gyro's scale factor
+//   station     train, compensate, evaluate, read the registry, watch drift
+//               alarms, set a gyro's scale factor
 //   navigation  compensate, read the registry, export models
 //   admin       everything (aliases, delete and import too)
 enum class Role { kStation, kNavigation, kAdmin };

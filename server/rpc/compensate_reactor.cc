@@ -23,6 +23,10 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
 
 void CompensateReactor::End(const absl::Status& status) {
   tap_ = OpenStreams::Handle();
+  if (!ended_ && session_ != nullptr && session_->alarmed()) {
+    call_.services().engine->alarms().StreamEnded(session_->serial());
+  }
+  ended_ = true;
   call_.End(*this, status);
 }
 
@@ -88,6 +92,7 @@ absl::Status CompensateReactor::HandleRequest() {
                             {out->mutable_predicted_drift_hz()->mutable_data(), size},
                             {out->mutable_flags()->mutable_data(), size}, sigma));
       call_.services().metrics->AddSamplesCompensated(n);
+      PublishAlarms();
       if (tap_)
         tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
       return absl::OkStatus();
@@ -96,6 +101,34 @@ absl::Status CompensateReactor::HandleRequest() {
       break;
   }
   return absl::InvalidArgumentError("CompensateRequest carries neither header nor batch");
+}
+
+void CompensateReactor::PublishAlarms() {
+  for (const DriftAlarmEvent& event : session_->TakeAlarmEvents()) {
+    const StreamAlarm alarm = call_.services().engine->alarms().Publish(
+        session_->serial(), session_->version(), client_, event);
+    const DriftEvidence& e = event.evidence;
+    const std::string line =
+        LogEvent(event.raised ? "compensate.alarm" : "compensate.alarm_cleared")
+            .With("serial", alarm.serial)
+            .With("version", alarm.version)
+            .With("alarm_id", alarm.id)
+            .With("gain", e.gain)
+            .With("gain_se", e.gain_se)
+            .With("z", e.z)
+            .With("tolerance", e.tolerance)
+            .With("threshold", e.threshold)
+            .With("window_start_t_s", e.window_start_t_s)
+            .With("window_end_t_s", e.window_end_t_s)
+            .With("blocks", static_cast<std::int64_t>(e.blocks))
+            .With("peer", client_)
+            .line();
+    if (event.raised) {
+      spdlog::warn("{}", line);
+    } else {
+      spdlog::info("{}", line);
+    }
+  }
 }
 
 void CompensateReactor::OnReadDone(bool ok) {

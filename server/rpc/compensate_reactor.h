@@ -28,6 +28,9 @@ class CompensateReactor
 
  private:
   absl::Status HandleRequest();
+  // Hands the session's drift alarm events to the engine's AlarmHub (and so
+  // to WatchAlarms, the metrics) and logs them.
+  void PublishAlarms();
   // Releases the stream slot and finishes the call with `status`.
   void End(const absl::Status& status);
 
@@ -37,6 +40,7 @@ class CompensateReactor
   std::unique_ptr<CompensationSession> session_;
   std::string client_;       // ClientIdentity, for the open-streams list
   OpenStreams::Handle tap_;  // listed while the stream is open
+  bool ended_ = false;
 };
 
 }  // namespace gyrocomp

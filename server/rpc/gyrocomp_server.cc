@@ -18,7 +18,8 @@
 namespace gyrocomp {
 namespace {
 
-constexpr const char* kServiceNames[] = {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"};
+constexpr const char* kServiceNames[] = {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry",
+                                         "gyrocomp.v1.Monitoring"};
 
 absl::StatusOr<std::string> ReadTlsFile(const std::string& path, const char* what) {
   absl::StatusOr<std::string> text = ReadFile(path);
@@ -123,6 +124,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   services.open_streams = server->open_streams_.get();
   server->compensation_ = std::make_unique<CompensationService>(services);
   server->registry_service_ = std::make_unique<RegistryService>(services);
+  server->monitoring_ = std::make_unique<MonitoringService>(services);
   server->server_info_ = std::make_unique<ServerInfoService>(server->authorizer_.get(),
                                                              options.registry_path, absl::Now());
 
@@ -155,6 +157,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.RegisterService(server->compensation_.get());
   builder.RegisterService(server->registry_service_.get());
+  builder.RegisterService(server->monitoring_.get());
   builder.RegisterService(server->server_info_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {

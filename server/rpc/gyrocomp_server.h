@@ -14,6 +14,7 @@
 #include "server/metrics/metrics_http_server.h"
 #include "server/rpc/auth.h"
 #include "server/rpc/compensation_service.h"
+#include "server/rpc/monitoring_service.h"
 #include "server/rpc/registry_health.h"
 #include "server/rpc/registry_service.h"
 #include "server/rpc/server_info_service.h"
@@ -80,6 +81,7 @@ class GyrocompServer {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;
+  std::unique_ptr<MonitoringService> monitoring_;
   std::unique_ptr<ServerInfoService> server_info_;
   std::unique_ptr<grpc::Server> server_;
   std::unique_ptr<RegistryHealth> health_;

@@ -261,4 +261,24 @@ PageRequest FromProto(const v1::PageRequest& page) {
   return out;
 }
 
+void ToProto(const StreamAlarm& alarm, v1::DriftAlarm* out) {
+  const DriftEvidence& e = alarm.event.evidence;
+  out->set_id(alarm.id);
+  out->set_at_unix_ms(alarm.at_unix_ms);
+  out->set_serial(alarm.serial);
+  out->set_version(alarm.version);
+  out->set_peer(alarm.peer);
+  out->set_raised(alarm.event.raised);
+  out->set_window_start_t_s(e.window_start_t_s);
+  out->set_window_end_t_s(e.window_end_t_s);
+  out->set_blocks(e.blocks);
+  out->set_gain(e.gain);
+  out->set_gain_se(e.gain_se);
+  out->set_z(e.z);
+  out->set_tolerance(e.tolerance);
+  out->set_threshold(e.threshold);
+  out->set_excitation_hz(e.excitation_hz);
+  out->set_residual_sigma_hz(e.residual_sigma_hz);
+}
+
 }  // namespace gyrocomp

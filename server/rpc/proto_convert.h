@@ -9,6 +9,7 @@
 #include "absl/status/statusor.h"
 #include "core/live/evaluate.h"
 #include "gyrocomp/v1/compensation.pb.h"
+#include "gyrocomp/v1/monitoring.pb.h"
 #include "gyrocomp/v1/registry.pb.h"
 #include "gyrocomp/v1/samples.pb.h"
 #include "registry/model_registry.h"
@@ -41,6 +42,7 @@ void ToProto(const GyroInfo& info, v1::GyroSummary* out);
 void ToProto(const AliasEvent& event, v1::AliasEvent* out);
 void ToProto(const AliasInfo& info, v1::AliasInfo* out);
 void ToProto(const ScaleFactorEvent& event, v1::ScaleFactorEvent* out);
+void ToProto(const StreamAlarm& alarm, v1::DriftAlarm* out);
 
 // The value a SetScaleFactorRequest asks for: Hz per deg/h, or nullopt for
 // clear. INVALID_ARGUMENT unless exactly one of its three is given, or for a

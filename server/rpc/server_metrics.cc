@@ -132,6 +132,19 @@ std::string ServerMetrics::Render(Engine& engine) const {
   out.Counter("gyrocomp_samples_compensated_total", "Samples answered by Compensate streams.")
       .Sample({}, static_cast<double>(samples_compensated_.load(std::memory_order_relaxed)));
 
+  const std::map<std::string, AlarmHub::SerialCounts> alarms = engine.alarms().Counts();
+  out.Counter("gyrocomp_compensation_alarms_total",
+              "Drift alarms raised by Compensate streams, per serial: the model no longer "
+              "predicts the gyro's drift (docs/API.md \"Drift alarms\").");
+  for (const auto& [serial, counts] : alarms) {
+    if (counts.raised > 0) out.Sample({{"serial", serial}}, static_cast<double>(counts.raised));
+  }
+  out.Gauge("gyrocomp_compensation_alarm_active",
+            "Open Compensate streams of the serial whose drift alarm is raised now.");
+  for (const auto& [serial, counts] : alarms) {
+    out.Sample({{"serial", serial}}, static_cast<double>(counts.alarmed_streams));
+  }
+
   out.Gauge("gyrocomp_training_queue_depth", "Trainings waiting for a worker.")
       .Sample({}, static_cast<double>(engine.training().queued()));
   out.Gauge("gyrocomp_training_queue_capacity",

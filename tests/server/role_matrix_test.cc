@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrocomp/v1/monitoring.grpc.pb.h"
 #include "tests/server/test_server.h"
 
 namespace gyrocomp::testing {
@@ -52,6 +53,7 @@ class RoleMatrixTest : public ::testing::Test {
     ASSERT_TRUE(server_->ok()) << server_->start_status();
     compensation_ = v1::Compensation::NewStub(server_->Channel());
     registry_ = v1::Registry::NewStub(server_->Channel());
+    monitoring_ = v1::Monitoring::NewStub(server_->Channel());
     batches_ = ToBatches(SimRecords(kSerial, 1, 2), 600);
     // Version 1, production; and its export file for ImportModel.
     ASSERT_EQ(Train(kAdmin, "production"), kOk);
@@ -100,6 +102,7 @@ class RoleMatrixTest : public ::testing::Test {
   std::unique_ptr<TestServer> server_;
   std::unique_ptr<v1::Compensation::Stub> compensation_;
   std::unique_ptr<v1::Registry::Stub> registry_;
+  std::unique_ptr<v1::Monitoring::Stub> monitoring_;
   std::vector<v1::SampleBatch> batches_;
   std::string export_file_;
 };
@@ -210,6 +213,27 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
          return Unary(t, &v1::Registry::Stub::GetScaleFactor, get_scale);
        },
        {kUnauth, kUnauth, kOk, kOk, kOk}},
+      {"ListAlarms",
+       [&](const std::string& t) {
+         grpc::ClientContext context;
+         AddToken(context, t);
+         v1::ListAlarmsResponse response;
+         return monitoring_->ListAlarms(&context, v1::ListAlarmsRequest(), &response).error_code();
+       },
+       {kUnauth, kUnauth, kOk, kDenied, kOk}},
+      {"WatchAlarms",
+       [&](const std::string& t) {
+         // Admitted watches stay open: they end at the deadline.
+         grpc::ClientContext context;
+         context.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(300));
+         AddToken(context, t);
+         auto reader = monitoring_->WatchAlarms(&context, v1::WatchAlarmsRequest());
+         v1::DriftAlarm alarm;
+         while (reader->Read(&alarm)) {
+         }
+         return reader->Finish().error_code();
+       },
+       {kUnauth, kUnauth, StatusCode::DEADLINE_EXCEEDED, kDenied, StatusCode::DEADLINE_EXCEEDED}},
   };
 
   int cells = 0;
@@ -221,10 +245,11 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
       ++cells;
     }
   }
-  // Every method the two services declare has a row (Train three times).
+  // Every method the three services declare has a row (Train three times).
   const google::protobuf::DescriptorPool* pool = google::protobuf::DescriptorPool::generated_pool();
   int methods = 0;
-  for (const char* service : {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry"}) {
+  for (const char* service :
+       {"gyrocomp.v1.Compensation", "gyrocomp.v1.Registry", "gyrocomp.v1.Monitoring"}) {
     const google::protobuf::ServiceDescriptor* descriptor = pool->FindServiceByName(service);
     ASSERT_NE(descriptor, nullptr) << service;
     methods += descriptor->method_count();

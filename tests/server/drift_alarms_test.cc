@@ -1,0 +1,180 @@
+// Drift alarms over a real gRPC TCP loopback: a model of the default recipe
+// trained on a healthy simulated gyro; the same gyro aged (its coupling 30 %
+// stronger) streams a start-up record through Compensate, and a
+// WatchAlarms subscriber sees the alarm with its evidence, ListAlarms keeps
+// it and the metrics count it. A healthy stream raises none.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "gyrocomp/v1/monitoring.grpc.pb.h"
+#include "sim/ageing.h"
+#include "sim/simulator.h"
+#include "tests/server/test_server.h"
+
+namespace gyrocomp::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Tuning-set gyro whose aged start-up alarms at 540 s (reproduction/
+// alarm_study.h).
+constexpr char kSerial[] = "AGEING-0001";
+
+std::vector<Record> TrainingRecords() {
+  std::vector<Record> out;
+  for (sim::Scenario s :
+       {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
+    for (std::uint64_t seed : {1, 2}) out.push_back(sim::Simulate(kSerial, s, seed)->record);
+  }
+  return out;
+}
+
+Record StartUp(double coupling_change, std::uint64_t seed) {
+  sim::SimOptions o;
+  o.duration_s = 3600.0;
+  const sim::GyroParams p =
+      sim::Aged(sim::ParamsForSerial(kSerial), {.coupling_change = coupling_change});
+  return sim::SimulateGyro(p, sim::Scenario::kStartup, seed, o)->record;
+}
+
+// Collects WatchAlarms messages on a thread until cancelled.
+class Watcher {
+ public:
+  Watcher(v1::Monitoring::Stub& stub, const std::string& prefix) {
+    v1::WatchAlarmsRequest request;
+    request.set_serial_prefix(prefix);
+    reader_ = stub.WatchAlarms(&context_, request);
+    thread_ = std::thread([this] {
+      v1::DriftAlarm alarm;
+      while (reader_->Read(&alarm)) {
+        std::lock_guard<std::mutex> lock(mu_);
+        alarms_.push_back(alarm);
+      }
+      status_ = reader_->Finish();
+    });
+  }
+  ~Watcher() { Stop(); }
+  // Waits up to 10 s for at least n alarms.
+  std::vector<v1::DriftAlarm> WaitFor(std::size_t n) {
+    for (int i = 0; i < 1000; ++i) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (alarms_.size() >= n) return alarms_;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::lock_guard<std::mutex> lock(mu_);
+    return alarms_;
+  }
+  grpc::Status Stop() {
+    if (thread_.joinable()) {
+      context_.TryCancel();
+      thread_.join();
+    }
+    return status_;
+  }
+
+ private:
+  grpc::ClientContext context_;
+  std::unique_ptr<grpc::ClientReader<v1::DriftAlarm>> reader_;
+  std::thread thread_;
+  std::mutex mu_;
+  std::vector<v1::DriftAlarm> alarms_;
+  grpc::Status status_;
+};
+
+class DriftAlarmsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    server_ = std::make_unique<TestServer>(TestOptions(dir_));
+    ASSERT_TRUE(server_->ok()) << server_->start_status();
+    compensation_ = v1::Compensation::NewStub(server_->Channel());
+    monitoring_ = v1::Monitoring::NewStub(server_->Channel());
+    v1::TrainSpec spec;
+    spec.set_serial(kSerial);  // the default recipe
+    TrainCall trained = Train(*compensation_, spec, ToBatches(TrainingRecords(), 500));
+    ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
+  }
+
+  TempDir dir_;
+  std::unique_ptr<TestServer> server_;
+  std::unique_ptr<v1::Compensation::Stub> compensation_;
+  std::unique_ptr<v1::Monitoring::Stub> monitoring_;
+};
+
+TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
+  Watcher watcher(*monitoring_, "AGEING-");
+  Watcher other(*monitoring_, "OTHER-");
+  // Let the watches reach the server before the alarm is raised.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const Record aged = StartUp(0.3, 7);
+  CompensateCall call =
+      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({aged}, 250)));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+
+  const std::vector<v1::DriftAlarm> seen = watcher.WaitFor(1);
+  ASSERT_GE(seen.size(), 1u);
+  const v1::DriftAlarm& alarm = seen.front();
+  EXPECT_TRUE(alarm.raised());
+  EXPECT_EQ(alarm.serial(), kSerial);
+  EXPECT_EQ(alarm.version(), 1);
+  EXPECT_EQ(alarm.id(), 1);
+  EXPECT_GT(alarm.gain(), alarm.tolerance());
+  EXPECT_GE(alarm.z(), alarm.threshold());
+  EXPECT_DOUBLE_EQ(alarm.tolerance(), 0.1);
+  EXPECT_DOUBLE_EQ(alarm.threshold(), 3.0);
+  EXPECT_GT(alarm.gain_se(), 0.0);
+  EXPECT_GE(alarm.blocks(), 8);
+  // Raised within 30 minutes of the start-up.
+  EXPECT_LE(alarm.window_end_t_s(), 1800.0);
+  EXPECT_LT(alarm.window_start_t_s(), alarm.window_end_t_s());
+  EXPECT_FALSE(alarm.peer().empty());
+  EXPECT_TRUE(other.WaitFor(0).empty());
+
+  grpc::ClientContext context;
+  v1::ListAlarmsRequest request;
+  request.set_serial_prefix("AGEING-0001");
+  v1::ListAlarmsResponse listed;
+  ASSERT_TRUE(monitoring_->ListAlarms(&context, request, &listed).ok());
+  ASSERT_GE(listed.alarms_size(), 1);
+  EXPECT_EQ(listed.alarms(listed.alarms_size() - 1).id(), alarm.id());
+  EXPECT_EQ(listed.alarms(listed.alarms_size() - 1).gain(), alarm.gain());
+
+  const std::string metrics = server_->server().metrics().Render(server_->server().engine());
+  EXPECT_THAT(metrics, HasSubstr("gyrocomp_compensation_alarms_total{serial=\"AGEING-0001\"} 1"));
+  // The stream has ended: no stream of the serial is alarmed now.
+  EXPECT_THAT(metrics, HasSubstr("gyrocomp_compensation_alarm_active{serial=\"AGEING-0001\"} 0"));
+  EXPECT_EQ(watcher.Stop().error_code(), grpc::StatusCode::CANCELLED);
+}
+
+TEST_F(DriftAlarmsTest, HealthyGyroRaisesNoAlarm) {
+  Watcher watcher(*monitoring_, "");
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  CompensateCall call = Compensate(
+      *compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({StartUp(0.0, 7)}, 250)));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  grpc::ClientContext context;
+  v1::ListAlarmsResponse listed;
+  ASSERT_TRUE(monitoring_->ListAlarms(&context, v1::ListAlarmsRequest(), &listed).ok());
+  EXPECT_EQ(listed.alarms_size(), 0);
+  EXPECT_TRUE(watcher.WaitFor(0).empty());
+}
+
+TEST_F(DriftAlarmsTest, ListAlarmsRefusesALimitOutOfRange) {
+  grpc::ClientContext context;
+  v1::ListAlarmsRequest request;
+  request.set_limit(1001);
+  v1::ListAlarmsResponse listed;
+  const grpc::Status s = monitoring_->ListAlarms(&context, request, &listed);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("1001"));
+}
+
+}  // namespace
+}  // namespace gyrocomp::testing
