@@ -99,6 +99,7 @@ absl::StatusOr<std::unique_ptr<ChannelSet>> ChannelSet::Create(const ClientOptio
     }
     e->compensation = v1::Compensation::NewStub(e->channel);
     e->registry = v1::Registry::NewStub(e->channel);
+    e->monitoring = v1::Monitoring::NewStub(e->channel);
     e->health = grpc::health::v1::Health::NewStub(e->channel);
     set->endpoints_.push_back(std::move(e));
   }

@@ -14,6 +14,7 @@
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "grpcpp/channel.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"
+#include "gyrocomp/v1/monitoring.grpc.pb.h"
 #include "gyrocomp/v1/registry.grpc.pb.h"
 
 namespace gyrocomp {
@@ -24,6 +25,7 @@ struct Endpoint {
   std::shared_ptr<grpc::Channel> channel;
   std::unique_ptr<v1::Compensation::Stub> compensation;
   std::unique_ptr<v1::Registry::Stub> registry;
+  std::unique_ptr<v1::Monitoring::Stub> monitoring;
   std::unique_ptr<grpc::health::v1::Health::Stub> health;
 };
 

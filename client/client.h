@@ -2,6 +2,7 @@
 #define GYROCOMP_CLIENT_CLIENT_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "client/alarm_types.h"
 #include "client/client_options.h"
 #include "client/compensate_stream.h"
 #include "client/evaluate_types.h"
@@ -126,6 +128,21 @@ class Client {
   // The gyro's scale factor and its history. NOT_FOUND for an unknown
   // serial.
   absl::StatusOr<GyroScaleFactor> GetScaleFactor(const std::string& serial);
+
+  // -------------------------------------------------------------- Alarms
+
+  // The server's latest drift alarms of serials starting with
+  // serial_prefix, newest first, at most `limit` (1..1000; 0: 100).
+  // Station or admin.
+  absl::StatusOr<std::vector<DriftAlarmInfo>> ListAlarms(const std::string& serial_prefix = "",
+                                                         int limit = 0);
+  // Calls on_alarm for every drift alarm raised or cleared from now on
+  // whose serial starts with serial_prefix, until on_alarm returns false,
+  // `duration` has passed (both OK) or the stream fails (its status).
+  // Station or admin.
+  absl::Status WatchAlarms(const std::string& serial_prefix,
+                           const std::function<bool(const DriftAlarmInfo&)>& on_alarm,
+                           absl::Duration duration = absl::InfiniteDuration());
 
   // -------------------------------------------------------------- Health
 

@@ -12,6 +12,7 @@ void AddRemoteCommands(CLI::App& app, int* exit_code) {
   AddModelsCommands(app, exit_code);
   AddGyrosCommands(app, exit_code);
   AddHealthCommand(app, exit_code);
+  AddAlarmsCommands(app, exit_code);
 }
 
 }  // namespace gyrocomp::cli

@@ -14,6 +14,7 @@ void AddGyrosCommands(CLI::App& app, int* exit_code);
 // gyros scale-factor / set-scale-factor, under the gyros group.
 void AddScaleFactorCommands(CLI::App* gyros, int* exit_code);
 void AddHealthCommand(CLI::App& app, int* exit_code);
+void AddAlarmsCommands(CLI::App& app, int* exit_code);
 
 }  // namespace gyrocomp::cli
 

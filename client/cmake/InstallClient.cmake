@@ -38,6 +38,7 @@ install(TARGETS ${gyrocomp_sdk_targets}
 # Public client headers (the rest of client/*.h is internal and includes
 # generated code).
 install(FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/alarm_types.h
   ${CMAKE_CURRENT_SOURCE_DIR}/client.h
   ${CMAKE_CURRENT_SOURCE_DIR}/client_options.h
   ${CMAKE_CURRENT_SOURCE_DIR}/compensate_stream.h
