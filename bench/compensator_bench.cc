@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "core/live/drift_monitor.h"
 #include "core/live/live_compensator.h"
 #include "core/model/compensator.h"
 #include "core/train/recipe_options.h"
@@ -126,7 +127,8 @@ BENCHMARK(BM_HopModelBatch1000)->ArgNames({"blockwise"})->Arg(0)->Arg(1);
 // runs now. Compare with BM_HopModelBatch1000/blockwise:1 of the same run.
 // confidence:1 gives the model a confidence scale, so the members' drift
 // spread is tracked and every answer carries its sigma (confidence:0 is the
-// path without).
+// path without). monitor:1 also feeds every answer to a DriftMonitor, as a
+// Compensate stream's session does (core/live/drift_monitor.h).
 void BM_LiveHopModelBatch1000(benchmark::State& state) {
   const Recipe oe = RecipeFromSpec("oe").value();
   Model m = testing::HopModel(oe.hidden, oe.ensemble, 3);
@@ -139,6 +141,8 @@ void BM_LiveHopModelBatch1000(benchmark::State& state) {
   std::vector<double> sigma(confidence ? rec.size() : 0);
   std::vector<std::uint32_t> flags(rec.size());
   auto live = std::make_unique<LiveCompensator>(model);
+  const bool watched = state.range(1) != 0;
+  DriftMonitor monitor(model->sample_period_s);
   constexpr std::size_t kBatch = 1000;
   std::size_t t = 0;
   for (auto _ : state) {
@@ -147,17 +151,27 @@ void BM_LiveHopModelBatch1000(benchmark::State& state) {
         std::span(rec.intensity_v).subspan(t, kBatch), std::span(comp).subspan(t, kBatch),
         std::span(drift).subspan(t, kBatch), std::span(flags).subspan(t, kBatch),
         confidence ? std::span(sigma).subspan(t, kBatch) : std::span<double>());
+    if (watched) {
+      for (std::size_t i = t; i < t + kBatch; ++i) {
+        benchmark::DoNotOptimize(monitor.Add(rec.t_s[i], comp[i], drift[i], flags[i]));
+      }
+    }
     benchmark::DoNotOptimize(comp.data());
     benchmark::DoNotOptimize(drift.data());
     t += kBatch;
     if (t == rec.size()) {
       t = 0;
       live->StartRecord();
+      monitor.StartRecord();
     }
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
 }
-BENCHMARK(BM_LiveHopModelBatch1000)->ArgNames({"confidence"})->Arg(0)->Arg(1);
+BENCHMARK(BM_LiveHopModelBatch1000)
+    ->ArgNames({"confidence", "monitor"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1});
 
 }  // namespace
 }  // namespace gyrocomp
