@@ -86,6 +86,19 @@ struct ScaleFactorEvent {
   absl::Time at;
 };
 
+// A drift alarm of a Compensate stream as the registry keeps it
+// (server/engine/alarm_hub.h). The evidence is opaque text to the registry:
+// "key=value" pairs separated by spaces (server/engine/alarm_evidence.h).
+struct StoredAlarm {
+  std::int64_t id = 0;  // assigned by AppendAlarm, increasing per registry
+  std::string serial;
+  std::int64_t version = 0;  // the model version the stream ran
+  bool raised = false;       // false: cleared
+  std::string peer;          // the stream's client
+  absl::Time at;
+  std::string evidence;
+};
+
 struct GyroInfo {
   std::string serial;
   std::int64_t num_versions = 0;
@@ -200,6 +213,15 @@ class ModelRegistry {
   // Every change of it, oldest first. NOT_FOUND for an unknown serial.
   virtual absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) = 0;
+
+  // Appends a drift alarm (its id is ignored) and returns the id given to
+  // it. INVALID_ARGUMENT for a malformed serial, a version < 1, a peer
+  // over 1024 or evidence over 4096 bytes; NOT_FOUND for an unknown serial.
+  virtual absl::StatusOr<std::int64_t> AppendAlarm(const StoredAlarm& alarm) = 0;
+  // The newest `limit` (1..1000, else INVALID_ARGUMENT) alarms whose serial
+  // starts with serial_prefix, newest first.
+  virtual absl::StatusOr<std::vector<StoredAlarm>> ListAlarms(const std::string& serial_prefix,
+                                                              int limit) = 0;
 
   // Deletes a version. FAILED_PRECONDITION (naming the aliases) while any
   // alias points at it; NOT_FOUND names the serial or version. Version

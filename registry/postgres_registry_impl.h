@@ -60,6 +60,9 @@ class PostgresRegistry final : public ModelRegistry {
   absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) override;
   absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) override;
+  absl::StatusOr<std::int64_t> AppendAlarm(const StoredAlarm& alarm) override;
+  absl::StatusOr<std::vector<StoredAlarm>> ListAlarms(const std::string& serial_prefix,
+                                                      int limit) override;
   absl::Status DeleteVersion(const std::string& serial, std::int64_t version) override;
   absl::Status CheckIntegrity() override;
   absl::StatusOr<RegistrySize> Size() override;

@@ -118,4 +118,6 @@ absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& r, int 
   return DecodeScaleFactorEvent(PgRow{r, row});
 }
 
+StoredAlarm AlarmFromRow(const PgResult& r, int row) { return DecodeAlarm(PgRow{r, row}); }
+
 }  // namespace gyrocomp::registry_internal::pg

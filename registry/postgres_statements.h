@@ -49,6 +49,8 @@ inline constexpr int kModelColumn = 10;
 AliasEvent AliasEventFromRow(const PgResult& result, int row);
 // Rows of scale_factor_history; DATA_LOSS for a corrupt value.
 absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const PgResult& result, int row);
+// A drift_alarms row (id, serial, version, raised, peer, at, evidence).
+StoredAlarm AlarmFromRow(const PgResult& result, int row);
 
 }  // namespace gyrocomp::registry_internal::pg
 

@@ -163,4 +163,28 @@ absl::StatusOr<ModelPageQuery> CheckListModels(const std::string& serial, const 
   return ModelPageQuery{*size, *before};
 }
 
+absl::Status ValidateAlarm(const StoredAlarm& alarm) {
+  if (absl::Status s = ValidateSerial(alarm.serial); !s.ok()) return s;
+  if (absl::Status s = ValidateVersionNumber(alarm.version); !s.ok()) return s;
+  if (alarm.peer.size() > 1024) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("alarm peer of ", alarm.peer.size(), " bytes is over 1024"));
+  }
+  if (alarm.evidence.size() > 4096) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("alarm evidence of ", alarm.evidence.size(), " bytes is over 4096"));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateAlarmQuery(const std::string& serial_prefix, int limit) {
+  if (limit < 1 || limit > 1000) {
+    return absl::InvalidArgumentError(absl::StrCat("alarm limit ", limit, " is outside 1..1000"));
+  }
+  if (serial_prefix.size() > 64) {
+    return absl::InvalidArgumentError("serial prefix is longer than a serial (64 bytes)");
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace gyrocomp::registry_internal

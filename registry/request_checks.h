@@ -22,6 +22,10 @@ inline constexpr std::size_t kMaxModelBytes = 1000 * 1000 * 1000;
 // INVALID_ARGUMENT unless version >= 1.
 absl::Status ValidateVersionNumber(std::int64_t version);
 
+// AppendAlarm's and ListAlarms' argument checks (model_registry.h).
+absl::Status ValidateAlarm(const StoredAlarm& alarm);
+absl::Status ValidateAlarmQuery(const std::string& serial_prefix, int limit);
+
 // PutVersion's argument checks: serial, non-empty model of at most
 // kMaxModelBytes, parent_version >= 1 when set, a valid set_alias and
 // set_scale_factor_hz_per_deg_per_h.

@@ -66,6 +66,20 @@ absl::StatusOr<ScaleFactorEvent> DecodeScaleFactorEvent(const Row& row) {
   return ScaleFactorChange(row.Int64(0), serial, *from, *to, row.Bytes(4), row.Int64(5));
 }
 
+// id, serial, version, raised (0/1), peer, at (unix us), evidence.
+template <typename Row>
+StoredAlarm DecodeAlarm(const Row& row) {
+  StoredAlarm alarm;
+  alarm.id = row.Int64(0);
+  alarm.serial = row.Bytes(1);
+  alarm.version = row.Int64(2);
+  alarm.raised = row.Int64(3) != 0;
+  alarm.peer = row.Bytes(4);
+  alarm.at = absl::FromUnixMicros(row.Int64(5));
+  alarm.evidence = row.Bytes(6);
+  return alarm;
+}
+
 }  // namespace gyrocomp::registry_internal
 
 #endif  // GYROCOMP_REGISTRY_ROW_DECODING_H_

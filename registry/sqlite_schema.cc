@@ -73,6 +73,20 @@ CREATE TABLE scale_factor_history (
 CREATE INDEX scale_factor_history_by_serial
   ON scale_factor_history (serial, id);
 )sql"},
+    // Drift alarms of Compensate streams with their evidence
+    // (registry/model_registry.h StoredAlarm).
+    {3, R"sql(
+CREATE TABLE drift_alarms (
+  id        INTEGER PRIMARY KEY AUTOINCREMENT,
+  serial    TEXT    NOT NULL REFERENCES gyros (serial),
+  version   INTEGER NOT NULL CHECK (version >= 1),
+  raised    INTEGER NOT NULL CHECK (raised IN (0, 1)),
+  peer      BLOB    NOT NULL,
+  at        INTEGER NOT NULL,
+  evidence  TEXT    NOT NULL
+);
+CREATE INDEX drift_alarms_by_serial ON drift_alarms (serial, id);
+)sql"},
 };
 static_assert(std::size(kMigrations) == kSchemaVersion,
               "kSchemaVersion must equal the number of migration steps");

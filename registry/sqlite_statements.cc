@@ -140,4 +140,6 @@ absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const SQLite::Statement
   return DecodeScaleFactorEvent(SqliteRow{row});
 }
 
+StoredAlarm AlarmFromRow(const SQLite::Statement& row) { return DecodeAlarm(SqliteRow{row}); }
+
 }  // namespace gyrocomp::registry_internal

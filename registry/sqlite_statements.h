@@ -98,6 +98,8 @@ std::string ModelBytesFromRow(const SQLite::Statement& row);
 AliasEvent AliasEventFromRow(const SQLite::Statement& row);
 // A scale_factor_history row; DATA_LOSS for a corrupt value.
 absl::StatusOr<ScaleFactorEvent> ScaleFactorEventFromRow(const SQLite::Statement& row);
+// A drift_alarms row (id, serial, version, raised, peer, at, evidence).
+StoredAlarm AlarmFromRow(const SQLite::Statement& row);
 
 }  // namespace gyrocomp::registry_internal
 

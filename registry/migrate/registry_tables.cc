@@ -49,6 +49,15 @@ const std::vector<Table>& Tables() {
         {"actor", Kind::kBytes},
         {"at", Kind::kInt}},
        "id"},
+      {"drift_alarms",
+       {{"id", Kind::kInt},
+        {"serial", Kind::kText},
+        {"version", Kind::kInt},
+        {"raised", Kind::kInt},
+        {"peer", Kind::kBytes},
+        {"at", Kind::kInt},
+        {"evidence", Kind::kText}},
+       "id"},
   };
   return *tables;
 }

@@ -105,7 +105,7 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   // Replicas may already run against the target: keep their writes out.
   if (absl::StatusOr<PgResult> r =
           (*pg)->Exec("LOCK TABLE gyros, model_versions, aliases, alias_history, "
-                      "scale_factor_history IN SHARE ROW EXCLUSIVE MODE",
+                      "scale_factor_history, drift_alarms IN SHARE ROW EXCLUSIVE MODE",
                       "migrate");
       !r.ok()) {
     return r.status();
@@ -135,7 +135,9 @@ absl::StatusOr<MigrationReport> MigrateSqliteToPostgres(const std::string& sqlit
   for (const char* sql : {"SELECT setval(pg_get_serial_sequence('alias_history', 'id'), "
                           "COALESCE(MAX(id), 0) + 1, false) FROM alias_history",
                           "SELECT setval(pg_get_serial_sequence('scale_factor_history', 'id'), "
-                          "COALESCE(MAX(id), 0) + 1, false) FROM scale_factor_history"}) {
+                          "COALESCE(MAX(id), 0) + 1, false) FROM scale_factor_history",
+                          "SELECT setval(pg_get_serial_sequence('drift_alarms', 'id'), "
+                          "COALESCE(MAX(id), 0) + 1, false) FROM drift_alarms"}) {
     if (absl::StatusOr<PgResult> r = (*pg)->Exec(sql, "migrate"); !r.ok()) {
       return r.status();
     }

@@ -99,7 +99,7 @@ TEST_F(PostgresMigrateCliTest, SqliteToPostgresAndBackKeepsTheChecksums) {
   FillSqlite(source);
   const MigrateRun there = Migrate({"--from", source, "--to", pg_});
   ASSERT_EQ(there.exit_code, 0) << there.err;
-  EXPECT_EQ(there.checksums.size(), 5u) << there.out;
+  EXPECT_EQ(there.checksums.size(), 6u) << there.out;
   EXPECT_THAT(there.out, HasSubstr("migrated "));
 
   const std::string back = scratch_.File("back.db");

@@ -90,6 +90,16 @@ class PostgresMigrateTest : public ::testing::Test {
     ASSERT_THAT(source_->SetAlias("G4-0002", "production", 1, 0, "dave"), IsOk());
     ASSERT_THAT(source_->SetScaleFactor("G4-0001", 0.1 + 0.2, "erin"), IsOk());
     ASSERT_THAT(source_->SetScaleFactor("G4-0001", 1.0 / 3.0, "erin"), IsOk());
+    StoredAlarm alarm;
+    alarm.serial = "G4-0002";
+    alarm.version = 1;
+    alarm.raised = true;
+    alarm.peer = "ipv4:127.0.0.1:7";
+    alarm.at = absl::FromUnixSeconds(1700000000);
+    alarm.evidence = "gain=0.3 z=5";
+    ASSERT_THAT(source_->AppendAlarm(alarm), IsOk());
+    alarm.raised = false;
+    ASSERT_THAT(source_->AppendAlarm(alarm), IsOk());
   }
 
   ScratchDir scratch_;
@@ -102,11 +112,10 @@ TEST_F(PostgresMigrateTest, CopiesEveryRowWithMatchingChecksums) {
   Fill();
   GYRO_ASSERT_OK_AND_ASSIGN(MigrationReport report,
                             MigrateSqliteToPostgres(sqlite_path_, target_uri_));
-  ASSERT_EQ(report.tables.size(), 5u);
-  const std::vector<std::int64_t> rows = {report.tables[0].rows, report.tables[1].rows,
-                                          report.tables[2].rows, report.tables[3].rows,
-                                          report.tables[4].rows};
-  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2}));
+  ASSERT_EQ(report.tables.size(), 6u);
+  std::vector<std::int64_t> rows;
+  for (const auto& t : report.tables) rows.push_back(t.rows);
+  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2, 2}));
   for (const auto& t : report.tables) {
     SCOPED_TRACE(t.table);
     EXPECT_EQ(t.source_sha256.size(), 64u);
