@@ -5,13 +5,15 @@
 #include <utility>
 
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "absl/time/time.h"
+#include "server/engine/alarm_evidence.h"
 
 namespace gyrocomp {
 
-AlarmHub::AlarmHub(std::size_t history) : history_(std::max<std::size_t>(history, 1)) {}
-
 StreamAlarm AlarmHub::Publish(const std::string& serial, std::int64_t version,
-                              const std::string& peer, const DriftAlarmEvent& event) {
+                              const std::string& peer, const DriftAlarmEvent& event,
+                              absl::Status* stored) {
   StreamAlarm alarm;
   alarm.serial = serial;
   alarm.version = version;
@@ -20,12 +22,19 @@ StreamAlarm AlarmHub::Publish(const std::string& serial, std::int64_t version,
   alarm.at_unix_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                          std::chrono::system_clock::now().time_since_epoch())
                          .count();
+  StoredAlarm row;
+  row.serial = serial;
+  row.version = version;
+  row.raised = event.raised;
+  row.peer = peer;
+  row.at = absl::FromUnixMillis(alarm.at_unix_ms);
+  row.evidence = EncodeEvidence(event.evidence);
+  absl::StatusOr<std::int64_t> id = registry_->AppendAlarm(row);
+  if (id.ok()) alarm.id = *id;
+  if (stored != nullptr) *stored = id.status();
   std::vector<std::shared_ptr<Subscriber>> targets;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    alarm.id = next_id_++;
-    recent_.push_back(alarm);
-    if (recent_.size() > history_) recent_.pop_front();
     SerialCounts& counts = counts_[serial];
     if (event.raised) {
       ++counts.raised;
@@ -74,12 +83,25 @@ AlarmHub::Subscription::~Subscription() {
   subscriber_->on_alarm = nullptr;
 }
 
-std::vector<StreamAlarm> AlarmHub::Recent(const std::string& serial_prefix,
-                                          std::size_t limit) const {
+absl::StatusOr<std::vector<StreamAlarm>> AlarmHub::Recent(const std::string& serial_prefix,
+                                                          int limit) const {
+  absl::StatusOr<std::vector<StoredAlarm>> rows = registry_->ListAlarms(serial_prefix, limit);
+  if (!rows.ok()) return rows.status();
   std::vector<StreamAlarm> out;
-  std::lock_guard<std::mutex> lock(mu_);
-  for (auto it = recent_.rbegin(); it != recent_.rend() && out.size() < limit; ++it) {
-    if (absl::StartsWith(it->serial, serial_prefix)) out.push_back(*it);
+  for (const StoredAlarm& row : *rows) {
+    absl::StatusOr<DriftEvidence> evidence = DecodeEvidence(row.evidence);
+    if (!evidence.ok()) {
+      return absl::DataLossError(
+          absl::StrCat("alarm ", row.id, " of ", row.serial, ": ", evidence.status().message()));
+    }
+    StreamAlarm a;
+    a.id = row.id;
+    a.at_unix_ms = absl::ToUnixMillis(row.at);
+    a.serial = row.serial;
+    a.version = row.version;
+    a.peer = row.peer;
+    a.event = {row.raised, *evidence};
+    out.push_back(std::move(a));
   }
   return out;
 }

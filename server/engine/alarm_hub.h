@@ -3,7 +3,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -11,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "core/live/drift_monitor.h"
+#include "registry/model_registry.h"
 
 namespace gyrocomp {
 
@@ -25,20 +27,24 @@ struct StreamAlarm {
   DriftAlarmEvent event;
 };
 
-// Where the server's drift alarms go (docs/API.md "Drift alarms"): it keeps
-// the latest `history` of them, counts raises per serial and how many open
-// streams of each serial are alarmed now (for the metrics), and hands each
-// new one to the subscribers whose serial prefix matches (WatchAlarms).
+// Where the server's drift alarms go (docs/API.md "Monitoring service"):
+// each is stored in the registry with its evidence (so replicas and restarts
+// share them), counted per serial (raises, and open streams alarmed now, for
+// the metrics), and handed to the subscribers whose serial prefix matches
+// (WatchAlarms; this server's alarms only).
 //
 // Thread-safe. Subscriber callbacks run on the publishing thread, under no
 // lock of the hub's, and must not block.
 class AlarmHub {
  public:
-  explicit AlarmHub(std::size_t history = 1000);
+  // REQUIRES: registry outlives the hub.
+  explicit AlarmHub(ModelRegistry* registry) : registry_(registry) {}
 
-  // Stamps id and time, keeps it and notifies matching subscribers.
+  // Stamps the time, stores it (its id is the registry's) and notifies
+  // matching subscribers, also when storing failed (then id 0 and
+  // *stored, when given, says why).
   StreamAlarm Publish(const std::string& serial, std::int64_t version, const std::string& peer,
-                      const DriftAlarmEvent& event);
+                      const DriftAlarmEvent& event, absl::Status* stored = nullptr);
   // A stream whose alarm was raised ended: it no longer counts as alarmed.
   void StreamEnded(const std::string& serial);
 
@@ -49,9 +55,10 @@ class AlarmHub {
   std::unique_ptr<Subscription> Subscribe(std::string serial_prefix,
                                           std::function<void(const StreamAlarm&)> on_alarm);
 
-  // The kept alarms whose serial starts with serial_prefix, newest first,
-  // at most `limit`.
-  std::vector<StreamAlarm> Recent(const std::string& serial_prefix, std::size_t limit) const;
+  // The registry's alarms whose serial starts with serial_prefix, newest
+  // first, at most `limit` (1..1000; ModelRegistry::ListAlarms errors).
+  absl::StatusOr<std::vector<StreamAlarm>> Recent(const std::string& serial_prefix,
+                                                  int limit) const;
 
   struct SerialCounts {
     std::int64_t raised = 0;           // alarms raised since the server started
@@ -66,10 +73,8 @@ class AlarmHub {
     std::mutex calling;  // held while on_alarm runs
   };
 
-  std::size_t history_;
+  ModelRegistry* registry_;
   mutable std::mutex mu_;
-  std::int64_t next_id_ = 1;
-  std::deque<StreamAlarm> recent_;
   std::map<std::string, SerialCounts> counts_;
   std::vector<std::shared_ptr<Subscriber>> subscribers_;
 

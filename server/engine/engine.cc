@@ -11,7 +11,8 @@ Engine::Engine(std::unique_ptr<ModelRegistry> registry, const EngineOptions& opt
                            .queue = options.training_queue,
                            .max_notes_bytes = options.max_notes_bytes,
                            .max_station_bytes = options.max_station_bytes}),
-      evaluations_(options.evaluation_threads, options.evaluation_queue) {}
+      evaluations_(options.evaluation_threads, options.evaluation_queue),
+      alarms_(&models_.registry()) {}
 
 Engine::~Engine() { Shutdown(); }
 

@@ -105,8 +105,15 @@ absl::Status CompensateReactor::HandleRequest() {
 
 void CompensateReactor::PublishAlarms() {
   for (const DriftAlarmEvent& event : session_->TakeAlarmEvents()) {
+    absl::Status stored;
     const StreamAlarm alarm = call_.services().engine->alarms().Publish(
-        session_->serial(), session_->version(), client_, event);
+        session_->serial(), session_->version(), client_, event, &stored);
+    if (!stored.ok()) {
+      spdlog::error("{}", LogEvent("compensate.alarm_not_stored")
+                              .With("serial", alarm.serial)
+                              .With("error", stored.ToString())
+                              .line());
+    }
     const DriftEvidence& e = event.evidence;
     const std::string line =
         LogEvent(event.raised ? "compensate.alarm" : "compensate.alarm_cleared")

@@ -108,11 +108,11 @@ grpc::ServerUnaryReactor* MonitoringService::ListAlarms(grpc::CallbackServerCont
         absl::StrCat("ListAlarms limit ", request->limit(), " is outside 0..1000"));
   }
   if (status.ok()) {
-    const std::size_t limit =
-        request->limit() == 0 ? 100 : static_cast<std::size_t>(request->limit());
-    for (const StreamAlarm& a :
-         services_.engine->alarms().Recent(request->serial_prefix(), limit)) {
-      ToProto(a, response->add_alarms());
+    absl::StatusOr<std::vector<StreamAlarm>> alarms = services_.engine->alarms().Recent(
+        request->serial_prefix(), request->limit() == 0 ? 100 : request->limit());
+    status = alarms.status();
+    if (alarms.ok()) {
+      for (const StreamAlarm& a : *alarms) ToProto(a, response->add_alarms());
     }
   }
   reactor->Finish(ToGrpcStatus(status));

@@ -9,7 +9,7 @@ namespace gyrocomp {
 // gyrocomp.v1.Monitoring: the drift alarms of the Compensate streams, from
 // the engine's AlarmHub. WatchAlarms streams every later alarm matching the
 // serial prefix until the client cancels or the server stops; ListAlarms
-// answers the kept ones. Both need Permission::kWatchAlarms.
+// answers the registry's. Both need Permission::kWatchAlarms.
 //
 // Thread-safe.
 class MonitoringService final : public v1::Monitoring::CallbackService {

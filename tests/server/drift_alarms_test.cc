@@ -1,7 +1,7 @@
 // Drift alarms over a real gRPC TCP loopback: a model of the default recipe
 // trained on a healthy simulated gyro; the same gyro aged (its coupling 30 %
 // stronger) streams a start-up record through Compensate, and a
-// WatchAlarms subscriber sees the alarm with its evidence, ListAlarms keeps
+// WatchAlarms subscriber sees the alarm with its evidence, the registry keeps
 // it and the metrics count it. A healthy stream raises none.
 
 #include <gmock/gmock.h>
@@ -151,6 +151,21 @@ TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
   // The stream has ended: no stream of the serial is alarmed now.
   EXPECT_THAT(metrics, HasSubstr("gyrocomp_compensation_alarm_active{serial=\"AGEING-0001\"} 0"));
   EXPECT_EQ(watcher.Stop().error_code(), grpc::StatusCode::CANCELLED);
+  other.Stop();
+
+  // The registry keeps it across a restart, evidence and all.
+  server_.reset();
+  server_ = std::make_unique<TestServer>(TestOptions(dir_));
+  ASSERT_TRUE(server_->ok()) << server_->start_status();
+  monitoring_ = v1::Monitoring::NewStub(server_->Channel());
+  grpc::ClientContext again;
+  v1::ListAlarmsResponse kept;
+  ASSERT_TRUE(monitoring_->ListAlarms(&again, v1::ListAlarmsRequest(), &kept).ok());
+  ASSERT_EQ(kept.alarms_size(), listed.alarms_size());
+  EXPECT_EQ(kept.alarms(0).id(), listed.alarms(0).id());
+  EXPECT_EQ(kept.alarms(0).gain(), listed.alarms(0).gain());
+  EXPECT_EQ(kept.alarms(0).z(), listed.alarms(0).z());
+  EXPECT_EQ(kept.alarms(0).window_end_t_s(), listed.alarms(0).window_end_t_s());
 }
 
 TEST_F(DriftAlarmsTest, HealthyGyroRaisesNoAlarm) {
