@@ -7,9 +7,11 @@
 #
 #   bench/peers/run_peers.sh [BUILD_DIR] [OUT_DIR] [MAX_CPU_S] [SEEDS]
 #
-# Needs libfann-dev, python3-torch and python3-sklearn (Debian packages).
+# Needs libfann-dev, python3-torch and python3-sklearn (Debian packages):
+# installs them first (scripts/setup peers) unless PEERS_SETUP=0.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+[ "${PEERS_SETUP:-1}" = 0 ] || "$here/../../scripts/setup" peers >&2
 build=${1:-build}
 out=${2:-/tmp/gyrocomp-peers}
 max_cpu_s=${3:-3}

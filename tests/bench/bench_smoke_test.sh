@@ -23,7 +23,13 @@ case "$what" in
     echo "$out" | grep -q '^open streams .* n=30$'
     ;;
   peers)
-    out=$("$src/bench/peers/run_peers.sh" "$build" "$work" 0.05 1)
+    # The peer trainers are an optional layer (README.md, "Set-up in
+    # layers"); scripts/test installs it. Without it: skipped, and says so.
+    if [ ! -f /usr/include/doublefann.h ] || ! /usr/bin/python3 -c 'import torch, sklearn' 2>/dev/null; then
+      echo "bench_smoke_peers: skipped: FANN, PyTorch or scikit-learn missing (scripts/setup peers)"
+      exit 77
+    fi
+    out=$(PEERS_SETUP=0 "$src/bench/peers/run_peers.sh" "$build" "$work" 0.05 1)
     echo "$out"
     for trainer in gyrocomp-lm gyrocomp-gdx fann-rprop fann-batch torch-gdx torch-lbfgs sklearn-lbfgs; do
       echo "$out" | grep -q "^| $trainer | "
