@@ -13,6 +13,14 @@ option(GYROCOMP_BUILD_TESTS "Build the test suite" ON)
 option(GYROCOMP_BUILD_BENCH "Build the benchmarks" ON)
 option(GYROCOMP_FUZZ "Build the libFuzzer targets (clang; scripts/sanitize)" OFF)
 option(GYROCOMP_WERROR "Warnings are errors in project code" ON)
+# scripts/run: only the programs (gyrocomp-server, gyrocomp, gyrocomp-registry-migrate),
+# whatever the three options above say; no tests, benchmarks or fuzz targets.
+option(GYROCOMP_PROGRAMS_ONLY "Build only the programs: no tests, benchmarks or fuzzers" OFF)
+if(GYROCOMP_PROGRAMS_ONLY)
+  set(GYROCOMP_BUILD_TESTS OFF)
+  set(GYROCOMP_BUILD_BENCH OFF)
+  set(GYROCOMP_FUZZ OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GyrocompHelpers)
