@@ -14,7 +14,9 @@ namespace gyrocomp {
 // gyro: bias in Hz, one value per sample period tau0), following NIST SP
 // 1065 (Riley, "Handbook of Frequency Stability Analysis"). The result is in
 // the unit of the values. m is the averaging factor, tau = m * tau0.
-// Pure functions, thread-safe.
+// Pure functions, thread-safe. The non-overlapping estimator as additive
+// sums over a stream (octave m only) is AllanAccumulator
+// (core/metrics/allan_accumulator.h).
 
 // Non-overlapping: with M = floor(n / m) block means ȳ_k of m samples each
 // (a partial trailing block is dropped),

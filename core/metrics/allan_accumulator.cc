@@ -1,0 +1,50 @@
+#include "core/metrics/allan_accumulator.h"
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+namespace gyrocomp {
+
+void AllanSums::Add(const AllanSums& other) {
+  for (int k = 0; k < kAllanOctaves; ++k) {
+    sum_sq_diff[k] += other.sum_sq_diff[k];
+    num_diffs[k] += other.num_diffs[k];
+  }
+}
+
+std::optional<double> AllanSums::Deviation(int octave) const {
+  if (num_diffs[octave] == 0) return std::nullopt;
+  return std::sqrt(sum_sq_diff[octave] / (2.0 * static_cast<double>(num_diffs[octave])));
+}
+
+void AllanAccumulator::StartRecord() {
+  samples_ = 0;
+  block_sum_.fill(0.0);
+}
+
+void AllanAccumulator::Add(double value) {
+  ++samples_;
+  for (int k = 0; k < kAllanOctaves; ++k) {
+    block_sum_[k] += value;
+    const std::int64_t m = std::int64_t{1} << k;
+    if ((samples_ & (m - 1)) != 0) continue;  // block k not complete yet
+    const double mean = block_sum_[k] / static_cast<double>(m);
+    block_sum_[k] = 0.0;
+    // The j-th complete block is the first when samples_ == m.
+    if (samples_ > m) {
+      const double d = mean - previous_mean_[k];
+      sums_.sum_sq_diff[k] += d * d;
+      ++sums_.num_diffs[k];
+    }
+    previous_mean_[k] = mean;
+  }
+}
+
+AllanSums AllanAccumulator::TakeSums() {
+  AllanSums taken = sums_;
+  sums_ = AllanSums();
+  return taken;
+}
+
+}  // namespace gyrocomp
