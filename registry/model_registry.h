@@ -12,6 +12,7 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "core/base/serial.h"
+#include "core/metrics/series_comparison.h"
 #include "registry/registry_change.h"
 
 namespace gyrocomp {
@@ -101,6 +102,21 @@ struct RegistrySize {
   std::int64_t gyros = 0;
   std::int64_t versions = 0;
   std::vector<std::pair<std::string, std::int64_t>> bytes;
+};
+
+// The live comparison of a shadow model with the primary model of
+// Compensate streams, for one (serial, primary version, shadow version): the
+// additive sums of both compensated series (core/metrics/series_comparison.h).
+// Several streams and replicas add their sums into one row.
+struct ShadowComparison {
+  std::string serial;
+  std::int64_t primary_version = 0;
+  std::int64_t shadow_version = 0;
+  // The models' sample period, s (Allan tau = 2^octave * sample_period_s);
+  // kept from the first addition.
+  double sample_period_s = 0.0;
+  ComparisonSums sums;
+  absl::Time updated_at;  // last addition (set by the registry)
 };
 
 // Keyset paging: an empty page_token starts at the beginning; the returned
@@ -199,6 +215,19 @@ class ModelRegistry {
   virtual absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) = 0;
   // Every change of it, oldest first. NOT_FOUND for an unknown serial.
   virtual absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
+      const std::string& serial) = 0;
+
+  // Adds `delta`'s sums to the stored comparison of (serial,
+  // primary_version, shadow_version), creating it on first use, in one
+  // transaction (one INSERT ... ON CONFLICT DO UPDATE adding each column per
+  // row), so concurrent additions from any replica all count.
+  // INVALID_ARGUMENT for a malformed serial, a version < 1, equal versions,
+  // negative counts or a sample period that is not finite and > 0;
+  // NOT_FOUND for an unknown serial. The versions need not exist any more.
+  virtual absl::Status AddShadowComparison(const ShadowComparison& delta) = 0;
+  // Every stored comparison of the gyro, by primary then shadow version.
+  // NOT_FOUND for an unknown serial.
+  virtual absl::StatusOr<std::vector<ShadowComparison>> ListShadowComparisons(
       const std::string& serial) = 0;
 
   // Deletes a version. FAILED_PRECONDITION (naming the aliases) while any

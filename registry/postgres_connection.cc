@@ -2,6 +2,7 @@
 
 #include <endian.h>
 
+#include <bit>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -49,6 +50,10 @@ std::optional<std::int64_t> PgResult::OptionalInt64(int row, int column) const {
   return Int64(row, column);
 }
 
+double PgResult::Double(int row, int column) const {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(Int64(row, column)));
+}
+
 std::string PgResult::Bytes(int row, int column) const {
   if (IsNull(row, column)) return std::string();
   return std::string(PQgetvalue(result_, row, column),
@@ -65,6 +70,12 @@ PgParams& PgParams::Int64(std::int64_t value) {
   lengths_.push_back(static_cast<int>(sizeof(big_endian)));
   formats_.push_back(1);
   return *this;
+}
+
+PgParams& PgParams::Double(double value) {
+  // float8's binary form is the IEEE 754 bits in network byte order, as
+  // int8's is the integer's.
+  return Int64(std::bit_cast<std::int64_t>(value));
 }
 
 PgParams& PgParams::OptionalInt64(std::optional<std::int64_t> value) {

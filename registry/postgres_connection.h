@@ -37,6 +37,8 @@ class PgResult {
   // REQUIRES: a binary bigint column (int8), not NULL.
   std::int64_t Int64(int row, int column) const;
   std::optional<std::int64_t> OptionalInt64(int row, int column) const;
+  // REQUIRES: a binary double precision column (float8), not NULL.
+  double Double(int row, int column) const;
   // Raw bytes of a binary text or bytea column ("" for NULL).
   std::string Bytes(int row, int column) const;
   // A column of a text-format result (simple queries).
@@ -53,6 +55,8 @@ class PgParams {
  public:
   PgParams& Int64(std::int64_t value);
   PgParams& OptionalInt64(std::optional<std::int64_t> value);
+  // A double precision (float8), bit for bit.
+  PgParams& Double(double value);
   // text or bytea, byte for byte.
   PgParams& Bytes(absl::string_view value);
 

@@ -75,6 +75,36 @@ CREATE TABLE scale_factor_history (
 CREATE INDEX scale_factor_history_by_serial
   ON scale_factor_history (serial, id);
 )sql"},
+    // Shadow comparisons' additive sums (registry/shadow_comparison_rows.h).
+    {3, R"sql(
+CREATE TABLE shadow_comparisons (
+  serial           text   COLLATE "C" NOT NULL REFERENCES gyros (serial),
+  primary_version  bigint NOT NULL CHECK (primary_version >= 1),
+  shadow_version   bigint NOT NULL CHECK (shadow_version >= 1),
+  sample_period_s  double precision NOT NULL,
+  samples          bigint NOT NULL,
+  primary_sum      double precision NOT NULL,
+  primary_sum_sq   double precision NOT NULL,
+  primary_flagged  bigint NOT NULL,
+  shadow_sum       double precision NOT NULL,
+  shadow_sum_sq    double precision NOT NULL,
+  shadow_flagged   bigint NOT NULL,
+  updated_at       bigint NOT NULL,
+  PRIMARY KEY (serial, primary_version, shadow_version)
+);
+CREATE TABLE shadow_comparison_allan (
+  serial               text   COLLATE "C" NOT NULL,
+  primary_version      bigint NOT NULL,
+  shadow_version       bigint NOT NULL,
+  octave               bigint NOT NULL CHECK (octave >= 0),
+  num_diffs            bigint NOT NULL,
+  primary_sum_sq_diff  double precision NOT NULL,
+  shadow_sum_sq_diff   double precision NOT NULL,
+  PRIMARY KEY (serial, primary_version, shadow_version, octave),
+  FOREIGN KEY (serial, primary_version, shadow_version)
+    REFERENCES shadow_comparisons (serial, primary_version, shadow_version)
+);
+)sql"},
 };
 static_assert(std::size(kMigrations) == kPostgresSchemaVersion,
               "kPostgresSchemaVersion must equal the number of steps");

@@ -23,7 +23,7 @@ namespace gyrocomp::registry_internal {
 
 inline constexpr char kPostgresApplication[] = "gyrocomp-registry";
 // The newest schema this build knows (= number of migration steps).
-inline constexpr int kPostgresSchemaVersion = 2;
+inline constexpr int kPostgresSchemaVersion = 3;
 // NOTIFY channel of registry changes (registry/registry_change.h).
 inline constexpr char kChangeChannel[] = "gyrocomp_registry";
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "registry/row_decoding.h"
+#include "registry/shadow_comparison_rows.h"
 
 namespace gyrocomp::registry_internal::pg {
 namespace {
@@ -91,6 +92,11 @@ const std::vector<PgStatement>& RegistryStatements() {
       {kScaleFactorHistory,
        "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
        "FROM scale_factor_history WHERE serial = $1::text ORDER BY id"},
+      // registry/shadow_comparison_rows.h: the same SQL on both backends.
+      {kUpsertShadowComparison, kUpsertShadowComparisonSql},
+      {kUpsertShadowAllan, kUpsertShadowAllanSql},
+      {kSelectShadowComparisons, kSelectShadowComparisonsSql},
+      {kSelectShadowAllan, kSelectShadowAllanSql},
   };
   return *statements;
 }

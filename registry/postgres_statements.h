@@ -37,6 +37,10 @@ inline constexpr char kSelectScaleFactor[] = "select_scale_factor";
 inline constexpr char kUpdateScaleFactor[] = "update_scale_factor";
 inline constexpr char kInsertScaleFactorHistory[] = "insert_scale_factor_history";
 inline constexpr char kScaleFactorHistory[] = "scale_factor_history";
+inline constexpr char kUpsertShadowComparison[] = "upsert_shadow_comparison";
+inline constexpr char kUpsertShadowAllan[] = "upsert_shadow_allan";
+inline constexpr char kSelectShadowComparisons[] = "select_shadow_comparisons";
+inline constexpr char kSelectShadowAllan[] = "select_shadow_allan";
 
 // Every statement above.
 const std::vector<PgStatement>& RegistryStatements();

@@ -58,6 +58,9 @@ class SqliteRegistry final : public ModelRegistry {
   absl::StatusOr<std::optional<double>> GetScaleFactor(const std::string& serial) override;
   absl::StatusOr<std::vector<ScaleFactorEvent>> ScaleFactorHistory(
       const std::string& serial) override;
+  absl::Status AddShadowComparison(const ShadowComparison& delta) override;
+  absl::StatusOr<std::vector<ShadowComparison>> ListShadowComparisons(
+      const std::string& serial) override;
   absl::Status DeleteVersion(const std::string& serial, std::int64_t version) override;
   absl::Status CheckIntegrity() override;
   absl::StatusOr<RegistrySize> Size() override;

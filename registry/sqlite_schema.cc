@@ -73,6 +73,36 @@ CREATE TABLE scale_factor_history (
 CREATE INDEX scale_factor_history_by_serial
   ON scale_factor_history (serial, id);
 )sql"},
+    // Shadow comparisons' additive sums (registry/shadow_comparison_rows.h).
+    {3, R"sql(
+CREATE TABLE shadow_comparisons (
+  serial           TEXT    NOT NULL REFERENCES gyros (serial),
+  primary_version  INTEGER NOT NULL CHECK (primary_version >= 1),
+  shadow_version   INTEGER NOT NULL CHECK (shadow_version >= 1),
+  sample_period_s  REAL    NOT NULL,
+  samples          INTEGER NOT NULL,
+  primary_sum      REAL    NOT NULL,
+  primary_sum_sq   REAL    NOT NULL,
+  primary_flagged  INTEGER NOT NULL,
+  shadow_sum       REAL    NOT NULL,
+  shadow_sum_sq    REAL    NOT NULL,
+  shadow_flagged   INTEGER NOT NULL,
+  updated_at       INTEGER NOT NULL,
+  PRIMARY KEY (serial, primary_version, shadow_version)
+) WITHOUT ROWID;
+CREATE TABLE shadow_comparison_allan (
+  serial               TEXT    NOT NULL,
+  primary_version      INTEGER NOT NULL,
+  shadow_version       INTEGER NOT NULL,
+  octave               INTEGER NOT NULL CHECK (octave >= 0),
+  num_diffs            INTEGER NOT NULL,
+  primary_sum_sq_diff  REAL    NOT NULL,
+  shadow_sum_sq_diff   REAL    NOT NULL,
+  PRIMARY KEY (serial, primary_version, shadow_version, octave),
+  FOREIGN KEY (serial, primary_version, shadow_version)
+    REFERENCES shadow_comparisons (serial, primary_version, shadow_version)
+) WITHOUT ROWID;
+)sql"},
 };
 static_assert(std::size(kMigrations) == kSchemaVersion,
               "kSchemaVersion must equal the number of migration steps");

@@ -37,7 +37,7 @@ namespace gyrocomp::registry_internal {
 // 'GYRO' in ASCII.
 inline constexpr std::int32_t kApplicationId = 0x4759524F;
 // The newest schema this build knows (= number of migration steps).
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 // Checks that `db` (an open read-write connection to `path`) is either an
 // empty file or a registry of a schema this build knows, switches it to WAL

@@ -6,6 +6,7 @@
 #include "SQLiteCpp/Column.h"
 #include "absl/strings/str_cat.h"
 #include "registry/row_decoding.h"
+#include "registry/shadow_comparison_rows.h"
 
 namespace gyrocomp::registry_internal {
 namespace {
@@ -109,6 +110,10 @@ Statements::Statements(SQLite::Database& db)
       scale_factor_history(db,
                            "SELECT id, serial, from_scale_factor, to_scale_factor, actor, at "
                            "FROM scale_factor_history WHERE serial = ?1 ORDER BY id"),
+      upsert_shadow_comparison(db, kUpsertShadowComparisonSql),
+      upsert_shadow_allan(db, kUpsertShadowAllanSql),
+      select_shadow_comparisons(db, kSelectShadowComparisonsSql),
+      select_shadow_allan(db, kSelectShadowAllanSql),
       integrity_check(db, "PRAGMA integrity_check"),
       foreign_key_check(db, "PRAGMA foreign_key_check") {}
 

@@ -68,6 +68,12 @@ struct Statements {
   // (serial) -> id, serial, from, to, actor, at; oldest first.
   SQLite::Statement scale_factor_history;
 
+  // Shadow comparisons: the SQL of registry/shadow_comparison_rows.h.
+  SQLite::Statement upsert_shadow_comparison;
+  SQLite::Statement upsert_shadow_allan;
+  SQLite::Statement select_shadow_comparisons;
+  SQLite::Statement select_shadow_allan;
+
   // -> one row per problem, or the single row "ok".
   SQLite::Statement integrity_check;
   // -> table, rowid, parent table, fk index: one row per violation.

@@ -29,6 +29,29 @@ void ComparisonSums::Add(const ComparisonSums& other) {
   shadow.Add(other.shadow);
 }
 
+ComparisonSummary Summarize(const ComparisonSums& sums, double sample_period_s) {
+  ComparisonSummary out;
+  out.samples = sums.samples;
+  out.primary_std_hz = sums.primary.Std(sums.samples).value_or(0.0);
+  out.shadow_std_hz = sums.shadow.Std(sums.samples).value_or(0.0);
+  out.std_ratio = out.primary_std_hz > 0.0 ? out.shadow_std_hz / out.primary_std_hz : 0.0;
+  out.primary_flagged = sums.primary.flagged;
+  out.shadow_flagged = sums.shadow.flagged;
+  for (int k = 0; k < kAllanOctaves; ++k) {
+    const std::optional<double> p = sums.primary.allan.Deviation(k);
+    const std::optional<double> s = sums.shadow.allan.Deviation(k);
+    if (!p.has_value() || !s.has_value()) continue;
+    ComparisonPoint point;
+    point.averaging_factor = std::int64_t{1} << k;
+    point.tau_s = static_cast<double>(point.averaging_factor) * sample_period_s;
+    point.primary_adev_hz = *p;
+    point.shadow_adev_hz = *s;
+    point.num_diffs = sums.primary.allan.num_diffs[static_cast<std::size_t>(k)];
+    out.allan.push_back(point);
+  }
+  return out;
+}
+
 void ComparisonAccumulator::StartRecord() {
   primary_allan_.StartRecord();
   shadow_allan_.StartRecord();

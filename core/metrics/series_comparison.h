@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "core/metrics/allan_accumulator.h"
 
@@ -35,6 +36,26 @@ struct ComparisonSums {
 
   void Add(const ComparisonSums& other);
 };
+
+// What ComparisonSums say, as CompareModels and `gyrocomp models compare`
+// show it.
+struct ComparisonPoint {
+  std::int64_t averaging_factor = 0;  // m = 2^k
+  double tau_s = 0.0;                 // m * sample_period_s
+  double primary_adev_hz = 0.0;
+  double shadow_adev_hz = 0.0;
+  std::int64_t num_diffs = 0;
+};
+struct ComparisonSummary {
+  std::int64_t samples = 0;
+  double primary_std_hz = 0.0;  // 0 without samples
+  double shadow_std_hz = 0.0;
+  double std_ratio = 0.0;  // shadow / primary; 0 when primary_std_hz is 0
+  std::int64_t primary_flagged = 0;
+  std::int64_t shadow_flagged = 0;
+  std::vector<ComparisonPoint> allan;  // the octaves with a difference
+};
+ComparisonSummary Summarize(const ComparisonSums& sums, double sample_period_s);
 
 // Streams the two compensated series of one stream into ComparisonSums.
 // Add() neither allocates nor locks: O(kAllanOctaves) per sample and

@@ -45,7 +45,14 @@ absl::Status CompensationSession::Process(const SampleBatchView& batch,
   if (step.starts_record) live_.StartRecord();
   live_.StepBatch(batch.t_s, batch.bias_hz, batch.intensity_v, compensated_bias_hz,
                   predicted_drift_hz, flags, drift_sigma_hz);
+  if (shadow_ != nullptr) shadow_->Step(batch, step.starts_record, compensated_bias_hz, flags);
   return absl::OkStatus();
+}
+
+void CompensationSession::AttachShadow(ShadowModel shadow, ShadowRecorder* recorder,
+                                       std::int64_t flush_samples) {
+  shadow_ = std::make_unique<ShadowRunner>(serial_, version_, std::move(shadow), live_.options(),
+                                           recorder, flush_samples);
 }
 
 }  // namespace gyrocomp

@@ -10,6 +10,7 @@
 #include "core/live/live_compensator.h"
 #include "core/model/model.h"
 #include "server/engine/sample_batch.h"
+#include "server/engine/shadow_runner.h"
 #include "server/engine/stream_cursor.h"
 #include "server/engine/stream_limits.h"
 
@@ -23,7 +24,12 @@ namespace gyrocomp {
 // starts a new record resets the state, so the numbers equal RunLive() on
 // each record exactly (what `gyrocomp score` and Evaluate score).
 //
-// Process() neither locks nor allocates. Not thread-safe: one per stream.
+// With a shadow (AttachShadow) every checked batch also runs through the
+// shadow's live path (ShadowRunner); the answers stay the primary's, bit
+// for bit.
+//
+// Process() neither locks nor allocates (with a shadow, a short lock every
+// ShadowRunner flush). Not thread-safe: one per stream.
 class CompensationSession {
  public:
   // allow_period_mismatch: the header's; records at another period are then
@@ -38,11 +44,24 @@ class CompensationSession {
   // and one flag word (core/live/sample_flags.h) per sample. On error
   // nothing is written and the state is unchanged.
   // drift_sigma_hz gets each answer's confidence (LiveCompensator).
-  // REQUIRES: the outputs have batch.size() entries (flags and
-  // drift_sigma_hz may be empty).
+  // REQUIRES: the outputs have batch.size() entries (drift_sigma_hz may be
+  // empty, and so may flags without a shadow).
   absl::Status Process(const SampleBatchView& batch, std::span<double> compensated_bias_hz,
                        std::span<double> predicted_drift_hz, std::span<std::uint32_t> flags = {},
                        std::span<double> drift_sigma_hz = {});
+
+  // Runs `shadow` beside the primary from the next batch on, handing its
+  // comparison to `recorder` every flush_samples samples and at
+  // FlushShadow() / destruction.
+  // REQUIRES: no shadow yet, no batch processed; recorder outlives this.
+  void AttachShadow(ShadowModel shadow, ShadowRecorder* recorder, std::int64_t flush_samples);
+  // The shadow, or nullptr.
+  const ShadowRunner* shadow() const { return shadow_.get(); }
+  // Hands the shadow's comparison so far to the recorder (no-op without a
+  // shadow).
+  void FlushShadow() {
+    if (shadow_ != nullptr) shadow_->Flush();
+  }
 
   const std::string& serial() const { return serial_; }
   std::int64_t version() const { return version_; }
@@ -57,6 +76,7 @@ class CompensationSession {
   std::string resolved_from_;
   LiveCompensator live_;
   StreamCursor cursor_;
+  std::unique_ptr<ShadowRunner> shadow_;
 };
 
 }  // namespace gyrocomp

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "server/engine/evaluation_queue.h"
 #include "server/engine/model_store.h"
 #include "server/engine/model_transfer.h"
+#include "server/engine/shadow_recorder.h"
 #include "server/engine/stream_limits.h"
 #include "server/engine/training_job.h"
 #include "server/engine/training_queue.h"
@@ -43,6 +45,11 @@ struct EngineOptions {
   // Longest notes and station id accepted, bytes.
   std::size_t max_notes_bytes = 4096;
   std::size_t max_station_bytes = 64;
+  // Shadowed Compensate streams hand their comparison to the recorder every
+  // this many samples (and at stream end); the recorder writes the merged
+  // sums to the registry every shadow_write_interval.
+  std::int64_t shadow_flush_samples = 4096;
+  absl::Duration shadow_write_interval = absl::Seconds(2);
 };
 
 // The server's gRPC-free parts, built and torn down in the right order:
@@ -63,13 +70,19 @@ class Engine {
   ModelStore& models() { return models_; }
   TrainingQueue& training() { return training_; }
   EvaluationQueue& evaluations() { return evaluations_; }
+  ShadowRecorder& shadows() { return shadows_; }
 
   // A Compensate stream's session over the selected model with
   // options().limits; allow_period_mismatch as the header's
-  // (CompensationSession). Errors as ModelStore::LoadModel.
+  // (CompensationSession). Errors as ModelStore::LoadModel. With `shadow`,
+  // the session also runs that version (CompensationSession::AttachShadow,
+  // recording into shadows()): NOT_FOUND (naming the shadow) when it does
+  // not resolve, INVALID_ARGUMENT when it is the primary version,
+  // FAILED_PRECONDITION when its sample period differs from the primary's.
   absl::StatusOr<std::unique_ptr<CompensationSession>> OpenCompensation(
       const std::string& serial, const VersionSelection& selection,
-      bool allow_period_mismatch = false);
+      bool allow_period_mismatch = false,
+      const std::optional<VersionSelection>& shadow = std::nullopt);
 
   // Stops taking trainings and evaluations and cancels the running and
   // queued trainings.
@@ -80,6 +93,7 @@ class Engine {
   // Destroyed in reverse: the queues join their workers while the store
   // (which running trainings write to) still exists.
   ModelStore models_;
+  ShadowRecorder shadows_;  // writes to models_' registry
   TrainingQueue training_;
   EvaluationQueue evaluations_;
 };

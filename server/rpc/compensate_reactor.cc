@@ -1,5 +1,8 @@
 #include "server/rpc/compensate_reactor.h"
 
+#include <optional>
+#include <utility>
+
 #include "core/base/status_macros.h"
 #include "server/rpc/client_identity.h"
 #include "server/rpc/event_log.h"
@@ -23,6 +26,8 @@ CompensateReactor::CompensateReactor(grpc::CallbackServerContext* context,
 
 void CompensateReactor::End(const absl::Status& status) {
   tap_ = OpenStreams::Handle();
+  // Before the client sees the end: a CompareModels after it counts this stream.
+  if (session_ != nullptr) session_->FlushShadow();
   call_.End(*this, status);
 }
 
@@ -36,9 +41,15 @@ absl::Status CompensateReactor::HandleRequest() {
       absl::StatusOr<VersionSelection> selection =
           FromProto(header.selector(), header.has_selector());
       if (!selection.ok()) return selection.status();
+      std::optional<VersionSelection> shadow;
+      if (header.has_shadow()) {
+        absl::StatusOr<VersionSelection> s = FromProto(header.shadow(), true);
+        if (!s.ok()) return s.status();
+        shadow = *std::move(s);
+      }
       absl::StatusOr<std::unique_ptr<CompensationSession>> session =
           call_.services().engine->OpenCompensation(header.serial(), *selection,
-                                                    header.allow_period_mismatch());
+                                                    header.allow_period_mismatch(), shadow);
       if (!session.ok()) return session.status();
       absl::StatusOr<double> scale =
           call_.services().engine->models().ScaleFactorHzPerDegPerHour(header.serial());
@@ -48,12 +59,14 @@ absl::Status CompensateReactor::HandleRequest() {
         tap_ =
             call_.services().open_streams->Open(session_->serial(), session_->version(), client_);
       }
-      spdlog::info("{}", LogEvent("compensate.open")
-                             .With("serial", session_->serial())
-                             .With("version", session_->version())
-                             .With("resolved_from", session_->resolved_from())
-                             .With("peer", call_.context().peer())
-                             .line());
+      spdlog::info(
+          "{}", LogEvent("compensate.open")
+                    .With("serial", session_->serial())
+                    .With("version", session_->version())
+                    .With("resolved_from", session_->resolved_from())
+                    .With("shadow_version", session_->shadow() ? session_->shadow()->version() : 0)
+                    .With("peer", call_.context().peer())
+                    .line());
       v1::StreamOpened* opened = response_.mutable_opened();
       opened->set_serial(session_->serial());
       opened->set_version(session_->version());
@@ -62,6 +75,10 @@ absl::Status CompensateReactor::HandleRequest() {
       opened->set_sample_period_s(session_->model().sample_period_s);
       opened->set_scale_factor_hz_per_deg_per_h(*scale);
       opened->set_has_confidence(session_->model().has_confidence());
+      if (const ShadowRunner* s = session_->shadow(); s != nullptr) {
+        opened->set_shadow_version(s->version());
+        opened->set_shadow_resolved_from(s->resolved_from());
+      }
       return absl::OkStatus();
     }
     case v1::CompensateRequest::kBatch: {

@@ -236,6 +236,28 @@ void ToProto(const ScaleFactorEvent& event, v1::ScaleFactorEvent* out) {
   SetTime(event.at, out->mutable_at());
 }
 
+void ToProto(const ShadowComparison& comparison, v1::ModelComparison* out) {
+  const ComparisonSummary s = Summarize(comparison.sums, comparison.sample_period_s);
+  out->set_primary_version(comparison.primary_version);
+  out->set_shadow_version(comparison.shadow_version);
+  out->set_sample_period_s(comparison.sample_period_s);
+  out->set_samples(s.samples);
+  out->set_primary_std_hz(s.primary_std_hz);
+  out->set_shadow_std_hz(s.shadow_std_hz);
+  out->set_std_ratio(s.std_ratio);
+  out->set_primary_flagged(s.primary_flagged);
+  out->set_shadow_flagged(s.shadow_flagged);
+  for (const ComparisonPoint& p : s.allan) {
+    v1::AllanComparisonPoint* a = out->add_allan();
+    a->set_averaging_factor(p.averaging_factor);
+    a->set_tau_s(p.tau_s);
+    a->set_primary_adev_hz(p.primary_adev_hz);
+    a->set_shadow_adev_hz(p.shadow_adev_hz);
+    a->set_num_diffs(p.num_diffs);
+  }
+  SetTime(comparison.updated_at, out->mutable_updated_at());
+}
+
 absl::StatusOr<std::optional<double>> ScaleFactorFromProto(
     const v1::SetScaleFactorRequest& request) {
   if (request.clear()) {

@@ -41,6 +41,8 @@ void ToProto(const GyroInfo& info, v1::GyroSummary* out);
 void ToProto(const AliasEvent& event, v1::AliasEvent* out);
 void ToProto(const AliasInfo& info, v1::AliasInfo* out);
 void ToProto(const ScaleFactorEvent& event, v1::ScaleFactorEvent* out);
+// A stored comparison as CompareModels answers it (Summarize).
+void ToProto(const ShadowComparison& comparison, v1::ModelComparison* out);
 
 // The value a SetScaleFactorRequest asks for: Hz per deg/h, or nullopt for
 // clear. INVALID_ARGUMENT unless exactly one of its three is given, or for a

@@ -233,4 +233,32 @@ grpc::ServerUnaryReactor* RegistryService::GetScaleFactor(grpc::CallbackServerCo
   });
 }
 
+grpc::ServerUnaryReactor* RegistryService::CompareModels(grpc::CallbackServerContext* context,
+                                                         const v1::CompareModelsRequest* request,
+                                                         v1::CompareModelsResponse* response) {
+  return Handle(context, services_, Permission::kReadRegistry, [&](const Caller&) {
+    if (absl::Status s = CheckSerial(request->serial()); !s.ok()) return s;
+    std::optional<std::int64_t> shadow;
+    if (request->has_shadow()) {
+      absl::StatusOr<VersionSelection> selection = FromProto(request->shadow(), true);
+      if (!selection.ok()) return selection.status();
+      std::string resolved_from;
+      absl::StatusOr<std::int64_t> version =
+          services_.engine->models().ResolveVersion(request->serial(), *selection, &resolved_from);
+      if (!version.ok()) return version.status();
+      shadow = *version;
+    }
+    absl::StatusOr<std::vector<ShadowComparison>> list =
+        services_.engine->shadows().List(request->serial());
+    if (!list.ok()) return list.status();
+    response->set_serial(request->serial());
+    for (const ShadowComparison& c : *list) {
+      if (!shadow.has_value() || c.shadow_version == *shadow) {
+        ToProto(c, response->add_comparisons());
+      }
+    }
+    return absl::OkStatus();
+  });
+}
+
 }  // namespace gyrocomp

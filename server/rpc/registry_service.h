@@ -47,6 +47,9 @@ class RegistryService final : public v1::Registry::CallbackService {
   grpc::ServerUnaryReactor* GetScaleFactor(grpc::CallbackServerContext* context,
                                            const v1::GetScaleFactorRequest* request,
                                            v1::GetScaleFactorResponse* response) override;
+  grpc::ServerUnaryReactor* CompareModels(grpc::CallbackServerContext* context,
+                                          const v1::CompareModelsRequest* request,
+                                          v1::CompareModelsResponse* response) override;
 
  private:
   const ServiceContext services_;

@@ -148,11 +148,13 @@ TEST_P(ScaleFactorTest, MigratesFromSchemaOne) {
   registry_.reset();
   if (store_.backend() == Backend::kSqlite) {
     store_.Exec(
+        "DROP TABLE shadow_comparison_allan; DROP TABLE shadow_comparisons; "
         "DROP TABLE scale_factor_history; "
         "ALTER TABLE gyros DROP COLUMN scale_factor; "
         "PRAGMA user_version = 1");
   } else {
     store_.Exec(
+        "DROP TABLE shadow_comparison_allan; DROP TABLE shadow_comparisons; "
         "DROP TABLE scale_factor_history; "
         "ALTER TABLE gyros DROP COLUMN scale_factor; "
         "UPDATE gyrocomp_meta SET value = '1' WHERE key = 'schema_version'");

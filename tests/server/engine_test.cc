@@ -25,17 +25,7 @@ using ::gyrocomp::testing::StatusIs;
 using ::testing::HasSubstr;
 
 std::int64_t Put(ModelRegistry& registry, const std::string& serial, std::uint64_t seed) {
-  Model model = testing::RandomModel({3}, 1, seed);
-  model.serial = serial;
-  NewModelVersion v;
-  v.serial = serial;
-  v.model_bytes = EncodeModel(model);
-  v.recipe = "test";
-  v.report_json = "{}";
-  v.data_fingerprint = std::string(64, '0');
-  absl::StatusOr<ModelVersionInfo> info = registry.PutVersion(v);
-  EXPECT_TRUE(info.ok()) << info.status();
-  return info.ok() ? info->version : 0;
+  return testing::PutRandomModel(registry, serial, seed);
 }
 
 TEST(ModelCacheTest, HitsMissesAndEviction) {

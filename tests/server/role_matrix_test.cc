@@ -131,6 +131,8 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
   set_scale.set_arcsec_per_pulse(0.5);
   v1::GetScaleFactorRequest get_scale;
   get_scale.set_serial(kSerial);
+  v1::CompareModelsRequest compare;
+  compare.set_serial(kSerial);
 
   struct Row {
     const char* rpc;
@@ -209,6 +211,9 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
        [&](const std::string& t) {
          return Unary(t, &v1::Registry::Stub::GetScaleFactor, get_scale);
        },
+       {kUnauth, kUnauth, kOk, kOk, kOk}},
+      {"CompareModels",
+       [&](const std::string& t) { return Unary(t, &v1::Registry::Stub::CompareModels, compare); },
        {kUnauth, kUnauth, kOk, kOk, kOk}},
   };
 

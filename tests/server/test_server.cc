@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/model/model_codec.h"
 #include "gtest/gtest.h"
+#include "sim/fixtures/models.h"
 #include "sim/simulator.h"
 #include "spdlog/spdlog.h"
 
@@ -43,6 +45,22 @@ std::shared_ptr<grpc::Channel> TestServer::Channel() const {
   args.SetMaxReceiveMessageSize(64 * 1024 * 1024);
   args.SetMaxSendMessageSize(64 * 1024 * 1024);
   return grpc::CreateCustomChannel(address(), grpc::InsecureChannelCredentials(), args);
+}
+
+std::int64_t PutRandomModel(ModelRegistry& registry, const std::string& serial, std::uint64_t seed,
+                            double sample_period_s) {
+  Model model = RandomModel({3}, 1, seed);
+  model.serial = serial;
+  model.sample_period_s = sample_period_s;
+  NewModelVersion v;
+  v.serial = serial;
+  v.model_bytes = EncodeModel(model);
+  v.recipe = "test";
+  v.report_json = "{}";
+  v.data_fingerprint = std::string(64, '0');
+  absl::StatusOr<ModelVersionInfo> info = registry.PutVersion(v);
+  EXPECT_TRUE(info.ok()) << info.status();
+  return info.ok() ? info->version : 0;
 }
 
 std::vector<Record> SimRecords(const std::string& serial, int count, std::uint64_t seed,

@@ -15,6 +15,7 @@
 #include "core/data/record.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"
 #include "gyrocomp/v1/registry.grpc.pb.h"
+#include "registry/model_registry.h"
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/server_options.h"
 #include "tests/testutil/temp_dir.h"
@@ -55,6 +56,12 @@ std::vector<Record> SimRecords(const std::string& serial, int count, std::uint64
 
 // Wire batches of at most batch_size samples, record_index 0, 1, ...
 std::vector<v1::SampleBatch> ToBatches(const std::vector<Record>& records, int batch_size);
+
+// Stores a random-weight model (sim/fixtures/models.h RandomModel({3}, 1,
+// seed)) as the next version of `serial`; returns its number (0 after a
+// test failure).
+std::int64_t PutRandomModel(ModelRegistry& registry, const std::string& serial, std::uint64_t seed,
+                            double sample_period_s = 1.0);
 
 // A fast recipe for tests: "linear".
 v1::TrainSpec LinearSpec(const std::string& serial);
