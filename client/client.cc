@@ -186,6 +186,19 @@ absl::StatusOr<GyroScaleFactor> Client::GetScaleFactor(const std::string& serial
   return out;
 }
 
+absl::StatusOr<std::vector<ModelComparison>> Client::CompareModels(
+    const std::string& serial, const std::optional<ModelSelector>& shadow) {
+  v1::CompareModelsRequest request;
+  request.set_serial(serial);
+  if (shadow.has_value()) ToProto(*shadow, request.mutable_shadow());
+  v1::CompareModelsResponse response;
+  absl::Status s = CallRegistry(*runner_, true, &RegistryStub::CompareModels, request, &response);
+  if (!s.ok()) return s;
+  std::vector<ModelComparison> out;
+  for (const v1::ModelComparison& c : response.comparisons()) out.push_back(FromProto(c));
+  return out;
+}
+
 absl::Status Client::DeleteModel(const std::string& serial, std::int64_t version) {
   v1::DeleteModelRequest request;
   request.set_serial(serial);

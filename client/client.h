@@ -65,9 +65,14 @@ class Client {
                                     const TrainCallbacks& callbacks = {});
 
   // Opens a Compensate stream on the selected version. NOT_FOUND for an
-  // unknown serial, version or alias.
+  // unknown serial, version or alias. With `shadow` the server also runs
+  // that version and records the comparison (CompareModels); the answers
+  // are the selected version's. NOT_FOUND for an unknown shadow,
+  // INVALID_ARGUMENT when it is the selected version, FAILED_PRECONDITION
+  // when its sample period differs.
   absl::StatusOr<std::unique_ptr<CompensateStream>> OpenCompensateStream(
-      const std::string& serial, const ModelSelector& selector = {});
+      const std::string& serial, const ModelSelector& selector = {},
+      const std::optional<ModelSelector>& shadow = std::nullopt);
 
   // Compensates one whole record over a stream of its own (a blocking
   // convenience around OpenCompensateStream). `info`, when given, receives
@@ -126,6 +131,12 @@ class Client {
   // The gyro's scale factor and its history. NOT_FOUND for an unknown
   // serial.
   absl::StatusOr<GyroScaleFactor> GetScaleFactor(const std::string& serial);
+
+  // The shadow comparisons Compensate streams accumulated for the gyro (all
+  // replicas), only those whose shadow is the version `shadow` selects now
+  // when given. NOT_FOUND for an unknown serial or shadow.
+  absl::StatusOr<std::vector<ModelComparison>> CompareModels(
+      const std::string& serial, const std::optional<ModelSelector>& shadow = std::nullopt);
 
   // -------------------------------------------------------------- Health
 

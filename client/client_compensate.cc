@@ -14,15 +14,16 @@
 namespace gyrocomp {
 
 absl::StatusOr<std::unique_ptr<CompensateStream>> Client::OpenCompensateStream(
-    const std::string& serial, const ModelSelector& selector) {
+    const std::string& serial, const ModelSelector& selector,
+    const std::optional<ModelSelector>& shadow) {
   // Opening changes nothing on the server, so it is retried like a read;
   // the stream itself has no deadline (benches stream for hours).
   std::unique_ptr<CompensateStream::Call> call;
   CompensateStreamInfo info;
   absl::Status s = runner_->Idempotent(
       absl::Now() + options_.call_deadline, [&](Endpoint& endpoint) -> absl::Status {
-        absl::StatusOr<std::unique_ptr<CompensateStream::Call>> opened =
-            OpenCompensateCall(*runner_, endpoint, absl::InfiniteFuture(), serial, selector, &info);
+        absl::StatusOr<std::unique_ptr<CompensateStream::Call>> opened = OpenCompensateCall(
+            *runner_, endpoint, absl::InfiniteFuture(), serial, selector, &info, shadow);
         if (!opened.ok()) return opened.status();
         call = *std::move(opened);
         return absl::OkStatus();

@@ -4,6 +4,7 @@
 // Internal to gyrocomp_client: the gRPC state behind a CompensateStream.
 
 #include <memory>
+#include <optional>
 
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
@@ -31,7 +32,8 @@ struct CompensateStream::Call {
 // (NOT_FOUND for an unknown serial/version/alias, UNAVAILABLE, ...).
 absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
     const CallRunner& runner, Endpoint& endpoint, absl::Time deadline, const std::string& serial,
-    const ModelSelector& selector, CompensateStreamInfo* info);
+    const ModelSelector& selector, CompensateStreamInfo* info,
+    const std::optional<ModelSelector>& shadow = std::nullopt);
 
 }  // namespace gyrocomp
 

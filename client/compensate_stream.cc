@@ -33,13 +33,15 @@ const absl::Status& FinishCall(CompensateStream::Call& call) {
 
 absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
     const CallRunner& runner, Endpoint& endpoint, absl::Time deadline, const std::string& serial,
-    const ModelSelector& selector, CompensateStreamInfo* info) {
+    const ModelSelector& selector, CompensateStreamInfo* info,
+    const std::optional<ModelSelector>& shadow) {
   auto call = std::make_unique<CompensateStream::Call>();
   call->context = runner.NewContext(deadline);
   call->rw = endpoint.compensation->Compensate(call->context.get());
   v1::CompensateRequest header;
   header.mutable_header()->set_serial(serial);
   ToProto(selector, header.mutable_header()->mutable_selector());
+  if (shadow.has_value()) ToProto(*shadow, header.mutable_header()->mutable_shadow());
   // A failed write means the call is already over; Finish says why.
   if (!call->rw->Write(header) || !call->rw->Read(&call->response)) {
     call->rw->WritesDone();
@@ -60,6 +62,8 @@ absl::StatusOr<std::unique_ptr<CompensateStream::Call>> OpenCompensateCall(
   info->sample_period_s = opened.sample_period_s();
   info->scale_factor_hz_per_deg_per_h = opened.scale_factor_hz_per_deg_per_h();
   info->has_confidence = opened.has_confidence();
+  info->shadow_version = opened.shadow_version();
+  info->shadow_resolved_from = opened.shadow_resolved_from();
   call->address = endpoint.address;
   return call;
 }

@@ -24,6 +24,10 @@ struct CompensateStreamInfo {
   double scale_factor_hz_per_deg_per_h = 0.0;
   // The model gives a confidence: every batch carries drift_sigma_hz.
   bool has_confidence = false;
+  // The shadow version compared on the server (0: no shadow) and how its
+  // selector resolved ("alias candidate").
+  std::int64_t shadow_version = 0;
+  std::string shadow_resolved_from;
 };
 
 // An open Compensate stream to gyrocomp-server (Client::OpenCompensateStream):

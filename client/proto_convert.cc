@@ -210,6 +210,28 @@ ScaleFactorChange FromProto(const v1::ScaleFactorEvent& e) {
   return out;
 }
 
+ModelComparison FromProto(const v1::ModelComparison& c) {
+  ModelComparison out;
+  out.primary_version = c.primary_version();
+  out.shadow_version = c.shadow_version();
+  out.sample_period_s = c.sample_period_s();
+  out.summary.samples = c.samples();
+  out.summary.primary_std_hz = c.primary_std_hz();
+  out.summary.shadow_std_hz = c.shadow_std_hz();
+  out.summary.std_ratio = c.std_ratio();
+  out.summary.primary_flagged = c.primary_flagged();
+  out.summary.shadow_flagged = c.shadow_flagged();
+  for (const v1::AllanComparisonPoint& a : c.allan()) {
+    out.summary.allan.push_back({.averaging_factor = a.averaging_factor(),
+                                 .tau_s = a.tau_s(),
+                                 .primary_adev_hz = a.primary_adev_hz(),
+                                 .shadow_adev_hz = a.shadow_adev_hz(),
+                                 .num_diffs = a.num_diffs()});
+  }
+  out.updated_at = FromTimestamp(c.updated_at());
+  return out;
+}
+
 EvaluateResult FromProto(const v1::EvaluateResponse& r) {
   EvaluateResult out;
   out.serial = r.serial();

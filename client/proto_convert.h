@@ -35,6 +35,7 @@ NoiseCoefficients FromProto(const v1::NoiseCoefficients& coefficients);
 EvaluatedRecord FromProto(const v1::RecordScore& score);
 EvaluateResult FromProto(const v1::EvaluateResponse& response);
 ScaleFactorChange FromProto(const v1::ScaleFactorEvent& event);
+ModelComparison FromProto(const v1::ModelComparison& comparison);
 ModelInfo FromProto(const v1::ModelInfo& info);
 GyroSummary FromProto(const v1::GyroSummary& gyro);
 AliasBinding FromProto(const v1::AliasInfo& alias);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/time/time.h"
+#include "core/metrics/series_comparison.h"
 
 namespace gyrocomp {
 
@@ -45,6 +46,17 @@ struct GyroScaleFactor {
   double hz_per_deg_per_h = 0.0;           // 0 when none
   double arcsec_per_pulse = 0.0;           // 1 / hz_per_deg_per_h; 0 when none
   std::vector<ScaleFactorChange> history;  // oldest first
+};
+
+// The live comparison of a shadow version with a primary version
+// (gyrocomp.v1.ModelComparison): both compensated series' std, flags and
+// Allan deviation over every shadowed sample so far.
+struct ModelComparison {
+  std::int64_t primary_version = 0;
+  std::int64_t shadow_version = 0;
+  double sample_period_s = 0.0;
+  ComparisonSummary summary;  // std_ratio < 1: the shadow is ahead
+  absl::Time updated_at = absl::UnixEpoch();
 };
 
 // One gyro in the registry (gyrocomp.v1.GyroSummary).

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
@@ -30,6 +31,7 @@ struct CompensateArgs {
   double poll_s = 0.2;
   double idle_timeout_s = 0.0;  // 0: follow until interrupted
   int batch_samples = 8192;
+  std::string shadow;  // selector text; empty: no shadow
 };
 
 struct Totals {
@@ -119,6 +121,12 @@ int RunCompensate(const CompensateArgs& a) {
   }
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
   if (!selector.ok()) return Fail(selector.status());
+  std::optional<ModelSelector> shadow;
+  if (!a.shadow.empty()) {
+    absl::StatusOr<ModelSelector> parsed = ParseModelSelector(a.shadow);
+    if (!parsed.ok()) return Fail(parsed.status());
+    shadow = *parsed;
+  }
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
   if (!client.ok()) return FailConnect(client.status());
 
@@ -130,7 +138,7 @@ int RunCompensate(const CompensateArgs& a) {
   std::ostream& out = a.out.empty() ? std::cout : file;
 
   absl::StatusOr<std::unique_ptr<CompensateStream>> stream =
-      (*client)->OpenCompensateStream(a.serial, *selector);
+      (*client)->OpenCompensateStream(a.serial, *selector, shadow);
   if (!stream.ok()) return Fail(stream.status());
   if (!a.remote.json) {
     std::cerr << "gyrocomp: " << a.serial << " version " << (*stream)->info().version << " ("
@@ -177,6 +185,9 @@ void AddCompensateCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--batch-samples", args->batch_samples, "samples per message")
       ->capture_default_str();
+  cmd->add_option("--shadow", args->shadow,
+                  "also run this version on the server and record the comparison (`models "
+                  "compare`); the answers stay the selected version's");
   cmd->callback([args, exit_code] { *exit_code = RunCompensate(*args); });
 }
 

@@ -270,6 +270,8 @@ void AddModelsCommands(CLI::App& app, int* exit_code) {
       AddVerb(models, "delete", "delete a version no alias points at", del, exit_code, RunDelete);
   AddSerial(delete_cmd, del.get());
   delete_cmd->add_option("version", del->version, "version to delete")->required();
+
+  AddModelsCompareCommand(models, exit_code);
 }
 
 void AddGyrosCommands(CLI::App& app, int* exit_code) {

@@ -13,6 +13,8 @@ void AddModelsCommands(CLI::App& app, int* exit_code);
 void AddGyrosCommands(CLI::App& app, int* exit_code);
 // gyros scale-factor / set-scale-factor, under the gyros group.
 void AddScaleFactorCommands(CLI::App* gyros, int* exit_code);
+// `models compare` (remote_models_compare.cc).
+void AddModelsCompareCommand(CLI::App* models, int* exit_code);
 void AddHealthCommand(CLI::App& app, int* exit_code);
 
 }  // namespace gyrocomp::cli
