@@ -19,3 +19,7 @@ add_subdirectory(peers)  # gyrocomp-peer-data, gyrocomp-peer-train
 if(TARGET open_streams_bench AND TARGET gyrocomp_engine)
   target_link_libraries(open_streams_bench PRIVATE gyrocomp_engine)
 endif()
+# So does the shadow runner.
+if(TARGET shadow_session_bench AND TARGET gyrocomp_engine)
+  target_link_libraries(shadow_session_bench PRIVATE gyrocomp_engine)
+endif()

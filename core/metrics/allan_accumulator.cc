@@ -25,13 +25,20 @@ void AllanAccumulator::StartRecord() {
 
 void AllanAccumulator::Add(double value) {
   ++samples_;
+  // Block k (2^k samples) is the sum of two blocks k-1: each completed block
+  // carries its sum one octave up, so a sample costs two steps on average
+  // (pairwise sums, too, which lose fewer digits than a running sum).
+  double carry = value;
   for (int k = 0; k < kAllanOctaves; ++k) {
-    block_sum_[k] += value;
     const std::int64_t m = std::int64_t{1} << k;
-    if ((samples_ & (m - 1)) != 0) continue;  // block k not complete yet
-    const double mean = block_sum_[k] / static_cast<double>(m);
-    block_sum_[k] = 0.0;
-    // The j-th complete block is the first when samples_ == m.
+    if (k > 0) {
+      block_sum_[k] += carry;
+      if ((samples_ & (m - 1)) != 0) return;  // block k not complete yet
+      carry = block_sum_[k];
+      block_sum_[k] = 0.0;
+    }
+    const double mean = carry / static_cast<double>(m);
+    // The first complete block of the record ends at samples_ == m.
     if (samples_ > m) {
       const double d = mean - previous_mean_[k];
       sums_.sum_sq_diff[k] += d * d;

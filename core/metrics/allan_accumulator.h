@@ -27,8 +27,8 @@ struct AllanSums {
   std::optional<double> Deviation(int octave) const;
 };
 
-// Streams samples into AllanSums: O(kAllanOctaves) per sample, no
-// allocation, state O(kAllanOctaves). Differences never cross
+// Streams samples into AllanSums: O(1) amortised per sample, no
+// allocation (two steps per sample on average), state O(kAllanOctaves). Differences never cross
 // StartRecord(). Not thread-safe.
 class AllanAccumulator {
  public:

@@ -58,7 +58,7 @@ struct ComparisonSummary {
 ComparisonSummary Summarize(const ComparisonSums& sums, double sample_period_s);
 
 // Streams the two compensated series of one stream into ComparisonSums.
-// Add() neither allocates nor locks: O(kAllanOctaves) per sample and
+// Add() neither allocates nor locks: O(1) amortised per sample and
 // series. Not thread-safe: one per stream.
 class ComparisonAccumulator {
  public:
