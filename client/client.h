@@ -67,9 +67,14 @@ class Client {
                                     const TrainCallbacks& callbacks = {});
 
   // Opens a Compensate stream on the selected version. NOT_FOUND for an
-  // unknown serial, version or alias.
+  // unknown serial, version or alias. With `shadow` the server also runs
+  // that version and records the comparison (CompareModels); the answers
+  // are the selected version's. NOT_FOUND for an unknown shadow,
+  // INVALID_ARGUMENT when it is the selected version, FAILED_PRECONDITION
+  // when its sample period differs.
   absl::StatusOr<std::unique_ptr<CompensateStream>> OpenCompensateStream(
-      const std::string& serial, const ModelSelector& selector = {});
+      const std::string& serial, const ModelSelector& selector = {},
+      const std::optional<ModelSelector>& shadow = std::nullopt);
 
   // Compensates one whole record over a stream of its own (a blocking
   // convenience around OpenCompensateStream). `info`, when given, receives
@@ -143,6 +148,11 @@ class Client {
   absl::Status WatchAlarms(const std::string& serial_prefix,
                            const std::function<bool(const DriftAlarmInfo&)>& on_alarm,
                            absl::Duration duration = absl::InfiniteDuration());
+  // The shadow comparisons Compensate streams accumulated for the gyro (all
+  // replicas), only those whose shadow is the version `shadow` selects now
+  // when given. NOT_FOUND for an unknown serial or shadow.
+  absl::StatusOr<std::vector<ModelComparison>> CompareModels(
+      const std::string& serial, const std::optional<ModelSelector>& shadow = std::nullopt);
 
   // -------------------------------------------------------------- Health
 

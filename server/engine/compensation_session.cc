@@ -54,6 +54,7 @@ absl::Status CompensationSession::Process(const SampleBatchView& batch,
                                     flags.empty() ? 0u : flags[i]);
     if (event && alarm_events_.size() < alarm_events_.capacity()) alarm_events_.push_back(*event);
   }
+  if (shadow_ != nullptr) shadow_->Step(batch, step.starts_record, compensated_bias_hz, flags);
   return absl::OkStatus();
 }
 
@@ -61,6 +62,12 @@ std::vector<DriftAlarmEvent> CompensationSession::TakeAlarmEvents() {
   std::vector<DriftAlarmEvent> out(alarm_events_.begin(), alarm_events_.end());
   alarm_events_.clear();
   return out;
+}
+
+void CompensationSession::AttachShadow(ShadowModel shadow, ShadowRecorder* recorder,
+                                       std::int64_t flush_samples) {
+  shadow_ = std::make_unique<ShadowRunner>(serial_, version_, std::move(shadow), live_.options(),
+                                           recorder, flush_samples);
 }
 
 }  // namespace gyrocomp

@@ -1,5 +1,5 @@
 // Drift alarms kept in the registry: AppendAlarm, ListAlarms (prefix,
-// newest first, limit), argument checks and the migration from schema 2,
+// newest first, limit), argument checks and the migration from schema 3,
 // on both backends.
 
 #include <cstdint>
@@ -93,15 +93,15 @@ TEST_P(AlarmsTest, BadArgumentsAreRefusedAndNothingIsWritten) {
   EXPECT_THAT(all, IsEmpty());
 }
 
-// A registry of schema 2 (before alarms) opens, migrates, and takes alarms.
-TEST_P(AlarmsTest, MigratesFromSchemaTwo) {
+// A registry of schema 3 (before alarms) opens, migrates, and takes alarms.
+TEST_P(AlarmsTest, MigratesFromSchemaThree) {
   registry_.reset();
   if (store_.backend() == Backend::kSqlite) {
-    store_.Exec("DROP TABLE drift_alarms; PRAGMA user_version = 2");
+    store_.Exec("DROP TABLE drift_alarms; PRAGMA user_version = 3");
   } else {
     store_.Exec(
         "DROP TABLE drift_alarms; "
-        "UPDATE gyrocomp_meta SET value = '2' WHERE key = 'schema_version'");
+        "UPDATE gyrocomp_meta SET value = '3' WHERE key = 'schema_version'");
   }
   auto reopened = store_.Open();
   ASSERT_THAT(reopened, IsOk());

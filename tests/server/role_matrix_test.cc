@@ -134,6 +134,8 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
   set_scale.set_arcsec_per_pulse(0.5);
   v1::GetScaleFactorRequest get_scale;
   get_scale.set_serial(kSerial);
+  v1::CompareModelsRequest compare;
+  compare.set_serial(kSerial);
 
   struct Row {
     const char* rpc;
@@ -234,6 +236,9 @@ TEST_F(RoleMatrixTest, EveryRpcUnderEveryRoleCodeByCode) {
          return reader->Finish().error_code();
        },
        {kUnauth, kUnauth, StatusCode::DEADLINE_EXCEEDED, kDenied, StatusCode::DEADLINE_EXCEEDED}},
+      {"CompareModels",
+       [&](const std::string& t) { return Unary(t, &v1::Registry::Stub::CompareModels, compare); },
+       {kUnauth, kUnauth, kOk, kOk, kOk}},
   };
 
   int cells = 0;
