@@ -61,6 +61,7 @@ absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, s
   absl::StatusOr<std::vector<Record>> records = ReadRecords({a.input});
   if (!records.ok()) return records.status();
   CompensatedCsvWriter::Columns columns;
+  columns.sigma = stream.info().has_confidence;
   columns.temperature = !records->front().temperature_c.empty();
   columns.current = !records->front().current_ma.empty();
   columns.record = records->size() > 1;
@@ -97,6 +98,7 @@ absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream, std::
     last_data = absl::Now();
     if (writer == nullptr) {
       CompensatedCsvWriter::Columns columns;
+      columns.sigma = stream.info().has_confidence;
       columns.temperature = (*follower)->has_temperature();
       columns.current = (*follower)->has_current();
       columns.record = (*follower)->has_record_column();
@@ -141,9 +143,14 @@ int RunCompensate(const CompensateArgs& a) {
       (*client)->OpenCompensateStream(a.serial, *selector, shadow);
   if (!stream.ok()) return Fail(stream.status());
   if (!a.remote.json) {
-    std::cerr << "gyrocomp: " << a.serial << " version " << (*stream)->info().version << " ("
-              << (*stream)->info().resolved_from << ")" << (a.follow ? ", following " : ", ")
-              << a.input << '\n';
+    const CompensateStreamInfo& info = (*stream)->info();
+    std::cerr << "gyrocomp: " << a.serial << " version " << info.version << " ("
+              << info.resolved_from << ")";
+    if (info.shadow_version != 0) {
+      std::cerr << ", shadow version " << info.shadow_version << " (" << info.shadow_resolved_from
+                << ")";
+    }
+    std::cerr << (a.follow ? ", following " : ", ") << a.input << '\n';
   }
   Totals totals;
   absl::Status s =
@@ -170,7 +177,8 @@ void AddCompensateCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CompensateArgs>();
   CLI::App* cmd = app.add_subcommand("compensate",
                                      "compensate a CSV on gyrocomp-server (adds "
-                                     "compensated_bias_hz, predicted_drift_hz)");
+                                     "compensated_bias_hz, predicted_drift_hz, live_flags, and "
+                                     "drift_sigma_hz for a model with confidence)");
   AddRemoteFlags(cmd, &args->remote);
   AddSelectorFlags(cmd, &args->selector);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();

@@ -1,5 +1,7 @@
 #include "client/cli/remote_csv_output.h"
 
+#include <string>
+
 #include "core/data/format_double.h"
 
 namespace gyrocomp::cli {
@@ -14,7 +16,8 @@ void CompensatedCsvWriter::Write(const SampleBatch& input, const CompensatedBatc
     if (columns_.temperature) text += ",temperature_c";
     if (columns_.current) text += ",current_ma";
     if (columns_.record) text += ",record";
-    text += ",compensated_bias_hz,predicted_drift_hz\n";
+    text += ",compensated_bias_hz,predicted_drift_hz,live_flags";
+    text += columns_.sigma ? ",drift_sigma_hz\n" : "\n";
     header_written_ = true;
   }
   if (static_cast<std::int64_t>(input.record_index) != record_index_) {
@@ -43,6 +46,12 @@ void CompensatedCsvWriter::Write(const SampleBatch& input, const CompensatedBatc
     AppendDouble(answer.compensated_bias_hz[i], &text);
     text += ',';
     AppendDouble(answer.predicted_drift_hz[i], &text);
+    text += ',';
+    text += std::to_string(i < answer.flags.size() ? answer.flags[i] : 0u);
+    if (columns_.sigma) {
+      text += ',';
+      AppendDouble(answer.drift_sigma_hz[i], &text);
+    }
     text += '\n';
   }
   out_->write(text.data(), static_cast<std::streamsize>(text.size()));

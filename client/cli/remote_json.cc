@@ -127,11 +127,20 @@ nlohmann::json ToJson(const AliasMove& e) {
 }
 
 nlohmann::json ToJson(const CompensateStreamInfo& s) {
-  return {{"serial", s.serial},
-          {"version", s.version},
-          {"resolved_from", s.resolved_from},
-          {"recipe", s.recipe},
-          {"sample_period_s", s.sample_period_s}};
+  nlohmann::json j = {{"serial", s.serial},
+                      {"version", s.version},
+                      {"resolved_from", s.resolved_from},
+                      {"recipe", s.recipe},
+                      {"sample_period_s", s.sample_period_s},
+                      {"has_confidence", s.has_confidence}};
+  if (s.scale_factor_hz_per_deg_per_h > 0.0) {
+    j["scale_factor_hz_per_deg_per_h"] = s.scale_factor_hz_per_deg_per_h;
+  }
+  if (s.shadow_version != 0) {
+    j["shadow_version"] = s.shadow_version;
+    j["shadow_resolved_from"] = s.shadow_resolved_from;
+  }
+  return j;
 }
 
 }  // namespace gyrocomp::cli

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <utility>
 
 #include "absl/strings/match.h"
@@ -11,28 +12,19 @@
 
 namespace gyrocomp {
 
-StreamAlarm AlarmHub::Publish(const std::string& serial, std::int64_t version,
-                              const std::string& peer, const DriftAlarmEvent& event,
-                              absl::Status* stored) {
-  StreamAlarm alarm;
-  alarm.serial = serial;
-  alarm.version = version;
-  alarm.peer = peer;
-  alarm.event = event;
-  alarm.at_unix_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                         std::chrono::system_clock::now().time_since_epoch())
-                         .count();
-  StoredAlarm row;
-  row.serial = serial;
-  row.version = version;
-  row.raised = event.raised;
-  row.peer = peer;
-  row.at = absl::FromUnixMillis(alarm.at_unix_ms);
-  row.evidence = EncodeEvidence(event.evidence);
-  absl::StatusOr<std::int64_t> id = registry_->AppendAlarm(row);
-  if (id.ok()) alarm.id = *id;
-  if (stored != nullptr) *stored = id.status();
-  std::vector<std::shared_ptr<Subscriber>> targets;
+AlarmHub::AlarmHub(ModelRegistry* registry, absl::Duration retry_interval)
+    : registry_(registry), writer_(retry_interval, [this] { return Round(); }) {}
+
+void AlarmHub::Publish(const std::string& serial, std::int64_t version, const std::string& peer,
+                       const DriftAlarmEvent& event) {
+  Queued q;
+  q.alarm.serial = serial;
+  q.alarm.version = version;
+  q.alarm.peer = peer;
+  q.alarm.event = event;
+  q.alarm.at_unix_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
   {
     std::lock_guard<std::mutex> lock(mu_);
     SerialCounts& counts = counts_[serial];
@@ -42,15 +34,68 @@ StreamAlarm AlarmHub::Publish(const std::string& serial, std::int64_t version,
     } else if (counts.alarmed_streams > 0) {
       --counts.alarmed_streams;
     }
+    queue_.push_back(std::move(q));
+  }
+  writer_.Queued(/*write_now=*/true);
+}
+
+absl::Status AlarmHub::Flush() { return writer_.Flush(); }
+
+absl::Status AlarmHub::Round() {
+  std::deque<Queued> batch;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    batch.swap(queue_);
+  }
+  absl::Status first;
+  std::deque<Queued> retry;
+  for (Queued& q : batch) {
+    StoredAlarm row;
+    row.serial = q.alarm.serial;
+    row.version = q.alarm.version;
+    row.raised = q.alarm.event.raised;
+    row.peer = q.alarm.peer;
+    row.at = absl::FromUnixMillis(q.alarm.at_unix_ms);
+    row.evidence = EncodeEvidence(q.alarm.event.evidence);
+    absl::StatusOr<std::int64_t> id = registry_->AppendAlarm(row);
+    ++q.attempts;
+    if (!id.ok() && first.ok()) first = id.status();
+    if (!id.ok() && absl::IsUnavailable(id.status()) && q.attempts < kStoreAttempts) {
+      retry.push_back(std::move(q));
+      continue;
+    }
+    if (id.ok()) {
+      q.alarm.id = *id;
+    } else {
+      q.alarm.store_error = id.status().ToString();
+    }
+    Deliver(q.alarm);
+  }
+  if (!retry.empty()) {
+    // Ahead of what was published meanwhile; counted again, so a later Flush() waits for the next
+    // attempt.
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      queue_.insert(queue_.begin(), std::make_move_iterator(retry.begin()),
+                    std::make_move_iterator(retry.end()));
+    }
+    for (std::size_t i = 0; i < retry.size(); ++i) writer_.Queued();
+  }
+  return first;
+}
+
+void AlarmHub::Deliver(const StreamAlarm& alarm) {
+  std::vector<std::shared_ptr<Subscriber>> targets;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
     for (const auto& s : subscribers_) {
-      if (absl::StartsWith(serial, s->prefix)) targets.push_back(s);
+      if (absl::StartsWith(alarm.serial, s->prefix)) targets.push_back(s);
     }
   }
   for (const auto& s : targets) {
     std::lock_guard<std::mutex> calling(s->calling);
     if (s->on_alarm) s->on_alarm(alarm);
   }
-  return alarm;
 }
 
 void AlarmHub::StreamEnded(const std::string& serial) {
@@ -85,6 +130,7 @@ AlarmHub::Subscription::~Subscription() {
 
 absl::StatusOr<std::vector<StreamAlarm>> AlarmHub::Recent(const std::string& serial_prefix,
                                                           int limit) const {
+  writer_.Flush().IgnoreError();  // a store error is the publisher's, not this read's
   absl::StatusOr<std::vector<StoredAlarm>> rows = registry_->ListAlarms(serial_prefix, limit);
   if (!rows.ok()) return rows.status();
   std::vector<StreamAlarm> out;

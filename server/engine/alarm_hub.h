@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -12,39 +13,57 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "absl/time/time.h"
 #include "core/live/drift_monitor.h"
 #include "registry/model_registry.h"
+#include "server/engine/background_writer.h"
 
 namespace gyrocomp {
 
 // A drift alarm raised (or cleared) by one Compensate stream's DriftMonitor.
 struct StreamAlarm {
-  std::int64_t id = 0;          // 1, 2, ... in the order the server saw them
+  std::int64_t id = 0;          // the registry's, 1, 2, ...; 0 when not stored
   std::int64_t at_unix_ms = 0;  // when the server saw it
   std::string serial;
   std::int64_t version = 0;  // the model version the stream runs
   std::string peer;          // the stream's client (ClientIdentity)
   DriftAlarmEvent event;
+  std::string store_error;  // why it was not stored (id 0); empty when stored
 };
 
 // Where the server's drift alarms go (docs/API.md "Monitoring service"):
-// each is stored in the registry with its evidence (so replicas and restarts
-// share them), counted per serial (raises, and open streams alarmed now, for
-// the metrics), and handed to the subscribers whose serial prefix matches
-// (WatchAlarms; this server's alarms only).
+// each is counted per serial at once (raises, and open streams alarmed now,
+// for the metrics), stored in the registry with its evidence by a
+// background writer (so replicas and restarts share them, and a Compensate
+// stream never waits for the registry), and then handed, with its id, to
+// the subscribers whose serial prefix matches (WatchAlarms and the server's
+// log; this server's alarms only). A write that fails UNAVAILABLE is tried
+// again at the next rounds (kStoreAttempts in all); an alarm that still
+// cannot be stored reaches the subscribers with id 0 and store_error.
 //
-// Thread-safe. Subscriber callbacks run on the publishing thread, under no
-// lock of the hub's, and must not block.
+// Thread-safe. Subscriber callbacks run on the writer thread, in publishing
+// order (except that an alarm whose write is tried again comes after those
+// stored meanwhile), under no lock of the hub's, and must not block.
 class AlarmHub {
  public:
-  // REQUIRES: registry outlives the hub.
-  explicit AlarmHub(ModelRegistry* registry) : registry_(registry) {}
+  static constexpr int kStoreAttempts = 3;
 
-  // Stamps the time, stores it (its id is the registry's) and notifies
-  // matching subscribers, also when storing failed (then id 0 and
-  // *stored, when given, says why).
-  StreamAlarm Publish(const std::string& serial, std::int64_t version, const std::string& peer,
-                      const DriftAlarmEvent& event, absl::Status* stored = nullptr);
+  // REQUIRES: registry outlives the hub; retry_interval > 0 (the pause
+  // before another attempt at an UNAVAILABLE write).
+  explicit AlarmHub(ModelRegistry* registry, absl::Duration retry_interval = absl::Seconds(2));
+  // Stores and delivers what is queued (one attempt each), then stops.
+  ~AlarmHub() = default;
+  AlarmHub(const AlarmHub&) = delete;
+  AlarmHub& operator=(const AlarmHub&) = delete;
+
+  // Stamps the time, counts it and queues it for storing and delivery. Does
+  // not wait for the registry.
+  void Publish(const std::string& serial, std::int64_t version, const std::string& peer,
+               const DriftAlarmEvent& event);
+  // Waits until every alarm published before the call has been offered to
+  // the registry at least once, and delivered unless it is to be tried
+  // again. The first store error of the round that covered them, else OK.
+  absl::Status Flush();
   // A stream whose alarm was raised ended: it no longer counts as alarmed.
   void StreamEnded(const std::string& serial);
 
@@ -55,8 +74,9 @@ class AlarmHub {
   std::unique_ptr<Subscription> Subscribe(std::string serial_prefix,
                                           std::function<void(const StreamAlarm&)> on_alarm);
 
-  // The registry's alarms whose serial starts with serial_prefix, newest
-  // first, at most `limit` (1..1000; ModelRegistry::ListAlarms errors).
+  // Flush(), then the registry's alarms whose serial starts with
+  // serial_prefix, newest first, at most `limit` (1..1000;
+  // ModelRegistry::ListAlarms errors; a store error of Flush() is not one).
   absl::StatusOr<std::vector<StreamAlarm>> Recent(const std::string& serial_prefix,
                                                   int limit) const;
 
@@ -67,6 +87,15 @@ class AlarmHub {
   std::map<std::string, SerialCounts> Counts() const;
 
  private:
+  struct Queued {
+    StreamAlarm alarm;
+    int attempts = 0;
+  };
+  // One writer round: stores what is queued, re-queues what should be tried
+  // again, delivers the rest.
+  absl::Status Round();
+  void Deliver(const StreamAlarm& alarm);
+
   struct Subscriber {
     std::string prefix;
     std::function<void(const StreamAlarm&)> on_alarm;
@@ -77,6 +106,9 @@ class AlarmHub {
   mutable std::mutex mu_;
   std::map<std::string, SerialCounts> counts_;
   std::vector<std::shared_ptr<Subscriber>> subscribers_;
+  std::deque<Queued> queue_;
+  // Declared after what its rounds read, so it stops first.
+  mutable BackgroundWriter writer_;
 
  public:
   class Subscription {

@@ -35,7 +35,7 @@ CompensationSession::CompensationSession(std::string serial, std::int64_t versio
       cursor_(limits, /*limit_total_samples=*/false,
               ModelPeriod(serial_, version_, *model, allow_period_mismatch)),
       monitor_(model->sample_period_s) {
-  alarm_events_.reserve(8);
+  alarm_events_.reserve(4);  // the monitor's hysteresis: rarely more than one a batch
 }
 
 absl::Status CompensationSession::Process(const SampleBatchView& batch,
@@ -52,7 +52,7 @@ absl::Status CompensationSession::Process(const SampleBatchView& batch,
   for (std::size_t i = 0; i < batch.t_s.size(); ++i) {
     const auto event = monitor_.Add(batch.t_s[i], compensated_bias_hz[i], predicted_drift_hz[i],
                                     flags.empty() ? 0u : flags[i]);
-    if (event && alarm_events_.size() < alarm_events_.capacity()) alarm_events_.push_back(*event);
+    if (event) alarm_events_.push_back(*event);
   }
   if (shadow_ != nullptr) shadow_->Step(batch, step.starts_record, compensated_bias_hz, flags);
   return absl::OkStatus();

@@ -84,7 +84,7 @@ class CompensationSession {
   LiveCompensator live_;
   StreamCursor cursor_;
   DriftMonitor monitor_;
-  std::vector<DriftAlarmEvent> alarm_events_;  // reserved: no allocation
+  std::vector<DriftAlarmEvent> alarm_events_;  // all of them; reserved so a batch rarely allocates
   std::unique_ptr<ShadowRunner> shadow_;
 };
 

@@ -1,9 +1,6 @@
 #include "server/engine/shadow_recorder.h"
 
-#include <chrono>
 #include <utility>
-
-#include "absl/time/clock.h"
 
 namespace gyrocomp {
 namespace {
@@ -13,16 +10,7 @@ void Merge(const ShadowComparison& delta, ShadowComparison* into) { into->sums.A
 }  // namespace
 
 ShadowRecorder::ShadowRecorder(ModelRegistry* registry, absl::Duration interval)
-    : registry_(registry), interval_(interval), writer_([this] { Run(); }) {}
-
-ShadowRecorder::~ShadowRecorder() {
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    stop_ = true;
-  }
-  wake_.notify_all();
-  writer_.join();
-}
+    : registry_(registry), writer_(interval, [this] { return Round(); }) {}
 
 void ShadowRecorder::Add(const ShadowComparison& delta) {
   {
@@ -30,19 +18,11 @@ void ShadowRecorder::Add(const ShadowComparison& delta) {
     Key key{delta.serial, delta.primary_version, delta.shadow_version};
     auto [it, inserted] = pending_.try_emplace(std::move(key), delta);
     if (!inserted) Merge(delta, &it->second);
-    ++added_;
   }
+  writer_.Queued();
 }
 
-absl::Status ShadowRecorder::Flush() {
-  std::unique_lock<std::mutex> lock(mu_);
-  const std::uint64_t target = added_;
-  if (written_ >= target) return absl::OkStatus();
-  if (target > wanted_) wanted_ = target;
-  wake_.notify_all();
-  done_.wait(lock, [&] { return written_ >= target; });
-  return last_round_;
-}
+absl::Status ShadowRecorder::Flush() { return writer_.Flush(); }
 
 absl::StatusOr<std::vector<ShadowComparison>> ShadowRecorder::List(const std::string& serial) {
   if (absl::Status s = Flush(); !s.ok()) return s;
@@ -62,23 +42,13 @@ absl::Status ShadowRecorder::Write(std::map<Key, ShadowComparison>& batch) {
   return first;
 }
 
-void ShadowRecorder::Run() {
-  std::unique_lock<std::mutex> lock(mu_);
-  const auto interval = absl::ToChronoMilliseconds(interval_);
-  for (;;) {
-    wake_.wait_for(lock, interval, [&] { return stop_ || wanted_ > written_; });
-    const bool stopping = stop_;
-    std::map<Key, ShadowComparison> batch;
+absl::Status ShadowRecorder::Round() {
+  std::map<Key, ShadowComparison> batch;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
     batch.swap(pending_);
-    const std::uint64_t covered = added_;
-    lock.unlock();
-    absl::Status round = batch.empty() ? absl::OkStatus() : Write(batch);
-    lock.lock();
-    written_ = covered;
-    last_round_ = std::move(round);
-    done_.notify_all();
-    if (stopping) return;
   }
+  return batch.empty() ? absl::OkStatus() : Write(batch);
 }
 
 }  // namespace gyrocomp

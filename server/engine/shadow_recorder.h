@@ -1,12 +1,10 @@
 #ifndef GYROCOMP_SERVER_ENGINE_SHADOW_RECORDER_H_
 #define GYROCOMP_SERVER_ENGINE_SHADOW_RECORDER_H_
 
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -14,6 +12,7 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "registry/model_registry.h"
+#include "server/engine/background_writer.h"
 
 namespace gyrocomp {
 
@@ -31,7 +30,7 @@ class ShadowRecorder {
   // REQUIRES: registry outlives this; interval > 0.
   ShadowRecorder(ModelRegistry* registry, absl::Duration interval);
   // Writes what is pending (one attempt), then stops the writer.
-  ~ShadowRecorder();
+  ~ShadowRecorder() = default;
   ShadowRecorder(const ShadowRecorder&) = delete;
   ShadowRecorder& operator=(const ShadowRecorder&) = delete;
 
@@ -54,20 +53,13 @@ class ShadowRecorder {
   using Key = std::tuple<std::string, std::int64_t, std::int64_t>;
   // Writes `batch`, re-queueing what fails; returns the first error.
   absl::Status Write(std::map<Key, ShadowComparison>& batch);
-  void Run();
+  // One writer round: takes what is pending and writes it.
+  absl::Status Round();
 
   ModelRegistry* const registry_;
-  const absl::Duration interval_;
   std::mutex mu_;
-  std::condition_variable wake_;  // the writer: a flush, a stop
-  std::condition_variable done_;  // Flush(): a round finished
   std::map<Key, ShadowComparison> pending_;
-  std::uint64_t added_ = 0;    // Add() calls so far
-  std::uint64_t written_ = 0;  // Add() calls covered by finished rounds
-  std::uint64_t wanted_ = 0;   // the highest `added_` a Flush() waits for
-  absl::Status last_round_;
-  bool stop_ = false;
-  std::thread writer_;
+  BackgroundWriter writer_;  // last: stops before pending_ goes
 };
 
 }  // namespace gyrocomp

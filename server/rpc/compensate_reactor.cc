@@ -122,36 +122,8 @@ absl::Status CompensateReactor::HandleRequest() {
 
 void CompensateReactor::PublishAlarms() {
   for (const DriftAlarmEvent& event : session_->TakeAlarmEvents()) {
-    absl::Status stored;
-    const StreamAlarm alarm = call_.services().engine->alarms().Publish(
-        session_->serial(), session_->version(), client_, event, &stored);
-    if (!stored.ok()) {
-      spdlog::error("{}", LogEvent("compensate.alarm_not_stored")
-                              .With("serial", alarm.serial)
-                              .With("error", stored.ToString())
-                              .line());
-    }
-    const DriftEvidence& e = event.evidence;
-    const std::string line =
-        LogEvent(event.raised ? "compensate.alarm" : "compensate.alarm_cleared")
-            .With("serial", alarm.serial)
-            .With("version", alarm.version)
-            .With("alarm_id", alarm.id)
-            .With("gain", e.gain)
-            .With("gain_se", e.gain_se)
-            .With("z", e.z)
-            .With("tolerance", e.tolerance)
-            .With("threshold", e.threshold)
-            .With("window_start_t_s", e.window_start_t_s)
-            .With("window_end_t_s", e.window_end_t_s)
-            .With("blocks", static_cast<std::int64_t>(e.blocks))
-            .With("peer", client_)
-            .line();
-    if (event.raised) {
-      spdlog::warn("{}", line);
-    } else {
-      spdlog::info("{}", line);
-    }
+    call_.services().engine->alarms().Publish(session_->serial(), session_->version(), client_,
+                                              event);
   }
 }
 

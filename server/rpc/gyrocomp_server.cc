@@ -8,6 +8,7 @@
 #include "core/base/file_io.h"
 #include "core/base/private_file.h"
 #include "registry/registry_factory.h"
+#include "server/rpc/alarm_log.h"
 #include "server/rpc/event_log.h"
 #include "server/rpc/metrics_interceptor.h"
 #include "server/rpc/server_exit_codes.h"
@@ -114,6 +115,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   absl::StatusOr<std::unique_ptr<ModelRegistry>> registry = OpenRegistry(options.registry_path);
   if (!registry.ok()) return WithStartStage(registry.status(), Stage::kRegistry);
   server->engine_ = std::make_unique<Engine>(*std::move(registry), options.engine);
+  server->alarm_log_ = LogAlarms(server->engine_->alarms());
 
   ServiceContext services;
   services.engine = server->engine_.get();
@@ -161,6 +163,7 @@ absl::StatusOr<std::unique_ptr<GyrocompServer>> GyrocompServer::Start(
   builder.RegisterService(server->server_info_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
+    server->alarm_log_.reset();
     server->engine_.reset();
     return WithStartStage(absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen)),
                           Stage::kListen);
@@ -218,8 +221,13 @@ void GyrocompServer::Shutdown(std::chrono::milliseconds grace) {
                            .line());
     server_->Shutdown(std::chrono::system_clock::now() + grace);
   }
-  if (engine_ != nullptr) engine_->Shutdown();
+  if (engine_ != nullptr) {
+    engine_->Shutdown();
+    // The streams have ended: log the alarms they raised last.
+    engine_->alarms().Flush().IgnoreError();
+  }
   server_.reset();
+  alarm_log_.reset();
   engine_.reset();  // joins the workers, then closes the registry
   spdlog::info("{}", LogEvent("server.stopped").With("message", "registry closed").line());
 }

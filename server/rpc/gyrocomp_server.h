@@ -79,6 +79,7 @@ class GyrocompServer {
   std::unique_ptr<ClientStreamQuota> stream_quota_;
   std::unique_ptr<OpenStreams> open_streams_ = std::make_unique<OpenStreams>();
   std::unique_ptr<Engine> engine_;
+  std::unique_ptr<AlarmHub::Subscription> alarm_log_;  // goes before engine_
   std::unique_ptr<CompensationService> compensation_;
   std::unique_ptr<RegistryService> registry_service_;
   std::unique_ptr<MonitoringService> monitoring_;

@@ -9,13 +9,15 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
-#include "core/model/model_codec.h"
 #include "registry/sqlite_registry.h"
 #include "server/engine/alarm_evidence.h"
-#include "sim/fixtures/models.h"
+#include "tests/server/test_server.h"
+#include "tests/testutil/forwarding_registry.h"
 #include "tests/testutil/status_matchers.h"
 #include "tests/testutil/temp_dir.h"
 
@@ -40,33 +42,72 @@ DriftAlarmEvent Event(bool raised, double gain) {
   return e;
 }
 
+// Fails AppendAlarm UNAVAILABLE `failures` times, then stores; optionally
+// holds every AppendAlarm until released.
+class FlakyAlarmRegistry : public ForwardingRegistry {
+ public:
+  using ForwardingRegistry::ForwardingRegistry;
+  std::atomic<int> failures{0};
+  std::atomic<int> attempts{0};
+  std::mutex hold;  // locked by a test: AppendAlarm waits
+
+  absl::StatusOr<std::int64_t> AppendAlarm(const StoredAlarm& alarm) override {
+    std::lock_guard<std::mutex> wait(hold);
+    attempts.fetch_add(1);
+    if (failures.load() > 0) {
+      failures.fetch_sub(1);
+      return absl::UnavailableError("registry down");
+    }
+    return ForwardingRegistry::AppendAlarm(alarm);
+  }
+};
+
+// The alarms a subscriber was handed (on the hub's writer thread).
+class SeenAlarms {
+ public:
+  std::function<void(const StreamAlarm&)> Callback() {
+    return [this](const StreamAlarm& a) {
+      std::lock_guard<std::mutex> lock(mu_);
+      alarms_.push_back(a);
+    };
+  }
+  std::vector<StreamAlarm> Get() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return alarms_;
+  }
+
+ private:
+  std::mutex mu_;
+  std::vector<StreamAlarm> alarms_;
+};
+
 class AlarmHubTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    GYRO_ASSERT_OK_AND_ASSIGN(registry_, OpenSqliteRegistry(dir_.File("r.db")));
-    for (const char* serial : {"G-1", "G-2", "H-1"}) {
-      Model model = RandomModel({3}, 1, 1);
-      model.serial = serial;
-      NewModelVersion v;
-      v.serial = serial;
-      v.model_bytes = EncodeModel(model);
-      v.recipe = "test";
-      v.report_json = "{}";
-      v.data_fingerprint = std::string(64, '0');
-      ASSERT_THAT(registry_->PutVersion(v), IsOk());
-    }
-    hub_ = std::make_unique<AlarmHub>(registry_.get());
+    GYRO_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ModelRegistry> sqlite,
+                              OpenSqliteRegistry(dir_.File("r.db")));
+    for (const char* serial : {"G-1", "G-2", "H-1"}) PutRandomModel(*sqlite, serial, 1);
+    auto flaky = std::make_unique<FlakyAlarmRegistry>(std::move(sqlite));
+    flaky_ = flaky.get();
+    registry_ = std::move(flaky);
+    // Rounds only when asked (Publish, Flush): the attempts are counted exactly.
+    hub_ = std::make_unique<AlarmHub>(registry_.get(), absl::Hours(1));
   }
   TempDir dir_;
   std::unique_ptr<ModelRegistry> registry_;
+  FlakyAlarmRegistry* flaky_ = nullptr;
   std::unique_ptr<AlarmHub> hub_;
 };
 
 TEST_F(AlarmHubTest, StoresEveryAlarmWithExactEvidence) {
-  absl::Status stored;
-  const StreamAlarm a = hub_->Publish("G-1", 1, "ipv4:127.0.0.1:9", Event(true, 0.3), &stored);
-  ASSERT_THAT(stored, IsOk());
+  std::vector<StreamAlarm> seen;
+  auto sub = hub_->Subscribe("", [&](const StreamAlarm& a) { seen.push_back(a); });
+  hub_->Publish("G-1", 1, "ipv4:127.0.0.1:9", Event(true, 0.3));
+  ASSERT_THAT(hub_->Flush(), IsOk());
+  ASSERT_EQ(seen.size(), 1u);
+  const StreamAlarm& a = seen[0];
   EXPECT_GT(a.id, 0);
+  EXPECT_EQ(a.store_error, "");
   GYRO_ASSERT_OK_AND_ASSIGN(std::vector<StreamAlarm> got, hub_->Recent("G-", 10));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].id, a.id);
@@ -87,12 +128,59 @@ TEST_F(AlarmHubTest, StoresEveryAlarmWithExactEvidence) {
 TEST_F(AlarmHubTest, AnAlarmThatCannotBeStoredStillReachesWatchers) {
   std::vector<StreamAlarm> seen;
   auto sub = hub_->Subscribe("", [&](const StreamAlarm& a) { seen.push_back(a); });
-  absl::Status stored;
-  const StreamAlarm a = hub_->Publish("NO-SUCH", 1, "p", Event(true, 0.5), &stored);
-  EXPECT_THAT(stored, StatusIs(absl::StatusCode::kNotFound));
-  EXPECT_EQ(a.id, 0);
+  hub_->Publish("NO-SUCH", 1, "p", Event(true, 0.5));
+  EXPECT_THAT(hub_->Flush(), StatusIs(absl::StatusCode::kNotFound));
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_EQ(seen[0].serial, "NO-SUCH");
+  EXPECT_EQ(seen[0].id, 0);
+  EXPECT_THAT(seen[0].store_error, HasSubstr("NO-SUCH"));
+  EXPECT_EQ(flaky_->attempts.load(), 1);  // NOT_FOUND is not tried again
+}
+
+// Publish never waits for the registry: with every write held, a stream's
+// thread still publishes, and the counts move at once.
+TEST_F(AlarmHubTest, PublishDoesNotWaitForTheRegistry) {
+  std::atomic<int> seen{0};
+  auto sub = hub_->Subscribe("", [&](const StreamAlarm&) { seen.fetch_add(1); });
+  {
+    std::lock_guard<std::mutex> held(flaky_->hold);
+    for (int i = 0; i < 10; ++i) hub_->Publish("G-1", 1, "p", Event(true, 0.3));
+    EXPECT_EQ(hub_->Counts().at("G-1").raised, 10);
+    EXPECT_EQ(seen.load(), 0);
+  }
+  ASSERT_THAT(hub_->Flush(), IsOk());
+  EXPECT_EQ(seen.load(), 10);
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<StreamAlarm> got, hub_->Recent("G-1", 100));
+  EXPECT_EQ(got.size(), 10u);
+}
+
+TEST_F(AlarmHubTest, AnUnavailableRegistryIsTriedAgain) {
+  SeenAlarms seen;
+  auto sub = hub_->Subscribe("", seen.Callback());
+  flaky_->failures = AlarmHub::kStoreAttempts - 1;
+  hub_->Publish("G-1", 1, "p", Event(true, 0.3));
+  // Each Flush() covers one more attempt.
+  for (int i = 0; i < AlarmHub::kStoreAttempts; ++i) hub_->Flush().IgnoreError();
+  EXPECT_EQ(flaky_->attempts.load(), AlarmHub::kStoreAttempts);
+  const std::vector<StreamAlarm> got = seen.Get();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_GT(got[0].id, 0);
+  EXPECT_EQ(got[0].store_error, "");
+}
+
+TEST_F(AlarmHubTest, AnAlarmIsGivenUpAfterItsAttempts) {
+  SeenAlarms seen;
+  auto sub = hub_->Subscribe("", seen.Callback());
+  flaky_->failures = 1000;
+  hub_->Publish("G-1", 1, "p", Event(true, 0.3));
+  absl::Status last;
+  for (int i = 0; i < AlarmHub::kStoreAttempts; ++i) last = hub_->Flush();
+  EXPECT_THAT(last, StatusIs(absl::StatusCode::kUnavailable));
+  EXPECT_EQ(flaky_->attempts.load(), AlarmHub::kStoreAttempts);
+  const std::vector<StreamAlarm> got = seen.Get();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0);
+  EXPECT_THAT(got[0].store_error, HasSubstr("registry down"));
 }
 
 TEST_F(AlarmHubTest, SubscribersGetTheirPrefixUntilTheyLeave) {
@@ -101,8 +189,10 @@ TEST_F(AlarmHubTest, SubscribersGetTheirPrefixUntilTheyLeave) {
   auto sub_all = hub_->Subscribe("", [&](const StreamAlarm& a) { all.push_back(a.serial); });
   hub_->Publish("G-1", 1, "p", Event(true, 0.3));
   hub_->Publish("H-1", 1, "p", Event(true, 0.3));
+  ASSERT_THAT(hub_->Flush(), IsOk());
   sub_g.reset();
   hub_->Publish("G-2", 1, "p", Event(true, 0.3));
+  ASSERT_THAT(hub_->Flush(), IsOk());
   EXPECT_EQ(g, (std::vector<std::string>{"G-1"}));
   EXPECT_EQ(all, (std::vector<std::string>{"G-1", "H-1", "G-2"}));
 }
@@ -137,9 +227,23 @@ TEST_F(AlarmHubTest, ConcurrentPublishersAndSubscribers) {
     }
   });
   for (std::thread& t : threads) t.join();
+  ASSERT_THAT(hub_->Flush(), IsOk());
   EXPECT_EQ(seen.load(), 100);
   GYRO_ASSERT_OK_AND_ASSIGN(std::vector<StreamAlarm> got, hub_->Recent("G-1", 1000));
   EXPECT_EQ(got.size(), 100u);
+}
+
+// The hub's last round at destruction stores and delivers what is queued.
+TEST_F(AlarmHubTest, DestructionStoresWhatIsQueued) {
+  std::atomic<int> seen{0};
+  {
+    auto sub = hub_->Subscribe("", [&](const StreamAlarm&) { seen.fetch_add(1); });
+    std::lock_guard<std::mutex> held(flaky_->hold);
+    hub_->Publish("G-1", 1, "p", Event(true, 0.3));
+  }
+  hub_.reset();
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<StoredAlarm> rows, registry_->ListAlarms("G-1", 10));
+  EXPECT_EQ(rows.size(), 1u);
 }
 
 TEST(AlarmEvidenceTest, RoundTripsExactlyAndRejectsGarbage) {

@@ -194,10 +194,50 @@ TEST_F(RemoteCliTest, CompensateWritesTheServersNumbersExactly) {
   for (std::size_t i = 0; i < 600; ++i) {
     ASSERT_EQ(rows[i + 1][col], FormatDouble(expected->compensated_bias_hz[i])) << "row " << i;
   }
+  // The live path's flags, as `apply` writes them; no sigma without confidence.
+  EXPECT_EQ(j["has_confidence"], false);
+  EXPECT_EQ(rows[0].back(), "live_flags");
+  LocalCompensator::Stream local_stream = local->OpenStream();
+  GYRO_ASSERT_OK_AND_ASSIGN(CompensatedBatch want,
+                            local_stream.Process(SplitRecord(recs[1], 0, 600)[0]));
+  const int flags_col = Column(rows[0], "live_flags");
+  for (std::size_t i = 0; i < 600; ++i) {
+    ASSERT_EQ(rows[i + 1][flags_col], std::to_string(want.flags[i])) << "row " << i;
+  }
   // Without --out the CSV goes to stdout.
   r = RunCli({"compensate", "--serial", "GYRO-L2", "--version", "1", in}, env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, ReadText(out));
+}
+
+// A model with confidence (the default recipe's ensemble) adds each
+// answer's 1-sigma, exactly as the library's stream gives it.
+TEST_F(RemoteCliTest, CompensateWritesTheConfidenceOfAModelThatHasOne) {
+  const std::vector<Record> recs = testing::StartupRecords("GYRO-L4", 3);
+  std::unique_ptr<Client> client = Connect();
+  TrainSpec spec;
+  spec.serial = "GYRO-L4";
+  ASSERT_TRUE(client->Train(spec, {recs[0], recs[1]}).ok());
+  const std::string in = WriteRecord(dir_, "in.csv", recs[2]);
+  const std::string out = dir_.File("out.csv");
+  CliResult r =
+      RunCli({"compensate", "--serial", "GYRO-L4", "--latest", in, "--out", out, "--json"}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Json(r)["has_confidence"], true);
+
+  GYRO_ASSERT_OK_AND_ASSIGN(LocalCompensator local,
+                            client->FetchLocalCompensator("GYRO-L4", ModelSelector::Latest()));
+  LocalCompensator::Stream local_stream = local.OpenStream();
+  GYRO_ASSERT_OK_AND_ASSIGN(CompensatedBatch want,
+                            local_stream.Process(SplitRecord(recs[2], 0, 1 << 20)[0]));
+  ASSERT_EQ(want.drift_sigma_hz.size(), recs[2].size());
+  const auto rows = Rows(ReadText(out));
+  ASSERT_EQ(rows.size(), recs[2].size() + 1);
+  EXPECT_EQ(rows[0].back(), "drift_sigma_hz");
+  const int col = Column(rows[0], "drift_sigma_hz");
+  for (std::size_t i = 0; i < recs[2].size(); ++i) {
+    ASSERT_EQ(rows[i + 1][col], FormatDouble(want.drift_sigma_hz[i])) << "row " << i;
+  }
 }
 
 TEST_F(RemoteCliTest, ExitCodesForUsageInputNotFoundAndUnavailable) {

@@ -106,8 +106,14 @@ TEST_F(ShadowCliTest, ABetterCandidateShowsAheadInModelsCompare) {
   ASSERT_FALSE(c["allan"].empty());
   EXPECT_EQ(c["allan"][0]["tau_s"], 1.0);
 
-  // A second stream adds to the same comparison.
-  ASSERT_EQ(Compensate({"--shadow", "2"}, dir_.File("again.csv")).exit_code, 0);
+  // A second stream adds to the same comparison; --json names the shadow.
+  CliResult again = Compensate({"--shadow", "2", "--json"}, dir_.File("again.csv"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  nlohmann::json opened = nlohmann::json::parse(again.out, nullptr, false);
+  ASSERT_FALSE(opened.is_discarded()) << again.out;
+  EXPECT_EQ(opened["version"], 1);
+  EXPECT_EQ(opened["shadow_version"], 2);
+  EXPECT_EQ(opened["shadow_resolved_from"], "version 2");
   r = RunCli(
       {"models", "compare", "--server", server_->address(), kSerial, "--shadow-version", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
