@@ -180,6 +180,14 @@ absl::StatusOr<PgTransaction> PgTransaction::Begin(PgConnection& connection,
   return PgTransaction(&connection);
 }
 
+absl::StatusOr<PgTransaction> PgTransaction::BeginSnapshot(PgConnection& connection,
+                                                           absl::string_view what) {
+  absl::StatusOr<PgResult> begun =
+      connection.Exec("BEGIN ISOLATION LEVEL REPEATABLE READ, READ ONLY", what);
+  if (!begun.ok()) return begun.status();
+  return PgTransaction(&connection);
+}
+
 PgTransaction::~PgTransaction() {
   if (connection_ == nullptr) return;
   // Errors ignored: a broken connection is dropped by the pool anyway.

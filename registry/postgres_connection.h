@@ -120,6 +120,10 @@ class PgTransaction {
  public:
   // REQUIRES: `connection` outlives the transaction.
   static absl::StatusOr<PgTransaction> Begin(PgConnection& connection, absl::string_view what);
+  // A REPEATABLE READ, READ ONLY transaction: every statement in it reads
+  // one snapshot, whatever other sessions commit meanwhile.
+  static absl::StatusOr<PgTransaction> BeginSnapshot(PgConnection& connection,
+                                                     absl::string_view what);
   PgTransaction(PgTransaction&& other) noexcept : connection_(other.connection_) {
     other.connection_ = nullptr;
   }

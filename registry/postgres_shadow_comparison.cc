@@ -74,6 +74,10 @@ absl::StatusOr<std::vector<ShadowComparison>> PostgresRegistry::ListShadowCompar
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
   constexpr absl::string_view kWhat = "list shadow comparisons";
   return Read(kWhat, [&](PgConnection& c) -> absl::StatusOr<std::vector<ShadowComparison>> {
+    // The totals and the Allan rows from one snapshot: a replica's addition
+    // in between would otherwise show in one and not the other.
+    absl::StatusOr<PgTransaction> snapshot = PgTransaction::BeginSnapshot(c, kWhat);
+    if (!snapshot.ok()) return snapshot.status();
     if (absl::Status s = PgGyroExists(c, serial, kWhat); !s.ok()) return s;
     absl::StatusOr<PgResult> totals =
         c.Run(pg::kSelectShadowComparisons, PgParams().Bytes(serial), kWhat);

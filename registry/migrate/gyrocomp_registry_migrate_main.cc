@@ -55,9 +55,9 @@ int main(int argc, char** argv) {
                  report.status().ToString().c_str());
     return 1;
   }
-  std::printf("%-20s %8s  %-64s  %s\n", "table", "rows", "sha256 (source)", "target");
+  std::printf("%-24s %8s  %-64s  %s\n", "table", "rows", "sha256 (source)", "target");
   for (const auto& t : report->tables) {
-    std::printf("%-20s %8lld  %s  %s\n", t.table.c_str(), static_cast<long long>(t.rows),
+    std::printf("%-24s %8lld  %s  %s\n", t.table.c_str(), static_cast<long long>(t.rows),
                 t.source_sha256.c_str(), t.target_sha256 == t.source_sha256 ? "match" : "DIFFERS");
   }
   std::printf("migrated %s -> %s\n", gyrocomp::RedactRegistryLocation(from).c_str(),

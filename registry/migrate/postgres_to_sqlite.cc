@@ -45,6 +45,8 @@ absl::Status CopyRows(PgConnection& source, SQLite::Database& target, const Tabl
             } else {
               insert.bind(i + 1, bytes);
             }
+          } else if (kind == Kind::kDouble) {
+            insert.bind(i + 1, r.Double(row, i));
           } else if (std::optional<std::int64_t> v = r.OptionalInt64(row, i); v.has_value()) {
             insert.bind(i + 1, static_cast<std::int64_t>(*v));
           } else {
@@ -100,14 +102,9 @@ absl::StatusOr<MigrationReport> Copy(const std::string& conninfo, const std::str
   }
   absl::StatusOr<std::unique_ptr<PgConnection>> pg = PgConnection::Connect(conninfo, {});
   if (!pg.ok()) return pg.status();
-  absl::StatusOr<PgTransaction> tx = PgTransaction::Begin(**pg, "migrate");
-  if (!tx.ok()) return tx.status();
   // One snapshot of every table while replicas go on writing.
-  if (absl::StatusOr<PgResult> r =
-          (*pg)->Exec("SET TRANSACTION ISOLATION LEVEL REPEATABLE READ, READ ONLY", "migrate");
-      !r.ok()) {
-    return r.status();
-  }
+  absl::StatusOr<PgTransaction> tx = PgTransaction::BeginSnapshot(**pg, "migrate");
+  if (!tx.ok()) return tx.status();
   MigrationReport report;
   absl::Status copied = registry_internal::GuardSqlite("write target", [&]() -> absl::Status {
     SQLite::Database target(sqlite_path, SQLite::OPEN_READWRITE);

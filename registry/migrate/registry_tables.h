@@ -15,7 +15,7 @@
 
 namespace gyrocomp::registry_migrate {
 
-enum class Kind { kInt, kOptionalInt, kText, kBytes };
+enum class Kind { kInt, kOptionalInt, kDouble, kText, kBytes };
 
 struct Column {
   const char* name;
@@ -28,7 +28,8 @@ struct Table {
   const char* order_by;
 };
 
-// gyros, model_versions, aliases, alias_history, scale_factor_history.
+// gyros, model_versions, aliases, alias_history, scale_factor_history,
+// drift_alarms, shadow_comparisons, shadow_comparison_allan.
 const std::vector<Table>& Tables();
 
 // "a, b, c"
@@ -38,6 +39,7 @@ std::string SelectSql(const Table& t);
 
 // INSERT of one row of every column, the value of column `index` written as
 // placeholder(index, its kind) ("?" for SQLite, "$1::text" for PostgreSQL).
+// kDouble is a double precision (REAL) column, copied bit for bit.
 std::string InsertSql(const Table& t,
                       const std::function<std::string(std::size_t index, Kind kind)>& placeholder);
 

@@ -22,7 +22,10 @@ namespace {
 // PostgreSQL's numbered parameters, cast to the column's type.
 std::string PgInsertSql(const Table& t) {
   return InsertSql(t, [](std::size_t i, Kind kind) {
-    const char* type = kind == Kind::kText ? "text" : kind == Kind::kBytes ? "bytea" : "bigint";
+    const char* type = kind == Kind::kText     ? "text"
+                       : kind == Kind::kBytes  ? "bytea"
+                       : kind == Kind::kDouble ? "float8"
+                                               : "bigint";
     return absl::StrCat("$", i + 1, "::", type);
   });
 }
@@ -45,6 +48,8 @@ absl::Status CopyRows(SQLite::Database& source, PgConnection& target, const Tabl
         if (t.columns[i].kind == Kind::kText || t.columns[i].kind == Kind::kBytes) {
           held.push_back(SqliteBytes(value));
           params.Bytes(held.back());
+        } else if (t.columns[i].kind == Kind::kDouble) {
+          params.Double(value.getDouble());
         } else if (value.isNull()) {
           params.OptionalInt64(std::nullopt);
         } else {

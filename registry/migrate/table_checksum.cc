@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "absl/base/casts.h"
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 
@@ -38,6 +39,12 @@ void TableChecksum::AddOptionalInt(std::optional<std::int64_t> value) {
   } else {
     AddNull();
   }
+}
+void TableChecksum::AddDouble(double value) {
+  const std::uint64_t bits = absl::bit_cast<std::uint64_t>(value);
+  char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>(bits >> (8 * i));
+  Add('D', absl::string_view(bytes, 8));
 }
 void TableChecksum::AddBytes(absl::string_view bytes) { Add('B', bytes); }
 

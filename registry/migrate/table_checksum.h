@@ -3,7 +3,8 @@
 
 // A SHA-256 over the rows of one table in primary-key order, in an encoding
 // both backends produce alike: per value a tag ('N' NULL, 'I' integer as
-// decimal text, 'B' bytes) followed by the byte length (8 bytes, little
+// decimal text, 'D' double as its 8 IEEE-754 bytes, little endian, 'B'
+// bytes) followed by the byte length (8 bytes, little
 // endian) and the bytes. Two stores hold the same rows exactly when the
 // checksums (and row counts) agree.
 
@@ -27,6 +28,7 @@ class TableChecksum {
   void AddNull();
   void AddInt(std::int64_t value);
   void AddOptionalInt(std::optional<std::int64_t> value);
+  void AddDouble(double value);
   void AddBytes(absl::string_view bytes);
   // Ends a row.
   void EndRow() { ++rows_; }

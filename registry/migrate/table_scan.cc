@@ -33,6 +33,9 @@ void HashPgRow(const PgResult& r, int i, const Table& t, TableChecksum* sum) {
       case Kind::kOptionalInt:
         sum->AddOptionalInt(r.OptionalInt64(i, col));
         break;
+      case Kind::kDouble:
+        sum->AddDouble(r.Double(i, col));
+        break;
       case Kind::kText:
       case Kind::kBytes:
         sum->AddBytes(r.Bytes(i, col));
@@ -60,6 +63,9 @@ void HashSqliteRow(SQLite::Statement& q, const Table& t, TableChecksum* sum) {
         } else {
           sum->AddInt(value.getInt64());
         }
+        break;
+      case Kind::kDouble:
+        sum->AddDouble(value.getDouble());
         break;
       case Kind::kText:
       case Kind::kBytes:

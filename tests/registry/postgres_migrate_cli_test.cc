@@ -68,7 +68,8 @@ class PostgresMigrateCliTest : public ::testing::Test {
     return run;
   }
 
-  // Two gyros, a deleted version, aliases moved, text with NUL bytes.
+  // Two gyros, a deleted version, aliases moved, text with NUL bytes, a
+  // shadow comparison of doubles that need every bit.
   void FillSqlite(const std::string& path) {
     GYRO_ASSERT_OK_AND_ASSIGN(auto r, OpenSqliteRegistry(path));
     for (int i = 0; i < 3; ++i) {
@@ -81,6 +82,18 @@ class PostgresMigrateCliTest : public ::testing::Test {
     ASSERT_THAT(r->SetAlias("MIG-1", "production", 2, 1, "bob"), IsOk());
     ASSERT_THAT(r->DeleteVersion("MIG-1", 3), IsOk());
     ASSERT_THAT(r->SetScaleFactor("MIG-1", 1.0 / 1.6, "carol"), IsOk());
+    ShadowComparison c;
+    c.serial = "MIG-1";
+    c.primary_version = 2;
+    c.shadow_version = 1;
+    c.sample_period_s = 1.0;
+    c.sums.samples = 64;
+    c.sums.primary = {.sum = 0.1 + 0.2, .sum_sq = 1.0 / 3.0, .flagged = 1, .allan = {}};
+    c.sums.shadow = {.sum = -2.0 / 3.0, .sum_sq = 1e-310, .flagged = 0, .allan = {}};
+    c.sums.primary.allan.num_diffs[0] = c.sums.shadow.allan.num_diffs[0] = 31;
+    c.sums.primary.allan.sum_sq_diff[0] = 1.0 / 7.0;
+    c.sums.shadow.allan.sum_sq_diff[0] = 1.0 / 9.0;
+    ASSERT_THAT(r->AddShadowComparison(c), IsOk());
   }
 
   std::string PgCount(const std::string& uri, const std::string& table) {
@@ -99,7 +112,7 @@ TEST_F(PostgresMigrateCliTest, SqliteToPostgresAndBackKeepsTheChecksums) {
   FillSqlite(source);
   const MigrateRun there = Migrate({"--from", source, "--to", pg_});
   ASSERT_EQ(there.exit_code, 0) << there.err;
-  EXPECT_EQ(there.checksums.size(), 6u) << there.out;
+  EXPECT_EQ(there.checksums.size(), 8u) << there.out;
   EXPECT_THAT(there.out, HasSubstr("migrated "));
 
   const std::string back = scratch_.File("back.db");
@@ -111,6 +124,12 @@ TEST_F(PostgresMigrateCliTest, SqliteToPostgresAndBackKeepsTheChecksums) {
 
   GYRO_ASSERT_OK_AND_ASSIGN(auto r, OpenSqliteRegistry(back));
   EXPECT_THAT(r->CheckIntegrity(), IsOk());
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ShadowComparison> compared,
+                            r->ListShadowComparisons("MIG-1"));
+  ASSERT_EQ(compared.size(), 1u);
+  EXPECT_EQ(compared[0].sums.primary.sum, 0.1 + 0.2);
+  EXPECT_EQ(compared[0].sums.shadow.sum_sq, 1e-310);
+  EXPECT_EQ(compared[0].sums.shadow.allan.sum_sq_diff[0], 1.0 / 9.0);
   GYRO_ASSERT_OK_AND_ASSIGN(StoredModel v2, r->GetVersion("MIG-1", 2, true));
   EXPECT_EQ(v2.model_bytes, std::string("model\0", 6) + "1");
   EXPECT_EQ(v2.info.notes, std::string("nul \0 and \xff", 11));

@@ -62,6 +62,23 @@ std::string Dump(ModelRegistry& r) {
                       absl::StrFormat("%.17g", e.to_hz_per_deg_per_h.value_or(0.0)), " ", e.actor,
                       " ", absl::ToUnixMicros(e.at), "\n");
     }
+    auto comparisons = r.ListShadowComparisons(g.serial);
+    EXPECT_THAT(comparisons, IsOk());
+    for (const ShadowComparison& c : *comparisons) {
+      const ComparisonSums& s = c.sums;
+      absl::StrAppend(&out, " shadow ", c.primary_version, " vs ", c.shadow_version, " ",
+                      absl::StrFormat("%a %d %a %a %d %a %a %d", c.sample_period_s, s.samples,
+                                      s.primary.sum, s.primary.sum_sq, s.primary.flagged,
+                                      s.shadow.sum, s.shadow.sum_sq, s.shadow.flagged),
+                      " ", absl::ToUnixMicros(c.updated_at), "\n");
+      for (std::size_t k = 0; k < s.primary.allan.num_diffs.size(); ++k) {
+        absl::StrAppend(
+            &out, "  octave ", k, " ",
+            absl::StrFormat("%d %a %a", s.primary.allan.num_diffs[k],
+                            s.primary.allan.sum_sq_diff[k], s.shadow.allan.sum_sq_diff[k]),
+            "\n");
+      }
+    }
   }
   return out;
 }
@@ -100,6 +117,21 @@ class PostgresMigrateTest : public ::testing::Test {
     ASSERT_THAT(source_->AppendAlarm(alarm), IsOk());
     alarm.raised = false;
     ASSERT_THAT(source_->AppendAlarm(alarm), IsOk());
+    // A shadow comparison whose sums need every bit of a double.
+    ShadowComparison c;
+    c.serial = "G4-0001";
+    c.primary_version = 3;
+    c.shadow_version = 2;
+    c.sample_period_s = 0.1 + 0.2;
+    c.sums.samples = 1200;
+    c.sums.primary = {.sum = 1.0 / 3.0, .sum_sq = 2.0 / 7.0, .flagged = 4, .allan = {}};
+    c.sums.shadow = {.sum = -1e-300, .sum_sq = 5e-324, .flagged = 1, .allan = {}};
+    for (std::size_t k = 0; k < 3; ++k) {
+      c.sums.primary.allan.num_diffs[k] = c.sums.shadow.allan.num_diffs[k] = 100 >> k;
+      c.sums.primary.allan.sum_sq_diff[k] = 1.0 / (3.0 + static_cast<double>(k));
+      c.sums.shadow.allan.sum_sq_diff[k] = 1.0 / (7.0 + static_cast<double>(k));
+    }
+    ASSERT_THAT(source_->AddShadowComparison(c), IsOk());
   }
 
   ScratchDir scratch_;
@@ -112,10 +144,10 @@ TEST_F(PostgresMigrateTest, CopiesEveryRowWithMatchingChecksums) {
   Fill();
   GYRO_ASSERT_OK_AND_ASSIGN(MigrationReport report,
                             MigrateSqliteToPostgres(sqlite_path_, target_uri_));
-  ASSERT_EQ(report.tables.size(), 6u);
+  ASSERT_EQ(report.tables.size(), 8u);
   std::vector<std::int64_t> rows;
   for (const auto& t : report.tables) rows.push_back(t.rows);
-  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2, 2}));
+  EXPECT_EQ(rows, (std::vector<std::int64_t>{3, 5, 3, 4, 2, 2, 1, 3}));
   for (const auto& t : report.tables) {
     SCOPED_TRACE(t.table);
     EXPECT_EQ(t.source_sha256.size(), 64u);
