@@ -8,6 +8,7 @@
 #include "core/base/serial.h"
 #include "core/data/csv.h"
 #include "core/live/evaluate.h"
+#include "core/metrics/series_comparison.h"
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
@@ -57,6 +58,28 @@ json EventJson(const AliasEvent& e) {
           {"to_version", Nullable(e.to_version)},
           {"actor", e.actor},
           {"at", TimeText(e.at)}};
+}
+
+// A live shadow comparison as the model card shows it (the figures of
+// CompareModels).
+json ComparisonJson(const ShadowComparison& c) {
+  const ComparisonSummary s = Summarize(c.sums, c.sample_period_s);
+  json allan = json::array();
+  for (const ComparisonPoint& p : s.allan) {
+    allan.push_back({{"tau_s", p.tau_s},
+                     {"primary_adev_hz", p.primary_adev_hz},
+                     {"shadow_adev_hz", p.shadow_adev_hz}});
+  }
+  return {{"primary_version", c.primary_version},
+          {"shadow_version", c.shadow_version},
+          {"samples", s.samples},
+          {"primary_std_hz", s.primary_std_hz},
+          {"shadow_std_hz", s.shadow_std_hz},
+          {"std_ratio", s.std_ratio},
+          {"primary_flagged", s.primary_flagged},
+          {"shadow_flagged", s.shadow_flagged},
+          {"allan", allan},
+          {"updated_at", TimeText(c.updated_at)}};
 }
 
 json AliasesJson(const std::vector<AliasInfo>& aliases) {
@@ -203,7 +226,16 @@ absl::StatusOr<json> ConsoleApi::Model(const std::string& serial, std::int64_t v
   const ModelVersionInfo& info = (*stored)->info;
   json report = json::parse(info.report_json, nullptr, false);
   if (report.is_discarded()) report = nullptr;
-  return json{{"info", VersionJson(info)}, {"aliases", at}, {"report", report}};
+  absl::StatusOr<std::vector<ShadowComparison>> comparisons = engine_->shadows().List(serial);
+  if (!comparisons.ok()) return comparisons.status();
+  json compared = json::array();
+  for (const ShadowComparison& c : *comparisons) {
+    if (c.primary_version == version || c.shadow_version == version) {
+      compared.push_back(ComparisonJson(c));
+    }
+  }
+  return json{
+      {"info", VersionJson(info)}, {"aliases", at}, {"report", report}, {"comparisons", compared}};
 }
 
 absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::string& serial,

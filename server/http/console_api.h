@@ -39,8 +39,9 @@ class ConsoleApi {
   // its aliases and the whole alias history (oldest first).
   absl::StatusOr<nlohmann::json> Gyro(const std::string& serial);
 
-  // A version's model card: its metadata, the aliases at it and the
-  // training report as stored (parsed JSON).
+  // A version's model card: its metadata, the aliases at it, the training
+  // report as stored (parsed JSON) and the live shadow comparisons it is
+  // the primary or the shadow of (all replicas', as CompareModels).
   absl::StatusOr<nlohmann::json> Model(const std::string& serial, std::int64_t version);
 
   // Moves `alias` to `version` with compare-and-set (expected_version 0:

@@ -246,7 +246,26 @@ def test_navigation_cannot(c):
 
 
 def test_model_card(c):
+    # A stream on production (v1) with v2 as its shadow: v2's card shows the
+    # comparison CompareModels gives.
+    c.bench.gyro("compensate", "--serial", "WEB-0001", "--shadow", "2",
+                 os.path.join(c.bench.tmp, "test.csv"), "--out",
+                 os.path.join(c.bench.tmp, "shadowed.csv"), token=STATION)
+    compared = json.loads(c.bench.gyro("models", "compare", "WEB-0001", "--json").stdout)
+    check(len(compared["comparisons"]) == 1, "one comparison: %s" % compared)
+    want = compared["comparisons"][0]
     c.open("model.html?serial=WEB-0001&version=2", "model")
+    rows = c.b.find_elements(By.CSS_SELECTOR, "#comparison-table tbody tr")
+    check(len(rows) == 1 and rows[0].get_attribute("data-primary") == "1"
+          and rows[0].get_attribute("data-shadow") == "2",
+          "model card: one comparison, v1 vs v2 (%d rows)" % len(rows))
+    check(int(c.texts("#comparison-table td.samples")[0]) == want["samples"],
+          "comparison samples %s = %s" % (c.texts("#comparison-table td.samples"), want["samples"]))
+    shown_ratio = float(c.texts("#comparison-table td.ratio")[0])
+    check(abs(shown_ratio - want["std_ratio"]) <= 1e-3 * want["std_ratio"],
+          "comparison std ratio %s = %s" % (shown_ratio, want["std_ratio"]))
+    check(len(c.b.find_elements(By.CSS_SELECTOR, "#comparison-allan tbody tr")) == len(want["allan"]),
+          "comparison Allan rows")
     fields = {tr.get_attribute("data-field"): tr.find_element(By.TAG_NAME, "td").text
               for tr in c.b.find_elements(By.CSS_SELECTOR, "#report-table tr")}
     check(fields.get("recipe") == "lm", "model card: recipe lm")

@@ -45,6 +45,45 @@ function heldoutSection(report) {
     table('heldout-table', ['#', 'record', 'samples', 'std before (Hz)', 'std after (Hz)', 'ratio'], rows)];
 }
 
+function pct(flagged, samples) {
+  return samples > 0 ? (100 * flagged / samples).toFixed(2) + ' %' : '–';
+}
+
+// The live comparisons of Compensate streams that ran this version as the
+// primary with a shadow, or as the shadow (`gyrocomp models compare`).
+function comparisonSection(comparisons) {
+  const title = el('h2', {}, 'Shadow comparisons');
+  if (!comparisons.length) {
+    return [title, el('p', { class: 'muted', id: 'comparisons-none' },
+      'No Compensate stream has run this version beside another yet (a stream header\'s shadow ' +
+      'selector, or gyrocomp compensate --shadow).')];
+  }
+  const rows = comparisons.map((c) => el('tr', {
+    'data-primary': c.primary_version, 'data-shadow': c.shadow_version },
+  el('td', { class: 'num primary' }, 'v' + c.primary_version),
+  el('td', { class: 'num shadow' }, 'v' + c.shadow_version),
+  el('td', { class: 'num samples' }, c.samples),
+  el('td', { class: 'num primary-std' }, num(c.primary_std_hz)),
+  el('td', { class: 'num shadow-std' }, num(c.shadow_std_hz)),
+  el('td', { class: 'num ratio' }, num(c.std_ratio)),
+  el('td', { class: 'num primary-flagged' }, pct(c.primary_flagged, c.samples)),
+  el('td', { class: 'num shadow-flagged' }, pct(c.shadow_flagged, c.samples)),
+  el('td', { class: 'verdict' }, c.std_ratio > 0 && c.std_ratio < 1 ? 'shadow ahead' : 'primary ahead'),
+  el('td', {}, c.updated_at)));
+  const allan = comparisons.flatMap((c) => c.allan.map((p) => el('tr', {},
+    el('td', {}, 'v' + c.primary_version + ' vs v' + c.shadow_version),
+    el('td', { class: 'num' }, num(p.tau_s)),
+    el('td', { class: 'num' }, num(p.primary_adev_hz)),
+    el('td', { class: 'num' }, num(p.shadow_adev_hz)))));
+  return [title,
+    el('p', { class: 'muted' }, 'Both series compensated on the same live samples; the answers ' +
+      'were the primary\'s. Std ratio = shadow / primary (below 1: the shadow compensates better).'),
+    table('comparison-table', ['primary', 'shadow', 'samples', 'primary std (Hz)', 'shadow std (Hz)',
+      'std ratio', 'primary flagged', 'shadow flagged', 'verdict', 'updated'], rows),
+    el('h3', {}, 'Allan deviation, primary vs shadow'),
+    table('comparison-allan', ['comparison', 'tau (s)', 'primary (Hz)', 'shadow (Hz)'], allan)];
+}
+
 function show(card) {
   const i = card.info;
   document.getElementById('title').textContent = 'Model card: ' + serial + ' v' + version;
@@ -60,6 +99,7 @@ function show(card) {
     .filter(([key]) => key in report)
     .map(([key, label]) => [label, Array.isArray(report[key]) ? report[key].join('-') : num(report[key], 6), key])));
   document.getElementById('heldout').replaceChildren(...heldoutSection(report));
+  document.getElementById('comparisons').replaceChildren(...comparisonSection(card.comparisons || []));
   if (Array.isArray(report.sweep) && report.sweep.length) {
     const cols = Object.keys(report.sweep[0]);
     document.getElementById('sweep').replaceChildren(el('h2', {}, 'Sweep'),
