@@ -23,6 +23,7 @@ void CompensateBatches(benchmark::State& state, bool tap) {
   const auto batch = static_cast<std::size_t>(state.range(0));
   const Record rec = testing::SmoothRecord(100000);
   std::vector<double> comp(batch), drift(batch);
+  const std::vector<std::uint32_t> flags(batch, 0);
   StreamingCompensator stream(model);
   OpenStreams streams;
   OpenStreams::Handle handle = streams.Open("BENCH", 1, "bench");
@@ -34,7 +35,7 @@ void CompensateBatches(benchmark::State& state, bool tap) {
     }
     const std::span<const double> bias(rec.bias_hz.data() + at, batch);
     stream.StepBatch(bias, {rec.intensity_v.data() + at, batch}, comp, drift);
-    if (tap) handle.get()->Publish({rec.t_s.data() + at, batch}, bias, comp);
+    if (tap) handle.get()->Publish({rec.t_s.data() + at, batch}, bias, comp, flags, {});
     benchmark::DoNotOptimize(comp.data());
     at += batch;
   }

@@ -8,7 +8,10 @@
 namespace gyrocomp {
 
 void OpenStreams::Stream::Publish(std::span<const double> t_s, std::span<const double> bias_hz,
-                                  std::span<const double> compensated_bias_hz) {
+                                  std::span<const double> compensated_bias_hz,
+                                  std::span<const std::uint32_t> flags,
+                                  std::span<const double> drift_sigma_hz) {
+  const bool has_sigma = !drift_sigma_hz.empty();
   if (t_s.empty()) return;
   std::lock_guard<std::mutex> lock(mu_);
   Sums* bin = filled_ == 0 ? nullptr : &ring_[(next_ + kBins - 1) % kBins];
@@ -34,6 +37,11 @@ void OpenStreams::Stream::Publish(std::span<const double> t_s, std::span<const d
     const double dc = compensated_bias_hz[i] - bin->comp_ref;
     bin->comp_sum += dc;
     bin->comp_sum2 += dc * dc;
+    bin->flagged += flags[i] != 0 ? 1 : 0;
+    if (has_sigma) {
+      ++bin->sigma_count;
+      bin->sigma_sum += drift_sigma_hz[i];
+    }
   }
   samples_.fetch_add(static_cast<std::int64_t>(t_s.size()), std::memory_order_relaxed);
 }
@@ -52,7 +60,10 @@ std::vector<OpenStreams::Bin> OpenStreams::Stream::Bins() const {
             .raw_mean_hz = s.raw_ref + s.raw_sum / n,
             .raw_m2_hz2 = std::max(0.0, s.raw_sum2 - s.raw_sum * s.raw_sum / n),
             .compensated_mean_hz = s.comp_ref + s.comp_sum / n,
-            .compensated_m2_hz2 = std::max(0.0, s.comp_sum2 - s.comp_sum * s.comp_sum / n)});
+            .compensated_m2_hz2 = std::max(0.0, s.comp_sum2 - s.comp_sum * s.comp_sum / n),
+            .flagged = s.flagged,
+            .sigma_count = s.sigma_count,
+            .sigma_sum_hz = s.sigma_sum});
   }
   return out;
 }
@@ -60,6 +71,7 @@ std::vector<OpenStreams::Bin> OpenStreams::Stream::Bins() const {
 OpenStreams::Info OpenStreams::Stream::info() const {
   Info out = info_;
   out.samples = samples_.load(std::memory_order_relaxed);
+  out.alarmed = alarmed_.load(std::memory_order_relaxed);
   const double elapsed_s = absl::ToDoubleSeconds(absl::Now() - info_.opened_at);
   out.samples_per_s = elapsed_s > 0 ? static_cast<double>(out.samples) / elapsed_s : 0.0;
   return out;
@@ -136,6 +148,11 @@ RollingStd CombineBins(std::span<const OpenStreams::Bin> bins) {
   }
   RollingStd out;
   out.samples = static_cast<std::int64_t>(n);
+  for (const OpenStreams::Bin& b : bins) {
+    out.flagged += b.flagged;
+    out.sigma_count += b.sigma_count;
+    out.sigma_sum_hz += b.sigma_sum_hz;
+  }
   if (n >= 2) {
     out.raw_hz = std::sqrt(raw_m2 / (n - 1));
     out.compensated_hz = std::sqrt(comp_m2 / (n - 1));

@@ -15,7 +15,8 @@
 namespace gyrocomp {
 
 // The Compensate streams open now, each with a decimated tap of its raw
-// and compensated bias for the console's Live page.
+// and compensated bias, its answers' flags and confidence, and its drift
+// alarm state for the console's Live page.
 //
 // A stream's samples are gathered into bins of kBinS seconds of stream time
 // (t_s; when a new record starts again at a smaller t_s the time axis is
@@ -41,6 +42,7 @@ class OpenStreams {
     absl::Time opened_at;
     std::int64_t samples = 0;
     double samples_per_s = 0.0;  // since opened, wall clock
+    bool alarmed = false;        // its drift alarm is raised now
   };
 
   struct Bin {
@@ -50,13 +52,21 @@ class OpenStreams {
     double raw_m2_hz2 = 0.0;  // Σ (x - mean)^2
     double compensated_mean_hz = 0.0;
     double compensated_m2_hz2 = 0.0;
+    std::int64_t flagged = 0;  // samples whose flag word was not 0
+    // Samples that carried a confidence, and the sum of their 1-sigma, Hz.
+    std::int64_t sigma_count = 0;
+    double sigma_sum_hz = 0.0;
   };
 
   class Stream {
    public:
-    // The samples of one processed batch. REQUIRES: same lengths.
+    // The samples of one processed batch. REQUIRES: same lengths, except
+    // drift_sigma_hz, which is empty for a model without confidence.
     void Publish(std::span<const double> t_s, std::span<const double> bias_hz,
-                 std::span<const double> compensated_bias_hz);
+                 std::span<const double> compensated_bias_hz, std::span<const std::uint32_t> flags,
+                 std::span<const double> drift_sigma_hz);
+    // The stream's drift alarm was raised (true) or cleared.
+    void SetAlarmed(bool alarmed) { alarmed_.store(alarmed, std::memory_order_relaxed); }
     // The kept bins, oldest first (the newest may still be filling).
     std::vector<Bin> Bins() const;
     Info info() const;
@@ -72,10 +82,13 @@ class OpenStreams {
       std::int64_t count = 0;
       double raw_ref = 0.0, raw_sum = 0.0, raw_sum2 = 0.0;
       double comp_ref = 0.0, comp_sum = 0.0, comp_sum2 = 0.0;
+      std::int64_t flagged = 0, sigma_count = 0;
+      double sigma_sum = 0.0;
     };
 
     const Info info_;  // samples and samples_per_s are filled by info()
     std::atomic<std::int64_t> samples_{0};
+    std::atomic<bool> alarmed_{false};
     mutable std::mutex mu_;
     std::vector<Sums> ring_ = std::vector<Sums>(kBins);  // guarded by mu_
     std::size_t next_ = 0;                               // slots used: min(filled_, kBins)
@@ -120,11 +133,14 @@ class OpenStreams {
 
 // The rolling standard deviation (n - 1) of raw and compensated bias over
 // `bins`, combined with Chan's parallel formula; 0 with fewer than two
-// samples.
+// samples. Also the bins' flagged samples and confidence sums.
 struct RollingStd {
   double raw_hz = 0.0;
   double compensated_hz = 0.0;
   std::int64_t samples = 0;
+  std::int64_t flagged = 0;
+  std::int64_t sigma_count = 0;
+  double sigma_sum_hz = 0.0;
 };
 RollingStd CombineBins(std::span<const OpenStreams::Bin> bins);
 

@@ -332,7 +332,8 @@ json ConsoleApi::Streams() const {
                    {"client", s.client},
                    {"opened_at", TimeText(s.opened_at)},
                    {"samples", s.samples},
-                   {"samples_per_s", s.samples_per_s}});
+                   {"samples_per_s", s.samples_per_s},
+                   {"alarmed", s.alarmed}});
   }
   return json{{"streams", out}};
 }
@@ -365,6 +366,12 @@ absl::StatusOr<json> ConsoleApi::LiveUpdate(std::int64_t id, double window_s) co
       {"window_samples", rolling.samples},
       {"rolling_std_raw_hz", rolling.raw_hz},
       {"rolling_std_compensated_hz", rolling.compensated_hz},
+      {"window_flagged", rolling.flagged},
+      // The mean 1-sigma of the window's answers; null without confidence.
+      {"window_sigma_hz", rolling.sigma_count > 0 ? json(rolling.sigma_sum_hz /
+                                                         static_cast<double>(rolling.sigma_count))
+                                                  : json(nullptr)},
+      {"alarmed", info.alarmed},
       {"stream_time_s", t.empty() ? 0.0 : t.back()},
       {"figure",
        BiasFigureSvg("live",

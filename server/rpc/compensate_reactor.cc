@@ -110,8 +110,10 @@ absl::Status CompensateReactor::HandleRequest() {
                             {out->mutable_flags()->mutable_data(), size}, sigma));
       call_.services().metrics->AddSamplesCompensated(n);
       PublishAlarms();
-      if (tap_)
-        tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size});
+      if (tap_) {
+        tap_.get()->Publish(view.t_s, view.bias_hz, {out->compensated_bias_hz().data(), size},
+                            {out->flags().data(), size}, sigma);
+      }
       return absl::OkStatus();
     }
     case v1::CompensateRequest::KIND_NOT_SET:
@@ -124,6 +126,7 @@ void CompensateReactor::PublishAlarms() {
   for (const DriftAlarmEvent& event : session_->TakeAlarmEvents()) {
     call_.services().engine->alarms().Publish(session_->serial(), session_->version(), client_,
                                               event);
+    if (tap_) tap_.get()->SetAlarmed(event.raised);
   }
 }
 

@@ -19,6 +19,7 @@ Exit 77 (skipped) when selenium or chromium is missing.
 import argparse
 import hashlib
 import json
+import re
 import os
 import shutil
 import socket
@@ -420,6 +421,11 @@ def test_live(c):
         later = int(c.b.find_element(By.ID, "live-samples").text)
         check(later > first, "Live samples keep rising (%d -> %d)" % (first, later))
         check(float(c.b.find_element(By.ID, "live-std-raw").text) > 0, "rolling std of raw bias")
+        flagged = c.b.find_element(By.ID, "live-flagged").text
+        check(re.fullmatch(r"\d+ of \d+", flagged) is not None, "Live flagged count: %r" % flagged)
+        check(c.b.find_element(By.ID, "live-sigma").text.startswith("no confidence"),
+              "Live: the one-member lm model gives no confidence")
+        check(c.b.find_element(By.ID, "live-alarm").text == "no", "Live: no drift alarm")
         check(c.b.find_elements(By.CSS_SELECTOR, "#live-figure svg g[data-series='compensated']"),
               "Live figure draws the compensated bias")
         c.shot("live")

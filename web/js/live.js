@@ -13,10 +13,11 @@ async function listStreams() {
     el('td', { class: 'num' }, s.id), el('td', {}, s.serial), el('td', { class: 'num' }, 'v' + s.version),
     el('td', {}, s.client), el('td', { class: 'num' }, s.samples), el('td', { class: 'num' }, num(s.samples_per_s)),
     el('td', {}, s.opened_at),
+    el('td', { class: s.alarmed ? 'alarm' : null }, s.alarmed ? 'raised' : 'no'),
     el('td', {}, el('button', { class: 'watch', onclick: () => watch(s) }, 'Watch'))));
   document.getElementById('streams').replaceChildren(rows.length
     ? table('stream-table', ['id', 'serial', 'version', 'station / peer', 'samples', 'samples/s',
-                             'since', ''], rows)
+                             'since', 'drift alarm', ''], rows)
     : el('p', { class: 'muted' }, 'No Compensate stream is open.'));
   markLoaded('live');
 }
@@ -29,6 +30,14 @@ function showUpdate(u) {
   document.getElementById('live-std-compensated').textContent = num(u.rolling_std_compensated_hz);
   document.getElementById('live-window').textContent = num(u.window_s);
   document.getElementById('live-updates').textContent = updates;
+  // Answers with any validity flag (held, bridged, out of range, untracked
+  // mode, warm-up, ...) among the window's samples.
+  document.getElementById('live-flagged').textContent = u.window_flagged + ' of ' + u.window_samples;
+  document.getElementById('live-sigma').textContent =
+    u.window_sigma_hz === null ? 'no confidence (one-member model)' : num(u.window_sigma_hz);
+  const alarm = document.getElementById('live-alarm');
+  alarm.textContent = u.alarmed ? 'raised' : 'no';
+  alarm.className = u.alarmed ? 'alarm' : '';
   document.getElementById('live-figure').replaceChildren(svgNode(u.figure));
 }
 
