@@ -10,6 +10,8 @@ GyroParams Aged(const GyroParams& params, const Ageing& ageing) {
   for (LongitudinalMode& mode : aged.modes) {
     mode.lamb_hz *= factor;
     mode.bias_offset_hz *= factor;
+    mode.own_offset_hz *= factor;
+    mode.extra_curvature_hz *= factor;
   }
   aged.monitor_gain_drift_per_h += ageing.monitor_gain_drift_per_h;
   return aged;

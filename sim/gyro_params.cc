@@ -7,10 +7,25 @@ namespace {
 
 // Separates the parameter stream from the noise streams of the same serial.
 constexpr std::uint64_t kParamsDomain = 0x6779726f70617261ULL;
+// The hard-only fields' stream, apart from the easy one so that adding them
+// changes no easy draw.
+constexpr std::uint64_t kHardParamsDomain = 0x68617264706172ULL;
+
+void DrawHardFields(std::string_view serial, GyroParams& p) {
+  Rng rng(Mix64(Fnv1a64(serial) ^ kHardParamsDomain));
+  p.monitor_tempco_per_k = rng.Sign() * rng.Uniform(50e-6, 300e-6);
+  p.flicker_pole_std_hz = rng.Uniform(0.004, 0.006);
+  p.hop_size_spread = 0.3;
+  // A neighbour mode sits off the gain centre, where the Lamb curve bends
+  // differently: its own curvature, of either sign, up to a few times k2.
+  for (int m = 1; m < kNumModes; ++m) {
+    p.modes[m].extra_curvature_hz = rng.Sign() * p.lamb_hz * rng.Uniform(50.0, 150.0);
+  }
+}
 
 }  // namespace
 
-GyroParams ParamsForSerial(std::string_view serial) {
+GyroParams ParamsForSerial(std::string_view serial, SimProfile profile) {
   Rng rng(Mix64(Fnv1a64(serial) ^ kParamsDomain));
   GyroParams p;
   p.serial = std::string(serial);
@@ -58,12 +73,14 @@ GyroParams ParamsForSerial(std::string_view serial) {
     const double side = m == 1 ? -1.0 : 1.0;
     const double d = side * rng.Uniform(0.003, 0.004);
     mode.intensity_offset_rel = d;
-    mode.bias_offset_hz = p.lamb_hz * d + p.lamb2_hz * d * d + rng.Uniform(-0.02, 0.02);
+    mode.own_offset_hz = rng.Uniform(-0.02, 0.02);
+    mode.bias_offset_hz = p.lamb_hz * d + p.lamb2_hz * d * d + mode.own_offset_hz;
     mode.lamb_hz = (m == 1 ? flip : -flip) * p.lamb_hz * rng.Uniform(0.8, 1.5);
   }
 
   p.white_noise_hz = rng.Uniform(0.0045, 0.0065);
   p.random_walk_hz_per_sqrt_s = rng.Uniform(0.6e-4, 1.0e-4);
+  if (profile == SimProfile::kHard) DrawHardFields(serial, p);
   return p;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "sim/profile.h"
+
 namespace gyrocomp::sim {
 
 // One longitudinal mode the path-length control can lock to. Mode 0 is the
@@ -13,6 +15,12 @@ struct LongitudinalMode {
   double intensity_offset_rel = 0.0;  // δ_m: intensity offset, I0 units
   double bias_offset_hz = 0.0;        // c_m: bias offset against mode 0, Hz
   double lamb_hz = 0.0;               // k_m: bias per unit relative intensity
+  // ε_m, the mode-specific part of c_m (c_m = k1 δ_m + k2 δ_m² + ε_m); only
+  // the hard profile's hop-size variation reads it.
+  double own_offset_hz = 0.0;
+  // Hard profile: curvature of this mode's own coupling, added to k2 (the
+  // drift has (k2 + κ_m) u² in mode m). 0 in the easy profile.
+  double extra_curvature_hz = 0.0;
 };
 
 inline constexpr int kNumModes = 3;
@@ -84,6 +92,18 @@ struct GyroParams {
   // Noise the intensity does not explain.
   double white_noise_hz = 0.0;             // per 1 s sample [0.0045, 0.0065] Hz
   double random_walk_hz_per_sqrt_s = 0.0;  // [0.6e-4, 1.0e-4] Hz/sqrt(s)
+
+  // Hard profile only (all 0 in the easy profile; docs/SIMULATOR.md "The
+  // hard profile"), drawn from a stream of their own after everything above.
+  // Relative change of the monitor's gain per kelvin of the block
+  // (photodiode responsivity and transimpedance), ±[50, 300] ppm/K.
+  double monitor_tempco_per_k = 0.0;
+  // Stationary std of each pole of the flicker bias wander (sim/flicker.h),
+  // [0.004, 0.006] Hz.
+  double flicker_pole_std_hz = 0.0;
+  // Hop-to-hop variation of a neighbour mode's detuning: each visit scales
+  // δ_m by 1 + U(-spread, spread); 0.3.
+  double hop_size_spread = 0.0;
 };
 
 // The gyro with this serial: FNV-1a-64 of the serial (mixed with a constant
@@ -91,7 +111,9 @@ struct GyroParams {
 // every field is drawn in a fixed order. Any string is accepted
 // (Simulate() validates serials); the same serial always yields bit-identical
 // parameters, different serials almost surely differ.
-GyroParams ParamsForSerial(std::string_view serial);
+// kHard keeps every easy field bit for bit and draws the hard-only fields
+// (and the modes' extra curvature) from a second stream of the serial.
+GyroParams ParamsForSerial(std::string_view serial, SimProfile profile = SimProfile::kEasy);
 
 }  // namespace gyrocomp::sim
 

@@ -86,9 +86,32 @@ void GyroPhysics::Advance(const PhysicsInputs& in, double dt_s, PhysicsState& s)
   s.since_ignition_s += dt_s;
 }
 
+LongitudinalMode GyroPhysics::VisitMode(const PhysicsInputs& in) const {
+  const GyroParams& p = params_;
+  LongitudinalMode mode = p.modes[in.mode];
+  if (in.hop_scale == 1.0) return mode;
+  const double d = mode.intensity_offset_rel * in.hop_scale;
+  mode.intensity_offset_rel = d;
+  mode.bias_offset_hz = p.lamb_hz * d + p.lamb2_hz * d * d + mode.own_offset_hz * in.hop_scale;
+  return mode;
+}
+
+double GyroPhysics::DriftLaw(double intensity_rel, double block_c, double r,
+                             const PhysicsInputs& in) const {
+  const GyroParams& p = params_;
+  const LongitudinalMode mode = VisitMode(in);
+  const double dt_k = block_c - block_reference_c_;
+  // drift = b0 + c_m + k_m u + (k2 + κ_m) u² + β_T ΔT + s1 r + s2 r²,
+  // u = x - δ_m (κ_m = 0 in the easy profile: k2 + 0 is k2 exactly).
+  const double u = intensity_rel - mode.intensity_offset_rel;
+  return p.null_bias_hz + mode.bias_offset_hz + mode.lamb_hz * u +
+         (p.lamb2_hz + mode.extra_curvature_hz) * u * u + p.bias_per_k_hz * dt_k +
+         p.stress_hz_per_k_min * r + p.stress2_hz_per_k_min2 * r * r;
+}
+
 Observables GyroPhysics::Observe(const PhysicsState& s, const PhysicsInputs& in) const {
   const GyroParams& p = params_;
-  const LongitudinalMode& mode = p.modes[in.mode];
+  const LongitudinalMode mode = VisitMode(in);
   const double dt_k = s.block_c - block_reference_c_;
   const double di_ma = s.current_lag_ma - p.current_nominal_ma;
   const double ignition_rel =
@@ -103,12 +126,7 @@ Observables GyroPhysics::Observe(const PhysicsState& s, const PhysicsInputs& in)
 
   const Rates rates = ThermalRates(s.bore_c, s.block_c, s.mount_c, in);
   o.block_rate_k_per_min = 60.0 * rates.block_c_per_s;
-  const double r = o.block_rate_k_per_min;
-
-  // drift = b0 + c_m + k_m u + k2 u² + β_T ΔT + s1 r + s2 r²,  u = x - δ_m
-  const double u = o.intensity_rel - mode.intensity_offset_rel;
-  o.drift_hz = p.null_bias_hz + mode.bias_offset_hz + mode.lamb_hz * u + p.lamb2_hz * u * u +
-               p.bias_per_k_hz * dt_k + p.stress_hz_per_k_min * r + p.stress2_hz_per_k_min2 * r * r;
+  o.drift_hz = DriftLaw(o.intensity_rel, s.block_c, o.block_rate_k_per_min, in);
   return o;
 }
 

@@ -14,6 +14,10 @@ struct PhysicsInputs {
   double current_ma = 0.0;  // commanded total discharge current, mA
   double ambient_c = 0.0;   // chamber/room air temperature, deg C
   int mode = 0;             // locked longitudinal mode, [0, kNumModes)
+  // Hard profile: this visit's detuning of the mode, δ = δ_m hop_scale, with
+  // c = k1 δ + k2 δ² + ε_m hop_scale (the Lamb curve at the new detuning).
+  // 1 (the mode as drawn) for mode 0 and in the easy profile.
+  double hop_scale = 1.0;
 };
 
 // Slow state of one gyro.
@@ -64,6 +68,20 @@ class GyroPhysics {
   void Advance(const PhysicsInputs& inputs, double dt_s, PhysicsState& state) const;
 
   Observables Observe(const PhysicsState& state, const PhysicsInputs& inputs) const;
+
+  // The deterministic drift law at relative intensity x (any x: the true
+  // one, or one read off a monitor), block temperature block_c and heating
+  // rate r in the mode and visit of `inputs`:
+  //   b0 + c + k_m u + (k2 + κ_m) u² + β_T ΔT + s1 r + s2 r²,  u = x - δ.
+  // Observe() uses it with the true x.
+  double DriftLaw(double intensity_rel, double block_c, double block_rate_k_per_min,
+                  const PhysicsInputs& inputs) const;
+
+  // The mode as locked in this visit (hop_scale applied).
+  LongitudinalMode VisitMode(const PhysicsInputs& inputs) const;
+
+  // The warm block temperature at the reference ambient, deg C.
+  double block_reference_c() const { return block_reference_c_; }
 
   const GyroParams& params() const { return params_; }
 

@@ -15,6 +15,35 @@ std::size_t IndexForTime(double t_s, double sample_period_s, std::size_t num_sam
   return index < num_samples ? index : num_samples - 1;
 }
 
+// The hard profile's mode sequence (BuildSchedule's header).
+void HardModeHops(const GyroParams& params, std::size_t num_samples, double sample_period_s,
+                  const std::vector<double>& times, Rng& events, Rng& hard, Schedule& s) {
+  s.hop_scale.assign(num_samples, 1.0);
+  const auto visit_scale = [&](int mode) {
+    return mode == 0 ? 1.0 : 1.0 + hard.Uniform(-params.hop_size_spread, params.hop_size_spread);
+  };
+  int mode = hard.Uniform() < 0.5 ? 0 : 1 + static_cast<int>(hard.Index(2));
+  double scale = visit_scale(mode);
+  std::size_t next = 0;
+  for (std::size_t n = 0; n < num_samples; ++n) {
+    if (next < s.event_indices.size() && n == s.event_indices[next]) {
+      if (mode == 0) {
+        mode = 1 + static_cast<int>(events.Index(2));
+      } else {
+        mode = hard.Uniform() < 0.8 ? 0 : 3 - mode;
+      }
+      scale = visit_scale(mode);
+      // The gate of sample n is (t_n - dt, t_n]; the hop at t_h is in it.
+      const double gate_start_s = (static_cast<double>(n) - 1.0) * sample_period_s;
+      const double f = (times[next] - gate_start_s) / sample_period_s;
+      s.event_old_fraction.push_back(f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
+      ++next;
+    }
+    s.mode[n] = mode;
+    s.hop_scale[n] = scale;
+  }
+}
+
 }  // namespace
 
 std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng) {
@@ -30,7 +59,8 @@ std::vector<double> SpreadEventTimes(int count, double duration_s, Rng& rng) {
 }
 
 Schedule BuildSchedule(const GyroParams& params, Scenario scenario, std::size_t num_samples,
-                       double sample_period_s, int event_count, Rng& events, Rng& ambient) {
+                       double sample_period_s, int event_count, Rng& events, Rng& ambient,
+                       const HardSchedule* hard) {
   Schedule s;
   s.current_ma.assign(num_samples, params.current_nominal_ma);
   s.mode.assign(num_samples, 0);
@@ -38,7 +68,10 @@ Schedule BuildSchedule(const GyroParams& params, Scenario scenario, std::size_t 
 
   // Air temperature: mean + OU wander (+ forcing excursion for mode hops).
   // OU exact step: w' = a w + σ sqrt(1 - a²) ξ with a = e^{-dt/τ}.
-  const double mean_c = kReferenceAmbientC + ambient.Uniform(-0.3, 0.3);
+  double mean_c = kReferenceAmbientC + ambient.Uniform(-0.3, 0.3);
+  if (hard != nullptr && scenario == Scenario::kStartup) {
+    mean_c = hard->rng->Uniform(hard->startup_ambient_lo_c, hard->startup_ambient_hi_c);
+  }
   const double wander_std_k = ambient.Uniform(0.1, 0.4);
   const double a = std::exp(-sample_period_s / kAmbientTauS);
   const double innovation_k = wander_std_k * std::sqrt(1.0 - a * a);
@@ -62,7 +95,9 @@ Schedule BuildSchedule(const GyroParams& params, Scenario scenario, std::size_t 
     s.event_indices.push_back(IndexForTime(t_s, sample_period_s, num_samples));
   }
 
-  if (scenario == Scenario::kModeHop) {
+  if (scenario == Scenario::kModeHop && hard != nullptr) {
+    HardModeHops(params, num_samples, sample_period_s, times, events, *hard->rng, s);
+  } else if (scenario == Scenario::kModeHop) {
     int mode = 0;
     std::size_t next = 0;
     for (std::size_t n = 0; n < num_samples; ++n) {

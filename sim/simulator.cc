@@ -6,7 +6,9 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "core/base/serial.h"
+#include "sim/flicker.h"
 #include "sim/gyro_physics.h"
+#include "sim/monitor_faults.h"
 #include "sim/rng.h"
 #include "sim/schedule.h"
 
@@ -33,6 +35,11 @@ enum Stream : std::uint64_t {
   kRead,
   kSensors,
   kGlitches,
+  // Hard profile only; the easy streams above are drawn as without them.
+  kHardRecord,
+  kFlicker,
+  kMonitorFaults,
+  kGaps,
 };
 
 constexpr std::uint64_t kNoiseDomain = 0x6e6f697365736565ULL;
@@ -75,6 +82,17 @@ absl::Status ResolveOptions(Scenario scenario, const SimOptions& o, Rng& events,
   if (!InRange(o.bias_resolution_hz, 0.0, 0.1)) {
     return absl::InvalidArgumentError(
         absl::StrCat("bias_resolution_hz is ", o.bias_resolution_hz, "; expected [0, 0.1]"));
+  }
+  if (o.startup_ambient_c.has_value()) {
+    const auto [lo, hi] = *o.startup_ambient_c;
+    if (o.profile != SimProfile::kHard || scenario != Scenario::kStartup) {
+      return absl::InvalidArgumentError(
+          "startup_ambient_c is set but the record is not a hard-profile start-up");
+    }
+    if (!InRange(lo, -40.0, 70.0) || !InRange(hi, -40.0, 70.0) || lo > hi) {
+      return absl::InvalidArgumentError(absl::StrCat("startup_ambient_c is [", lo, ", ", hi,
+                                                     "]; expected lo <= hi within [-40, 70]"));
+    }
   }
   if (o.mode_hops.has_value() && scenario != Scenario::kModeHop) {
     return absl::InvalidArgumentError(
@@ -147,7 +165,7 @@ void AddGlitches(const GyroParams& params, double rate, Rng& rng, Record& record
 absl::StatusOr<SimulatedRecord> Simulate(const std::string& serial, Scenario scenario,
                                          std::uint64_t seed, const SimOptions& options) {
   if (absl::Status s = ValidateSerial(serial); !s.ok()) return s;
-  return SimulateGyro(ParamsForSerial(serial), scenario, seed, options);
+  return SimulateGyro(ParamsForSerial(serial, options.profile), scenario, seed, options);
 }
 
 absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario scenario,
@@ -163,7 +181,15 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario 
   }
   const double dt = options.sample_period_s;
   Rng ambient = StreamRng(base, kAmbient);
-  const Schedule schedule = BuildSchedule(params, scenario, n, dt, event_count, events, ambient);
+  const bool hard = options.profile == SimProfile::kHard;
+  Rng hard_record = StreamRng(base, kHardRecord);
+  HardSchedule hard_schedule{&hard_record};
+  if (options.startup_ambient_c.has_value()) {
+    hard_schedule.startup_ambient_lo_c = options.startup_ambient_c->first;
+    hard_schedule.startup_ambient_hi_c = options.startup_ambient_c->second;
+  }
+  const Schedule schedule = BuildSchedule(params, scenario, n, dt, event_count, events, ambient,
+                                          hard ? &hard_schedule : nullptr);
 
   const GyroPhysics physics(params);
   const double start_s = ScenarioStartS(scenario);
@@ -176,11 +202,13 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario 
   GroundTruth& truth = out.truth;
   rec.name =
       absl::StrCat("sim ", params.serial, " ", std::string(ScenarioName(scenario)), " seed ", seed);
-  for (auto* v : {&rec.t_s, &rec.bias_hz, &rec.intensity_v, &rec.temperature_c, &rec.current_ma,
-                  &truth.drift_hz, &truth.random_walk_hz, &truth.white_noise_hz,
-                  &truth.intensity_true_v, &truth.block_temperature_c}) {
+  for (auto* v :
+       {&rec.t_s, &rec.bias_hz, &rec.intensity_v, &rec.temperature_c, &rec.current_ma,
+        &truth.drift_hz, &truth.random_walk_hz, &truth.white_noise_hz, &truth.intensity_true_v,
+        &truth.block_temperature_c, &truth.flicker_hz, &truth.block_rate_k_per_min}) {
     v->resize(n);
   }
+  truth.hop_scale = schedule.hop_scale.empty() ? std::vector<double>(n, 1.0) : schedule.hop_scale;
   truth.mode = schedule.mode;
   truth.event_indices = schedule.event_indices;
 
@@ -195,20 +223,55 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario 
   const double read_std_v = scale * params.intensity_read_noise_v / std::sqrt(dt);
   double walk_hz = 0.0;
 
+  // Hard profile: the record's monitor gain drift (sign and size differ
+  // between records), the flicker wander, and which samples a hop splits.
+  double gain_drift_per_h = params.monitor_gain_drift_per_h;
+  if (hard) gain_drift_per_h += hard_record.Sign() * hard_record.Uniform(0.0005, 0.002);
+  truth.monitor_gain_drift_per_h = gain_drift_per_h;
+  Rng flicker_rng = StreamRng(base, kFlicker);
+  FlickerNoise flicker(scale * params.flicker_pole_std_hz, dt, flicker_rng);
+  std::size_t next_split = 0;  // into schedule.event_old_fraction
+
   for (std::size_t i = 0; i < n; ++i) {
-    const PhysicsInputs inputs{schedule.current_ma[i], schedule.ambient_c[i], schedule.mode[i]};
-    const Observables o = physics.Observe(state, inputs);
+    const PhysicsInputs inputs{schedule.current_ma[i], schedule.ambient_c[i], schedule.mode[i],
+                               truth.hop_scale[i]};
+    Observables o = physics.Observe(state, inputs);
+    if (next_split < schedule.event_old_fraction.size() &&
+        schedule.event_indices[next_split] == i) {
+      // The counter and the monitor integrate over the gate: the fraction f
+      // before the hop reads the old mode.
+      const double f = schedule.event_old_fraction[next_split++];
+      const PhysicsInputs before{inputs.current_ma, inputs.ambient_c, schedule.mode[i - 1],
+                                 truth.hop_scale[i - 1]};
+      const Observables old = physics.Observe(state, before);
+      o.intensity_v = f * old.intensity_v + (1.0 - f) * o.intensity_v;
+      o.drift_hz = f * old.drift_hz + (1.0 - f) * o.drift_hz;
+    }
     rec.t_s[i] = start_s + static_cast<double>(i) * dt;
     truth.drift_hz[i] = o.drift_hz;
     truth.random_walk_hz[i] = walk_hz;
     truth.white_noise_hz[i] = white_std_hz * white.Normal();
     truth.intensity_true_v[i] = o.intensity_v;
     truth.block_temperature_c[i] = state.block_c;
+    truth.block_rate_k_per_min[i] = o.block_rate_k_per_min;
 
-    rec.bias_hz[i] = truth.drift_hz[i] + truth.random_walk_hz[i] + truth.white_noise_hz[i];
-    const double monitor_gain =
-        1.0 + params.monitor_gain_drift_per_h * static_cast<double>(i) * dt / 3600.0;
-    rec.intensity_v[i] = o.intensity_v * monitor_gain + read_std_v * read.Normal();
+    if (hard) {
+      truth.flicker_hz[i] = flicker.Next(flicker_rng);
+      rec.bias_hz[i] = truth.drift_hz[i] + truth.random_walk_hz[i] + truth.flicker_hz[i] +
+                       truth.white_noise_hz[i];
+    } else {
+      rec.bias_hz[i] = truth.drift_hz[i] + truth.random_walk_hz[i] + truth.white_noise_hz[i];
+    }
+    const double monitor_gain = 1.0 + gain_drift_per_h * static_cast<double>(i) * dt / 3600.0;
+    if (hard) {
+      // The photodiode sits on the block: its gain follows the block's
+      // temperature against the warm reference.
+      const double tempco =
+          1.0 + params.monitor_tempco_per_k * (state.block_c - physics.block_reference_c());
+      rec.intensity_v[i] = o.intensity_v * monitor_gain * tempco + read_std_v * read.Normal();
+    } else {
+      rec.intensity_v[i] = o.intensity_v * monitor_gain + read_std_v * read.Normal();
+    }
     rec.temperature_c[i] = Quantise(state.block_c + scale * kTemperatureNoiseK * sensors.Normal(),
                                     kTemperatureResolutionK);
     rec.current_ma[i] = Quantise(
@@ -220,7 +283,15 @@ absl::StatusOr<SimulatedRecord> SimulateGyro(const GyroParams& params, Scenario 
 
   Rng glitches = StreamRng(base, kGlitches);
   AddGlitches(params, options.glitch_rate_per_sample, glitches, rec, truth);
+  if (hard) {
+    Rng faults = StreamRng(base, kMonitorFaults);
+    AddMonitorFaults(params, faults, rec, truth);
+  }
   for (double& b : rec.bias_hz) b = Quantise(b, options.bias_resolution_hz);
+  if (hard) {
+    Rng gaps = StreamRng(base, kGaps);
+    AddGaps(dt, gaps, rec, truth);
+  }
   return out;
 }
 

@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/data/record.h"
 #include "sim/gyro_params.h"
+#include "sim/profile.h"
 #include "sim/scenario.h"
 
 namespace gyrocomp::sim {
@@ -33,6 +35,14 @@ namespace gyrocomp::sim {
 // one with probability glitch_rate_per_sample, at most one per 20 samples.
 // A glitch hits the bias only (45 %), the intensity only (30 %) or both,
 // with amplitudes ±U(0.15, 0.6) Hz and ±U(0.3 %, 2 %) of I0.
+//
+// The hard profile (SimOptions::profile, docs/SIMULATOR.md) adds
+//   bias_hz[n]     += flicker[n]                       (sim/flicker.h)
+//   intensity_v[n]  = I[n] (1 + γ t_h)(1 + α_T (T_block - T_ref)) + read
+//                     noise, then glitch bursts, stuck runs (monitor_faults.h)
+// with γ the record's monitor gain drift ±U(0.05, 0.2) %/h and α_T the
+// gyro's monitor temperature coefficient; a hop's first sample reads the mix
+// of both modes over its gate; and gaps remove samples (t_s then jumps).
 
 struct SimOptions {
   // Record length in seconds; empty means ScenarioDefaultDurationS().
@@ -52,12 +62,18 @@ struct SimOptions {
   // Bias quantum in Hz (the paper's bench resolved 0.0001 Hz); 0 disables
   // quantisation. [0, 0.1].
   double bias_resolution_hz = 1e-4;
+  // Which bench (sim/profile.h). Simulate() draws the gyro with
+  // ParamsForSerial(serial, profile).
+  SimProfile profile = SimProfile::kEasy;
+  // kHard kStartup only: the chamber temperature range the start-up's
+  // ambient is drawn from, deg C, within [-40, 70]; empty means [-20, 50].
+  std::optional<std::pair<double, double>> startup_ambient_c;
 };
 
 // The parts the measured bias is made of, and what happened when.
 // For every sample n that is not a bias glitch,
-//   |record.bias_hz[n] - (drift_hz[n] + random_walk_hz[n] + white_noise_hz[n])|
-//       <= bias_resolution_hz / 2.
+//   |record.bias_hz[n] - (drift_hz[n] + random_walk_hz[n] + flicker_hz[n] +
+//                         white_noise_hz[n])| <= bias_resolution_hz / 2.
 struct GroundTruth {
   // Deterministic response of the bias to the gyro's physical state
   // (intensity, mode, block temperature and heating rate), including the
@@ -75,6 +91,14 @@ struct GroundTruth {
   std::vector<std::size_t> event_indices;
   std::vector<std::size_t> bias_glitch_indices;       // increasing
   std::vector<std::size_t> intensity_glitch_indices;  // increasing
+  // Hard profile (zeros, ones or empty in the easy profile):
+  std::vector<double> flicker_hz;                    // flicker bias wander
+  std::vector<double> block_rate_k_per_min;          // true heating rate of the block
+  std::vector<double> hop_scale;                     // PhysicsInputs::hop_scale per sample
+  std::vector<std::size_t> intensity_stuck_indices;  // increasing
+  double monitor_gain_drift_per_h = 0.0;             // this record's γ (plus the params')
+  std::size_t gaps = 0;                              // acquisition gaps
+  std::size_t missing_samples = 0;                   // samples they removed
 };
 
 struct SimulatedRecord {
