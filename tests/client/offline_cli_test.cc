@@ -262,6 +262,35 @@ TEST_F(OfflineCliTest, BadRecipeOptionAndUsageErrors) {
   EXPECT_THAT(r.out, HasSubstr("restarts"));
   EXPECT_EQ(Gyro("fit --out m.gcm train.csv").exit_code, 1);  // --serial missing
   EXPECT_EQ(Gyro("simulate --serial X --scenario nope --out x.csv").exit_code, 2);
+  EXPECT_EQ(Gyro("simulate --serial X --scenario startup --profile medium --out x.csv").exit_code,
+            2);
+}
+
+// --profile easy is the default simulator byte for byte; hard is another
+// bench, and its records (gaps, stuck monitor) go through fit and apply.
+TEST_F(OfflineCliTest, SimulateProfiles) {
+  const auto read = [&](const std::string& name) {
+    std::ifstream in(dir_ / name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  ASSERT_EQ(Gyro("simulate --serial CLI-2 --scenario modehop --seed 3 --out a.csv").exit_code, 0);
+  ASSERT_EQ(Gyro("simulate --serial CLI-2 --scenario modehop --seed 3 --profile easy --out b.csv")
+                .exit_code,
+            0);
+  ASSERT_EQ(Gyro("simulate --serial CLI-2 --scenario modehop --seed 3 --profile hard --out c.csv")
+                .exit_code,
+            0);
+  EXPECT_EQ(read("a.csv"), read("b.csv"));
+  EXPECT_NE(read("a.csv"), read("c.csv"));
+  ASSERT_EQ(Gyro("simulate --serial CLI-2 --scenario current --seed 4 --profile hard --out d.csv")
+                .exit_code,
+            0);
+  const CliRun fit = Gyro("fit --serial CLI-2 --recipe linear --out m.gcm c.csv d.csv");
+  ASSERT_EQ(fit.exit_code, 0) << fit.out;
+  const CliRun apply = Gyro("apply --model m.gcm c.csv --out out.csv");
+  EXPECT_EQ(apply.exit_code, 0) << apply.out;
 }
 
 // The structure of an SVG written by `gyrocomp plot`, read with Python's
