@@ -19,6 +19,10 @@
 namespace gyrocomp {
 namespace {
 
+// Every model is trained on records of all three (SEED-METHOD step 7).
+constexpr sim::Scenario kTrainingScenarios[] = {sim::Scenario::kStartup, sim::Scenario::kModeHop,
+                                                sim::Scenario::kCurrentStep};
+
 absl::StatusOr<std::vector<Record>> Simulated(const std::string& serial, sim::Scenario scenario,
                                               std::uint64_t first_seed, int count,
                                               const std::function<sim::SimOptions(int)>& options) {
@@ -57,11 +61,11 @@ absl::StatusOr<std::vector<ReproductionRow>> RecipeRows(
   for (const std::string& serial : options.serials) {
     for (int set = 0; set < TrainingSets(options.profile); ++set) {
       std::vector<Record> train;
-      for (const Experiment& e : Experiments(sim::SimProfile::kEasy)) {
+      for (const sim::Scenario scenario : kTrainingScenarios) {
         GYRO_ASSIGN_OR_RETURN(
             std::vector<Record> tr,
-            Simulated(serial, e.scenario, 1, options.train_records_per_scenario,
-                      [&](int) { return TrainingOptions(options.profile, e.scenario, set); }));
+            Simulated(serial, scenario, 1, options.train_records_per_scenario,
+                      [&](int) { return TrainingOptions(options.profile, scenario, set); }));
         for (Record& r : tr) train.push_back(std::move(r));
       }
       GYRO_ASSIGN_OR_RETURN(FitResult fit, Fit(serial, train, recipe));
