@@ -34,6 +34,9 @@ StreamResult RunStream(const LoadOptions& options, const std::shared_ptr<grpc::C
   auto stream = stub->Compensate(&context);
   v1::CompensateRequest request;
   request.mutable_header()->set_serial(options.serial);
+  if (!options.shadow_alias.empty()) {
+    request.mutable_header()->mutable_shadow()->set_alias(options.shadow_alias);
+  }
   v1::CompensateResponse response;
   if (!stream->Write(request) || !stream->Read(&response) || !response.has_opened()) {
     stream->WritesDone();

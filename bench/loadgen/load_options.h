@@ -29,6 +29,9 @@ struct LoadOptions {
   std::string tls_cert_pem;
   std::string tls_key_pem;
   std::string serial = "LOAD-0001";
+  // Compensate mode: the alias every stream also runs as its shadow
+  // (StreamHeader.shadow; empty: none).
+  std::string shadow_alias;
   // Compensate mode: streams open at once, samples per batch, seconds.
   int streams = 8;
   int batch_samples = 100;

@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
   CLI::App* compensate = app.add_subcommand("compensate", "concurrent Compensate streams");
   compensate->add_option("--streams", o.streams, "streams open at once")->capture_default_str();
   compensate->add_option("--batch", o.batch_samples, "samples per batch")->capture_default_str();
+  compensate->add_option("--shadow", o.shadow_alias,
+                         "alias every stream also runs as its shadow (e.g. candidate)");
   compensate->add_option("--max-batches", o.max_batches, "batches per stream (0: no limit)")
       ->capture_default_str();
   compensate->add_flag("--train-first", train_first,

@@ -6,7 +6,10 @@
 # 3x5x1) on them through a fresh gyrocomp-server, then drives each serial
 # with gyrocomp-loadgen, alternately, REPS times: 4 streams of 1,000-sample
 # batches, and 1 stream of single-sample batches (lock-step round trip).
-# Prints every loadgen summary and the load average before and after.
+# BENCH-OE is trained twice (v1 production, v2 candidate), and its
+# 1,000-sample load runs a third time with v2 as every stream's shadow
+# (the shadow's cost over RPC). Prints every loadgen summary and the load
+# average before and after.
 #
 #   bench/loadgen/run_default_model.sh [BUILD_DIR] [SECONDS] [REPS]
 #
@@ -39,11 +42,15 @@ for model in "BENCH-OE:${OE_RECIPE:-oe}" BENCH-PAPER:paper; do
   "$cli" train --server "$target" --serial "${model%%:*}" --recipe "${model#*:}" --alias production \
     --timeout 600 "$work"/r*.csv | tail -1
 done
+"$cli" train --server "$target" --serial BENCH-OE --recipe "${OE_RECIPE:-oe}" --alias candidate \
+  --timeout 600 "$work"/r*.csv | tail -1
 
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 for _ in $(seq "$reps"); do
   for serial in BENCH-OE BENCH-PAPER; do
-    for load in "--streams 4 --batch 1000" "--streams 1 --batch 1"; do
+    loads=("--streams 4 --batch 1000" "--streams 1 --batch 1")
+    [ "$serial" = BENCH-OE ] && loads+=("--streams 4 --batch 1000 --shadow candidate")
+    for load in "${loads[@]}"; do
       echo "== $serial compensate $load"
       # shellcheck disable=SC2086
       "$build/bench/loadgen/gyrocomp-loadgen" --target "$target" --serial "$serial" \
