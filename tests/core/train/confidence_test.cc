@@ -67,9 +67,11 @@ TEST(ConfidenceTest, TooFewHeldOutSamplesGiveNoConfidence) {
   EXPECT_EQ(cal.scale, 0.0);
 }
 
-std::vector<Record> Simulated(const std::string& serial, std::uint64_t seed, double duration_s) {
+std::vector<Record> Simulated(const std::string& serial, std::uint64_t seed, double duration_s,
+                              sim::SimProfile profile = sim::SimProfile::kEasy) {
   sim::SimOptions o;
   o.duration_s = duration_s;
+  o.profile = profile;
   std::vector<Record> out;
   for (sim::Scenario s :
        {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
@@ -111,6 +113,37 @@ TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecords) {
   const double mean = coverage_sum / gyros;
   EXPECT_GT(mean, 0.60);
   EXPECT_LT(mean, 0.98);
+}
+
+// The same on the hard bench (sim/profile.h: monitor gain drift and
+// tempco, flicker, variable hops, neighbour starts, glitches and gaps),
+// seeds 401-402 train, 503 tests.
+TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecordsOnTheHardBench) {
+  double coverage_sum = 0.0;
+  int gyros = 0;
+  for (const char* serial : {"DILAG-2001", "DILAG-2002", "DILAG-2003"}) {
+    std::vector<Record> train;
+    for (std::uint64_t seed : {401u, 402u}) {
+      for (Record& r : Simulated(serial, seed, 1800.0, sim::SimProfile::kHard)) {
+        train.push_back(std::move(r));
+      }
+    }
+    const FitResult fit = Fit(serial, train, RecipeByName(DefaultRecipeName()).value()).value();
+    ASSERT_TRUE(fit.model.has_confidence()) << serial;
+    EXPECT_NEAR(fit.report.confidence_coverage, kOneSigmaCoverage, 0.01) << serial;
+    const double coverage =
+        LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0, sim::SimProfile::kHard));
+    std::printf("%s (hard): scale %.3f, fresh coverage %.3f\n", serial, fit.model.confidence_scale,
+                coverage);
+    coverage_sum += coverage;
+    ++gyros;
+  }
+  // Measured 0.873 / 0.834 / 0.761 (mean 0.823): conservative, as on the
+  // easy bench, for the same reason (leave-one-record-out models saw one
+  // record of a scenario less than the served one).
+  const double mean = coverage_sum / gyros;
+  EXPECT_GT(mean, 0.60);
+  EXPECT_LT(mean, 0.95);
 }
 
 }  // namespace
