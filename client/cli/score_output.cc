@@ -5,53 +5,23 @@
 #include "client/cli/noise_output.h"
 #include "client/cli/score_table.h"
 #include "client/cli/table.h"
+#include "core/metrics/score_json.h"
 
 namespace gyrocomp::cli {
 namespace {
 
-nlohmann::json Optional(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json AdevJson(const std::vector<AllanPoint>& points, const UnitsChoice& units) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const AllanPoint& p : points) {
-    nlohmann::json j = {{"tau_s", p.tau_s}, {"adev_hz", p.adev_hz}};
-    if (units.deg_per_h && units.scale) j["adev_deg_per_h"] = units.scale->DegPerHour(p.adev_hz);
-    out.push_back(std::move(j));
-  }
-  return out;
-}
-
-template <typename Score>
-nlohmann::json CommonJson(const Score& s, const UnitsChoice& units) {
-  nlohmann::json j = {
-      {"num_samples", s.num_samples},
-      {"std_before_hz", s.std_before_hz},
-      {"std_after_hz", s.std_after_hz},
-      {"ratio", s.ratio},
-      {"step_rmse_hz", s.step_rmse_hz},
-      {"stability_10s_before_hz", Optional(s.stability_10s_before_hz)},
-      {"stability_10s_after_hz", Optional(s.stability_10s_after_hz)},
-      {"stability_100s_before_hz", Optional(s.stability_100s_before_hz)},
-      {"stability_100s_after_hz", Optional(s.stability_100s_after_hz)},
-      {"adev_before", AdevJson(s.adev_before, units)},
-      {"adev_after", AdevJson(s.adev_after, units)},
-  };
-  AddNoiseJson(SummarizeNoise(s), units, &j);
-  return j;
+std::optional<ScaleFactor> DegPerHour(const UnitsChoice& units) {
+  return units.deg_per_h ? units.scale : std::nullopt;
 }
 
 }  // namespace
 
 nlohmann::json ScoreJson(const RecordScore& score, const UnitsChoice& units) {
-  return CommonJson(score, units);
+  return gyrocomp::ScoreJson(score, DegPerHour(units));
 }
 
 nlohmann::json OverallJson(const OverallScore& score, const UnitsChoice& units) {
-  nlohmann::json j = CommonJson(score, units);
-  j["num_records"] = score.num_records;
-  return j;
+  return gyrocomp::OverallJson(score, DegPerHour(units));
 }
 
 nlohmann::json EvaluationJson(const Evaluation& evaluation, const UnitsChoice& units) {

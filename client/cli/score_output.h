@@ -9,14 +9,8 @@
 
 namespace gyrocomp::cli {
 
-// JSON for scores, with exactly the key names docs/CLI.md lists:
-// std_before_hz, std_after_hz, ratio, step_rmse_hz,
-// stability_10s_before_hz, stability_10s_after_hz, stability_100s_before_hz,
-// stability_100s_after_hz (null when the record is too short), and
-// adev_before / adev_after as [{"tau_s", "adev_hz"}], and the noise
-// coefficients as AddNoiseJson (client/cli/noise_output.h) writes them. With
-// deg/h chosen, std_*_deg_per_h, step_rmse_deg_per_h and adev_deg_per_h come
-// beside the Hz keys.
+// gyrocomp::ScoreJson / OverallJson (core/metrics/score_json.h) with the
+// deg/h keys when `units` asks for them.
 nlohmann::json ScoreJson(const RecordScore& score, const UnitsChoice& units = {});
 nlohmann::json OverallJson(const OverallScore& score, const UnitsChoice& units = {});
 // {"records": [{"name", ...ScoreJson}], "overall": {...}}

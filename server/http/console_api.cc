@@ -8,7 +8,9 @@
 #include "core/base/serial.h"
 #include "core/data/csv.h"
 #include "core/live/evaluate.h"
+#include "core/metrics/score_json.h"
 #include "core/metrics/series_comparison.h"
+#include "core/metrics/units.h"
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
@@ -25,7 +27,6 @@ std::string TimeText(absl::Time t) {
 }
 
 json Nullable(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
-json Nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 // The held-out ratio a training report names (FitReport::validation_ratio),
 // or null for a report without one (an imported model's may be empty).
@@ -91,23 +92,14 @@ json AliasesJson(const std::vector<AliasInfo>& aliases) {
   return out;
 }
 
-json ScoreJson(const std::string& name, const RecordScore& s) {
-  json allan = json::array();
-  for (std::size_t i = 0; i < s.adev_before.size() && i < s.adev_after.size(); ++i) {
-    allan.push_back({{"tau_s", s.adev_before[i].tau_s},
-                     {"adev_before_hz", s.adev_before[i].adev_hz},
-                     {"adev_after_hz", s.adev_after[i].adev_hz}});
-  }
-  return {{"name", name},
-          {"num_samples", s.num_samples},
-          {"sample_period_s", s.sample_period_s},
-          {"std_before_hz", s.std_before_hz},
-          {"std_after_hz", s.std_after_hz},
-          {"ratio", s.ratio},
-          {"step_rmse_hz", s.step_rmse_hz},
-          {"stability_10s_before_hz", Nullable(s.stability_10s_before_hz)},
-          {"stability_10s_after_hz", Nullable(s.stability_10s_after_hz)},
-          {"allan", allan}};
+// A record's score as the CLI's --json writes it (core/metrics/score_json.h),
+// in deg/h too when the gyro has a scale factor.
+json RecordJson(const std::string& name, const RecordScore& s,
+                const std::optional<ScaleFactor>& scale) {
+  json out = ScoreJson(s, scale);
+  out["name"] = name;
+  out["sample_period_s"] = s.sample_period_s;
+  return out;
 }
 
 // "latest", a decimal version, or an alias name.
@@ -287,6 +279,14 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
   }
   absl::StatusOr<ResolvedModel> resolved = engine_->models().LoadModel(serial, *selection);
   if (!resolved.ok()) return resolved.status();
+  absl::StatusOr<double> hz_per_deg_per_h = engine_->models().ScaleFactorHzPerDegPerHour(serial);
+  if (!hz_per_deg_per_h.ok()) return hz_per_deg_per_h.status();
+  std::optional<ScaleFactor> scale;
+  if (*hz_per_deg_per_h > 0.0) {
+    absl::StatusOr<ScaleFactor> parsed = ScaleFactor::FromHzPerDegPerHour(*hz_per_deg_per_h);
+    if (!parsed.ok()) return parsed.status();
+    scale = *parsed;
+  }
   std::vector<RecordTrace> traces;
   absl::StatusOr<Evaluation> evaluation = EvaluateModel(*resolved->model, records, {}, &traces);
   if (!evaluation.ok()) return evaluation.status();
@@ -294,7 +294,7 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
   for (std::size_t i = 0; i < evaluation->records.size(); ++i) {
     const RecordEvaluation& r = evaluation->records[i];
     const RecordTrace& t = traces[i];
-    json row = ScoreJson(r.name, r.score);
+    json row = RecordJson(r.name, r.score, scale);
     const std::string n = std::to_string(i);
     const AllanFigureOptions fits{.fit_before = &r.score.noise_before,
                                   .fit_after = &r.score.noise_after};
@@ -308,17 +308,14 @@ absl::StatusOr<json> ConsoleApi::Evaluate(const std::string& serial, const std::
   }
   const OverallScore& o = evaluation->overall;
   const AllanFigureOptions fits{.fit_before = &o.noise_before, .fit_after = &o.noise_after};
+  const json overall = OverallJson(o, scale);
   return json{{"serial", serial},
               {"version", resolved->version},
               {"resolved_from", resolved->resolved_from},
+              {"scale_factor_hz_per_deg_per_h",
+               scale.has_value() ? json(scale->hz_per_deg_per_h()) : json(nullptr)},
               {"records", out_records},
-              {"overall",
-               {{"num_records", o.num_records},
-                {"num_samples", o.num_samples},
-                {"std_before_hz", o.std_before_hz},
-                {"std_after_hz", o.std_after_hz},
-                {"ratio", o.ratio},
-                {"step_rmse_hz", o.step_rmse_hz}}},
+              {"overall", overall},
               {"overall_allan", AllanFigureSvg("allan-overall", "Allan deviation: all records",
                                                o.adev_before, o.adev_after, fits)}};
 }

@@ -361,7 +361,15 @@ def test_old_report_model_card(c):
           "old report: the card says it has no per-record held-out scores")
 
 
+def datasheet_value(c, figure, unit):
+    cell = c.b.find_element(By.CSS_SELECTOR, "#datasheet-table tr[data-figure='%s'][data-unit='%s'] "
+                            "td.after" % (figure, unit)).text
+    return None if cell == "not identifiable" else float(cell.split(" ")[0])
+
+
 def test_evaluate(c):
+    # With a scale factor in the registry the datasheet is in deg/h too.
+    c.bench.gyro("gyros", "set-scale-factor", "WEB-0001", "--hz-per-deg-per-h", "1.5")
     c.open("evaluate.html", "evaluate")
     c.b.find_element(By.ID, "serial").send_keys("WEB-0001")
     selector = c.b.find_element(By.ID, "selector")
@@ -380,6 +388,23 @@ def test_evaluate(c):
               c.b.find_elements(By.CSS_SELECTOR, "svg[data-chart='allan-0'] g.series")]
     check(series[:2] == ["before", "after"], "Allan figure has before and after: %s" % series)
     check_fitted_lines(c, "allan-0", "Evaluate page", cli["records"][0])
+    both = json.loads(c.bench.gyro("evaluate", "--serial", "WEB-0001", "--version", "2",
+                                   "test.csv", "--units", "both", "--json").stdout)["overall"]
+    for figure, hz_key, deg_key in [("angle_random_walk", "value_hz_sqrt_s", "value_deg_per_sqrt_h"),
+                                    ("bias_instability", "value_hz", "value_deg_per_h"),
+                                    ("rate_random_walk", "value_hz_per_sqrt_s",
+                                     "value_deg_per_h_per_sqrt_h")]:
+        term = both["noise_after"][figure]
+        for unit, key in [(None, hz_key), ("deg", deg_key)]:
+            rows = c.b.find_elements(By.CSS_SELECTOR, "#datasheet-table tr[data-figure='%s']" % figure)
+            shown_unit = rows[0 if unit is None else 1].get_attribute("data-unit")
+            shown = datasheet_value(c, figure, shown_unit)
+            want = term[key] if term["identified"] else None
+            check((shown is None and want is None) or
+                  (shown is not None and want is not None and abs(shown - want) <= 1e-3 * abs(want)),
+                  "datasheet %s after in %s: page %s, CLI %s" % (figure, shown_unit, shown, want))
+    check(len(c.b.find_elements(By.CSS_SELECTOR, "#datasheet-table tr[data-unit='°/h']")) == 3,
+          "datasheet has the stabilities and B in deg/h")
     scale = c.b.find_element(By.CSS_SELECTOR, "svg[data-chart='allan-0'] g[data-axis='x']")
     check(scale.get_attribute("data-scale") == "log", "Allan x axis is logarithmic")
     c.shot("evaluate")
