@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/data/features.h"
+#include "core/model/compiled_model.h"
 
 namespace gyrocomp {
 
@@ -21,11 +22,14 @@ Compensation CompensateRecord(const Model& model, const Record& record) {
   return out;
 }
 
-StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
+StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model,
+                                           Evaluation evaluation)
     : model_(std::move(model)),
+      compiled_(evaluation == Evaluation::kCompiled ? CompiledEnsembleOf(*model_) : nullptr),
       block_x_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
       block_still_(Eigen::MatrixXd::Zero(kNumFeatures, kBlock)),
       hop_filter_(model_->hops.rule) {
+  static_assert(CompiledEnsemble::kBlockSize == kBlock);
   std::vector<const Network*> shapes;  // the first member of each shape
   for (const Network& net : model_->ensemble) {
     std::size_t e = 0;
@@ -41,8 +45,16 @@ StreamingCompensator::StreamingCompensator(std::shared_ptr<const Model> model)
     const std::size_t members = model_->ensemble.size();
     member_drift_hz_.assign(members, 0.0);
     member_step_.assign(members, 0.0);
-    member_block_ = Eigen::MatrixXd::Zero(kBlock, static_cast<Eigen::Index>(members));
   }
+  if (track_spread_ || compiled_ != nullptr) {
+    member_block_ =
+        Eigen::MatrixXd::Zero(kBlock, static_cast<Eigen::Index>(model_->ensemble.size()));
+  }
+}
+
+double StreamingCompensator::PredictStep(const double features[3], double* member_steps) const {
+  if (compiled_ != nullptr) return compiled_->Step(features, member_steps);
+  return model_->PredictStep(features, member_steps);
 }
 
 double StreamingCompensator::drift_spread_hz() const {
@@ -98,7 +110,7 @@ double StreamingCompensator::AdvanceWithHops(double intensity_v) {
     const double features[kNumFeatures] = {decided[k].u, decided[k].du, decided[k].d2u};
     const double level = model_->ModeLevel(decided[k]);
     double* members = track_spread_ ? member_step_.data() : nullptr;
-    AddStep(model_->PredictStep(features, members) + (level - mode_level_), members, 1);
+    AddStep(PredictStep(features, members) + (level - mode_level_), members, 1);
     mode_level_ = level;
     mode_untracked_ = !model_->hops.Known(decided[k].h);
   }
@@ -125,7 +137,7 @@ double StreamingCompensator::Advance(double intensity_v) {
       // PredictStep sums the members in order then divides, exactly as the
       // batch path does.
       double* members = track_spread_ ? member_step_.data() : nullptr;
-      AddStep(model_->PredictStep(features, members), members, 1);
+      AddStep(PredictStep(features, members), members, 1);
     }
     prev_i_ = i;
     prev_di_ = di;
@@ -193,6 +205,12 @@ void StreamingCompensator::AdvanceBatch(std::span<const double> intensity_v,
 }
 
 void StreamingCompensator::BlockSteps(int count, double* step) {
+  if (compiled_ != nullptr) {
+    // Every lane as compiled_->Step() computes it (member steps in
+    // member_block_, stride kBlock, as BlockMembers() reads them).
+    compiled_->StepBlock(block_x_.data(), count, step, member_block_.data());
+    return;
+  }
   const bool anchored = model_->anchored;
   if (anchored) block_still_.row(0) = block_x_.row(0);
   // Members summed in order, each as (f(x) - f(still)) when anchored, then

@@ -11,6 +11,7 @@
 #include "core/data/record.h"
 #include "core/model/model.h"
 #include "core/nn/block_evaluator.h"
+#include "core/nn/compiled_ensemble.h"
 
 namespace gyrocomp {
 
@@ -31,15 +32,26 @@ Compensation CompensateRecord(const Model& model, const Record& record);
 // Sample-by-sample compensation with O(1) state per record: the last two
 // normalised intensities and the accumulated drift (and, for a model with
 // hop tracking, the hop state: a hop candidate's step is added one sample
-// late, with the next sample's; core/data/hop_filter.h). Step() and StepBatch()
-// do not allocate (the block workspace is sized in the constructor) and give
+// late, with the next sample's; core/data/hop_filter.h). For an anchored
+// model of {3, H, 1} members (every recipe's but linear's) the ensemble runs
+// in its compiled form (core/model/compiled_model.h: members folded into one
+// pass, the anchor's still pass tabulated), whose steps differ from
+// Model::PredictStep's by at most compiled()->step_error_bound(); every
+// caller (Compensate streams, LocalCompensator, scoring) runs this one path.
+// Step() and StepBatch() do not allocate (the block workspace is sized in the constructor) and give
 // bit-identical numbers to CompensateRecord() on the same record, however a
 // record is split into Step and StepBatch calls.
 //
 // Thread safety: one instance per stream; the Model may be shared.
 class StreamingCompensator {
  public:
-  explicit StreamingCompensator(std::shared_ptr<const Model> model);
+  // How the ensemble runs: kCompiled (the default, what every caller uses)
+  // takes the compiled form where one applies; kExact always evaluates the
+  // members through BlockEvaluator / Network::Forward, the reference the
+  // compiled form is tested and benchmarked against.
+  enum class Evaluation { kCompiled, kExact };
+  explicit StreamingCompensator(std::shared_ptr<const Model> model,
+                                Evaluation evaluation = Evaluation::kCompiled);
 
   // Forget the current record's state; the next Step() is sample 0.
   void StartRecord();
@@ -92,6 +104,9 @@ class StreamingCompensator {
 
   const Model& model() const { return *model_; }
   long samples_in_record() const { return index_; }
+  // The compiled form this compensator runs, or null (members evaluated
+  // through Network / BlockEvaluator).
+  const CompiledEnsemble* compiled() const { return compiled_.get(); }
 
  private:
   static constexpr int kBlock = BlockEvaluator::kBlockSize;
@@ -117,6 +132,9 @@ class StreamingCompensator {
   // Column `column`'s member steps in member_block_ (stride kBlock), or
   // null without spread tracking.
   const double* BlockMembers(int column) const;
+  // The mean step of one feature vector (and, when member_steps is not
+  // null, each member's): the compiled form's, else Model::PredictStep's.
+  double PredictStep(const double features[3], double* member_steps) const;
   // Writes what `trace` asks for at sample t.
   void WriteTrace(const Trace& trace, std::size_t t) const;
 
@@ -127,6 +145,7 @@ class StreamingCompensator {
   void BlockSteps(int count, double* step);
 
   std::shared_ptr<const Model> model_;
+  std::shared_ptr<const CompiledEnsemble> compiled_;  // null: not compiled
   // One forward-only evaluator per distinct member shape (one for every
   // recipe's models), shared by the members of that shape.
   std::vector<BlockEvaluator> evaluators_;
@@ -145,6 +164,7 @@ class StreamingCompensator {
   std::vector<double> member_drift_hz_;  // D_k
   std::vector<double> member_step_;      // one sample's member steps
   Eigen::MatrixXd member_block_;         // kBlock x members: a block's member steps
+                                         // (spread tracking or compiled form)
 };
 
 }  // namespace gyrocomp

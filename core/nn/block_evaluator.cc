@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "core/nn/activation.h"
+#include "core/nn/target_clones.h"
 
 namespace gyrocomp {
 namespace {
@@ -87,29 +88,11 @@ void BlockEvaluator::Bind(const Network& net) {
   net_ = &net;
 }
 
-// Also built for AVX-512 (8 lanes) and AVX2 (4 lanes instead of SSE2's 2);
-// the widest the CPU has is picked at load time. Both targets have FMA
-// instructions, but the library is built with -ffp-contract=off, so no
-// multiply-add is fused and every lane still performs the same IEEE-754
-// operations as Network::Forward: the results stay bit-identical whichever
-// clone runs (tests/core/nn checks it on the CPU it runs on).
-//
-// Under ThreadSanitizer only the baseline is built: the load-time resolver
-// that picks a clone would run instrumented before the TSan runtime is
-// initialised, and the program would crash at start.
-#if defined(__SANITIZE_THREAD__)
-#define GYROCOMP_NN_NO_CLONES
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define GYROCOMP_NN_NO_CLONES
-#endif
-#endif
-#ifdef GYROCOMP_NN_NO_CLONES
-void BlockEvaluator::ForwardLanes(
-#else
-__attribute__((target_clones("avx512f", "avx2", "default"))) void BlockEvaluator::ForwardLanes(
-#endif
-    const Eigen::MatrixXd& x, Eigen::Index first, int count) {
+// Cloned for AVX-512, AVX2 and the baseline (core/nn/target_clones.h); the
+// results are bit-identical whichever clone runs (tests/core/nn checks it on
+// the CPU it runs on).
+GYROCOMP_NN_CLONES void BlockEvaluator::ForwardLanes(const Eigen::MatrixXd& x, Eigen::Index first,
+                                                     int count) {
   assert(x.rows() == net_->num_inputs());
   assert(count > 0 && count <= kB && first + count <= x.cols());
   const std::vector<int>& sizes = net_->layer_sizes();
