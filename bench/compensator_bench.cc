@@ -12,8 +12,12 @@
 #include "core/live/drift_monitor.h"
 #include "core/live/live_compensator.h"
 #include "core/model/compensator.h"
+#include "core/nn/compiled_ensemble.h"
+#include "core/train/fit.h"
+#include "core/train/recipe.h"
 #include "core/train/recipe_options.h"
 #include "sim/fixtures/models.h"
+#include "sim/simulator.h"
 
 namespace gyrocomp {
 namespace {
@@ -172,6 +176,102 @@ BENCHMARK(BM_LiveHopModelBatch1000)
     ->Args({0, 0})
     ->Args({1, 0})
     ->Args({1, 1});
+
+// A model trained with the default recipe as `gyrocomp fit` trains it (15
+// minutes of each simulated scenario: 12 anchored 3x20x1 members, hop
+// tracking, confidence) and a fresh 10,000 s mode-hop record of the same
+// gyro, fed in 1,000-sample batches: StepBatch alone (live:0) or the live
+// path with the answers' confidence (live:1, what a Compensate stream
+// runs), through the exact member evaluation (compiled:0, the path before
+// issue 20) or the compiled form (compiled:1, what every caller runs now).
+std::shared_ptr<const Model> TrainedDefaultModel() {
+  static const auto* const model = [] {
+    sim::SimOptions o;
+    o.duration_s = 900;
+    std::vector<Record> train;
+    for (sim::Scenario s :
+         {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
+      train.push_back(sim::Simulate("DILAG-1002", s, 1, o).value().record);
+    }
+    return new std::shared_ptr<const Model>(std::make_shared<const Model>(
+        Fit("DILAG-1002", train, RecipeFromSpec(DefaultRecipeName()).value()).value().model));
+  }();
+  return *model;
+}
+
+void BM_TrainedDefaultBatch1000(benchmark::State& state) {
+  const auto model = TrainedDefaultModel();
+  const auto evaluation = state.range(0) != 0 ? StreamingCompensator::Evaluation::kCompiled
+                                              : StreamingCompensator::Evaluation::kExact;
+  const bool live_path = state.range(1) != 0;
+  sim::SimOptions o;
+  o.duration_s = 10000;
+  const Record rec = sim::Simulate("DILAG-1002", sim::Scenario::kModeHop, 1002, o).value().record;
+  std::vector<double> comp(rec.size()), drift(rec.size()), sigma(rec.size());
+  std::vector<std::uint32_t> flags(rec.size());
+  StreamingCompensator stream(model, evaluation);
+  LiveOptions live_options;
+  live_options.evaluation = evaluation;
+  LiveCompensator live(model, live_options);
+  constexpr std::size_t kBatch = 1000;
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const auto part = [&](auto& v) { return std::span(v).subspan(t, kBatch); };
+    if (live_path) {
+      live.StepBatch(std::span(rec.t_s).subspan(t, kBatch),
+                     std::span(rec.bias_hz).subspan(t, kBatch),
+                     std::span(rec.intensity_v).subspan(t, kBatch), part(comp), part(drift),
+                     part(flags), part(sigma));
+    } else {
+      stream.StepBatch(std::span(rec.bias_hz).subspan(t, kBatch),
+                       std::span(rec.intensity_v).subspan(t, kBatch), part(comp), part(drift));
+    }
+    benchmark::DoNotOptimize(comp.data());
+    t += kBatch;
+    if (t == rec.size()) {
+      t = 0;
+      stream.StartRecord();
+      live.StartRecord();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
+}
+BENCHMARK(BM_TrainedDefaultBatch1000)
+    ->ArgNames({"compiled", "live"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1});
+
+// The same model one sample at a time through Step() (a lock-step stream's
+// single-sample batches).
+void BM_TrainedDefaultStep(benchmark::State& state) {
+  const auto model = TrainedDefaultModel();
+  const auto evaluation = state.range(0) != 0 ? StreamingCompensator::Evaluation::kCompiled
+                                              : StreamingCompensator::Evaluation::kExact;
+  sim::SimOptions o;
+  o.duration_s = 10000;
+  const Record rec = sim::Simulate("DILAG-1002", sim::Scenario::kModeHop, 1002, o).value().record;
+  StreamingCompensator stream(model, evaluation);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(stream.Step(rec.bias_hz[t], rec.intensity_v[t]));
+    if (++t == rec.size()) {
+      t = 0;
+      stream.StartRecord();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TrainedDefaultStep)->ArgNames({"compiled"})->Arg(0)->Arg(1);
+
+// Building the compiled form of the trained default model (once per model
+// while a stream of it is open; CompiledEnsembleOf shares it).
+void BM_CompileTrainedDefault(benchmark::State& state) {
+  const auto model = TrainedDefaultModel();
+  for (auto _ : state) benchmark::DoNotOptimize(CompiledEnsemble::Create(model->ensemble));
+}
+BENCHMARK(BM_CompileTrainedDefault)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gyrocomp

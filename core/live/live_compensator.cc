@@ -36,7 +36,7 @@ std::uint32_t DecisionFlags(SpikeGuard::Decision decision) {
 LiveCompensator::LiveCompensator(std::shared_ptr<const Model> model, const LiveOptions& options)
     : model_(std::move(model)),
       options_(options),
-      compensator_(model_),
+      compensator_(model_, options.evaluation),
       guard_(options.intensity),
       max_gap_samples_(options.max_bridged_gap_s / model_->sample_period_s) {}
 

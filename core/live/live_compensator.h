@@ -31,6 +31,10 @@ struct LiveOptions {
   // span below its minimum or above its maximum (the model's Normaliser) is
   // flagged kIntensityOutOfRange.
   double intensity_range_margin = 0.1;
+  // How the model's ensemble runs: its compiled form where one applies (the
+  // default, what every caller runs); kExact only for reference runs (tests
+  // and benchmarks of the compiled form).
+  StreamingCompensator::Evaluation evaluation = StreamingCompensator::Evaluation::kCompiled;
 };
 
 // Counts of what the live path did in the current record.
