@@ -28,10 +28,8 @@ std::shared_ptr<const Model> BenchModel(bool anchored, int members) {
   return std::make_shared<const Model>(std::move(m));
 }
 
-void BM_StreamingStep(benchmark::State& state) {
-  auto model = BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
-  const Record rec = testing::SmoothRecord(4096);
-  StreamingCompensator stream(model);
+// One Step() per iteration over `rec`, again from its start at its end.
+void StepThrough(benchmark::State& state, StreamingCompensator& stream, const Record& rec) {
   std::size_t t = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(stream.Step(rec.bias_hz[t], rec.intensity_v[t]));
@@ -41,6 +39,12 @@ void BM_StreamingStep(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void BM_StreamingStep(benchmark::State& state) {
+  auto model = BenchModel(state.range(0) != 0, static_cast<int>(state.range(1)));
+  StreamingCompensator stream(model);
+  StepThrough(state, stream, testing::SmoothRecord(4096));
 }
 BENCHMARK(BM_StreamingStep)
     ->ArgNames({"anchored", "members"})
@@ -246,22 +250,13 @@ BENCHMARK(BM_TrainedDefaultBatch1000)
 // The same model one sample at a time through Step() (a lock-step stream's
 // single-sample batches).
 void BM_TrainedDefaultStep(benchmark::State& state) {
-  const auto model = TrainedDefaultModel();
   const auto evaluation = state.range(0) != 0 ? StreamingCompensator::Evaluation::kCompiled
                                               : StreamingCompensator::Evaluation::kExact;
   sim::SimOptions o;
   o.duration_s = 10000;
-  const Record rec = sim::Simulate("DILAG-1002", sim::Scenario::kModeHop, 1002, o).value().record;
-  StreamingCompensator stream(model, evaluation);
-  std::size_t t = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(stream.Step(rec.bias_hz[t], rec.intensity_v[t]));
-    if (++t == rec.size()) {
-      t = 0;
-      stream.StartRecord();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  StreamingCompensator stream(TrainedDefaultModel(), evaluation);
+  StepThrough(state, stream,
+              sim::Simulate("DILAG-1002", sim::Scenario::kModeHop, 1002, o).value().record);
 }
 BENCHMARK(BM_TrainedDefaultStep)->ArgNames({"compiled"})->Arg(0)->Arg(1);
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <mutex>
 #include <vector>
 
@@ -19,6 +21,8 @@ std::vector<double> KeyOf(const Model& model) {
   return key;
 }
 
+constexpr std::size_t kKeptAlive = 8;
+
 struct Entry {
   std::vector<double> key;
   std::weak_ptr<const CompiledEnsemble> compiled;
@@ -30,6 +34,7 @@ std::shared_ptr<const CompiledEnsemble> CompiledEnsembleOf(const Model& model) {
   if (!model.anchored) return nullptr;
   static std::mutex* const mu = new std::mutex();
   static std::vector<Entry>* const cache = new std::vector<Entry>();
+  static auto* const recent = new std::deque<std::shared_ptr<const CompiledEnsemble>>();
   std::vector<double> key = KeyOf(model);
   std::lock_guard<std::mutex> lock(*mu);
   std::erase_if(*cache, [](const Entry& e) { return e.compiled.expired(); });
@@ -43,7 +48,12 @@ std::shared_ptr<const CompiledEnsemble> CompiledEnsembleOf(const Model& model) {
     }
   }
   std::shared_ptr<const CompiledEnsemble> compiled = CompiledEnsemble::Create(model.ensemble);
-  if (compiled != nullptr) cache->push_back({std::move(key), compiled});
+  if (compiled == nullptr) return nullptr;
+  cache->push_back({std::move(key), compiled});
+  // The last kKeptAlive built stay alive without a stream, so a model whose
+  // streams come and go one at a time is not compiled again for each.
+  recent->push_back(compiled);
+  if (recent->size() > kKeptAlive) recent->pop_front();
   return compiled;
 }
 

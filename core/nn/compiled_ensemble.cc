@@ -73,6 +73,40 @@ struct Basis {
   return z;
 }
 
+// The still pass at the nodes u_i = kMinU + i h, with its first two
+// derivatives:
+//   F = c + sum_j v_j T_j, T_j = tanh(a_j), a_j = b_j + w0_j u,
+//   F' = sum_j v_j w0_j (1 - T_j^2),
+//   F'' = sum_j v_j w0_j^2 (-2 T_j (1 - T_j^2)).
+// F is summed exactly as Still()'s exact branch sums it, so a node's value
+// equals the exact still pass there. The loops over the nodes vectorise
+// (cloned like StepLanes).
+struct MemberUnits {
+  const double *b, *w0, *w1, *w2, *v;  // the unit arrays
+  int first, last;                     // the member's units: [first, last)
+  double c;                            // its output bias
+};
+
+GYROCOMP_NN_CLONES void StillNodes(const MemberUnits& m, int nodes, double* f, double* d1,
+                                   double* d2) {
+  for (int i = 0; i < nodes; ++i) {
+    f[i] = m.c;
+    d1[i] = 0.0;
+    d2[i] = 0.0;
+  }
+  for (int j = m.first; j < m.last; ++j) {
+    const double b = m.b[j], w0 = m.w0[j], w1 = m.w1[j], w2 = m.w2[j], v = m.v[j];
+    for (int i = 0; i < nodes; ++i) {
+      const double u = kMinU + static_cast<double>(i) * kH;  // exact
+      const double t = Tanh(UnitSum(b, w0, w1, w2, u, 0.0, 0.0));
+      const double dt = 1.0 - t * t;
+      f[i] += v * t;
+      d1[i] += v * w0 * dt;
+      d2[i] += v * w0 * w0 * (-2.0 * t * dt);
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<const CompiledEnsemble> CompiledEnsemble::Create(
@@ -100,32 +134,27 @@ std::unique_ptr<const CompiledEnsemble> CompiledEnsemble::Create(
     e->member_units_.push_back(static_cast<int>(e->v_.size()));
   }
 
-  // The still pass at the nodes, with its first two derivatives:
-  //   F = c + sum_j v_j T_j, T_j = tanh(a_j), a_j = b_j + w0_j u,
-  //   F' = sum_j v_j w0_j (1 - T_j^2),
-  //   F'' = sum_j v_j w0_j^2 (-2 T_j (1 - T_j^2)).
-  // F is summed exactly as Still()'s exact branch sums it, so a node's value
-  // equals the exact still pass there.
+  // The table: F, h F', h^2 F'' of every member at every node.
   const int members_count = e->num_members();
   e->num_cells_ = static_cast<int>((kMaxU - kMinU) * kInvH);
-  e->table_.assign(static_cast<std::size_t>(e->num_cells_ + 1) * members_count * 3, 0.0);
-  for (int i = 0; i <= e->num_cells_; ++i) {
-    const double u = kMinU + static_cast<double>(i) * kH;  // exact
-    for (int k = 0; k < members_count; ++k) {
-      double f = e->c_[k];
-      double d1 = 0.0;
-      double d2 = 0.0;
-      for (int j = e->member_units_[k]; j < e->member_units_[k + 1]; ++j) {
-        const double t = Tanh(UnitSum(e->b_[j], e->w0_[j], e->w1_[j], e->w2_[j], u, 0.0, 0.0));
-        const double dt = 1.0 - t * t;
-        f += e->v_[j] * t;
-        d1 += e->v_[j] * e->w0_[j] * dt;
-        d2 += e->v_[j] * e->w0_[j] * e->w0_[j] * (-2.0 * t * dt);
-      }
+  const int nodes = e->num_cells_ + 1;
+  e->table_.assign(static_cast<std::size_t>(nodes) * members_count * 3, 0.0);
+  std::vector<double> f(static_cast<std::size_t>(nodes)), d1(f.size()), d2(f.size());
+  for (int k = 0; k < members_count; ++k) {
+    const MemberUnits units{.b = e->b_.data(),
+                            .w0 = e->w0_.data(),
+                            .w1 = e->w1_.data(),
+                            .w2 = e->w2_.data(),
+                            .v = e->v_.data(),
+                            .first = e->member_units_[k],
+                            .last = e->member_units_[k + 1],
+                            .c = e->c_[k]};
+    StillNodes(units, nodes, f.data(), d1.data(), d2.data());
+    for (int i = 0; i < nodes; ++i) {
       double* node = &e->table_[(static_cast<std::size_t>(i) * members_count + k) * 3];
-      node[0] = f;
-      node[1] = kH * d1;
-      node[2] = kH * kH * d2;
+      node[0] = f[i];
+      node[1] = kH * d1[i];
+      node[2] = kH * kH * d2[i];
     }
   }
 

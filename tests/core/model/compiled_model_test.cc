@@ -140,9 +140,10 @@ TEST(CompiledModelTest, EightHourRecordStaysWithinTheStatedBounds) {
                 *std::min_element(exact.drift_hz.begin(), exact.drift_hz.end()),
             0.01);
   EXPECT_GT(worst_drift, 0.0);  // the table is in use
-  char figures[128];
-  std::snprintf(figures, sizeof figures, "step %.3g Hz, drift %.3g Hz, spread %.3g Hz", worst_step,
-                worst_drift, worst_spread);
+  char figures[160];
+  std::snprintf(figures, sizeof figures,
+                "bound %.3g per step, step %.3g Hz, drift %.3g Hz, spread %.3g Hz", bound,
+                worst_step, worst_drift, worst_spread);
   RecordProperty("worst_differences", figures);
 }
 
