@@ -13,7 +13,7 @@ namespace gyrocomp {
 // or a member is not {3, H, 1}): then the members run through
 // BlockEvaluator / Network::Forward as before.
 //
-// Built from the model's parameters when first asked for (about 1 ms for
+// Built from the model's parameters when first asked for (about 0.2 ms of CPU for
 // the default recipe's 12 members), and shared: while any caller holds the
 // result, a model with the same members (bit for bit) gets the same object,
 // so the streams of one model share one table; the last 8 built are also
