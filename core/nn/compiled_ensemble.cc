@@ -203,11 +203,6 @@ double CompiledEnsemble::Step(const double x[3], double* member_steps) const {
   return sum / static_cast<double>(members_count);
 }
 
-void CompiledEnsemble::StepBlock(const double* x, int count, double* step,
-                                 double* member_steps) const {
-  StepLanes(x, count, step, member_steps);
-}
-
 // Per lane, the operations of Step() in the same order.
 GYROCOMP_NN_CLONES void CompiledEnsemble::StepLanes(const double* x, int count, double* step,
                                                     double* member_steps) const {
@@ -274,6 +269,13 @@ GYROCOMP_NN_CLONES void CompiledEnsemble::StepLanes(const double* x, int count, 
   }
   const double members = static_cast<double>(members_count);
   for (int s = 0; s < kB; ++s) step[s] /= members;
+}
+
+// Defined after StepLanes: clang makes a function multiversioned only
+// before its first use.
+void CompiledEnsemble::StepBlock(const double* x, int count, double* step,
+                                 double* member_steps) const {
+  StepLanes(x, count, step, member_steps);
 }
 
 }  // namespace gyrocomp
