@@ -80,68 +80,61 @@ std::vector<Record> Simulated(const std::string& serial, std::uint64_t seed, dou
   return out;
 }
 
-// The default recipe's ensemble gets a confidence calibrated on its
-// leave-one-record-out curves; on fresh records of the same gyros it covers
-// about the share it was calibrated to. Seeds 401-403 train, 501-503 test;
-// neither was used to choose the window or the rule.
-TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecords) {
+// Trains the default recipe on seeds 401-402 of each serial (two 30-minute
+// records of each scenario), checks its calibration on the held-out curves
+// and that the scale survives the model file, and returns the mean share
+// of the errors on fresh records (seed 503) that its sigma covers.
+double MeanFreshCoverage(const std::vector<std::string>& serials, sim::SimProfile profile) {
   double coverage_sum = 0.0;
   int gyros = 0;
-  for (const char* serial : {"DILAG-1001", "DILAG-1002", "DILAG-1003"}) {
+  for (const std::string& serial : serials) {
     std::vector<Record> train;
     for (std::uint64_t seed : {401u, 402u}) {
-      for (Record& r : Simulated(serial, seed, 1800.0)) train.push_back(std::move(r));
+      for (Record& r : Simulated(serial, seed, 1800.0, profile)) train.push_back(std::move(r));
     }
     const FitResult fit = Fit(serial, train, RecipeByName(DefaultRecipeName()).value()).value();
-    ASSERT_TRUE(fit.model.has_confidence()) << serial;
+    if (!fit.model.has_confidence()) {
+      ADD_FAILURE() << serial << ": no confidence";
+      continue;
+    }
     EXPECT_GT(fit.report.confidence_samples, 1000) << serial;
     EXPECT_NEAR(fit.report.confidence_coverage, kOneSigmaCoverage, 0.01) << serial;
     EXPECT_EQ(fit.model.confidence_scale, fit.report.confidence_scale);
-    // The scale survives the model file.
     EXPECT_EQ(DecodeModel(EncodeModel(fit.model)).value().confidence_scale,
               fit.model.confidence_scale);
-    const double coverage = LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0));
-    std::printf("%s: scale %.3f, fresh coverage %.3f\n", serial, fit.model.confidence_scale,
+    const double coverage =
+        LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0, profile));
+    std::printf("%s (%s): scale %.3f, fresh coverage %.3f\n", serial.c_str(),
+                std::string(sim::SimProfileName(profile)).c_str(), fit.model.confidence_scale,
                 coverage);
     coverage_sum += coverage;
     ++gyros;
   }
+  return gyros > 0 ? coverage_sum / gyros : 0.0;
+}
+
+// The default recipe's ensemble gets a confidence calibrated on its
+// leave-one-record-out curves; on fresh records of the same gyros it covers
+// about the share it was calibrated to. Seeds 401-402 train, 503 tests;
+// neither was used to choose the window or the rule.
+TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecords) {
   // Leave-one-record-out errors are those of a model that saw one record
   // of a scenario less, so the calibrated sigma is conservative on fresh
   // records (measured: 0.855 / 0.847 / 0.987); a sigma that covered less
   // than 60 % would be overconfident, one that covered everything useless.
-  const double mean = coverage_sum / gyros;
+  const double mean =
+      MeanFreshCoverage({"DILAG-1001", "DILAG-1002", "DILAG-1003"}, sim::SimProfile::kEasy);
   EXPECT_GT(mean, 0.60);
   EXPECT_LT(mean, 0.98);
 }
 
 // The same on the hard bench (sim/profile.h: monitor gain drift and
-// tempco, flicker, variable hops, neighbour starts, glitches and gaps),
-// seeds 401-402 train, 503 tests.
+// tempco, flicker, variable hops, neighbour starts, glitches and gaps).
 TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecordsOnTheHardBench) {
-  double coverage_sum = 0.0;
-  int gyros = 0;
-  for (const char* serial : {"DILAG-2001", "DILAG-2002", "DILAG-2003"}) {
-    std::vector<Record> train;
-    for (std::uint64_t seed : {401u, 402u}) {
-      for (Record& r : Simulated(serial, seed, 1800.0, sim::SimProfile::kHard)) {
-        train.push_back(std::move(r));
-      }
-    }
-    const FitResult fit = Fit(serial, train, RecipeByName(DefaultRecipeName()).value()).value();
-    ASSERT_TRUE(fit.model.has_confidence()) << serial;
-    EXPECT_NEAR(fit.report.confidence_coverage, kOneSigmaCoverage, 0.01) << serial;
-    const double coverage =
-        LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0, sim::SimProfile::kHard));
-    std::printf("%s (hard): scale %.3f, fresh coverage %.3f\n", serial, fit.model.confidence_scale,
-                coverage);
-    coverage_sum += coverage;
-    ++gyros;
-  }
   // Measured 0.873 / 0.834 / 0.761 (mean 0.823): conservative, as on the
-  // easy bench, for the same reason (leave-one-record-out models saw one
-  // record of a scenario less than the served one).
-  const double mean = coverage_sum / gyros;
+  // easy bench, for the same reason.
+  const double mean =
+      MeanFreshCoverage({"DILAG-2001", "DILAG-2002", "DILAG-2003"}, sim::SimProfile::kHard);
   EXPECT_GT(mean, 0.60);
   EXPECT_LT(mean, 0.95);
 }
