@@ -13,6 +13,8 @@
 #include "core/model/compensator.h"
 #include "core/train/confidence.h"
 #include "core/train/drift_refine.h"
+#include "core/train/family_select.h"
+#include "core/train/heldout_live.h"
 #include "core/train/hop_fit.h"
 #include "core/train/recipe_options.h"
 #include "core/train/record_split.h"
@@ -28,60 +30,32 @@ constexpr int kMinTrainingSamples = 50;
 struct Candidate {
   TrainedMember member;
   std::vector<Eigen::VectorXd> held_out_drift;  // records left out whole, if any
+  std::vector<Eigen::VectorXd> held_out_theta;  // the solves behind held_out_drift
   Eigen::VectorXd mode_coefficients;            // hop tracking, if any
   double ratio = 0.0;  // compensated std / raw std, pooled over held-out records
   int index = 0;
 };
 
-// Held-out figures from leave-one-record-out drift curves (normalised
-// units): the pooled compensated std ratio and the per-step mean squared
-// error of the steps D̄_t - D̄_{t-1}, t >= 2. `drift[r]` belongs to
-// records[r]; several members' curves are averaged first.
-struct HeldOutFigures {
-  double ratio = 0.0;
-  double step_mse = 0.0;
-};
-
-// With `per_record`, also each record's std before and after in Hz
-// (normalised std times span_hz; b̄ - mean b̄ = (b - mean b) / span), named
-// after names[r] when given for every record.
-HeldOutFigures LeaveOneOutFigures(const std::vector<DriftRecord>& records,
-                                  const std::vector<const Candidate*>& members,
-                                  std::vector<HeldOutRecordScore>* per_record = nullptr,
-                                  const std::vector<Record>* names = nullptr,
-                                  double span_hz = 1.0) {
-  double before = 0.0, after = 0.0, step_sq = 0.0;
+// The per-step mean squared error of the steps D̄_t - D̄_{t-1}, t >= 2, of
+// leave-one-record-out drift curves (normalised units): `drift[r]` belongs
+// to records[r]; several members' curves are averaged first. (The held-out
+// ratio comes from the live path instead: LeaveOneOutLive.)
+double LeaveOneOutStepMse(const std::vector<DriftRecord>& records,
+                          const std::vector<const Candidate*>& members) {
+  double step_sq = 0.0;
   long steps = 0;
   for (std::size_t r = 0; r < records.size(); ++r) {
     Eigen::VectorXd drift = Eigen::VectorXd::Zero(records[r].bias.size());
     for (const Candidate* c : members) drift += c->held_out_drift[r];
     drift /= static_cast<double>(members.size());
     const Eigen::VectorXd raw = records[r].bias.array() - records[r].bias.mean();
-    const double record_before = raw.squaredNorm();
-    const double record_after = (raw - drift).squaredNorm();
-    before += record_before;
-    after += record_after;
-    if (per_record != nullptr) {
-      const auto n = static_cast<long>(raw.size());
-      const double dof = std::max(1.0, static_cast<double>(n - 1));
-      per_record->push_back(HeldOutRecordScore{
-          .name = names != nullptr && names->size() == records.size() ? (*names)[r].name : "",
-          .index = static_cast<int>(r),
-          .num_samples = n,
-          .std_before_hz = std::sqrt(record_before / dof) * span_hz,
-          .std_after_hz = std::sqrt(record_after / dof) * span_hz,
-          .ratio = record_before > 0.0 ? std::sqrt(record_after / record_before) : 1.0});
-    }
     for (Eigen::Index t = kFirstFeatureSample; t < raw.size(); ++t) {
       const double e = (raw[t] - raw[t - 1]) - (drift[t] - drift[t - 1]);
       step_sq += e * e;
       ++steps;
     }
   }
-  HeldOutFigures f;
-  f.ratio = before > 0.0 ? std::sqrt(after / before) : 1.0;
-  f.step_mse = steps > 0 ? step_sq / static_cast<double>(steps) : 0.0;
-  return f;
+  return steps > 0 ? step_sq / static_cast<double>(steps) : 0.0;
 }
 
 // Pooled (degrees-of-freedom weighted) std ratio of a model over records,
@@ -137,23 +111,28 @@ ConfidenceCalibration CalibrateOnLeaveOneOut(const std::vector<DriftRecord>& rec
 }
 
 // The members' networks and, with hop tracking, the mean of their mode
-// terms (the model predicts the members' mean, and the terms are linear).
+// terms (SetModeTerms).
 void SetMembers(const std::vector<const Candidate*>& members, Model& model) {
   model.ensemble.clear();
-  for (const Candidate* c : members) model.ensemble.push_back(c->member.network);
-  const std::size_t modes = model.hops.levels.size();
-  model.mode_offset.assign(modes, 0.0);
-  model.mode_slope.assign(modes, 0.0);
-  if (!model.hops.enabled()) return;
-  for (std::size_t m = 0; m < modes; ++m) {
-    for (const Candidate* c : members) {
-      const auto k = static_cast<Eigen::Index>(2 * m);
-      model.mode_offset[m] += c->mode_coefficients[k];
-      model.mode_slope[m] += c->mode_coefficients[k + 1];
-    }
-    model.mode_offset[m] /= static_cast<double>(members.size());
-    model.mode_slope[m] /= static_cast<double>(members.size());
+  std::vector<const Eigen::VectorXd*> coefficients;
+  for (const Candidate* c : members) {
+    model.ensemble.push_back(c->member.network);
+    coefficients.push_back(&c->mode_coefficients);
   }
+  SetModeTerms(coefficients, model);
+}
+
+// Leave-one-record-out scores of `members` on the live path
+// (LeaveOneOutLive): `model` with these members, each record run raw.
+std::vector<HeldOutRecordScore> MembersLeaveOneOut(const std::vector<const Candidate*>& members,
+                                                   const Model& model,
+                                                   const std::vector<const Record*>& raw,
+                                                   const std::vector<Record>& clean) {
+  Model with = model;
+  SetMembers(members, with);
+  std::vector<const std::vector<Eigen::VectorXd>*> theta;
+  for (const Candidate* c : members) theta.push_back(&c->held_out_theta);
+  return LeaveOneOutLive(with, theta, raw, clean);
 }
 
 // Root mean squared error of the compensated bias steps b_t - b_{t-1}
@@ -201,6 +180,7 @@ absl::Status CheckRecords(const std::vector<Record>& records) {
 absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Record>& records,
                               const Recipe& recipe, const FitHooks& hooks) {
   GYRO_RETURN_IF_ERROR(ValidateRecipe(recipe));
+  if (!recipe.candidates.empty()) return FitFamilies(serial, records, recipe, hooks);
   GYRO_RETURN_IF_ERROR(CheckRecords(records));
   auto progress = [&](FitProgress p) {
     if (hooks.on_progress) hooks.on_progress(p);
@@ -212,12 +192,15 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   report.num_records = static_cast<int>(records.size());
   report.data_fingerprint = FingerprintRecords(records);
   std::vector<Record> clean;
+  std::vector<const Record*> clean_raw;  // the raw record of each clean one
   for (const Record& raw : records) {
     PreprocessReport pre;
     GYRO_ASSIGN_OR_RETURN(Record rec, Preprocess(raw, recipe.preprocess, &pre));
     report.glitches_replaced += pre.bias_replaced + pre.intensity_replaced;
     report.num_samples += static_cast<long>(rec.size());
-    if (rec.size() >= 3) clean.push_back(std::move(rec));
+    if (rec.size() < 3) continue;
+    clean.push_back(std::move(rec));
+    clean_raw.push_back(&raw);
   }
 
   Model model;
@@ -272,10 +255,16 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
     };
     GYRO_ASSIGN_OR_RETURN(BuiltMember built, BuildMember(recipe, data, MemberSeed(recipe.seed, k),
                                                          on_member, hooks.cancelled));
-    Candidate c{std::move(built.member), std::move(built.held_out_drift),
-                std::move(built.mode_coefficients), 0.0, k};
-    if (!c.held_out_drift.empty()) {
-      c.ratio = LeaveOneOutFigures(data.drift_train, {&c}).ratio;
+    Candidate c{std::move(built.member),
+                std::move(built.held_out_drift),
+                std::move(built.held_out_theta),
+                std::move(built.mode_coefficients),
+                0.0,
+                k};
+    if (!c.held_out_theta.empty()) {
+      // Records held out whole: this member alone, each record compensated
+      // raw through the live path by the member solved without it.
+      c.ratio = PooledHeldOutRatio(MembersLeaveOneOut({&c}, model, clean_raw, split.train));
     } else {
       Model single = model;
       SetMembers({&c}, single);
@@ -301,13 +290,13 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   // come from the compensator.
   report.train_rmse_hz = model.hops.enabled() ? CompensatedStepRmse(model, split.train)
                                               : std::sqrt(FeatureMse(model, train)) * span_hz;
-  if (!candidates.front().held_out_drift.empty()) {
+  if (!candidates.front().held_out_theta.empty()) {
     // Records held out whole: the ensemble of the chosen members, each
-    // solved without the record it is scored on.
-    const HeldOutFigures f = LeaveOneOutFigures(data.drift_train, chosen, &report.heldout_records,
-                                                &split.train, span_hz);
-    report.validation_ratio = f.ratio;
-    report.validation_rmse_hz = std::sqrt(f.step_mse) * span_hz;
+    // solved without the record it is scored on, run raw through the live
+    // path; the per-step figure from the held-out curves.
+    report.heldout_records = MembersLeaveOneOut(chosen, model, clean_raw, split.train);
+    report.validation_ratio = PooledHeldOutRatio(report.heldout_records);
+    report.validation_rmse_hz = std::sqrt(LeaveOneOutStepMse(data.drift_train, chosen)) * span_hz;
     report.heldout_basis = kHeldOutWhole;
   } else {
     report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;

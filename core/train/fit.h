@@ -52,6 +52,22 @@ inline constexpr char kHeldOutTails[] = "tail";          // each record's held-o
 inline constexpr char kHeldOutWhole[] = "whole_record";  // leave-one-record-out
 inline constexpr char kHeldOutTraining[] = "training";   // no tail was long enough: in-sample
 
+// One candidate of a family selection (family_select.h), as the report
+// lists it.
+struct CandidateScore {
+  std::string recipe;  // the candidate's spec, e.g. "oe:hop_tracking=0"
+  // Its leave-one-record-out scores on the live path: the pooled held-out
+  // ratio, and the selection score (root mean square of the records'
+  // ratios: every record counts the same, whatever its raw spread).
+  double heldout_ratio = 0.0;
+  double selection_score = 0.0;
+  double worst_record_ratio = 0.0;
+  // Worse than no compensation on the held-out records (heldout_ratio or
+  // selection_score >= 1): never chosen over a candidate that is not.
+  bool rejected = false;
+  double seconds = 0.0;  // wall time of its fit and held-out scoring
+};
+
 struct FitReport {
   std::string recipe;
   std::vector<int> layer_sizes;  // of the (first) network, e.g. {3,5,1}
@@ -74,15 +90,22 @@ struct FitReport {
   double confidence_scale = 0.0;
   double confidence_coverage = 0.0;
   long confidence_samples = 0;
-  // validation_ratio record by record, from the same scoring: with records
-  // held out whole, each record compensated by the chosen members solved
-  // without it (normalised drift curves, in Hz); otherwise each selection
-  // record (held-out tails, or the training records when none could be
-  // held out) through the live path and scored as `gyrocomp score` does.
+  // validation_ratio record by record, from the same scoring, always on the
+  // live path: with records held out whole, each raw record compensated by
+  // the chosen members solved without it (heldout_live.h LeaveOneOutLive,
+  // as EvaluateModel scores it); otherwise each selection record (held-out
+  // tails, or the training records when none could be held out) through the
+  // live path and scored as `gyrocomp score` does.
   // The dof-weighted pool of std_before_hz / std_after_hz over these
   // (weights num_samples - 1) is validation_ratio.
   std::string heldout_basis;  // kHeldOutTails, kHeldOutWhole or kHeldOutTraining
   std::vector<HeldOutRecordScore> heldout_records;
+  // Family selection only (Recipe::candidates; empty otherwise): every
+  // candidate in the recipe's order, the one stored (its spec; the other
+  // fields above are its fit's) and why, in one sentence.
+  std::vector<CandidateScore> candidates;
+  std::string selected;
+  std::string selection_reason;
 };
 
 struct FitResult {

@@ -109,6 +109,18 @@ Eigen::MatrixXd CumulativeBasis(const std::vector<int>& sizes, const Eigen::Vect
 
 }  // namespace
 
+Eigen::VectorXd SetOutputLayer(const Eigen::VectorXd& theta, bool anchored, Network& network) {
+  const std::vector<int> sizes = network.layer_sizes();
+  const int hidden = sizes[sizes.size() - 2];
+  const Eigen::Index network_columns = anchored ? hidden : hidden + 1;
+  Eigen::VectorXd p = network.params();
+  const Eigen::Index out = p.size() - (hidden + 1);  // W_L (1 x hidden), then b_L
+  p.segment(out, hidden) = theta.head(hidden);
+  p[p.size() - 1] = anchored ? 0.0 : theta[hidden];
+  network.set_params(p);
+  return theta.tail(theta.size() - network_columns);
+}
+
 absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& sizes,
                                                    const std::vector<DriftRecord>& train,
                                                    const OutputErrorOptions& o,
@@ -166,16 +178,15 @@ absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& sizes
   if (!theta.allFinite()) {
     return absl::InternalError("output-error start: least-squares solve was not finite");
   }
-  const Eigen::Index out = p.size() - (hidden + 1);  // W_L (1 x hidden), then b_L
-  p.segment(out, hidden) = theta.head(hidden);
-  p[p.size() - 1] = o.anchored ? 0.0 : theta[hidden];
   net.set_params(p);
+  Eigen::VectorXd mode_coefficients = SetOutputLayer(theta, o.anchored, net);
 
-  OutputErrorMember member{std::move(net), {}, theta.tail(modes)};
+  OutputErrorMember member{std::move(net), {}, {}, std::move(mode_coefficients)};
   if (train.size() > 1) {
     for (std::size_t q = 0; q < train.size(); ++q) {
-      const Eigen::VectorXd theta_q = solve(n_all - share_n[q], v_all - share_v[q]);
+      Eigen::VectorXd theta_q = solve(n_all - share_n[q], v_all - share_v[q]);
       member.held_out_drift.push_back(basis[q] * theta_q);
+      member.held_out_theta.push_back(std::move(theta_q));
     }
   }
   return member;

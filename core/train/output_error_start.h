@@ -71,6 +71,12 @@ struct OutputErrorMember {
   // predicted by this member's hidden layer with the output layer solved on
   // the other records. Empty when there is only one record.
   std::vector<Eigen::VectorXd> held_out_drift;
+  // Per training record, in order: the solution θ (output weights, the
+  // output bias unless anchored, then the mode coefficients) of the solve
+  // without that record, the one its held_out_drift curve comes from; with
+  // SetOutputLayer it makes the network that record is scored on through
+  // the live path. Empty when there is only one record.
+  std::vector<Eigen::VectorXd> held_out_theta;
   // With hop tracking (DriftRecord::mode_basis), solved with the output
   // layer: per mode of HopModes::levels its [offset, slope] in normalised
   // bias units, the level offset + slope * u added to the drift while the
@@ -81,6 +87,11 @@ struct OutputErrorMember {
 // INVALID_ARGUMENT for an empty `train`, or a shape that is not {3,
 // hidden..., 1} with at least one hidden layer; INTERNAL if the solve is not
 // finite.
+// Writes the network part of a solution θ (the layout above) into the
+// output layer of `network` (its last hidden layer's size of weights, then
+// the bias, 0 when anchored) and returns the mode coefficients, θ's tail.
+Eigen::VectorXd SetOutputLayer(const Eigen::VectorXd& theta, bool anchored, Network& network);
+
 absl::StatusOr<OutputErrorMember> StartOutputError(const std::vector<int>& layer_sizes,
                                                    const std::vector<DriftRecord>& train,
                                                    const OutputErrorOptions& options,

@@ -61,7 +61,7 @@ Recipe DriftRecipe() {
   return r;
 }
 
-// Output-error ensemble, the default (docs/METHOD.md): every member is
+// Output-error ensemble (docs/METHOD.md), the default's families: every member is
 // trained for the compensated residual itself, not for the one-step targets.
 // 12 members of 3x20x1 with anchored steps; each member's hidden layer is
 // spread over the scales of the intensity rate and its output layer solved
@@ -85,6 +85,19 @@ Recipe OutputErrorRecipe() {
   return r;
 }
 
+// The default (docs/METHOD.md, "Family selection"): `oe` with and without
+// hop tracking, the one that does better on the gyro's own training records
+// left out one at a time (family_select.h). Hop tracking is what makes mode
+// hops work on a gyro whose hops the tracker reads correctly, and what makes
+// them worse than no compensation on one whose it does not (neighbour-mode
+// starts, hops of two free spectral ranges, a monitor gain ramp as large as a
+// hop: docs/REPRODUCTION.md, "The hard bench").
+Recipe AutoRecipe() {
+  Recipe r = OutputErrorRecipe();
+  r.candidates = {"oe", "oe:hop_tracking=0"};
+  return r;
+}
+
 // Every recipe by name, in RecipeNames() order; the factories leave the
 // name to this table.
 struct NamedRecipe {
@@ -94,6 +107,7 @@ struct NamedRecipe {
 constexpr NamedRecipe kRecipes[] = {
     {"paper", PaperRecipe},       {"linear", LinearRecipe}, {"lm", LmRecipe},
     {"ensemble", EnsembleRecipe}, {"drift", DriftRecipe},   {"oe", OutputErrorRecipe},
+    {"auto", AutoRecipe},
 };
 
 }  // namespace
@@ -104,9 +118,10 @@ std::vector<std::string> RecipeNames() {
   return names;
 }
 
-// The recipe that measured best on held-out simulated records
-// (docs/REPRODUCTION.md).
-std::string DefaultRecipeName() { return "oe"; }
+// The recipe that measured best on held-out simulated records of both
+// benches (docs/REPRODUCTION.md): `oe` on the easy one, where it chooses
+// hop tracking, and better than `oe` on the hard one, where it does not.
+std::string DefaultRecipeName() { return "auto"; }
 
 absl::StatusOr<Recipe> RecipeByName(absl::string_view name) {
   for (const NamedRecipe& named : kRecipes) {

@@ -66,6 +66,11 @@ struct Recipe {
   // the output layer. kOutputError only, without drift refinement.
   bool hop_tracking = false;
   std::uint64_t seed = 1;
+  // Family selection (family_select.h): when not empty, Fit() fits each of
+  // these recipe specs (RecipeFromSpec) with this recipe's seed, scores each
+  // by leave-one-record-out on the live path and stores the best; the
+  // fields above are then unused.
+  std::vector<std::string> candidates;
 };
 
 // Presets: "paper" (3x5x1 traingdx, faithful), "linear" (prior art), and

@@ -201,6 +201,14 @@ absl::StatusOr<Recipe> RecipeWithOptions(
   absl::StatusOr<Recipe> recipe = RecipeByName(name);
   if (!recipe.ok()) return recipe.status();
   for (const auto& [key, value] : options) {
+    // A family selection fits its candidates' own recipes: only the seed
+    // reaches them (family_select.h), any other option would be ignored.
+    if (!recipe->candidates.empty() && key != "seed") {
+      return absl::InvalidArgumentError(
+          absl::StrCat("recipe option '", key, "': recipe '", name,
+                       "' selects between candidate recipes and takes only seed; train a "
+                       "candidate recipe to set other options"));
+    }
     if (absl::Status s = ApplyRecipeOption(*recipe, key, value); !s.ok()) return s;
   }
   if (absl::Status s = ValidateRecipe(*recipe); !s.ok()) return s;

@@ -1,5 +1,6 @@
 #include "core/train/sweep.h"
 
+#include "absl/strings/str_cat.h"
 #include "core/base/status_macros.h"
 #include "core/live/evaluate.h"
 #include "core/train/recipe_options.h"
@@ -18,6 +19,11 @@ absl::StatusOr<SweepResult> Sweep(const std::string& serial, const std::vector<R
   if (architectures.empty()) return absl::InvalidArgumentError("sweep needs an architecture");
   if (base.trainer == TrainerKind::kLinear) {
     return absl::InvalidArgumentError("sweep varies hidden layers; the linear recipe has none");
+  }
+  if (!base.candidates.empty()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("sweep varies hidden layers of one recipe; '", base.name,
+                     "' selects between candidate recipes (sweep one of them, e.g. oe)"));
   }
   SweepResult result;
   for (const std::vector<int>& hidden : architectures) {

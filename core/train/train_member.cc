@@ -89,7 +89,8 @@ absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& 
                           StartOutputError(LayerSizes(recipe), data.drift_train, o, seed));
     if (progress) progress("train", 0, 0.0, 0.0);
     return BuiltMember{TrainedMember{std::move(start.network), 0, 0.0},
-                       std::move(start.held_out_drift), std::move(start.mode_coefficients)};
+                       std::move(start.held_out_drift), std::move(start.held_out_theta),
+                       std::move(start.mode_coefficients)};
   }
   auto on_epoch = [&](int epoch, double mse, double val_mse) {
     if (progress) progress("train", epoch, mse, val_mse);
@@ -97,7 +98,7 @@ absl::StatusOr<BuiltMember> StartMember(const Recipe& recipe, const MemberData& 
   GYRO_ASSIGN_OR_RETURN(
       TrainedMember member,
       TrainMember(recipe, data.train, data.held_out, data.goal_mse, seed, on_epoch, cancelled));
-  return BuiltMember{std::move(member), {}, {}};
+  return BuiltMember{std::move(member), {}, {}, {}};
 }
 
 }  // namespace
@@ -122,6 +123,7 @@ absl::StatusOr<BuiltMember> BuildMember(const Recipe& recipe, const MemberData& 
     built.member.network = std::move(refined.network);
     built.member.epochs += refined.epochs;
     built.held_out_drift.clear();  // they described the network before refinement
+    built.held_out_theta.clear();
   }
   return built;
 }

@@ -51,7 +51,8 @@ struct MemberData {
 struct BuiltMember {
   TrainedMember member;
   std::vector<Eigen::VectorXd> held_out_drift;
-  Eigen::VectorXd mode_coefficients;  // OutputErrorMember's, or empty
+  std::vector<Eigen::VectorXd> held_out_theta;  // OutputErrorMember's, beside the curves
+  Eigen::VectorXd mode_coefficients;            // OutputErrorMember's, or empty
 };
 
 // (phase, epoch, train figure, held-out figure) as FitProgress reports them.

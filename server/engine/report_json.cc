@@ -41,6 +41,20 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
     j["heldout_basis"] = report.heldout_basis;
     j["heldout_records"] = std::move(rows);
   }
+  if (!report.candidates.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const CandidateScore& c : report.candidates) {
+      rows.push_back({{"recipe", c.recipe},
+                      {"heldout_ratio", c.heldout_ratio},
+                      {"selection_score", c.selection_score},
+                      {"worst_record_ratio", c.worst_record_ratio},
+                      {"rejected", c.rejected},
+                      {"seconds", c.seconds}});
+    }
+    j["candidates"] = std::move(rows);
+    j["selected"] = report.selected;
+    j["selection_reason"] = report.selection_reason;
+  }
   if (!sweep.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : sweep) {

@@ -13,7 +13,10 @@ namespace gyrocomp {
 // "sweep" (rows with hidden, train_rmse_hz, test_rmse_hz, heldout_ratio)
 // and "sweep_picked" when a sweep ran, and "heldout_basis" with
 // "heldout_records" (rows with name, index, num_samples, std_before_hz,
-// std_after_hz, ratio: FitReport::heldout_records) when the report has them.
+// std_after_hz, ratio: FitReport::heldout_records) when the report has them,
+// and for a family selection "candidates" (rows with recipe, heldout_ratio,
+// selection_score, worst_record_ratio, rejected, seconds), "selected" and
+// "selection_reason".
 // Reports stored before these keys existed have none of them; readers treat
 // them as optional.
 std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep = {},

@@ -160,6 +160,16 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
   out->set_confidence_scale(r.confidence_scale);
   out->set_confidence_coverage(r.confidence_coverage);
   out->set_confidence_samples(r.confidence_samples);
+  for (const CandidateScore& c : r.candidates) {
+    v1::CandidateScore* row = out->add_candidates();
+    row->set_recipe(c.recipe);
+    row->set_heldout_ratio(c.heldout_ratio);
+    row->set_selection_score(c.selection_score);
+    row->set_worst_record_ratio(c.worst_record_ratio);
+    row->set_rejected(c.rejected);
+  }
+  out->set_selected(r.selected);
+  out->set_selection_reason(r.selection_reason);
   out->set_alias_set(outcome.alias_set);
   out->set_elapsed_s(outcome.elapsed_s);
   for (const SweepRow& row : outcome.sweep) {

@@ -72,7 +72,7 @@ TEST_F(ReproductionTest, RawSpreadIsThePapersOrderOfMagnitude) {
 // that moves one of them by more must say why and update docs/REPRODUCTION.md
 // with it. Produced by
 //   gyrocomp reproduce --first-test-seed 3001 --recipe oracle --recipe bound
-//       --recipe oe --recipe linear --json
+//       --recipe oe --recipe linear --recipe auto --json
 //   gyrocomp reproduce --profile hard --serial-count 6 --first-test-seed 3001 ...
 constexpr double kPinTolerance = 0.015;
 
@@ -104,7 +104,7 @@ void ExpectPins(const Rows& rows, const std::vector<Pin>& pins) {
 TEST(ReproductionPinsTest, EasyProfile) {
   ReproductionOptions o;
   o.first_test_seed = 3001;
-  o.recipes = {"oracle", "bound", "oe", "linear"};
+  o.recipes = {"oracle", "bound", "oe", "linear", "auto"};
   const Rows rows = RunPinned(o);
   ExpectPins(rows, {{"oracle", "startup", 0.0553},
                     {"oracle", "modehop", 0.1301},
@@ -117,7 +117,12 @@ TEST(ReproductionPinsTest, EasyProfile) {
                     {"oe", "current", 0.0366},
                     {"linear", "startup", 0.3173},
                     {"linear", "modehop", 0.8055},
-                    {"linear", "current", 0.1762}});
+                    {"linear", "current", 0.1762},
+                    // The default chooses hop tracking on every easy serial:
+                    // it is oe there.
+                    {"auto", "startup", 0.0801},
+                    {"auto", "modehop", 0.1549},
+                    {"auto", "current", 0.0366}});
 }
 
 // Six of the hard bench's 30 serials (the documented tables use all 30).
@@ -126,24 +131,21 @@ TEST(ReproductionPinsTest, HardProfile) {
   o.profile = sim::SimProfile::kHard;
   o.serials = HardSerials(6);
   o.first_test_seed = 3001;
-  o.recipes = {"oracle", "bound", "oe", "linear"};
+  o.recipes = {"oracle", "bound", "oe", "linear", "auto"};
   const Rows rows = RunPinned(o);
-  ExpectPins(rows, {{"oracle", "startup", 0.0736},
-                    {"oracle", "modehop", 0.2271},
-                    {"oracle", "current", 0.0350},
-                    {"oracle", "startup-disjoint", 0.0555},
-                    {"bound", "startup", 0.2351},
-                    {"bound", "modehop", 0.3606},
-                    {"bound", "current", 0.0602},
-                    {"bound", "startup-disjoint", 0.1913},
-                    {"oe", "startup", 0.1590},
-                    {"oe", "modehop", 1.2109},
-                    {"oe", "current", 0.1246},
-                    {"oe", "startup-disjoint", 0.4961},
-                    {"linear", "startup", 0.5076},
-                    {"linear", "modehop", 0.9212},
-                    {"linear", "current", 0.3532},
-                    {"linear", "startup-disjoint", 0.6695}});
+  ExpectPins(rows, {{"oracle", "startup", 0.0736}, {"oracle", "modehop", 0.2271},
+                    {"oracle", "current", 0.0350}, {"oracle", "startup-disjoint", 0.0555},
+                    {"bound", "startup", 0.2351},  {"bound", "modehop", 0.3606},
+                    {"bound", "current", 0.0602},  {"bound", "startup-disjoint", 0.1913},
+                    {"oe", "startup", 0.1590},     {"oe", "modehop", 1.2109},
+                    {"oe", "current", 0.1246},     {"oe", "startup-disjoint", 0.4961},
+                    {"linear", "startup", 0.5076}, {"linear", "modehop", 0.9212},
+                    {"linear", "current", 0.3532}, {"linear", "startup-disjoint", 0.6695},
+                    {"auto", "startup", 0.1915},   {"auto", "modehop", 0.5315},
+                    {"auto", "current", 0.0978},   {"auto", "startup-disjoint", 0.4715}});
+  // The default never makes mode hops worse than uncompensated, as oe does
+  // here.
+  EXPECT_LT(rows.at({"auto", "modehop"}).ratio, 1.0);
   // The bound's interval is over serials: one per serial, the bound's own
   // ratio to itself is 1, and the default's interval holds its median.
   const ReproductionRow& oe = rows.at({"oe", "current"});

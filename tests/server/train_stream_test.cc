@@ -113,5 +113,48 @@ TEST(TrainStreamTest, SweepReportsTheTableAndStoresThePickedArchitecture) {
   }
 }
 
+// The default recipe (auto) over the wire: the result lists every
+// candidate's held-out scores and names the one stored, and why; the
+// registry's report says the same.
+TEST(TrainStreamTest, TheDefaultRecipeReportsItsCandidatesAndTheWinner) {
+  TempDir dir;
+  TestServer server(TestOptions(dir));
+  ASSERT_TRUE(server.ok()) << server.start_status();
+  auto compensation = v1::Compensation::NewStub(server.Channel());
+  v1::TrainSpec spec = LinearSpec("GYRO-AUTO");
+  spec.clear_recipe();
+  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-AUTO", 3, 8, 900), 600));
+  ASSERT_TRUE(call.status.ok()) << call.status.error_message();
+  EXPECT_EQ(call.result.recipe(), "auto");
+  ASSERT_EQ(call.result.candidates_size(), 2);
+  EXPECT_EQ(call.result.candidates(0).recipe(), "oe");
+  EXPECT_EQ(call.result.candidates(1).recipe(), "oe:hop_tracking=0");
+  int winner = -1;
+  for (int k = 0; k < 2; ++k) {
+    const v1::CandidateScore& c = call.result.candidates(k);
+    EXPECT_GT(c.heldout_ratio(), 0.0);
+    EXPECT_GT(c.selection_score(), 0.0);
+    EXPECT_GE(c.worst_record_ratio(), 0.0);
+    if (c.recipe() == call.result.selected()) winner = k;
+  }
+  ASSERT_GE(winner, 0) << call.result.selected();
+  EXPECT_LE(call.result.candidates(winner).selection_score(),
+            call.result.candidates(1 - winner).selection_score());
+  EXPECT_NE(call.result.selection_reason().find(call.result.selected()), std::string::npos);
+  EXPECT_DOUBLE_EQ(call.result.heldout_ratio(), call.result.candidates(winner).heldout_ratio());
+
+  auto registry = v1::Registry::NewStub(server.Channel());
+  grpc::ClientContext context;
+  v1::ListModelsRequest list;
+  list.set_serial("GYRO-AUTO");
+  v1::ListModelsResponse models;
+  ASSERT_TRUE(registry->ListModels(&context, list, &models).ok());
+  ASSERT_EQ(models.models_size(), 1);
+  const std::string& report = models.models(0).report_json();
+  EXPECT_NE(report.find("\"selected\":\"" + call.result.selected() + "\""), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"candidates\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gyrocomp::testing

@@ -9,27 +9,18 @@
 
 #include "core/data/preprocess.h"
 #include "core/live/live_score.h"
-#include "core/metrics/pooled.h"
 #include "core/train/fit.h"
+#include "core/train/heldout_live.h"
 #include "core/train/recipe_options.h"
 #include "core/train/record_split.h"
 #include "gtest/gtest.h"
-#include "sim/simulator.h"
+#include "tests/testutil/scenario_records.h"
 
 namespace gyrocomp {
 namespace {
 
 std::vector<Record> Simulated(double duration_s) {
-  sim::SimOptions o;
-  o.duration_s = duration_s;
-  std::vector<Record> out;
-  for (sim::Scenario s :
-       {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
-    sim::SimulatedRecord r = sim::Simulate("DILAG-1002", s, 1, o).value();
-    r.record.name = std::string(sim::ScenarioName(s));
-    out.push_back(std::move(r.record));
-  }
-  return out;
+  return testing::ScenarioRecords("DILAG-1002", 1, duration_s);
 }
 
 std::vector<std::string> Names(const std::vector<Record>& records) {
@@ -38,13 +29,8 @@ std::vector<std::string> Names(const std::vector<Record>& records) {
   return names;
 }
 
-double Pooled(const std::vector<HeldOutRecordScore>& rows) {
-  PooledRatio pooled;
-  for (const HeldOutRecordScore& r : rows) {
-    pooled.Add(r.std_before_hz, r.std_after_hz, static_cast<double>(r.num_samples) - 1.0);
-  }
-  return pooled.Ratio();
-}
+// The dof-weighted pool validation_ratio is documented to be.
+double Pooled(const std::vector<HeldOutRecordScore>& rows) { return PooledHeldOutRatio(rows); }
 
 // The selection records Fit scores: each record preprocessed, its tail held
 // out (core/train/record_split.h).

@@ -197,6 +197,27 @@ TEST(StartOutputErrorTest, LeaveOneRecordOutEqualsAnExplicitRefit) {
   }
 }
 
+TEST(StartOutputErrorTest, HeldOutSolutionsAreTheOnesBehindTheHeldOutCurves) {
+  const std::vector<DriftRecord> records = MakeRecords();
+  auto member = StartOutputError(kShape, records, OutputErrorOptions{}, 5);
+  ASSERT_TRUE(member.ok()) << member.status();
+  ASSERT_EQ(member->held_out_theta.size(), records.size());
+  for (std::size_t q = 0; q < records.size(); ++q) {
+    const Eigen::VectorXd& theta = member->held_out_theta[q];
+    const Eigen::VectorXd curve = DenseBasis(member->network, records[q]) * theta;
+    const double scale = curve.lpNorm<Eigen::Infinity>();
+    EXPECT_LT((curve - member->held_out_drift[q]).lpNorm<Eigen::Infinity>(), 1e-9 * scale)
+        << "record " << q;
+    // SetOutputLayer makes the network the record is scored on.
+    Network without = member->network;
+    const Eigen::VectorXd modes = SetOutputLayer(theta, false, without);
+    EXPECT_EQ(OutputLayer(without), theta.head(kHidden + 1)) << "record " << q;
+    EXPECT_EQ(modes.size(), 0);
+    EXPECT_EQ(without.params().head(without.num_params() - kHidden - 1),
+              member->network.params().head(member->network.num_params() - kHidden - 1));
+  }
+}
+
 // With the ridge on, the held-out solve keeps the full set's ridge level
 // (header step 3: one K x K solve with the record's share removed).
 TEST(StartOutputErrorTest, LeaveOneRecordOutKeepsTheFullSetsRidge) {

@@ -80,6 +80,35 @@ TEST(ReportJsonTest, HeldOutRecordsAreStoredWithTheirBasis) {
   EXPECT_EQ(j["validation_ratio"].get<double>(), 0.25);
 }
 
+TEST(ReportJsonTest, AFamilySelectionListsEveryCandidateAndTheWinner) {
+  FitReport r = NewReport();
+  EXPECT_FALSE(nlohmann::json::parse(FitReportToJson(r)).contains("candidates"));
+  r.candidates = {{.recipe = "oe",
+                   .heldout_ratio = 1.07,
+                   .selection_score = 0.9,
+                   .worst_record_ratio = 1.4,
+                   .rejected = true,
+                   .seconds = 0.5},
+                  {.recipe = "oe:hop_tracking=0",
+                   .heldout_ratio = 0.5,
+                   .selection_score = 0.6,
+                   .worst_record_ratio = 0.8,
+                   .rejected = false,
+                   .seconds = 0.4}};
+  r.selected = "oe:hop_tracking=0";
+  r.selection_reason = "oe:hop_tracking=0 has the lowest selection score";
+  const nlohmann::json j = nlohmann::json::parse(FitReportToJson(r));
+  ASSERT_EQ(j["candidates"].size(), 2u);
+  EXPECT_EQ(j["candidates"][0]["recipe"], "oe");
+  EXPECT_EQ(j["candidates"][0]["heldout_ratio"].get<double>(), 1.07);
+  EXPECT_EQ(j["candidates"][0]["selection_score"].get<double>(), 0.9);
+  EXPECT_EQ(j["candidates"][0]["worst_record_ratio"].get<double>(), 1.4);
+  EXPECT_EQ(j["candidates"][0]["rejected"], true);
+  EXPECT_EQ(j["candidates"][1]["rejected"], false);
+  EXPECT_EQ(j["selected"], "oe:hop_tracking=0");
+  EXPECT_EQ(j["selection_reason"], r.selection_reason);
+}
+
 TEST(ReportJsonTest, AReportWithoutHeldOutRecordsHasTheOldKeysOnly) {
   FitReport r = NewReport();
   r.heldout_basis.clear();
