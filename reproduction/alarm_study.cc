@@ -70,11 +70,7 @@ absl::StatusOr<Record> Simulated(const sim::GyroParams& params, sim::Scenario sc
 absl::StatusOr<AlarmStudy> RunAlarmStudy(const AlarmStudyOptions& options,
                                          const std::function<void(const std::string&)>& on_status) {
   AlarmStudy study;
-  // `oe`, the recipe the monitor's options were calibrated with, not the
-  // default `auto`: trained on these six records, auto stores
-  // oe:hop_tracking=0 for some easy gyros, and the untracked hops then
-  // read as drift (docs/RELIABILITY.md "Drift alarms").
-  GYRO_ASSIGN_OR_RETURN(const Recipe recipe, RecipeByName("oe"));
+  GYRO_ASSIGN_OR_RETURN(const Recipe recipe, RecipeByName(DefaultRecipeName()));
   for (int g = 1; g <= options.gyros; ++g) {
     AlarmStudyGyro gyro;
     gyro.serial = absl::StrFormat("%s%04d", options.serial_prefix, g);

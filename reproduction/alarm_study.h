@@ -14,7 +14,7 @@
 namespace gyrocomp {
 
 // The drift alarms' detection study (docs/RELIABILITY.md "Drift alarms"):
-// per simulated gyro, a model of recipe `oe` is trained on six
+// per simulated gyro, a model of the default recipe is trained on six
 // healthy records (seeds 1-2 of each scenario), then
 //   - a healthy day streams through it: four 6-hour records in turn
 //     (start-up, mode hops, current steps, mode hops; 10 events in each warm

@@ -53,40 +53,116 @@ absl::StatusOr<std::vector<HeldOutRecordScore>> HeldOutScores(const std::string&
 
 bool WorseThanNone(double ratio) { return !(ratio < 1.0); }  // NaN included
 
-std::string Reason(const std::vector<CandidateScore>& candidates, std::size_t best,
-                   std::size_t records) {
-  std::vector<std::string> rejected;
-  for (const CandidateScore& c : candidates) {
-    if (c.rejected) rejected.push_back(c.recipe);
+// Candidate k's comparison with the default, as a sentence fragment.
+std::string Against(const std::vector<CandidateHeldOut>& candidates, std::size_t k) {
+  const PairedComparison c = ComparePaired(candidates[0].records, candidates[k].records);
+  if (c.records < 2) {
+    return absl::StrFormat("%s: no paired held-out records to compare", candidates[k].score.recipe);
   }
-  const CandidateScore& w = candidates[best];
+  return absl::StrFormat("%s: held-out ratios x%.3f of %s's, standard error x%.3f",
+                         candidates[k].score.recipe, std::exp(c.mean_log_diff),
+                         candidates[0].score.recipe, std::exp(c.standard_error));
+}
+
+std::string Reason(const std::vector<CandidateHeldOut>& candidates, std::size_t best) {
+  std::vector<std::string> rejected;
+  for (const CandidateHeldOut& c : candidates) {
+    if (c.score.rejected) rejected.push_back(c.score.recipe);
+  }
+  const CandidateScore& w = candidates[best].score;
+  const CandidateScore& d = candidates[0].score;
+  const std::size_t records = candidates[best].records.size();
+  const std::string tail = rejected.empty()
+                               ? ""
+                               : absl::StrCat("; rejected as worse than no compensation: ",
+                                              absl::StrJoin(rejected, ", "));
   if (w.rejected) {
     return absl::StrFormat(
         "every candidate was worse than no compensation on held-out records; %s is the least bad "
         "(selection score %.4f, held-out ratio %.4f)",
         w.recipe, w.selection_score, w.heldout_ratio);
   }
+  if (d.rejected) {
+    return absl::StrFormat(
+        "the default %s was worse than no compensation on held-out records; %s has the lowest "
+        "selection score of the others (%.4f: geometric mean of %d training records' "
+        "leave-one-record-out ratios on the live path; held-out ratio %.4f)%s",
+        d.recipe, w.recipe, w.selection_score, records, w.heldout_ratio, tail);
+  }
+  if (best == 0) {
+    std::vector<std::string> others;
+    for (std::size_t k = 1; k < candidates.size(); ++k) {
+      if (!candidates[k].score.rejected) others.push_back(Against(candidates, k));
+    }
+    return absl::StrFormat(
+        "%s, the default, kept: no other candidate beat it by more than one standard error on %d "
+        "training records held out one at a time on the live path (%s; selection score %.4f, "
+        "held-out ratio %.4f)%s",
+        w.recipe, records, others.empty() ? "no other candidate left" : absl::StrJoin(others, "; "),
+        w.selection_score, w.heldout_ratio, tail);
+  }
   return absl::StrFormat(
-      "%s has the lowest selection score of %d candidates (%.4f: root mean square of %d training "
-      "records' leave-one-record-out ratios on the live path; held-out ratio %.4f)%s",
-      w.recipe, candidates.size(), w.selection_score, records, w.heldout_ratio,
-      rejected.empty() ? ""
-                       : absl::StrCat("; rejected as worse than no compensation: ",
-                                      absl::StrJoin(rejected, ", "))
-                             .c_str());
+      "%s beat the default %s by more than one standard error on %d training records held out one "
+      "at a time on the live path (%s; selection score %.4f against %.4f, held-out ratio %.4f "
+      "against %.4f)%s",
+      w.recipe, d.recipe, records, Against(candidates, best), w.selection_score, d.selection_score,
+      w.heldout_ratio, d.heldout_ratio, tail);
+}
+
+// Whether a beats b on score: lower, and a NaN never beats a number.
+bool LowerScore(const CandidateScore& a, const CandidateScore& b) {
+  return a.selection_score < b.selection_score ||
+         (std::isnan(b.selection_score) && !std::isnan(a.selection_score));
 }
 
 }  // namespace
 
-std::size_t PickCandidate(const std::vector<CandidateScore>& candidates) {
+PairedComparison ComparePaired(const std::vector<HeldOutRecordScore>& base,
+                               const std::vector<HeldOutRecordScore>& other) {
+  PairedComparison c;
+  if (base.size() != other.size()) return c;
+  std::vector<double> d;
+  for (std::size_t r = 0; r < base.size(); ++r) {
+    if (base[r].name != other[r].name || base[r].index != other[r].index) return c;
+    d.push_back(std::log(other[r].ratio) - std::log(base[r].ratio));
+  }
+  c.records = static_cast<int>(d.size());
+  if (d.empty()) return c;
+  double sum = 0.0;
+  for (double x : d) sum += x;
+  c.mean_log_diff = sum / static_cast<double>(d.size());
+  if (d.size() < 2) return c;
+  double sq = 0.0;
+  for (double x : d) sq += (x - c.mean_log_diff) * (x - c.mean_log_diff);
+  const double n = static_cast<double>(d.size());
+  c.standard_error = std::sqrt(sq / (n - 1.0) / n);
+  return c;
+}
+
+bool BeatsDefault(const PairedComparison& c) {
+  return c.records >= 2 && c.mean_log_diff + c.standard_error < 0.0;  // false for NaN
+}
+
+std::size_t PickCandidate(const std::vector<CandidateHeldOut>& candidates) {
   std::size_t best = 0;
+  if (!candidates[0].score.rejected) {
+    // The default stays unless another beats it beyond the held-out noise.
+    for (std::size_t k = 1; k < candidates.size(); ++k) {
+      const CandidateHeldOut& a = candidates[k];
+      if (a.score.rejected || !BeatsDefault(ComparePaired(candidates[0].records, a.records))) {
+        continue;
+      }
+      if (best == 0 || LowerScore(a.score, candidates[best].score)) best = k;
+    }
+    return best;
+  }
   for (std::size_t k = 1; k < candidates.size(); ++k) {
-    const CandidateScore& a = candidates[k];
-    const CandidateScore& b = candidates[best];
+    const CandidateScore& a = candidates[k].score;
+    const CandidateScore& b = candidates[best].score;
     // Not rejected beats rejected; then the lower score (NaN never wins).
     if (a.rejected != b.rejected) {
       if (!a.rejected) best = k;
-    } else if (a.selection_score < b.selection_score || std::isnan(b.selection_score)) {
+    } else if (LowerScore(a, b)) {
       best = k;
     }
   }
@@ -95,16 +171,18 @@ std::size_t PickCandidate(const std::vector<CandidateScore>& candidates) {
 
 double SelectionScore(const std::vector<HeldOutRecordScore>& records) {
   if (records.empty()) return 0.0;
-  double sq = 0.0;
-  for (const HeldOutRecordScore& r : records) sq += r.ratio * r.ratio;
-  return std::sqrt(sq / static_cast<double>(records.size()));
+  double sum = 0.0;
+  for (const HeldOutRecordScore& r : records) {
+    if (!(r.ratio > 0.0) || !std::isfinite(r.ratio)) return std::nan("");
+    sum += std::log(r.ratio);
+  }
+  return std::exp(sum / static_cast<double>(records.size()));
 }
 
 absl::StatusOr<FitResult> FitFamilies(const std::string& serial, const std::vector<Record>& records,
                                       const Recipe& recipe, const FitHooks& hooks) {
-  std::vector<CandidateScore> scores;
+  std::vector<CandidateHeldOut> scores;
   std::vector<FitResult> fits;
-  std::size_t heldout_records = 0;
   for (std::size_t k = 0; k < recipe.candidates.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
     const std::string& spec = recipe.candidates[k];
@@ -131,8 +209,7 @@ absl::StatusOr<FitResult> FitFamilies(const std::string& serial, const std::vect
     }
     s.rejected = WorseThanNone(s.heldout_ratio) || WorseThanNone(s.selection_score);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    heldout_records = held.size();
-    scores.push_back(std::move(s));
+    scores.push_back({std::move(s), held});
     fits.push_back(std::move(fit));
   }
   if (fits.empty()) {
@@ -142,9 +219,9 @@ absl::StatusOr<FitResult> FitFamilies(const std::string& serial, const std::vect
   FitResult out = std::move(fits[best]);
   out.model.recipe = recipe.name;
   out.report.recipe = recipe.name;
-  out.report.selected = scores[best].recipe;
-  out.report.selection_reason = Reason(scores, best, heldout_records);
-  out.report.candidates = std::move(scores);
+  out.report.selected = scores[best].score.recipe;
+  out.report.selection_reason = Reason(scores, best);
+  for (CandidateHeldOut& c : scores) out.report.candidates.push_back(std::move(c.score));
   return out;
 }
 

@@ -57,13 +57,13 @@ inline constexpr char kHeldOutTraining[] = "training";   // no tail was long eno
 struct CandidateScore {
   std::string recipe;  // the candidate's spec, e.g. "oe:hop_tracking=0"
   // Its leave-one-record-out scores on the live path: the pooled held-out
-  // ratio, and the selection score (root mean square of the records'
-  // ratios: every record counts the same, whatever its raw spread).
+  // ratio, and the selection score (geometric mean of the records' ratios:
+  // every record counts the same, whatever its raw spread).
   double heldout_ratio = 0.0;
   double selection_score = 0.0;
   double worst_record_ratio = 0.0;
   // Worse than no compensation on the held-out records (heldout_ratio or
-  // selection_score >= 1): never chosen over a candidate that is not.
+  // selection_score >= 1): never chosen over one that is not (the rule).
   bool rejected = false;
   double seconds = 0.0;  // wall time of its fit and held-out scoring
 };

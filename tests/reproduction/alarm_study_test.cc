@@ -3,6 +3,8 @@
 // serials AGEING-0001..0020, seeds 901 on; this runs FLEET-0001.. on seeds
 // 5001 on. GYROCOMP_ALARM_STUDY_GYROS sets the number of gyros (6 here; the
 // 20-gyro figures in docs/RELIABILITY.md "Drift alarms" come from 20).
+// GYROCOMP_ALARM_STUDY_TUNING=1 runs the tuning gyros instead (AGEING-,
+// seeds 901 on), for choosing options without reading the held-out ones.
 
 #include "reproduction/alarm_study.h"
 
@@ -17,8 +19,9 @@ namespace {
 
 TEST(AlarmStudyTest, AgedGyrosAlarmWithinHalfAnHourAndHealthyDaysStayQuiet) {
   AlarmStudyOptions options;
-  options.serial_prefix = "FLEET-";
-  options.first_seed = 5001;
+  const bool tuning = std::getenv("GYROCOMP_ALARM_STUDY_TUNING") != nullptr;
+  options.serial_prefix = tuning ? "AGEING-" : "FLEET-";
+  options.first_seed = tuning ? 901 : 5001;
   const char* gyros = std::getenv("GYROCOMP_ALARM_STUDY_GYROS");
   options.gyros = gyros != nullptr ? std::atoi(gyros) : 6;
   const auto study =

@@ -141,10 +141,11 @@ TEST(ReproductionPinsTest, HardProfile) {
                     {"oe", "current", 0.1246},     {"oe", "startup-disjoint", 0.4961},
                     {"linear", "startup", 0.5076}, {"linear", "modehop", 0.9212},
                     {"linear", "current", 0.3532}, {"linear", "startup-disjoint", 0.6695},
-                    {"auto", "startup", 0.1915},   {"auto", "modehop", 0.5315},
-                    {"auto", "current", 0.0978},   {"auto", "startup-disjoint", 0.4715}});
-  // The default never makes mode hops worse than uncompensated, as oe does
-  // here.
+                    {"auto", "startup", 0.1747},   {"auto", "modehop", 0.5687},
+                    {"auto", "current", 0.0976},   {"auto", "startup-disjoint", 0.4889}});
+  // The default, pooled over these serials, does not make mode hops worse
+  // than uncompensated, as oe does here (one of the six keeps oe: hop
+  // tracking=0 did not beat it by a standard error on its training records).
   EXPECT_LT(rows.at({"auto", "modehop"}).ratio, 1.0);
   // The bound's interval is over serials: one per serial, the bound's own
   // ratio to itself is 1, and the default's interval holds its median.
