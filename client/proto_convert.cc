@@ -148,6 +148,15 @@ TrainResult FromProto(const v1::TrainResult& r) {
   out.confidence_samples = r.confidence_samples();
   out.alias_set = r.alias_set();
   out.elapsed_s = r.elapsed_s();
+  for (const v1::CandidateScore& c : r.candidates()) {
+    out.candidates.push_back({.recipe = c.recipe(),
+                              .heldout_ratio = c.heldout_ratio(),
+                              .selection_score = c.selection_score(),
+                              .worst_record_ratio = c.worst_record_ratio(),
+                              .rejected = c.rejected()});
+  }
+  out.selected = r.selected();
+  out.selection_reason = r.selection_reason();
   if (r.has_training_score()) out.training_score = FromProto(r.training_score());
   return out;
 }

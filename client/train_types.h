@@ -78,6 +78,12 @@ struct TrainResult {
   long confidence_samples = 0;
   std::string alias_set;   // empty when none
   double elapsed_s = 0.0;  // server-side training time, s
+  // Family selection only (the default recipe `auto`; empty otherwise):
+  // every candidate's held-out scores in the recipe's order (seconds is
+  // not sent and stays 0), the spec of the one stored, and why.
+  std::vector<CandidateScore> candidates;
+  std::string selected;
+  std::string selection_reason;
   // The stored model scored on all its training records, pooled, with the
   // noise coefficients and the gyro's scale factor (in-sample: the after
   // figures are optimistic); absent when the server did not score them.

@@ -7,6 +7,7 @@
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/progress.h"
+#include "client/cli/selection_output.h"
 #include "client/cli/table.h"
 #include "core/model/model_file.h"
 #include "core/train/fit.h"
@@ -61,18 +62,7 @@ int RunFit(const FitArgs& a) {
   const FitReport& r = fit->report;
   if (a.json) {
     nlohmann::json j = ReportJson(r);
-    if (!r.candidates.empty()) {
-      nlohmann::json rows = nlohmann::json::array();
-      for (const CandidateScore& c : r.candidates) {
-        rows.push_back({{"recipe", c.recipe},
-                        {"heldout_ratio", c.heldout_ratio},
-                        {"selection_score", c.selection_score},
-                        {"rejected", c.rejected}});
-      }
-      j["candidates"] = std::move(rows);
-      j["selected"] = r.selected;
-      j["selection_reason"] = r.selection_reason;
-    }
+    AddSelectionJson(j, r.candidates, r.selected, r.selection_reason);
     j["serial"] = a.serial;
     j["model"] = a.out;
     std::cout << j.dump(2) << '\n';
@@ -91,8 +81,7 @@ int RunFit(const FitArgs& a) {
   }
   std::cout << ")\n";
   std::cout << ConfidenceLine(r.confidence_scale, r.confidence_coverage, r.confidence_samples);
-  if (!r.selected.empty())
-    std::cout << "selected " << r.selected << ": " << r.selection_reason << '\n';
+  std::cout << SelectionText(r.candidates, r.selected, r.selection_reason);
   return kExitOk;
 }
 

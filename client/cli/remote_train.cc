@@ -13,6 +13,7 @@
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_progress.h"
 #include "client/cli/remote_verbs.h"
+#include "client/cli/selection_output.h"
 #include "client/cli/table.h"
 #include "client/cli/units_flags.h"
 
@@ -51,6 +52,8 @@ void PrintResult(const TrainResult& r, const UnitsChoice& units) {
     }
     s.Print(std::cout);
   }
+  if (!r.candidates.empty())
+    std::cout << '\n' << SelectionText(r.candidates, r.selected, r.selection_reason);
   std::cout << ConfidenceLine(r.confidence_scale, r.confidence_coverage, r.confidence_samples);
   if (r.training_score.has_value()) {
     std::cout << '\n';
@@ -108,6 +111,7 @@ int RunTrain(const TrainArgs& a) {
   }
   if (a.remote.json) {
     nlohmann::json j = ToJson(*result);
+    AddSelectionJson(j, result->candidates, result->selected, result->selection_reason);
     if (result->training_score.has_value()) {
       j["training_score"] = ToJson(*result->training_score, *units);
     }

@@ -166,6 +166,58 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   EXPECT_EQ(Json(r)["deleted_version"], 2);
 }
 
+// The default recipe (auto) selects between families: the client library's
+// TrainResult carries every candidate, the one stored and why, and
+// `gyrocomp train` prints them (a table and a line) and puts them in --json.
+TEST_F(RemoteCliTest, TrainWithTheDefaultRecipeShowsItsFamilySelection) {
+  const std::vector<Record> recs = testing::StartupRecords("GYRO-A1", 3);
+  std::unique_ptr<Client> client = Connect();
+  ASSERT_NE(client, nullptr);
+  TrainSpec spec;
+  spec.serial = "GYRO-A1";  // no recipe: the server's default
+  GYRO_ASSERT_OK_AND_ASSIGN(TrainResult result, client->Train(spec, recs));
+  EXPECT_EQ(result.recipe, "auto");
+  ASSERT_EQ(result.candidates.size(), 2u);
+  EXPECT_EQ(result.candidates[0].recipe, "oe");
+  EXPECT_EQ(result.candidates[1].recipe, "oe:hop_tracking=0");
+  for (const CandidateScore& c : result.candidates) {
+    EXPECT_GT(c.heldout_ratio, 0.0) << c.recipe;
+    EXPECT_GT(c.selection_score, 0.0) << c.recipe;
+    EXPECT_GE(c.worst_record_ratio, c.selection_score * 0.999) << c.recipe;
+  }
+  EXPECT_TRUE(result.selected == "oe" || result.selected == "oe:hop_tracking=0") << result.selected;
+  EXPECT_THAT(result.selection_reason, HasSubstr(result.selected));
+
+  const std::string a = WriteRecord(dir_, "a.csv", recs[0]);
+  const std::string b = WriteRecord(dir_, "b.csv", recs[1]);
+  const std::string c = WriteRecord(dir_, "c.csv", recs[2]);
+  CliResult r = RunCli({"train", "--serial", "GYRO-A1", "--json", a, b, c}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = Json(r);
+  EXPECT_EQ(j["recipe"], "auto");
+  ASSERT_EQ(j["candidates"].size(), 2u);
+  EXPECT_EQ(j["candidates"][0]["recipe"], "oe");
+  EXPECT_EQ(j["candidates"][1]["recipe"], "oe:hop_tracking=0");
+  EXPECT_TRUE(j["candidates"][1].contains("worst_record_ratio"));
+  EXPECT_TRUE(j["candidates"][1].contains("rejected"));
+  // The same records and seed: the same choice, the same reason.
+  EXPECT_EQ(j["selected"], result.selected);
+  EXPECT_EQ(j["selection_reason"], result.selection_reason);
+  EXPECT_DOUBLE_EQ(j["candidates"][0]["selection_score"].get<double>(),
+                   result.candidates[0].selection_score);
+
+  r = RunCli({"train", "--serial", "GYRO-A1", a, b, c}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("selection_score"));
+  EXPECT_THAT(r.out, HasSubstr("oe:hop_tracking=0"));
+  EXPECT_THAT(r.out, HasSubstr("selected " + result.selected + ": " + result.selection_reason));
+
+  // A recipe without family selection shows none.
+  r = RunCli({"train", "--serial", "GYRO-A1", "--recipe", "linear", "--json", a, b}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(Json(r).contains("candidates"));
+}
+
 TEST_F(RemoteCliTest, CompensateWritesTheServersNumbersExactly) {
   const std::vector<Record> recs = testing::StartupRecords("GYRO-L2", 2);
   std::unique_ptr<Client> client = Connect();
