@@ -7,6 +7,7 @@
 #include "client/cli/inputs.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/progress.h"
+#include "client/cli/selection_output.h"
 #include "client/cli/table.h"
 #include "core/model/model_file.h"
 #include "core/train/fit.h"
@@ -61,6 +62,7 @@ int RunFit(const FitArgs& a) {
   const FitReport& r = fit->report;
   if (a.json) {
     nlohmann::json j = ReportJson(r);
+    AddSelectionJson(j, r.candidates, r.selected, r.selection_reason);
     j["serial"] = a.serial;
     j["model"] = a.out;
     std::cout << j.dump(2) << '\n';
@@ -79,6 +81,7 @@ int RunFit(const FitArgs& a) {
   }
   std::cout << ")\n";
   std::cout << ConfidenceLine(r.confidence_scale, r.confidence_coverage, r.confidence_samples);
+  std::cout << SelectionText(r.candidates, r.selected, r.selection_reason);
   return kExitOk;
 }
 
