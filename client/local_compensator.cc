@@ -6,8 +6,8 @@
 #include "core/base/file_io.h"
 #include "core/data/sample_channels.h"
 #include "core/live/live_score.h"
-#include "core/model/export_file.h"
 #include "core/model/model_codec.h"
+#include "core/model/model_file.h"
 
 namespace gyrocomp {
 
@@ -23,8 +23,9 @@ absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(const std::str
 }
 
 absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_view file_bytes) {
-  absl::StatusOr<ExportedModel> exported = DecodeExportFile(file_bytes);
-  if (!exported.ok()) return exported.status();
+  absl::StatusOr<ModelFile> decoded = DecodeModelFile(file_bytes);
+  if (!decoded.ok()) return decoded.status();
+  const ExportedModel* exported = &decoded->file;
   ModelInfo info;
   info.serial = exported->serial;
   info.version = exported->version;
@@ -37,7 +38,8 @@ absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_vi
   info.created_at = exported->created_at;
   info.model_size_bytes = static_cast<std::int64_t>(exported->model_bytes.size());
   info.scale_factor_hz_per_deg_per_h = exported->scale_factor_hz_per_deg_per_h.value_or(0.0);
-  return FromModelBytes(exported->model_bytes, std::move(info));
+  return LocalCompensator(std::make_shared<const Model>(std::move(decoded->model)),
+                          std::move(info));
 }
 
 absl::StatusOr<LocalCompensator> LocalCompensator::FromModelBytes(std::string_view model_bytes,

@@ -19,8 +19,8 @@
 namespace gyrocomp {
 
 // Compensates in-process with one model and no network: the way navigation
-// software runs offline. Load a model once, from an export file
-// (`gyrocomp models export`, Client::ExportModel) or from the model bytes of
+// software runs offline. Load a model once, from a model file
+// (`gyrocomp fit`, `gyrocomp models export`, Client::ExportModel) or from the model bytes of
 // Client::GetModel(..., include_model = true), then compensate records or
 // live sample streams.
 //
@@ -36,7 +36,9 @@ namespace gyrocomp {
 // model.
 class LocalCompensator {
  public:
-  // Reads and verifies an export file ("GYROEXP" format). NOT_FOUND /
+  // Reads and verifies a model file (core/model/model_file.h: what
+  // `gyrocomp fit` and `gyrocomp models export` write, and the bare model
+  // files older `fit` builds wrote). NOT_FOUND /
   // PERMISSION_DENIED naming the path when it cannot be read; DATA_LOSS for
   // a truncated or corrupt file (checksum, metadata, model digest, model
   // bytes); FAILED_PRECONDITION for a format version this build does not

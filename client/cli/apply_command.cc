@@ -18,8 +18,9 @@ struct ApplyArgs {
 };
 
 int RunApply(const ApplyArgs& a) {
-  auto model = LoadModelFile(a.model);
-  if (!model.ok()) return Fail(model.status());
+  auto file = LoadModelFile(a.model);
+  if (!file.ok()) return Fail(file.status());
+  const Model& model = file->model;
   auto records = ReadCsvFile(a.input);
   if (!records.ok()) return Fail(records.status());
   if (records->size() != 1) {
@@ -30,9 +31,9 @@ int RunApply(const ApplyArgs& a) {
   const Record& rec = records->front();
   // The Compensate stream's checks and live path, the record as one batch.
   PeriodCheck period;
-  period.model_period_s = model->sample_period_s;
+  period.model_period_s = model.sample_period_s;
   period.allow_mismatch = a.allow_period_mismatch;
-  period.model_label = "model " + model->serial;
+  period.model_label = "model " + model.serial;
   RecordCursor cursor(period);
   BatchView view;
   view.record_name = rec.name;
@@ -42,7 +43,7 @@ int RunApply(const ApplyArgs& a) {
   if (absl::Status s = cursor.Accept(view, nullptr); !s.ok()) return Fail(s);
   LiveOptions options;
   options.bridge_gaps = !a.allow_period_mismatch;
-  const LiveRun run = RunLive(*model, rec, options);
+  const LiveRun run = RunLive(model, rec, options);
   const Compensation& c = run.compensation;
   const std::vector<double> flags(run.flags.begin(), run.flags.end());
   std::vector<CsvExtraColumn> columns = {{"compensated_bias_hz", &c.compensated_bias_hz},

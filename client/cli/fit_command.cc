@@ -11,6 +11,7 @@
 #include "client/cli/table.h"
 #include "core/model/model_file.h"
 #include "core/train/fit.h"
+#include "core/train/report_json.h"
 #include "nlohmann/json.hpp"
 
 namespace gyrocomp::cli {
@@ -24,25 +25,6 @@ struct FitArgs {
   std::vector<std::string> inputs;
   bool json = false;
 };
-
-nlohmann::json ReportJson(const FitReport& r) {
-  return {{"recipe", r.recipe},
-          {"layer_sizes", r.layer_sizes},
-          {"ensemble_size", r.ensemble_size},
-          {"epochs", r.epochs},
-          {"train_rmse_hz", r.train_rmse_hz},
-          {"validation_rmse_hz", r.validation_rmse_hz},
-          {"validation_ratio", r.validation_ratio},
-          {"glitches_replaced", r.glitches_replaced},
-          {"hops_found", r.hops_found},
-          {"modes_tracked", r.modes_tracked},
-          {"confidence_scale", r.confidence_scale},
-          {"confidence_coverage", r.confidence_coverage},
-          {"confidence_samples", r.confidence_samples},
-          {"num_records", r.num_records},
-          {"num_samples", r.num_samples},
-          {"data_fingerprint", r.data_fingerprint}};
-}
 
 int RunFit(const FitArgs& a) {
   auto recipe = ResolveRecipe(a.recipe, a.options);
@@ -58,11 +40,15 @@ int RunFit(const FitArgs& a) {
   };
   auto fit = Fit(a.serial, *records, *recipe, hooks);
   if (!fit.ok()) return Fail(fit.status());
-  if (absl::Status s = SaveModelFile(a.out, fit->model); !s.ok()) return Fail(s);
   const FitReport& r = fit->report;
+  const std::string report_json = FitReportToJson(r);
+  if (absl::Status s = SaveModelFile(
+          a.out, OfflineModelFile(fit->model, report_json, r.data_fingerprint, absl::Now()));
+      !s.ok()) {
+    return Fail(s);
+  }
   if (a.json) {
-    nlohmann::json j = ReportJson(r);
-    AddSelectionJson(j, r.candidates, r.selected, r.selection_reason);
+    nlohmann::json j = nlohmann::json::parse(report_json);
     j["serial"] = a.serial;
     j["model"] = a.out;
     std::cout << j.dump(2) << '\n';
@@ -93,7 +79,8 @@ void AddFitCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
   cmd->add_option("--recipe", args->recipe, "recipe preset (default: " + DefaultRecipeName() + ")");
   cmd->add_option("--set", args->options, "recipe override key=value (repeatable)");
-  cmd->add_option("--out", args->out, "model file to write")->required();
+  cmd->add_option("--out", args->out, "model file to write (the portable .gyroexp format)")
+      ->required();
   cmd->add_option("inputs", args->inputs, "training CSV files (each one record)")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->callback([args, exit_code] { *exit_code = RunFit(*args); });

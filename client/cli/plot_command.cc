@@ -112,8 +112,9 @@ Figures TraceFigures(const std::string& name, const RecordTrace& trace, const Re
 }
 
 absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a, const UnitsChoice& units) {
-  absl::StatusOr<Model> model = LoadModelFile(a.model);
-  if (!model.ok()) return model.status();
+  absl::StatusOr<ModelFile> file = LoadModelFile(a.model);
+  if (!file.ok()) return file.status();
+  const Model& model = file->model;
   std::vector<Record> records;
   for (const std::string& path : a.inputs) {
     absl::StatusOr<std::vector<Record>> r = ReadCsvFile(path);
@@ -121,7 +122,7 @@ absl::StatusOr<std::vector<Figures>> FromModel(const PlotArgs& a, const UnitsCho
     for (Record& rec : *r) records.push_back(std::move(rec));
   }
   std::vector<RecordTrace> traces;
-  absl::StatusOr<Evaluation> evaluation = EvaluateModel(*model, records, {}, &traces);
+  absl::StatusOr<Evaluation> evaluation = EvaluateModel(model, records, {}, &traces);
   if (!evaluation.ok()) return evaluation.status();
   std::vector<Figures> out;
   for (std::size_t i = 0; i < traces.size(); ++i) {

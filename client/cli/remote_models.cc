@@ -6,6 +6,8 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -15,6 +17,7 @@
 #include "client/cli/remote_verbs.h"
 #include "client/cli/table.h"
 #include "core/base/file_io.h"
+#include "core/model/model_file.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -28,6 +31,7 @@ struct ModelsArgs {
   long long expect = -1;  // -1: no compare-and-set
   std::string file;
   std::string out;
+  std::vector<std::string> import_args;  // [serial] file
 };
 
 std::string VersionText(std::int64_t v) { return v == 0 ? "-" : std::to_string(v); }
@@ -169,9 +173,31 @@ int RunExport(Client& client, const ModelsArgs& a) {
   return kExitOk;
 }
 
-int RunImport(Client& client, const ModelsArgs& a) {
+// `models import [SERIAL] FILE` (alias `push`): without SERIAL, the serial
+// the file carries.
+int RunImport(Client& client, const ModelsArgs& args) {
+  ModelsArgs a = args;
+  if (a.import_args.size() == 2) {
+    a.serial = a.import_args[0];
+    a.file = a.import_args[1];
+  } else {
+    a.file = a.import_args.at(0);
+  }
+  if (!a.serial.empty() && !args.serial.empty() && a.serial != args.serial) {
+    return Fail(absl::InvalidArgumentError("the serial is given twice, as '" + args.serial +
+                                           "' and '" + a.serial + "'"));
+  }
+  if (a.serial.empty()) a.serial = args.serial;
   absl::StatusOr<std::string> bytes = ReadFile(a.file);
   if (!bytes.ok()) return Fail(absl::NotFoundError("cannot open '" + a.file + "'"));
+  if (a.serial.empty()) {
+    absl::StatusOr<ModelFile> file = DecodeModelFile(*bytes);
+    if (!file.ok()) {
+      return Fail(absl::Status(file.status().code(),
+                               absl::StrCat("'", a.file, "': ", file.status().message())));
+    }
+    a.serial = file->file.serial;
+  }
   absl::StatusOr<ImportResult> imported = client.ImportModel(a.serial, *bytes, a.alias);
   if (!imported.ok()) return Fail(imported.status());
   if (a.remote.json) {
@@ -181,8 +207,12 @@ int RunImport(Client& client, const ModelsArgs& a) {
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "imported " << a.file << " as " << imported->info.serial << " version "
-              << imported->info.version << " (version " << imported->source_version
-              << " where it was exported)" << (a.alias.empty() ? "" : ", alias " + a.alias) << '\n';
+              << imported->info.version
+              << (imported->source_version == 0
+                      ? std::string(" (a model trained offline)")
+                      : absl::StrCat(" (version ", imported->source_version,
+                                     " where it was exported)"))
+              << (a.alias.empty() ? "" : ", alias " + a.alias) << '\n';
   }
   return kExitOk;
 }
@@ -251,18 +281,25 @@ void AddModelsCommands(CLI::App& app, int* exit_code) {
   history_cmd->add_option("--alias", history->alias, "only this alias");
 
   auto exp = std::make_shared<ModelsArgs>();
-  CLI::App* export_cmd = AddVerb(models, "export", "write a version to a portable .gyroexp file",
-                                 exp, exit_code, RunExport);
+  CLI::App* export_cmd =
+      AddVerb(models, "export", "write a version to a portable .gyroexp model file (alias: pull)",
+              exp, exit_code, RunExport);
+  export_cmd->alias("pull");
   AddSerial(export_cmd, exp.get());
   AddSelectorFlags(export_cmd, &exp->selector);
   export_cmd->add_option("--out", exp->out, "file to write (default: the suggested name)");
 
   auto imp = std::make_shared<ModelsArgs>();
   CLI::App* import_cmd =
-      AddVerb(models, "import", "store a .gyroexp file as the gyro's next version", imp, exit_code,
-              RunImport);
-  AddSerial(import_cmd, imp.get());
-  import_cmd->add_option("file", imp->file, "export file")->required();
+      AddVerb(models, "import",
+              "store a model file (models export, gyrocomp fit) as the gyro's next version "
+              "(alias: push)",
+              imp, exit_code, RunImport);
+  import_cmd->alias("push");
+  import_cmd->add_option("--serial", imp->serial, "gyro serial (default: the file's)");
+  import_cmd->add_option("args", imp->import_args, "[SERIAL] FILE: the model file to store")
+      ->required()
+      ->expected(1, 2);
   import_cmd->add_option("--alias", imp->alias, "alias to point at the imported version");
 
   auto del = std::make_shared<ModelsArgs>();

@@ -16,6 +16,7 @@
 #include "client/cli/selection_output.h"
 #include "client/cli/table.h"
 #include "client/cli/units_flags.h"
+#include "core/train/report_json.h"
 
 namespace gyrocomp::cli {
 namespace {

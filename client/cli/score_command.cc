@@ -22,13 +22,14 @@ struct ScoreArgs {
 int RunScore(const ScoreArgs& a) {
   absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
   if (!units.ok()) return Fail(units.status());
-  auto model = LoadModelFile(a.model);
-  if (!model.ok()) return Fail(model.status());
+  auto file = LoadModelFile(a.model);
+  if (!file.ok()) return Fail(file.status());
+  const Model& model = file->model;
   auto records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
   EvaluateOptions options;
   options.offline_hampel = a.offline_hampel;
-  auto evaluation = EvaluateModel(*model, *records, options);
+  auto evaluation = EvaluateModel(model, *records, options);
   if (!evaluation.ok()) return Fail(evaluation.status());
   if (a.json) {
     std::cout << EvaluationJson(*evaluation, *units).dump(2) << '\n';

@@ -7,22 +7,6 @@
 
 namespace gyrocomp::cli {
 
-void AddSelectionJson(nlohmann::json& j, const std::vector<CandidateScore>& candidates,
-                      const std::string& selected, const std::string& reason) {
-  if (candidates.empty()) return;
-  nlohmann::json rows = nlohmann::json::array();
-  for (const CandidateScore& c : candidates) {
-    rows.push_back({{"recipe", c.recipe},
-                    {"heldout_ratio", c.heldout_ratio},
-                    {"selection_score", c.selection_score},
-                    {"worst_record_ratio", c.worst_record_ratio},
-                    {"rejected", c.rejected}});
-  }
-  j["candidates"] = std::move(rows);
-  j["selected"] = selected;
-  j["selection_reason"] = reason;
-}
-
 std::string SelectionText(const std::vector<CandidateScore>& candidates,
                           const std::string& selected, const std::string& reason) {
   if (candidates.empty()) return "";

@@ -13,7 +13,7 @@
 namespace gyrocomp {
 namespace {
 
-constexpr std::string_view kMagic("GYROMDL\0", 8);
+constexpr std::string_view kMagic = kModelCodecMagic;
 constexpr std::size_t kDigestBytes = 32;
 constexpr std::uint32_t kMaxString = 4096;
 constexpr std::uint32_t kMaxMembers = 64;

@@ -25,6 +25,7 @@ namespace gyrocomp {
 // same as before; every version is read.
 inline constexpr int kModelFormatVersion = 3;
 inline constexpr int kOldestModelFormatVersion = 1;
+inline constexpr std::string_view kModelCodecMagic("GYROMDL\0", 8);
 
 std::string EncodeModel(const Model& model);
 

@@ -4,7 +4,7 @@
 
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
-#include "core/model/model_codec.h"
+#include "core/model/model_file.h"
 
 namespace gyrocomp {
 namespace {
@@ -48,18 +48,15 @@ absl::StatusOr<ImportedModel> ImportExportFile(ModelStore& store, const std::str
   if (!set_alias.empty()) {
     if (absl::Status s = ValidateAlias(set_alias); !s.ok()) return s;
   }
-  absl::StatusOr<ExportedModel> exported = DecodeExportFile(file);
-  if (!exported.ok()) return exported.status();
+  absl::StatusOr<ModelFile> decoded = DecodeModelFile(file);
+  if (!decoded.ok()) return decoded.status();
+  ExportedModel* exported = &decoded->file;
   if (exported->serial != serial) {
-    return SerialMismatch("the export file holds a model of serial", exported->serial, serial);
+    return SerialMismatch("the model file holds a model of serial", exported->serial, serial);
   }
-  absl::StatusOr<Model> model = DecodeModel(exported->model_bytes);
-  if (!model.ok()) {
-    return absl::DataLossError(
-        absl::StrCat("the export file's model does not decode: ", model.status().message()));
-  }
-  if (model->serial != serial) {
-    return SerialMismatch("the export file's model belongs to serial", model->serial, serial);
+  if (decoded->model.serial != serial) {
+    return SerialMismatch("the model file's model belongs to serial", decoded->model.serial,
+                          serial);
   }
   NewModelVersion version;
   version.serial = serial;

@@ -7,8 +7,8 @@
 #include "core/metrics/units.h"
 #include "core/model/model_codec.h"
 #include "core/train/record_split.h"
+#include "core/train/report_json.h"
 #include "core/train/sweep.h"
-#include "server/engine/report_json.h"
 
 namespace gyrocomp {
 

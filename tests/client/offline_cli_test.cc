@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/model_file.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -216,17 +217,55 @@ TEST_F(OfflineCliTest, ScoreUnitsConvertExactlyAndRefuseDegreesWithoutAScaleFact
   EXPECT_NEAR(cell("std_before_deg_h"), std_hz / 2.0, 1e-3 * std_hz / 2.0);
 }
 
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The files differ only in their created_at: the models are bit-identical.
 TEST_F(OfflineCliTest, FitIsDeterministic) {
   Simulate("modehop", 3, "train.csv");
   ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out a.gcm train.csv").exit_code,
             0);
   ASSERT_EQ(Gyro("fit --serial CLI-1 --recipe lm --set restarts=2 --out b.gcm train.csv").exit_code,
             0);
-  std::ifstream a(dir_ / "a.gcm", std::ios::binary), b(dir_ / "b.gcm", std::ios::binary);
-  const std::string sa((std::istreambuf_iterator<char>(a)), {});
-  const std::string sb((std::istreambuf_iterator<char>(b)), {});
-  EXPECT_FALSE(sa.empty());
-  EXPECT_EQ(sa, sb);
+  absl::StatusOr<ModelFile> a = DecodeModelFile(ReadBytes(dir_ / "a.gcm"));
+  absl::StatusOr<ModelFile> b = DecodeModelFile(ReadBytes(dir_ / "b.gcm"));
+  ASSERT_TRUE(a.ok() && b.ok()) << a.status() << b.status();
+  EXPECT_FALSE(a->file.model_bytes.empty());
+  EXPECT_EQ(a->file.model_bytes, b->file.model_bytes);
+  EXPECT_EQ(a->file.report_json, b->file.report_json);
+}
+
+// `fit` writes the one portable model file (serial, recipe, report,
+// fingerprint), and a bare model file of an older `fit` still applies,
+// with the same output.
+TEST_F(OfflineCliTest, FitWritesThePortableFileAndOldModelFilesStillApply) {
+  Simulate("startup", 1, "train.csv");
+  Simulate("startup", 1001, "test.csv");
+  const CliRun fit =
+      Gyro("fit --serial CLI-1 --recipe lm --set restarts=1 --out m.gyroexp train.csv --json");
+  ASSERT_EQ(fit.exit_code, 0) << fit.out;
+  const std::string bytes = ReadBytes(dir_ / "m.gyroexp");
+  ASSERT_EQ(bytes.substr(0, 8), std::string("GYROEXP\0", 8));
+  absl::StatusOr<ModelFile> file = DecodeModelFile(bytes);
+  ASSERT_TRUE(file.ok()) << file.status();
+  EXPECT_EQ(file->file.serial, "CLI-1");
+  EXPECT_EQ(file->file.recipe, "lm");
+  EXPECT_EQ(file->file.version, 0);
+  const nlohmann::json report = nlohmann::json::parse(file->file.report_json);
+  EXPECT_EQ(report["recipe"], "lm");
+  EXPECT_EQ(file->file.data_fingerprint, report["data_fingerprint"]);
+
+  std::ofstream(dir_ / "old.gcm", std::ios::binary) << file->file.model_bytes;
+  ASSERT_EQ(Gyro("apply --model m.gyroexp test.csv --out new.csv").exit_code, 0);
+  ASSERT_EQ(Gyro("apply --model old.gcm test.csv --out old.csv").exit_code, 0);
+  EXPECT_EQ(ReadBytes(dir_ / "new.csv"), ReadBytes(dir_ / "old.csv"));
+  EXPECT_FALSE(ReadBytes(dir_ / "new.csv").empty());
+
+  const CliRun bad = Gyro("apply --model train.csv test.csv --out x.csv");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.out, HasSubstr("train.csv"));
 }
 
 TEST_F(OfflineCliTest, BadCsvNamesFileLineAndColumnWithExitCode2) {

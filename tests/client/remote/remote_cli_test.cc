@@ -159,11 +159,50 @@ TEST_F(RemoteCliTest, StationWorkflowWithJsonOutput) {
   EXPECT_EQ(j["model"]["version"], 2);
   EXPECT_EQ(j["source_version"], 1);
 
+  // The CLI spellings push / pull, and push without a serial: the file's.
+  const std::string pulled = dir_.File("pulled.gyroexp");
+  r = RunCli({"models", "pull", "GYRO-L1", "--version", "2", "--out", pulled}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"models", "push", pulled, "--json"}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = Json(r);
+  EXPECT_EQ(j["model"]["serial"], "GYRO-L1");
+  EXPECT_EQ(j["model"]["version"], 3);
+  EXPECT_EQ(j["source_version"], 2);
+  r = RunCli({"models", "push", "--serial", "GYRO-OTHER", pulled}, env_);
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // the file's serial is GYRO-L1
+  EXPECT_THAT(r.err, HasSubstr("GYRO-L1"));
+  r = RunCli({"models", "push", dir_.File("nothere.gyroexp")}, env_);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  r = RunCli({"models", "delete", "GYRO-L1", "3"}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
   r = RunCli({"models", "delete", "GYRO-L1", "1"}, env_);
   EXPECT_EQ(r.exit_code, 4) << r.err;  // aliased
   r = RunCli({"models", "delete", "GYRO-L1", "2", "--json"}, env_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(Json(r)["deleted_version"], 2);
+}
+
+// A model trained offline by `gyrocomp fit` is registered as it is: the
+// server stores its recipe and report, and names it a model trained offline.
+TEST_F(RemoteCliTest, PushRegistersAModelTrainedOffline) {
+  const std::string train = dir_.File("train.csv"), model = dir_.File("fit.gyroexp");
+  CliResult r = RunCli(
+      {"simulate", "--serial", "GYRO-FIT", "--scenario", "startup", "--seed", "4", "--out", train});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"fit", "--serial", "GYRO-FIT", "--recipe", "lm", "--set", "restarts=1", "--out",
+              model, train});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"models", "push", model}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("a model trained offline"));
+  r = RunCli({"models", "show", "GYRO-FIT", "--version", "1", "--json"}, env_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = Json(r);
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["recipe"], "lm");
+  EXPECT_EQ(j["report"]["recipe"], "lm");
 }
 
 // The default recipe (auto) selects between families: the client library's

@@ -1,6 +1,6 @@
 // The model card's training report through ConsoleApi over a real SQLite
 // registry: a version trained now carries its per-record held-out scores
-// (server/engine/report_json.h), and a version stored with an older report
+// (core/train/report_json.h), and a version stored with an older report
 // without them still loads with the report as it was stored.
 
 #include <memory>
@@ -8,13 +8,13 @@
 
 #include "core/model/model_codec.h"
 #include "core/train/fit.h"
+#include "core/train/report_json.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "registry/sqlite_registry.h"
 #include "server/engine/engine.h"
 #include "server/engine/open_streams.h"
-#include "server/engine/report_json.h"
 #include "server/http/console_api.h"
 #include "sim/fixtures/models.h"
 #include "tests/testutil/status_matchers.h"

@@ -1,8 +1,23 @@
-#include "server/engine/report_json.h"
-
-#include "nlohmann/json.hpp"
+#include "core/train/report_json.h"
 
 namespace gyrocomp {
+
+void AddSelectionJson(nlohmann::json& j, const std::vector<CandidateScore>& candidates,
+                      const std::string& selected, const std::string& reason) {
+  if (candidates.empty()) return;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const CandidateScore& c : candidates) {
+    rows.push_back({{"recipe", c.recipe},
+                    {"heldout_ratio", c.heldout_ratio},
+                    {"selection_score", c.selection_score},
+                    {"worst_record_ratio", c.worst_record_ratio},
+                    {"rejected", c.rejected},
+                    {"seconds", c.seconds}});
+  }
+  j["candidates"] = std::move(rows);
+  j["selected"] = selected;
+  j["selection_reason"] = reason;
+}
 
 std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep,
                             int sweep_picked) {
@@ -41,20 +56,7 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
     j["heldout_basis"] = report.heldout_basis;
     j["heldout_records"] = std::move(rows);
   }
-  if (!report.candidates.empty()) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const CandidateScore& c : report.candidates) {
-      rows.push_back({{"recipe", c.recipe},
-                      {"heldout_ratio", c.heldout_ratio},
-                      {"selection_score", c.selection_score},
-                      {"worst_record_ratio", c.worst_record_ratio},
-                      {"rejected", c.rejected},
-                      {"seconds", c.seconds}});
-    }
-    j["candidates"] = std::move(rows);
-    j["selected"] = report.selected;
-    j["selection_reason"] = report.selection_reason;
-  }
+  AddSelectionJson(j, report.candidates, report.selected, report.selection_reason);
   if (!sweep.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : sweep) {

@@ -1,10 +1,11 @@
-#ifndef GYROCOMP_SERVER_ENGINE_REPORT_JSON_H_
-#define GYROCOMP_SERVER_ENGINE_REPORT_JSON_H_
+#ifndef GYROCOMP_CORE_TRAIN_REPORT_JSON_H_
+#define GYROCOMP_CORE_TRAIN_REPORT_JSON_H_
 
 #include <string>
 #include <vector>
 
 #include "core/train/fit.h"
+#include "nlohmann/json.hpp"
 
 namespace gyrocomp {
 
@@ -19,9 +20,16 @@ namespace gyrocomp {
 // "selection_reason".
 // Reports stored before these keys existed have none of them; readers treat
 // them as optional.
+// Adds a family selection's "candidates" (rows with recipe, heldout_ratio,
+// selection_score, worst_record_ratio, rejected, seconds, in the recipe's
+// order), "selected" and "selection_reason" to `j`; nothing without
+// candidates. The one JSON form of a selection (report, `fit`, `train`).
+void AddSelectionJson(nlohmann::json& j, const std::vector<CandidateScore>& candidates,
+                      const std::string& selected, const std::string& reason);
+
 std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>& sweep = {},
                             int sweep_picked = 0);
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_SERVER_ENGINE_REPORT_JSON_H_
+#endif  // GYROCOMP_CORE_TRAIN_REPORT_JSON_H_
