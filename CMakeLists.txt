@@ -42,6 +42,7 @@ find_package(OpenSSL REQUIRED)
 
 add_subdirectory(version)
 add_subdirectory(core)
+add_subdirectory(local)  # gyrocomp_local: LocalCompensator and the model file, no gRPC
 add_subdirectory(sim)
 add_subdirectory(reproduction)
 add_subdirectory(registry)
@@ -53,6 +54,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
   add_subdirectory(server)
 endif()
 add_subdirectory(client)
+include(cmake/GyrocompInstall.cmake)  # cmake --install: components, FHS places
 
 if(GYROCOMP_BUILD_TESTS)
   enable_testing()

@@ -1,13 +1,13 @@
-# gyrocomp_client: the C++ client library (remote calls + LocalCompensator),
-# from client/*.cc, once the protocol exists.
+# gyrocomp_client: the C++ client library (remote calls), from client/*.cc,
+# once the protocol exists; offline compensation is gyrocomp_local (local/).
 if(TARGET gyrocomp_proto)
   file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(client_srcs)
     gyrocomp_library(gyrocomp_client
-      DEPS gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor absl::time
+      DEPS gyrocomp_local gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor
+           absl::time
       PRIVATE_DEPS absl::strings)
     add_library(gyrocomp::client ALIAS gyrocomp_client)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/InstallClient.cmake)
   endif()
 endif()
 

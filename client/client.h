@@ -14,13 +14,13 @@
 #include "client/client_options.h"
 #include "client/compensate_stream.h"
 #include "client/evaluate_types.h"
-#include "client/local_compensator.h"
 #include "client/model_selector.h"
 #include "client/registry_types.h"
 #include "client/serving_status.h"
 #include "client/train_types.h"
 #include "core/data/record.h"
 #include "core/model/compensator.h"
+#include "local/local_compensator.h"
 
 namespace gyrocomp {
 

@@ -7,7 +7,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "client/sample_batch.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp {
 

@@ -10,12 +10,12 @@
 #include "client/evaluate_types.h"
 #include "client/model_selector.h"
 #include "client/registry_types.h"
-#include "client/sample_batch.h"
 #include "client/train_types.h"
 #include "core/data/record.h"
 #include "gyrocomp/v1/compensation.pb.h"
 #include "gyrocomp/v1/registry.pb.h"
 #include "gyrocomp/v1/samples.pb.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp {
 

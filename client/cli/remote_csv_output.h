@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "client/sample_batch.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp::cli {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "client/sample_batch.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp::cli {
 

@@ -8,15 +8,19 @@
 // SAMPLES.csv stands in for the gyro's live output (t_s, bias_hz,
 // intensity_v); OUT.csv gets t_s, compensated_bias_hz, predicted_drift_hz.
 // Exit status 0 on success, 1 on any error.
+//
+// It needs only gyrocomp::local (no gRPC, no protobuf): build it with CMake
+// (CMakeLists.txt here) or with pkg-config:
+//   c++ -std=c++20 navigation.cc $(pkg-config --cflags --libs gyrocomp-local)
+
+#include <gyrocomp/core/data/csv.h>
+#include <gyrocomp/core/data/format_double.h>
+#include <gyrocomp/local/local_compensator.h>
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-#include "client/local_compensator.h"
-#include "core/data/csv.h"
-#include "core/data/format_double.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

@@ -5,7 +5,7 @@ project(gyrocomp_test_station LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(gyrocomp 0.1 CONFIG REQUIRED)
+find_package(gyrocomp 0.1 CONFIG REQUIRED COMPONENTS client)
 
 add_executable(test_station test_station.cc)
 target_link_libraries(test_station PRIVATE gyrocomp::client)

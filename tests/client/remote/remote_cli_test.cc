@@ -11,11 +11,11 @@
 
 #include "absl/strings/str_split.h"
 #include "client/client.h"
-#include "client/local_compensator.h"
 #include "core/data/csv.h"
 #include "core/data/format_double.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "local/local_compensator.h"
 #include "nlohmann/json.hpp"
 #include "tests/client/remote/cli_runner.h"
 #include "tests/client/remote/test_data.h"

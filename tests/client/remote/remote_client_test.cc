@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "client/client.h"
-#include "client/local_compensator.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "local/local_compensator.h"
 #include "tests/client/remote/test_data.h"
 #include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"

@@ -1,4 +1,4 @@
-#include "client/sample_batch.h"
+#include "local/sample_batch.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "client/local_compensator.h"
+#include "local/local_compensator.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
-#ifndef GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
-#define GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+#ifndef GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_
+#define GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_
 
 #include <cstdint>
 #include <memory>
@@ -8,13 +8,13 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "client/registry_types.h"
-#include "client/sample_batch.h"
 #include "core/data/record.h"
 #include "core/live/live_compensator.h"
 #include "core/live/record_cursor.h"
 #include "core/model/compensator.h"
 #include "core/model/model.h"
+#include "local/model_info.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp {
 
@@ -117,4 +117,4 @@ class LocalCompensator {
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+#endif  // GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_

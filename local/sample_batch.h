@@ -1,5 +1,5 @@
-#ifndef GYROCOMP_CLIENT_SAMPLE_BATCH_H_
-#define GYROCOMP_CLIENT_SAMPLE_BATCH_H_
+#ifndef GYROCOMP_LOCAL_SAMPLE_BATCH_H_
+#define GYROCOMP_LOCAL_SAMPLE_BATCH_H_
 
 #include <cstdint>
 #include <string>
@@ -57,4 +57,4 @@ std::vector<SampleBatch> SplitRecord(const Record& record, std::uint32_t record_
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_CLIENT_SAMPLE_BATCH_H_
+#endif  // GYROCOMP_LOCAL_SAMPLE_BATCH_H_
