@@ -21,6 +21,9 @@ if(TARGET gyrocomp_rpc)
   add_subdirectory(reliability)
 endif()
 add_subdirectory(client)
+if(TARGET gyrocomp-server AND TARGET gyrocomp)
+  add_subdirectory(python)  # the Python package against the real server
+endif()
 add_subdirectory(fleet)
 add_subdirectory(prometheus)  # the alerting rules, through promtool
 if(TARGET gyrocomp_http)
