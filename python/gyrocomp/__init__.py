@@ -19,20 +19,20 @@ from .errors import (Aborted, AlreadyExists, Cancelled, DataLoss, DeadlineExceed
                      ResourceExhausted, Unauthenticated, Unavailable)
 from .flags import SampleFlag
 from .records import Batch, Record, as_records, parse_csv, read_csv
-from .results import (AliasEvent, AliasInfo, AllanCurve, CandidateScore, CompensatedBatch,
-                      EvaluateResult, ExportedModel, GyroSummary, ImportResult, ModelDetails,
-                      ModelInfo, NoiseCoefficients, NoiseTerm, RecordScore, ScaleFactor,
-                      ScaleFactorEvent, ServerInfo, StreamInfo, SweepRow, TrainProgress,
-                      TrainResult)
+from .results import (AliasEvent, AliasInfo, AllanComparison, AllanCurve, CandidateScore,
+                      CompensatedBatch, EvaluateResult, ExportedModel, GyroSummary, ImportResult,
+                      ModelComparison, ModelDetails, ModelInfo, NoiseCoefficients, NoiseTerm,
+                      RecordScore, ScaleFactor, ScaleFactorEvent, ServerInfo, StreamInfo,
+                      SweepRow, TrainProgress, TrainResult)
 from .stream import CompensateStream
 
 __all__ = [
-    "Aborted", "AlreadyExists", "AliasEvent", "AliasInfo", "AllanCurve", "Batch", "Cancelled",
-    "CandidateScore", "Client", "CompensateStream", "CompensatedBatch", "DataLoss",
+    "Aborted", "AliasEvent", "AliasInfo", "AllanComparison", "AllanCurve", "AlreadyExists", "Batch",
+    "Cancelled", "CandidateScore", "Client", "CompensateStream", "CompensatedBatch", "DataLoss",
     "DeadlineExceeded", "Error", "EvaluateResult", "ExportedModel", "FailedPrecondition",
-    "GyroSummary", "ImportResult", "Internal", "InvalidArgument", "ModelDetails", "ModelInfo",
-    "NoiseCoefficients", "NoiseTerm", "NotFound", "PermissionDenied", "Record", "RecordScore",
-    "ResourceExhausted", "SampleFlag", "ScaleFactor", "ScaleFactorEvent", "ServerInfo",
-    "StreamInfo", "SweepRow", "TrainProgress", "TrainResult", "Unauthenticated", "Unavailable",
-    "as_records", "parse_csv", "read_csv",
+    "GyroSummary", "ImportResult", "Internal", "InvalidArgument", "ModelComparison", "ModelDetails",
+    "ModelInfo", "NoiseCoefficients", "NoiseTerm", "NotFound", "PermissionDenied", "Record",
+    "RecordScore", "ResourceExhausted", "SampleFlag", "ScaleFactor", "ScaleFactorEvent",
+    "ServerInfo", "StreamInfo", "SweepRow", "TrainProgress", "TrainResult", "Unauthenticated",
+    "Unavailable", "as_records", "parse_csv", "read_csv",
 ]

@@ -12,8 +12,8 @@ from . import _wire
 from .errors import Cancelled, Internal, InvalidArgument, Unavailable, from_rpc_error
 from .records import as_records
 from .results import (AliasEvent, AliasInfo, EvaluateResult, ExportedModel, GyroSummary,
-                      ImportResult, ModelDetails, ModelInfo, ScaleFactor, ScaleFactorEvent,
-                      ServerInfo, TrainProgress, TrainResult)
+                      ImportResult, ModelComparison, ModelDetails, ModelInfo, ScaleFactor,
+                      ScaleFactorEvent, ServerInfo, TrainProgress, TrainResult)
 from .stream import CompensateStream
 from .v1 import (compensation_pb2, compensation_pb2_grpc, registry_pb2, registry_pb2_grpc,
                  server_info_pb2, server_info_pb2_grpc)
@@ -443,6 +443,20 @@ class Client:
                            arcsec_per_pulse=response.arcsec_per_pulse,
                            history=tuple(ScaleFactorEvent.from_proto(e)
                                          for e in response.history))
+
+    def compare_models(self, serial: str, shadow: Selector = None) -> List[ModelComparison]:
+        """The shadow comparisons Compensate streams accumulated for `serial`.
+
+        By primary then shadow version; only those whose shadow is the
+        version `shadow` selects now when given. NotFound for an unknown
+        serial or shadow.
+        """
+        request = registry_pb2.CompareModelsRequest(serial=serial)
+        chosen = _wire.selector_proto(shadow)
+        if chosen is not None:
+            request.shadow.CopyFrom(chosen)
+        response = self._unary(self._registry.CompareModels, request)
+        return [ModelComparison.from_proto(c) for c in response.comparisons]
 
     # ------------------------------------------------------------ Server
 

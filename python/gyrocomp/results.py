@@ -375,6 +375,44 @@ class ScaleFactor:
 
 
 @dataclasses.dataclass(frozen=True)
+class AllanComparison:
+    """Non-overlapping Allan deviation of both compensated series, per octave tau."""
+
+    averaging_factor: np.ndarray  # m = 2^k samples per block
+    tau_s: np.ndarray
+    primary_adev_hz: np.ndarray
+    shadow_adev_hz: np.ndarray
+    num_diffs: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelComparison:
+    """What Compensate streams with a shadow accumulated for one version pair."""
+
+    primary_version: int
+    shadow_version: int
+    sample_period_s: float
+    samples: int
+    primary_std_hz: float
+    shadow_std_hz: float
+    std_ratio: float  # shadow / primary: below 1 the shadow is ahead
+    primary_flagged: int
+    shadow_flagged: int
+    allan: AllanComparison
+    updated_at: Optional[datetime.datetime]
+
+    @classmethod
+    def from_proto(cls, msg: Any) -> "ModelComparison":
+        points = msg.allan
+        allan = AllanComparison(**{
+            f.name: np.array([getattr(p, f.name) for p in points],
+                             dtype=np.int64 if f.name in ("averaging_factor", "num_diffs")
+                             else np.float64)
+            for f in dataclasses.fields(AllanComparison)})
+        return _convert(cls, msg, allan=allan)
+
+
+@dataclasses.dataclass(frozen=True)
 class ServerInfo(_FromProto):
     version: str
     revision: str

@@ -129,7 +129,14 @@ class ClientTest(ServerTestCase):
                                         shadow="latest")
         self.assertEqual(stream.info.shadow_resolved_from, "latest")
         self.assertGreater(stream.info.shadow_version, 1)
-        self.assertEqual(len(stream.collect()), 1)
+        [out] = stream.collect()
+        [comparison] = self.client.compare_models(SERIAL, shadow=stream.info.shadow_version)
+        self.assertEqual((comparison.primary_version, comparison.shadow_version),
+                         (1, stream.info.shadow_version))
+        self.assertEqual(comparison.samples, len(out))
+        self.assertAlmostEqual(comparison.std_ratio,
+                               comparison.shadow_std_hz / comparison.primary_std_hz)
+        self.assertEqual(len(comparison.allan.tau_s), len(comparison.allan.num_diffs))
         with self.assertRaises(gyrocomp.InvalidArgument):
             self.client.compensate(SERIAL, self.test_csv, selector=1, shadow=1)
 
