@@ -10,8 +10,10 @@ source tree stays untouched), creates a venv with --system-site-packages
 over Debian's python3-grpcio, python3-protobuf, python3-numpy, installs the
 copy with `pip install --no-build-isolation --no-index` (which generates the
 gRPC stubs), and runs the tests with that venv's python from outside the
-tree, so `import gyrocomp` can only find the installed package. Exits with
-the tests' status (non-zero when the install fails).
+tree, so `import gyrocomp` can only find the installed package. Does that
+twice: with the stubs of Debian's protoc + grpc_python_plugin, then (no
+protoc on PATH) with those of python3-grpc-tools, setup.py's fallback.
+Exits non-zero when an install or a test fails.
 """
 
 import argparse
@@ -22,6 +24,23 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def install_and_test(tmp: str, tree: str, generator: str, env: dict) -> int:
+    """A venv in tmp/venv-<generator>, the package installed into it, the tests run."""
+    venv = os.path.join(tmp, "venv-" + generator)
+    python = os.path.join(venv, "bin", "python")
+    subprocess.run(["/usr/bin/python3", "-m", "venv", "--system-site-packages", venv],
+                   check=True)
+    install_env = dict(env)
+    if generator == "grpc_tools":
+        # No protoc on PATH: setup.py falls back to grpc_tools.protoc.
+        install_env["PATH"] = os.path.join(venv, "bin")
+    subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index",
+                    os.path.join(tree, "python")], check=True, env=install_env)
+    print(f"== tests with the stubs of {generator}", flush=True)
+    return subprocess.run([python, "-m", "unittest", "discover", "-s", HERE, "-p", "*_test.py",
+                           "-v"], cwd=tmp, env=env).returncode
 
 
 def main() -> int:
@@ -40,21 +59,16 @@ def main() -> int:
                         ignore=ignore)
         shutil.copytree(os.path.join(source, "proto"), os.path.join(tree, "proto"))
         shutil.copy(os.path.join(source, "CMakeLists.txt"), tree)
-
-        venv = os.path.join(tmp, "venv")
-        python = os.path.join(venv, "bin", "python")
-        env = dict(os.environ, PIP_NO_CACHE_DIR="1", PIP_DISABLE_PIP_VERSION_CHECK="1")
-        subprocess.run(["/usr/bin/python3", "-m", "venv", "--system-site-packages", venv],
-                       check=True)
-        subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index",
-                        os.path.join(tree, "python")], check=True, env=env)
-
-        env.update(GYROCOMP_SOURCE_DIR=source, GYROCOMP_SERVER=os.path.abspath(args.server),
+        env = dict(os.environ, PIP_NO_CACHE_DIR="1", PIP_DISABLE_PIP_VERSION_CHECK="1",
+                   GYROCOMP_SOURCE_DIR=source, GYROCOMP_SERVER=os.path.abspath(args.server),
                    GYROCOMP_CLI=os.path.abspath(args.cli),
                    GYROCOMP_EXAMPLES=os.path.join(source, "python", "examples"))
-        tests = subprocess.run([python, "-m", "unittest", "discover", "-s", HERE, "-p",
-                                "*_test.py", "-v"], cwd=tmp, env=env)
-        return tests.returncode
+        failed = 0
+        for generator in ("protoc", "grpc_tools"):
+            failed += install_and_test(tmp, tree, generator, env) != 0
+            # The next build starts from a clean copy.
+            shutil.rmtree(os.path.join(tree, "python", "build"), ignore_errors=True)
+        return 1 if failed else 0
 
 
 if __name__ == "__main__":
