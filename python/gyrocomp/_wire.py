@@ -68,14 +68,8 @@ def sample_batches(items: Iterable[Any], batch_samples: int) -> Iterator[samples
     """
     index = -1
     for item in items:
-        if isinstance(item, Batch):
-            index = item.record_index
-            records = [item]
-        else:
-            records = as_records(item)
-        for record in records:
-            if not isinstance(record, Batch):
-                index += 1
+        for record in as_records(item):
+            index = record.record_index if isinstance(record, Batch) else index + 1
             yield from _split(record, index, batch_samples)
 
 

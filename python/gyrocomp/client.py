@@ -285,16 +285,18 @@ class Client:
         array) or an iterable of items, read lazily as the stream sends: a
         gyrocomp.Batch continues (same record_index) or starts (next index)
         a record, any other item starts new records. A generator that yields
-        Batches as the bench produces them compensates live.
+        Batches as the bench produces them compensates live. `timeout_s` is
+        the deadline of the whole stream (None: none).
 
         Returns once the server has opened the stream (stream.info says which
         version serves it); iterate the stream for one CompensatedBatch per
         sent batch, same length and order. Raises NotFound (unknown serial,
         version or alias, or shadow), InvalidArgument (shadow is the selected
         version), FailedPrecondition (sample periods differ), Unavailable;
-        errors of the samples (InvalidArgument naming record and sample) are
-        raised by the iteration, as is any exception `source` raises (after
-        the batches it had sent are answered).
+        InvalidArgument for a single source that is no record. Errors of the
+        samples (InvalidArgument naming record and sample) are raised by the
+        iteration, as is any exception an iterable `source` raises (after the
+        batches it had sent are answered).
         """
         header = compensation_pb2.StreamHeader(serial=serial,
                                                allow_period_mismatch=allow_period_mismatch)
@@ -304,7 +306,8 @@ class Client:
         second = _wire.selector_proto(shadow)
         if second is not None:
             header.shadow.CopyFrom(second)
-        items = [source] if _wire.is_single_source(source) else source
+        # One record-like item is converted now, so its local errors raise here.
+        items = as_records(source) if _wire.is_single_source(source) else source
         self._wait_connected()
         return CompensateStream(self._compensation.Compensate, header, items,
                                 self.batch_samples, timeout_s, self._metadata)

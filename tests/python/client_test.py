@@ -122,6 +122,10 @@ class ClientTest(ServerTestCase):
             for name in ("compensated_bias_hz", "predicted_drift_hz", "flags", "drift_sigma_hz"):
                 np.testing.assert_array_equal(np.concatenate([getattr(a, name) for a in live]),
                                               getattr(whole[index], name))
+        # A single Batch keeps its record index (the first must be 0).
+        stray = gyrocomp.Batch(record.t_s, record.bias_hz, record.intensity_v, record_index=1)
+        with self.assertRaisesRegex(gyrocomp.InvalidArgument, "record"):
+            self.client.compensate(SERIAL, stray, selector=1).collect()
 
     def test_shadow(self):
         self.client.train(SERIAL, self.train_csvs, recipe="linear")
@@ -255,6 +259,9 @@ class BadInputTest(ServerTestCase):
             self.client.compensate(SERIAL, self.csv)  # no production alias yet
         with self.assertRaises(gyrocomp.InvalidArgument):
             self.client.compensate(SERIAL, self.csv, selector="")
+        with self.assertRaises(FileNotFoundError):  # a single source is read at the call
+            self.client.compensate(SERIAL, os.path.join(self.tmp, "none.csv"),
+                                   selector="candidate")
         stream = self.client.compensate(SERIAL, self.poisoned(250), selector="candidate")
         with self.assertRaises(gyrocomp.InvalidArgument) as caught:
             list(stream)
