@@ -55,6 +55,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
 endif()
 add_subdirectory(client)
 include(cmake/GyrocompInstall.cmake)  # cmake --install: components, FHS places
+include(cmake/GyrocompPackage.cmake)  # cpack: the .deb
 
 if(GYROCOMP_BUILD_TESTS)
   enable_testing()
