@@ -4,7 +4,7 @@ if(TARGET gyrocomp_proto)
   file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(client_srcs)
     gyrocomp_library(gyrocomp_client
-      DEPS gyrocomp_local gyrocomp_core gyrocomp_proto gRPC::grpc++ absl::status absl::statusor
+      DEPS gyrocomp_local gyrocomp_core gyrocomp_proto gyrocomp_proto_samples gRPC::grpc++ absl::status absl::statusor
            absl::time
       PRIVATE_DEPS absl::strings)
     add_library(gyrocomp::client ALIAS gyrocomp_client)

@@ -18,33 +18,6 @@ std::vector<double> Doubles(const Repeated& values) {
   return std::vector<double>(values.begin(), values.end());
 }
 
-template <typename Repeated>
-void Assign(const std::vector<double>& values, Repeated* out) {
-  out->Assign(values.begin(), values.end());
-}
-
-// values[begin, end), clamped to the vector (an optional channel may be
-// empty; a short one is the receiver's to report).
-template <typename Repeated>
-void AssignSlice(const std::vector<double>& values, std::size_t begin, std::size_t end,
-                 Repeated* out) {
-  end = std::min(end, values.size());
-  if (begin >= end) return;
-  out->Assign(values.begin() + static_cast<std::ptrdiff_t>(begin),
-              values.begin() + static_cast<std::ptrdiff_t>(end));
-}
-
-// fn(channel, its field in `out`) for the five sample channels of `from`
-// (a SampleBatch or a Record), in proto field order.
-template <typename Samples, typename Fn>
-void ForEachChannel(const Samples& from, v1::SampleBatch* out, Fn&& fn) {
-  fn(from.t_s, out->mutable_t_s());
-  fn(from.bias_hz, out->mutable_bias_hz());
-  fn(from.intensity_v, out->mutable_intensity_v());
-  fn(from.temperature_c, out->mutable_temperature_c());
-  fn(from.current_ma, out->mutable_current_ma());
-}
-
 // An optional google.protobuf.DoubleValue field: nullopt when unset.
 std::optional<double> OptionalDouble(bool has, const google::protobuf::DoubleValue& value) {
   if (!has) return std::nullopt;
@@ -65,21 +38,6 @@ void ToProto(const ModelSelector& selector, v1::VersionSelector* out) {
       out->set_alias(selector.alias());
       return;
   }
-}
-
-void ToProto(const SampleBatch& batch, v1::SampleBatch* out) {
-  out->set_record_index(batch.record_index);
-  if (!batch.record_name.empty()) out->set_record_name(batch.record_name);
-  ForEachChannel(batch, out, [](const std::vector<double>& v, auto* field) { Assign(v, field); });
-}
-
-void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
-                        std::size_t end, v1::SampleBatch* out) {
-  out->set_record_index(record_index);
-  if (begin == 0 && !record.name.empty()) out->set_record_name(record.name);
-  ForEachChannel(record, out, [&](const std::vector<double>& v, auto* field) {
-    AssignSlice(v, begin, end, field);
-  });
 }
 
 void ToProto(const TrainSpec& spec, v1::TrainSpec* out) {

@@ -16,16 +16,12 @@
 #include "gyrocomp/v1/registry.pb.h"
 #include "gyrocomp/v1/samples.pb.h"
 #include "local/sample_batch.h"
+#include "proto/convert/sample_batch_proto.h"  // ToProto(SampleBatch), RecordSliceToProto
 
 namespace gyrocomp {
 
 void ToProto(const ModelSelector& selector, v1::VersionSelector* out);
-void ToProto(const SampleBatch& batch, v1::SampleBatch* out);
 void ToProto(const TrainSpec& spec, v1::TrainSpec* out);
-// Samples [begin, end) of `record` as a batch of record `record_index`; the
-// name goes with the record's first batch (begin == 0).
-void RecordSliceToProto(const Record& record, std::uint32_t record_index, std::size_t begin,
-                        std::size_t end, v1::SampleBatch* out);
 
 CompensatedBatch FromProto(const v1::CompensatedBatch& batch);
 TrainProgress FromProto(const v1::TrainProgress& progress);

@@ -79,7 +79,7 @@ if(TARGET gyrocomp_client)
 
   set_target_properties(gyrocomp_client PROPERTIES EXPORT_NAME client)
   set_target_properties(gyrocomp_core PROPERTIES EXPORT_NAME core)
-  install(TARGETS gyrocomp_client gyrocomp_proto gyrocomp_core gyrocomp_train
+  install(TARGETS gyrocomp_client gyrocomp_proto gyrocomp_proto_samples gyrocomp_core gyrocomp_train
     EXPORT gyrocompClientTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT gyrocomp_client
     INCLUDES DESTINATION ${gyrocomp_include_root} ${CMAKE_INSTALL_INCLUDEDIR})

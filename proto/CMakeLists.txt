@@ -42,3 +42,11 @@ set(GYROCOMP_PROTO_FILES
     ${proto_root}/gyrocomp/v1/registry.proto
     ${proto_root}/gyrocomp/v1/server_info.proto
     CACHE INTERNAL "gyrocomp .proto files")
+
+# gyrocomp_proto_samples: records and sample batches as SampleBatch messages
+# (proto/convert/), for every sender.
+add_library(gyrocomp_proto_samples STATIC ${CMAKE_CURRENT_SOURCE_DIR}/convert/sample_batch_proto.cc)
+target_link_libraries(gyrocomp_proto_samples PUBLIC gyrocomp_proto gyrocomp_data gyrocomp_local)
+target_include_directories(gyrocomp_proto_samples PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_compile_options(gyrocomp_proto_samples PRIVATE ${GYROCOMP_WARNINGS})
+set_target_properties(gyrocomp_proto_samples PROPERTIES POSITION_INDEPENDENT_CODE ON)

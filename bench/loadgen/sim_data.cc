@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "absl/status/status.h"
+#include "proto/convert/sample_batch_proto.h"
 #include "sim/simulator.h"
 
 namespace gyrocomp::loadgen {
@@ -46,24 +47,7 @@ void SimData::FillBatch(std::int64_t first, int n, v1::SampleBatch* batch) const
 }
 
 std::vector<v1::SampleBatch> SimData::Batches(int batch_samples) const {
-  std::vector<v1::SampleBatch> out;
-  for (std::size_t k = 0; k < records_.size(); ++k) {
-    const Record& r = records_[k];
-    for (std::size_t start = 0; start < r.size();
-         start += static_cast<std::size_t>(batch_samples)) {
-      const std::size_t end = std::min(r.size(), start + static_cast<std::size_t>(batch_samples));
-      v1::SampleBatch b;
-      b.set_record_index(static_cast<std::uint32_t>(k));
-      if (start == 0) b.set_record_name(r.name);
-      for (std::size_t i = start; i < end; ++i) {
-        b.add_t_s(r.t_s[i]);
-        b.add_bias_hz(r.bias_hz[i]);
-        b.add_intensity_v(r.intensity_v[i]);
-      }
-      out.push_back(std::move(b));
-    }
-  }
-  return out;
+  return RecordsToBatches(records_, batch_samples);
 }
 
 std::string StatusCodeName(grpc::StatusCode code) {

@@ -64,7 +64,7 @@ TEST(DiskFullTest, FailingWritesAreResourceExhaustedAndTheServerRecovers) {
                  << "); this test needs root, as CI has";
   }
   const std::string registry = disk.File("registry.db");
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("FULL-1", 2, 4), 300);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("FULL-1", 2, 4), 300);
   ServerProcess server(dir, "full", {}, registry);
   ASSERT_TRUE(server.running()) << "see " << dir.path();
   auto compensation = v1::Compensation::NewStub(server.Channel());

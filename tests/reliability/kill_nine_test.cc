@@ -148,7 +148,8 @@ TEST(KillNineTest, TwentyRoundsOfKillsDuringTrainingsAndAliasMovesLoseNothing) {
   TempDir dir;
   const std::string registry = dir.File("registry.db");
   std::vector<std::vector<v1::SampleBatch>> data;
-  for (const char* serial : kSerials) data.push_back(ToBatches(SimRecords(serial, 2, 3), 300));
+  for (const char* serial : kSerials)
+    data.push_back(RecordsToBatches(SimRecords(serial, 2, 3), 300));
   Acknowledged acked;
   std::mt19937 rng(20261214);
   std::uniform_int_distribution<int> kill_after_ms(20, 300);

@@ -176,7 +176,7 @@ TEST_F(SecuredLoadTest, AKilledClientsStreamSlotsComeBack) {
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   auto stub = v1::Compensation::NewStub(server.Channel());
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("LIMIT-1", 1, 6), 100);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("LIMIT-1", 1, 6), 100);
   v1::TrainSpec spec = LinearSpec("LIMIT-1");
   spec.set_set_alias("production");  // what the load generator compensates with
   ASSERT_TRUE(Train(*stub, spec, batches, kToken).status.ok());

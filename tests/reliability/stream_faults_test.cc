@@ -19,9 +19,10 @@ class StreamFaultsTest : public ::testing::Test {
     server_ = std::make_unique<TestServer>(TestOptions(dir_));
     ASSERT_TRUE(server_->ok()) << server_->start_status();
     stub_ = v1::Compensation::NewStub(server_->Channel());
-    batches_ = ToBatches(SimRecords("FAULT-1", 1, 8, 20000.0), 100);
-    ASSERT_TRUE(Train(*stub_, LinearSpec("FAULT-1"), ToBatches(SimRecords("FAULT-1", 2, 8), 300))
-                    .status.ok());
+    batches_ = RecordsToBatches(SimRecords("FAULT-1", 1, 8, 20000.0), 100);
+    ASSERT_TRUE(
+        Train(*stub_, LinearSpec("FAULT-1"), RecordsToBatches(SimRecords("FAULT-1", 2, 8), 300))
+            .status.ok());
   }
 
   std::int64_t OpenCompensateStreams() const {

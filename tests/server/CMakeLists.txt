@@ -1,7 +1,7 @@
 # Server tests: engine units, services over TCP loopback, the real binary,
 # and a Python station script.
 add_library(gyrocomp_server_testutil STATIC test_server.cc test_certificates.cc)
-target_link_libraries(gyrocomp_server_testutil PUBLIC gyrocomp_rpc gyrocomp_sim gyrocomp_testutil
+target_link_libraries(gyrocomp_server_testutil PUBLIC gyrocomp_rpc gyrocomp_proto_samples gyrocomp_sim gyrocomp_testutil
                       gyrocomp_server_process
                       GTest::gtest spdlog::spdlog)
 target_include_directories(gyrocomp_server_testutil PUBLIC ${PROJECT_SOURCE_DIR})

@@ -29,7 +29,7 @@ class BadInputTest : public ::testing::Test {
     compensation_ = v1::Compensation::NewStub(server_->Channel());
     registry_ = v1::Registry::NewStub(server_->Channel());
     data_ = SimRecords(kSerial, 2, 21);
-    TrainCall trained = Train(*compensation_, LinearSpec(kSerial), ToBatches(data_, 500));
+    TrainCall trained = Train(*compensation_, LinearSpec(kSerial), RecordsToBatches(data_, 500));
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
 
     // A stream that stays open through every bad call of the test.
@@ -39,7 +39,7 @@ class BadInputTest : public ::testing::Test {
     ASSERT_TRUE(open_stream_->Write(header));
     v1::CompensateResponse opened;
     ASSERT_TRUE(open_stream_->Read(&opened));
-    good_batches_ = ToBatches({data_[0]}, 100);
+    good_batches_ = RecordsToBatches({data_[0]}, 100);
     SendGoodBatch();
   }
 
@@ -99,7 +99,7 @@ class BadInputTest : public ::testing::Test {
   }
 
   std::vector<v1::SampleBatch> Batches(int batch_size = 200) {
-    return ToBatches(data_, batch_size);
+    return RecordsToBatches(data_, batch_size);
   }
 
   TempDir dir_;
@@ -215,7 +215,7 @@ TEST_F(BadInputTest, SecondHeader) {
 
 TEST_F(BadInputTest, BatchOverTheSampleAndMessageLimits) {
   // 1001 samples > max_batch_samples 1000.
-  std::vector<v1::SampleBatch> big = ToBatches({SimRecords(kSerial, 1, 3, 1200)[0]}, 1001);
+  std::vector<v1::SampleBatch> big = RecordsToBatches({SimRecords(kSerial, 1, 3, 1200)[0]}, 1001);
   ExpectCompensateFails(big, grpc::StatusCode::RESOURCE_EXHAUSTED,
                         AllOf(HasSubstr("record 0"), HasSubstr("1001 samples"), HasSubstr("1000")));
   ExpectTrainFails(LinearSpec(kSerial), big, grpc::StatusCode::RESOURCE_EXHAUSTED,
@@ -230,17 +230,20 @@ TEST_F(BadInputTest, BatchOverTheSampleAndMessageLimits) {
   ExpectCompensateFails({huge}, grpc::StatusCode::RESOURCE_EXHAUSTED, HasSubstr("larger than max"));
 }
 
+// The first batch cut to its first n samples, every channel.
+v1::SampleBatch FirstSamples(v1::SampleBatch batch, int n) {
+  for (auto* channel : {batch.mutable_t_s(), batch.mutable_bias_hz(), batch.mutable_intensity_v(),
+                        batch.mutable_temperature_c(), batch.mutable_current_ma()}) {
+    if (channel->size() > n) channel->Truncate(n);
+  }
+  return batch;
+}
+
 TEST_F(BadInputTest, TooFewSamplesToTrain) {
-  v1::SampleBatch tiny = Batches()[0];
-  tiny.mutable_t_s()->Truncate(2);
-  tiny.mutable_bias_hz()->Truncate(2);
-  tiny.mutable_intensity_v()->Truncate(2);
+  const v1::SampleBatch tiny = FirstSamples(Batches()[0], 2);
   ExpectTrainFails(LinearSpec(kSerial), {tiny}, grpc::StatusCode::INVALID_ARGUMENT,
                    AllOf(HasSubstr("record 0"), HasSubstr("2 samples")));
-  v1::SampleBatch few = Batches()[0];
-  few.mutable_t_s()->Truncate(12);
-  few.mutable_bias_hz()->Truncate(12);
-  few.mutable_intensity_v()->Truncate(12);
+  const v1::SampleBatch few = FirstSamples(Batches()[0], 12);
   TrainCall call = Train(*compensation_, LinearSpec(kSerial), {few});
   EXPECT_EQ(call.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT)
       << call.status.error_message();
@@ -287,7 +290,7 @@ TEST_F(BadInputTest, SqlMetacharactersAreStoredVerbatim) {
   v1::TrainSpec spec = LinearSpec(serial);
   spec.set_notes(notes);
   spec.set_station_id("st';--");
-  TrainCall call = Train(*compensation_, spec, ToBatches(SimRecords(serial, 2, 4), 600));
+  TrainCall call = Train(*compensation_, spec, RecordsToBatches(SimRecords(serial, 2, 4), 600));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   extra_gyros_ = 1;
   EXPECT_EQ(call.result.serial(), serial);

@@ -33,7 +33,7 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
     served_data.push_back(SimRecords(serial, 2, 7));
     v1::TrainSpec spec = LinearSpec(serial);
     spec.set_set_alias("production");
-    ASSERT_TRUE(Train(*compensation, spec, ToBatches(served_data.back(), 600)).status.ok());
+    ASSERT_TRUE(Train(*compensation, spec, RecordsToBatches(served_data.back(), 600)).status.ok());
   }
   std::vector<Model> served_models;
   for (const std::string& serial : served) {
@@ -51,7 +51,7 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
   const std::vector<std::string> trained = {"GYRO-CT-1", "GYRO-CT-2", "GYRO-CT-3", "GYRO-CT-4"};
   std::vector<std::vector<v1::SampleBatch>> train_batches;
   for (const std::string& serial : trained)
-    train_batches.push_back(ToBatches(SimRecords(serial, 2, 3), 200));
+    train_batches.push_back(RecordsToBatches(SimRecords(serial, 2, 3), 200));
   std::vector<TrainCall> train_calls(8);
   std::vector<std::thread> threads;
   for (int t = 0; t < 8; ++t) {
@@ -64,7 +64,7 @@ TEST(ConcurrencyTest, EightTrainingsAndThirtyTwoCompensateStreams) {
   }
   std::vector<CompensateCall> comp_calls(32);
   std::vector<std::vector<v1::SampleBatch>> served_batches;
-  for (const auto& data : served_data) served_batches.push_back(ToBatches({data[0]}, 50));
+  for (const auto& data : served_data) served_batches.push_back(RecordsToBatches({data[0]}, 50));
   for (int s = 0; s < 32; ++s) {
     threads.emplace_back([&, s] {
       const std::size_t g = static_cast<std::size_t>(s) % served.size();
@@ -122,7 +122,7 @@ TEST(ConcurrencyTest, FullTrainingQueueIsResourceExhausted) {
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   auto compensation = v1::Compensation::NewStub(server.Channel());
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-Q", 2, 1), 600);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("GYRO-Q", 2, 1), 600);
   // A slow recipe keeps the single worker busy; with one queue slot, of 4
   // calls at once at least one must be refused. Cancelled when done.
   const v1::TrainSpec slow = SlowSpec("GYRO-Q");

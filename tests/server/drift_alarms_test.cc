@@ -98,7 +98,7 @@ class DriftAlarmsTest : public ::testing::Test {
     monitoring_ = v1::Monitoring::NewStub(server_->Channel());
     v1::TrainSpec spec;
     spec.set_serial(kSerial);  // the default recipe
-    TrainCall trained = Train(*compensation_, spec, ToBatches(TrainingRecords(), 500));
+    TrainCall trained = Train(*compensation_, spec, RecordsToBatches(TrainingRecords(), 500));
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   }
 
@@ -114,8 +114,8 @@ TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
   // Let the watches reach the server before the alarm is raised.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const Record aged = StartUp(0.3, 7);
-  CompensateCall call =
-      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({aged}, 250)));
+  CompensateCall call = Compensate(
+      *compensation_, CompensateRequests(Header(kSerial, 1), RecordsToBatches({aged}, 250)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
 
   const std::vector<v1::DriftAlarm> seen = watcher.WaitFor(1);
@@ -171,8 +171,9 @@ TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
 TEST_F(DriftAlarmsTest, HealthyGyroRaisesNoAlarm) {
   Watcher watcher(*monitoring_, "");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  CompensateCall call = Compensate(
-      *compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({StartUp(0.0, 7)}, 250)));
+  CompensateCall call =
+      Compensate(*compensation_,
+                 CompensateRequests(Header(kSerial, 1), RecordsToBatches({StartUp(0.0, 7)}, 250)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   grpc::ClientContext context;
   v1::ListAlarmsResponse listed;

@@ -60,7 +60,7 @@ class EndToEndTest : public ::testing::Test {
 TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
   const std::string serial = "GYRO-E2E-01";
   const std::vector<Record> train = SimRecords(serial, 3, 11);
-  TrainCall trained = Train(*compensation_, LinearSpec(serial), ToBatches(train, 128));
+  TrainCall trained = Train(*compensation_, LinearSpec(serial), RecordsToBatches(train, 128));
   ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   ASSERT_TRUE(trained.has_result);
   EXPECT_FALSE(trained.progress.empty());  // at least the "queued" report
@@ -75,7 +75,7 @@ TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
 
   // No alias yet: the default selector (production) is NOT_FOUND.
   const std::vector<Record> test = SimRecords(serial, 2, 99);
-  const std::vector<v1::SampleBatch> test_batches = ToBatches(test, 100);
+  const std::vector<v1::SampleBatch> test_batches = RecordsToBatches(test, 100);
   CompensateCall before =
       Compensate(*compensation_, CompensateRequests(Header(serial), test_batches));
   EXPECT_EQ(before.status.error_code(), grpc::StatusCode::NOT_FOUND);
@@ -144,10 +144,10 @@ TEST_F(EndToEndTest, TrainAliasCompensateEvaluate) {
 TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
   const std::string serial = "GYRO-E2E-02";
   const std::vector<Record> data = SimRecords(serial, 2, 5);
-  ASSERT_TRUE(Train(*compensation_, LinearSpec(serial), ToBatches(data, 600)).status.ok());
+  ASSERT_TRUE(Train(*compensation_, LinearSpec(serial), RecordsToBatches(data, 600)).status.ok());
   v1::TrainSpec second = LinearSpec(serial);
   (*second.mutable_recipe_options())["validation_fraction"] = "0.3";
-  TrainCall v2 = Train(*compensation_, second, ToBatches(SimRecords(serial, 2, 50), 600));
+  TrainCall v2 = Train(*compensation_, second, RecordsToBatches(SimRecords(serial, 2, 50), 600));
   ASSERT_TRUE(v2.status.ok()) << v2.status.error_message();
   EXPECT_EQ(v2.result.version(), 2);
   ASSERT_TRUE(SetAlias(serial, "production", 1).ok());
@@ -161,7 +161,7 @@ TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
   ASSERT_TRUE(stream->Read(&response));
   EXPECT_EQ(response.opened().version(), 1);
 
-  const std::vector<v1::SampleBatch> batches = ToBatches({data[0]}, 200);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches({data[0]}, 200);
   const Model v1_model = StoredModel(serial, 1);
   const Compensation expected = RunLive(v1_model, data[0]).compensation;
   int i = 0;
@@ -190,10 +190,10 @@ TEST_F(EndToEndTest, StreamStaysOnItsVersionWhenTheAliasMoves) {
 TEST_F(EndToEndTest, NewRecordResetsTheCompensationState) {
   const std::string serial = "GYRO-E2E-03";
   const std::vector<Record> data = SimRecords(serial, 2, 8);
-  TrainCall trained = Train(*compensation_, LinearSpec(serial), ToBatches(data, 600));
+  TrainCall trained = Train(*compensation_, LinearSpec(serial), RecordsToBatches(data, 600));
   ASSERT_TRUE(trained.status.ok());
   // The same record sent twice as records 0 and 1 compensates identically.
-  std::vector<v1::SampleBatch> twice = ToBatches({data[0], data[0]}, 250);
+  std::vector<v1::SampleBatch> twice = RecordsToBatches({data[0], data[0]}, 250);
   CompensateCall comp = Compensate(*compensation_, CompensateRequests(Header(serial, 1), twice));
   ASSERT_TRUE(comp.status.ok()) << comp.status.error_message();
   ASSERT_EQ(comp.batches.size() % 2, 0u);
@@ -211,10 +211,11 @@ TEST_F(EndToEndTest, NewRecordResetsTheCompensationState) {
 TEST_F(EndToEndTest, LatestAndExplicitVersionSelectors) {
   const std::string serial = "GYRO-E2E-04";
   const std::vector<Record> data = SimRecords(serial, 2, 3);
-  ASSERT_TRUE(Train(*compensation_, LinearSpec(serial), ToBatches(data, 600)).status.ok());
+  ASSERT_TRUE(Train(*compensation_, LinearSpec(serial), RecordsToBatches(data, 600)).status.ok());
   v1::StreamHeader latest = Header(serial);
   latest.mutable_selector()->set_latest(true);
-  CompensateCall a = Compensate(*compensation_, CompensateRequests(latest, ToBatches(data, 600)));
+  CompensateCall a =
+      Compensate(*compensation_, CompensateRequests(latest, RecordsToBatches(data, 600)));
   ASSERT_TRUE(a.status.ok());
   EXPECT_EQ(a.opened.version(), 1);
   EXPECT_EQ(a.opened.resolved_from(), "latest");

@@ -52,7 +52,7 @@ TEST(EventLogServerTest, CallsAreLoggedAsEventsWithoutTokensOrSamples) {
 
   auto compensation = v1::Compensation::NewStub(server.Channel());
   const std::vector<Record> records = SimRecords("GYRO-L", 2, 9);
-  const std::vector<v1::SampleBatch> batches = ToBatches(records, 300);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(records, 300);
   TrainCall train = Train(*compensation, LinearSpec("GYRO-L"), batches, kToken);
   ASSERT_TRUE(train.status.ok()) << train.status.error_message();
   CompensateCall call =

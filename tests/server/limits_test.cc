@@ -39,7 +39,7 @@ class LimitsTest : public ::testing::Test {
     registry_ = v1::Registry::NewStub(server_->Channel());
     // Two records of 400 samples: within every limit.
     TrainCall trained = Train(*compensation_, LinearSpec(kSerial),
-                              ToBatches(SimRecords(kSerial, 2, 1, 400.0), 200));
+                              RecordsToBatches(SimRecords(kSerial, 2, 1, 400.0), 200));
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   }
 
@@ -50,7 +50,7 @@ class LimitsTest : public ::testing::Test {
 };
 
 TEST_F(LimitsTest, SamplesPerBatch) {
-  const std::vector<v1::SampleBatch> big = ToBatches(SimRecords(kSerial, 1, 2, 600.0), 501);
+  const std::vector<v1::SampleBatch> big = RecordsToBatches(SimRecords(kSerial, 1, 2, 600.0), 501);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), big);
   ExpectExhausted(train.status, AllOf(HasSubstr("record 0"), HasSubstr("501 samples"),
                                       HasSubstr("limit of 500 samples per batch")));
@@ -63,7 +63,8 @@ TEST_F(LimitsTest, SamplesPerBatch) {
 
 TEST_F(LimitsTest, RecordsPerCall) {
   // Three records of 100 samples: 300 samples, but one record too many.
-  const std::vector<v1::SampleBatch> three = ToBatches(SimRecords(kSerial, 3, 3, 100.0), 100);
+  const std::vector<v1::SampleBatch> three =
+      RecordsToBatches(SimRecords(kSerial, 3, 3, 100.0), 100);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), three);
   ExpectExhausted(train.status,
                   AllOf(HasSubstr("record 2"), HasSubstr("more than 2 records in one call")));
@@ -77,7 +78,8 @@ TEST_F(LimitsTest, RecordsPerCall) {
 
 TEST_F(LimitsTest, SamplesPerCallForTrainAndEvaluateButNotCompensate) {
   // Two records of 600 samples: 1200 > 1000 samples in one call.
-  const std::vector<v1::SampleBatch> long_call = ToBatches(SimRecords(kSerial, 2, 4, 600.0), 300);
+  const std::vector<v1::SampleBatch> long_call =
+      RecordsToBatches(SimRecords(kSerial, 2, 4, 600.0), 300);
   TrainCall train = Train(*compensation_, LinearSpec(kSerial), long_call);
   ExpectExhausted(train.status,
                   AllOf(HasSubstr("record 1"), HasSubstr("more than 1000 samples in one call")));

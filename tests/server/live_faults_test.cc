@@ -27,8 +27,8 @@ class LiveFaultsTest : public ::testing::Test {
     ASSERT_TRUE(server_->ok()) << server_->start_status();
     compensation_ = v1::Compensation::NewStub(server_->Channel());
     registry_ = v1::Registry::NewStub(server_->Channel());
-    TrainCall trained =
-        Train(*compensation_, LinearSpec(kSerial), ToBatches(SimRecords(kSerial, 3, 11), 128));
+    TrainCall trained = Train(*compensation_, LinearSpec(kSerial),
+                              RecordsToBatches(SimRecords(kSerial, 3, 11), 128));
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   }
 
@@ -61,7 +61,7 @@ TEST_F(LiveFaultsTest, FaultyRecordOverTcpEqualsTheCoreLivePath) {
     faulty.bias_hz.push_back(raw.bias_hz[t]);
     faulty.intensity_v.push_back(raw.intensity_v[t]);
   }
-  const std::vector<v1::SampleBatch> batches = ToBatches({faulty}, 37);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches({faulty}, 37);
   v1::StreamHeader header = Header(kSerial, 1);
   CompensateCall call = Compensate(*compensation_, CompensateRequests(header, batches));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
@@ -97,8 +97,8 @@ TEST_F(LiveFaultsTest, IntensityOutsideTheTrainingRangeIsFlaggedOverTcp) {
     const double x = std::min(1.0, static_cast<double>(t - 800) / 300.0);
     rec.intensity_v[t] += x * (top + 0.5 * span - rec.intensity_v[800]);
   }
-  CompensateCall call =
-      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({rec}, 64)));
+  CompensateCall call = Compensate(
+      *compensation_, CompensateRequests(Header(kSerial, 1), RecordsToBatches({rec}, 64)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   const LiveRun expected = RunLive(model, rec);
   std::size_t i = 0, flagged = 0;
@@ -124,7 +124,8 @@ TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
   spec.set_recipe("oe");
   (*spec.mutable_recipe_options())["restarts"] = "4";
   (*spec.mutable_recipe_options())["ensemble"] = "4";
-  TrainCall trained = Train(*compensation_, spec, ToBatches(SimRecords(kEnsemble, 3, 21), 128));
+  TrainCall trained =
+      Train(*compensation_, spec, RecordsToBatches(SimRecords(kEnsemble, 3, 21), 128));
   ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   EXPECT_GT(trained.result.confidence_scale(), 0.0);
   EXPECT_NEAR(trained.result.confidence_coverage(), 0.6827, 0.01);
@@ -141,8 +142,8 @@ TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
   EXPECT_EQ(model.confidence_scale, trained.result.confidence_scale());
 
   const Record rec = SimRecords(kEnsemble, 1, 22, 1200.0).front();
-  CompensateCall call =
-      Compensate(*compensation_, CompensateRequests(Header(kEnsemble, 1), ToBatches({rec}, 50)));
+  CompensateCall call = Compensate(
+      *compensation_, CompensateRequests(Header(kEnsemble, 1), RecordsToBatches({rec}, 50)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   EXPECT_TRUE(call.opened.has_confidence());
   const LiveRun expected = RunLive(model, rec);
@@ -158,8 +159,8 @@ TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
   EXPECT_GT(expected.drift_sigma_hz.back(), 0.0);
 
   // A one-member model gives none.
-  CompensateCall plain =
-      Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), ToBatches({rec}, 50)));
+  CompensateCall plain = Compensate(
+      *compensation_, CompensateRequests(Header(kSerial, 1), RecordsToBatches({rec}, 50)));
   ASSERT_TRUE(plain.status.ok());
   EXPECT_FALSE(plain.opened.has_confidence());
   EXPECT_EQ(plain.batches.front().drift_sigma_hz_size(), 0);
@@ -168,7 +169,7 @@ TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
 TEST_F(LiveFaultsTest, AnotherSamplePeriodIsRefusedUnlessAllowed) {
   Record fast = SimRecords(kSerial, 1, 78, 600.0).front();
   for (double& t : fast.t_s) t *= 0.1;  // a 10 Hz bench
-  const std::vector<v1::SampleBatch> batches = ToBatches({fast}, 100);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches({fast}, 100);
   CompensateCall refused =
       Compensate(*compensation_, CompensateRequests(Header(kSerial, 1), batches));
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);

@@ -133,7 +133,7 @@ class MetricsEndpointTest : public ::testing::Test {
 };
 
 TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-M", 2, 5), 200);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("GYRO-M", 2, 5), 200);
   TrainCall train = Train(*compensation_, LinearSpec("GYRO-M"), batches);
   ASSERT_TRUE(train.status.ok()) << train.status.error_message();
   std::int64_t samples = 0;
@@ -201,7 +201,7 @@ TEST_F(MetricsEndpointTest, CountsCallsSamplesStreamsAndTrainings) {
 }
 
 TEST_F(MetricsEndpointTest, OutputPassesPromtool) {
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-P", 2, 6), 300);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("GYRO-P", 2, 6), 300);
   ASSERT_TRUE(Train(*compensation_, LinearSpec("GYRO-P"), batches).status.ok());
   ASSERT_TRUE(
       Compensate(*compensation_, CompensateRequests(Header("GYRO-P", 1), batches)).status.ok());

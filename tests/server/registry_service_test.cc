@@ -22,8 +22,8 @@ class RegistryServiceTest : public ::testing::Test {
   }
 
   void TrainVersion(const std::string& serial, std::uint64_t seed) {
-    TrainCall call =
-        Train(*compensation_, LinearSpec(serial), ToBatches(SimRecords(serial, 2, seed), 600));
+    TrainCall call = Train(*compensation_, LinearSpec(serial),
+                           RecordsToBatches(SimRecords(serial, 2, seed), 600));
     ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   }
 
@@ -240,7 +240,7 @@ TEST_F(RegistryServiceTest, ExportThenImportIntoAnotherRegistry) {
   EXPECT_EQ(imported.info().data_fingerprint(), exported.info().data_fingerprint());
 
   // Both servers compensate the same data identically.
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-X", 1, 77), 300);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("GYRO-X", 1, 77), 300);
   CompensateCall here =
       Compensate(*compensation_, CompensateRequests(Header("GYRO-X", 1), batches));
   CompensateCall there =

@@ -31,7 +31,7 @@ TEST(RestartTest, KillNineWhileTrainingLeavesAConsistentRegistry) {
     for (int v = 1; v <= 2; ++v) {
       v1::TrainSpec spec = LinearSpec(serial);
       (*spec.mutable_recipe_options())["seed"] = std::to_string(v);
-      TrainCall call = Train(*compensation, spec, ToBatches(data, 300));
+      TrainCall call = Train(*compensation, spec, RecordsToBatches(data, 300));
       ASSERT_TRUE(call.status.ok()) << call.status.error_message();
       EXPECT_EQ(call.result.version(), v);
       fingerprints.push_back(call.result.data_fingerprint());
@@ -43,7 +43,7 @@ TEST(RestartTest, KillNineWhileTrainingLeavesAConsistentRegistry) {
     *request.mutable_spec() = SlowSpec(serial);
     request.mutable_spec()->set_set_alias("candidate");
     ASSERT_TRUE(stream->Write(request));
-    for (const v1::SampleBatch& b : ToBatches(data, 300)) {
+    for (const v1::SampleBatch& b : RecordsToBatches(data, 300)) {
       *request.mutable_batch() = b;
       ASSERT_TRUE(stream->Write(request));
     }
@@ -84,12 +84,12 @@ TEST(RestartTest, KillNineWhileTrainingLeavesAConsistentRegistry) {
   // next training gets version 3.
   auto compensation = v1::Compensation::NewStub(restarted.Channel());
   for (std::int64_t v : {1, 2}) {
-    CompensateCall call =
-        Compensate(*compensation, CompensateRequests(Header(serial, v), ToBatches(data, 300)));
+    CompensateCall call = Compensate(
+        *compensation, CompensateRequests(Header(serial, v), RecordsToBatches(data, 300)));
     ASSERT_TRUE(call.status.ok()) << call.status.error_message();
     EXPECT_EQ(call.opened.version(), v);
   }
-  TrainCall next = Train(*compensation, LinearSpec(serial), ToBatches(data, 300));
+  TrainCall next = Train(*compensation, LinearSpec(serial), RecordsToBatches(data, 300));
   ASSERT_TRUE(next.status.ok()) << next.status.error_message();
   EXPECT_EQ(next.result.version(), 3);
 }
@@ -99,9 +99,9 @@ TEST(RestartTest, SigtermShutsDownCleanly) {
   ServerProcess server(dir, "t");
   ASSERT_TRUE(server.running());
   auto compensation = v1::Compensation::NewStub(server.Channel());
-  ASSERT_TRUE(
-      Train(*compensation, LinearSpec("GYRO-TERM"), ToBatches(SimRecords("GYRO-TERM", 2, 1), 600))
-          .status.ok());
+  ASSERT_TRUE(Train(*compensation, LinearSpec("GYRO-TERM"),
+                    RecordsToBatches(SimRecords("GYRO-TERM", 2, 1), 600))
+                  .status.ok());
   const int status = server.Kill(SIGTERM);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);

@@ -54,7 +54,7 @@ class RoleMatrixTest : public ::testing::Test {
     compensation_ = v1::Compensation::NewStub(server_->Channel());
     registry_ = v1::Registry::NewStub(server_->Channel());
     monitoring_ = v1::Monitoring::NewStub(server_->Channel());
-    batches_ = ToBatches(SimRecords(kSerial, 1, 2), 600);
+    batches_ = RecordsToBatches(SimRecords(kSerial, 1, 2), 600);
     // Version 1, production; and its export file for ImportModel.
     ASSERT_EQ(Train(kAdmin, "production"), kOk);
     grpc::ClientContext context;

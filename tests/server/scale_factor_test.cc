@@ -81,7 +81,7 @@ TEST_F(ScaleFactorServerTest, TrainEvaluateCompensateExportCarryIt) {
   v1::TrainSpec spec = LinearSpec(serial);
   spec.set_arcsec_per_pulse(0.5);  // = 2 Hz per deg/h
   spec.set_set_alias("production");
-  TrainCall trained = Train(*compensation_, spec, ToBatches(SimRecords(serial, 3, 21), 256));
+  TrainCall trained = Train(*compensation_, spec, RecordsToBatches(SimRecords(serial, 3, 21), 256));
   ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   ASSERT_TRUE(trained.result.has_training_score());
   EXPECT_EQ(trained.result.training_score().scale_factor_hz_per_deg_per_h(), 2.0);
@@ -96,7 +96,7 @@ TEST_F(ScaleFactorServerTest, TrainEvaluateCompensateExportCarryIt) {
   EXPECT_EQ(got.history(0).to_hz_per_deg_per_h(), 2.0);
 
   const std::vector<Record> test = SimRecords(serial, 2, 77);
-  const std::vector<v1::SampleBatch> batches = ToBatches(test, 100);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(test, 100);
   CompensateCall comp = Compensate(*compensation_, CompensateRequests(Header(serial), batches));
   ASSERT_TRUE(comp.status.ok()) << comp.status.error_message();
   EXPECT_EQ(comp.opened.scale_factor_hz_per_deg_per_h(), 2.0);
@@ -172,7 +172,7 @@ TEST_F(ScaleFactorServerTest, BadRequestsAreRefused) {
   v1::TrainSpec twice = LinearSpec(serial);
   twice.set_scale_factor_hz_per_deg_per_h(2.0);
   twice.set_arcsec_per_pulse(0.5);
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords(serial, 2, 3), 600);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords(serial, 2, 3), 600);
   TrainCall refused = Train(*compensation_, twice, batches);
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_THAT(refused.status.error_message(), HasSubstr("scale factor given twice"));

@@ -93,7 +93,7 @@ class StreamLimitTest : public ::testing::Test {
     server_ = std::make_unique<TestServer>(options);
     ASSERT_TRUE(server_->ok()) << server_->start_status();
     compensation_ = v1::Compensation::NewStub(server_->Channel());
-    batches_ = ToBatches(SimRecords(kSerial, 1, 4), 100);
+    batches_ = RecordsToBatches(SimRecords(kSerial, 1, 4), 100);
     TrainCall trained =
         Train(*compensation_, LinearSpec(kSerial), batches_, with_tokens ? kTokenA : "");
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();

@@ -79,26 +79,6 @@ std::vector<Record> SimRecords(const std::string& serial, int count, std::uint64
   return out;
 }
 
-std::vector<v1::SampleBatch> ToBatches(const std::vector<Record>& records, int batch_size) {
-  std::vector<v1::SampleBatch> out;
-  for (std::size_t k = 0; k < records.size(); ++k) {
-    const Record& r = records[k];
-    for (std::size_t start = 0; start < r.size(); start += static_cast<std::size_t>(batch_size)) {
-      const std::size_t end = std::min(r.size(), start + static_cast<std::size_t>(batch_size));
-      v1::SampleBatch b;
-      b.set_record_index(static_cast<std::uint32_t>(k));
-      if (start == 0) b.set_record_name(r.name);
-      for (std::size_t i = start; i < end; ++i) {
-        b.add_t_s(r.t_s[i]);
-        b.add_bias_hz(r.bias_hz[i]);
-        b.add_intensity_v(r.intensity_v[i]);
-      }
-      out.push_back(std::move(b));
-    }
-  }
-  return out;
-}
-
 v1::TrainSpec LinearSpec(const std::string& serial) {
   v1::TrainSpec spec;
   spec.set_serial(serial);

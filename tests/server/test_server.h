@@ -15,6 +15,7 @@
 #include "core/data/record.h"
 #include "gyrocomp/v1/compensation.grpc.pb.h"
 #include "gyrocomp/v1/registry.grpc.pb.h"
+#include "proto/convert/sample_batch_proto.h"  // RecordsToBatches
 #include "registry/model_registry.h"
 #include "server/rpc/gyrocomp_server.h"
 #include "server/rpc/server_options.h"
@@ -53,9 +54,6 @@ class TestServer {
 // ...), `duration_s` long at 1 s.
 std::vector<Record> SimRecords(const std::string& serial, int count, std::uint64_t seed,
                                double duration_s = 600.0);
-
-// Wire batches of at most batch_size samples, record_index 0, 1, ...
-std::vector<v1::SampleBatch> ToBatches(const std::vector<Record>& records, int batch_size);
 
 // Stores a random-weight model (sim/fixtures/models.h RandomModel({3}, 1,
 // seed)) as the next version of `serial`; returns its number (0 after a

@@ -151,7 +151,7 @@ TEST(TlsTest, MutualTlsClientsWithoutTokensAreCountedByCertificateName) {
   TestServer server(options);
   ASSERT_TRUE(server.ok()) << server.start_status();
   auto first = v1::Compensation::NewStub(TlsChannel(server, dir, true));
-  const std::vector<v1::SampleBatch> batches = ToBatches(SimRecords("GYRO-CN", 1, 5), 300);
+  const std::vector<v1::SampleBatch> batches = RecordsToBatches(SimRecords("GYRO-CN", 1, 5), 300);
   ASSERT_TRUE(Train(*first, LinearSpec("GYRO-CN"), batches).status.ok());
   grpc::ClientContext open_context;
   auto open = first->Compensate(&open_context);

@@ -131,7 +131,7 @@ TEST(RegistryFileModeTest, TheServerCreatesTheRegistryWalAndShmWithMode0600) {
   ASSERT_TRUE(server.running()) << ReadText(server.log_path());
   auto compensation = v1::Compensation::NewStub(server.Channel());
   TrainCall trained =
-      Train(*compensation, LinearSpec("GYRO-M"), ToBatches(SimRecords("GYRO-M", 1, 3), 300));
+      Train(*compensation, LinearSpec("GYRO-M"), RecordsToBatches(SimRecords("GYRO-M", 1, 3), 300));
   ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   for (const std::string& path : {registry, registry + "-wal", registry + "-shm"}) {
     ASSERT_TRUE(std::filesystem::exists(path)) << path;

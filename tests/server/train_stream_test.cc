@@ -19,7 +19,7 @@ TEST(TrainStreamTest, ProgressFlowsAndCancelStoresNothing) {
   v1::TrainRequest request;
   *request.mutable_spec() = SlowSpec("GYRO-CANCEL");
   ASSERT_TRUE(stream->Write(request));
-  for (const v1::SampleBatch& b : ToBatches(SimRecords("GYRO-CANCEL", 2, 1), 300)) {
+  for (const v1::SampleBatch& b : RecordsToBatches(SimRecords("GYRO-CANCEL", 2, 1), 300)) {
     *request.mutable_batch() = b;
     ASSERT_TRUE(stream->Write(request));
   }
@@ -54,8 +54,8 @@ TEST(TrainStreamTest, ProgressFlowsAndCancelStoresNothing) {
   v1::ListModelsResponse models;
   EXPECT_EQ(registry->ListModels(&list_context, list, &models).error_code(),
             grpc::StatusCode::NOT_FOUND);
-  TrainCall next =
-      Train(*compensation, LinearSpec("GYRO-NEXT"), ToBatches(SimRecords("GYRO-NEXT", 2, 2), 600));
+  TrainCall next = Train(*compensation, LinearSpec("GYRO-NEXT"),
+                         RecordsToBatches(SimRecords("GYRO-NEXT", 2, 2), 600));
   EXPECT_TRUE(next.status.ok()) << next.status.error_message();
   EXPECT_EQ(next.result.version(), 1);
 }
@@ -67,7 +67,8 @@ TEST(TrainStreamTest, AliasSetOnSuccess) {
   auto compensation = v1::Compensation::NewStub(server.Channel());
   v1::TrainSpec spec = LinearSpec("GYRO-ALIAS");
   spec.set_set_alias("candidate");
-  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-ALIAS", 2, 2), 600));
+  TrainCall call =
+      Train(*compensation, spec, RecordsToBatches(SimRecords("GYRO-ALIAS", 2, 2), 600));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   EXPECT_EQ(call.result.alias_set(), "candidate");
   v1::StreamHeader header = Header("GYRO-ALIAS");
@@ -93,7 +94,8 @@ TEST(TrainStreamTest, SweepReportsTheTableAndStoresThePickedArchitecture) {
   spec.set_sweep(true);
   (*spec.mutable_recipe_options())["max_epochs"] = "15";
   (*spec.mutable_recipe_options())["restarts"] = "1";
-  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-SWEEP", 2, 6), 600));
+  TrainCall call =
+      Train(*compensation, spec, RecordsToBatches(SimRecords("GYRO-SWEEP", 2, 6), 600));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   ASSERT_EQ(call.result.sweep_size(), 9);  // the paper's Table 1 rows
   EXPECT_EQ(call.result.sweep(0).hidden_size(), 1);
@@ -123,7 +125,8 @@ TEST(TrainStreamTest, TheDefaultRecipeReportsItsCandidatesAndTheWinner) {
   auto compensation = v1::Compensation::NewStub(server.Channel());
   v1::TrainSpec spec = LinearSpec("GYRO-AUTO");
   spec.clear_recipe();
-  TrainCall call = Train(*compensation, spec, ToBatches(SimRecords("GYRO-AUTO", 3, 8, 900), 600));
+  TrainCall call =
+      Train(*compensation, spec, RecordsToBatches(SimRecords("GYRO-AUTO", 3, 8, 900), 600));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   EXPECT_EQ(call.result.recipe(), "auto");
   ASSERT_EQ(call.result.candidates_size(), 2);
