@@ -66,10 +66,11 @@ absl::Status AlarmHub::Round() {
     }
     if (id.ok()) {
       q.alarm.id = *id;
+      if (fleet_watching_) fleet_seen_.insert(*id);
     } else {
       q.alarm.store_error = id.status().ToString();
     }
-    Deliver(q.alarm);
+    Deliver(q.alarm, /*from_this_server=*/true);
   }
   if (!retry.empty()) {
     // Ahead of what was published meanwhile; counted again, so a later Flush() waits for the next
@@ -81,14 +82,42 @@ absl::Status AlarmHub::Round() {
     }
     for (std::size_t i = 0; i < retry.size(); ++i) writer_.Queued();
   }
+  PollFleet();
   return first;
 }
 
-void AlarmHub::Deliver(const StreamAlarm& alarm) {
+void AlarmHub::PollFleet() {
+  bool wanted = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& s : subscribers_) wanted = wanted || s->scope == Scope::kFleet;
+  }
+  if (!wanted) {
+    fleet_watching_ = false;
+    fleet_seen_.clear();
+    return;
+  }
+  absl::StatusOr<std::vector<StreamAlarm>> rows =
+      ReadStored("", kFleetPollLimit, /*skip_undecodable=*/true);
+  if (!rows.ok()) return;  // the next round reads again
+  const bool first_poll = !fleet_watching_;
+  fleet_watching_ = true;
+  // Newest first: hand on in id order.
+  for (auto it = rows->rbegin(); it != rows->rend(); ++it) {
+    if (!fleet_seen_.insert(it->id).second || first_poll) continue;
+    Deliver(*it, /*from_this_server=*/false);
+  }
+  // Ids below the oldest listed can no longer be listed: forget them.
+  if (!rows->empty())
+    fleet_seen_.erase(fleet_seen_.begin(), fleet_seen_.lower_bound(rows->back().id));
+}
+
+void AlarmHub::Deliver(const StreamAlarm& alarm, bool from_this_server) {
   std::vector<std::shared_ptr<Subscriber>> targets;
   {
     std::lock_guard<std::mutex> lock(mu_);
     for (const auto& s : subscribers_) {
+      if (!from_this_server && s->scope != Scope::kFleet) continue;
       if (absl::StartsWith(alarm.serial, s->prefix)) targets.push_back(s);
     }
   }
@@ -105,14 +134,17 @@ void AlarmHub::StreamEnded(const std::string& serial) {
 }
 
 std::unique_ptr<AlarmHub::Subscription> AlarmHub::Subscribe(
-    std::string serial_prefix, std::function<void(const StreamAlarm&)> on_alarm) {
+    std::string serial_prefix, std::function<void(const StreamAlarm&)> on_alarm, Scope scope) {
   auto subscriber = std::make_shared<Subscriber>();
+  subscriber->scope = scope;
   subscriber->prefix = std::move(serial_prefix);
   subscriber->on_alarm = std::move(on_alarm);
   {
     std::lock_guard<std::mutex> lock(mu_);
     subscribers_.push_back(subscriber);
   }
+  // A round now, so the fleet watch notes what is there from about now on.
+  if (scope == Scope::kFleet) writer_.Queued(/*write_now=*/true);
   return std::unique_ptr<Subscription>(new Subscription(this, std::move(subscriber)));
 }
 
@@ -131,11 +163,18 @@ AlarmHub::Subscription::~Subscription() {
 absl::StatusOr<std::vector<StreamAlarm>> AlarmHub::Recent(const std::string& serial_prefix,
                                                           int limit) const {
   writer_.Flush().IgnoreError();  // a store error is the publisher's, not this read's
+  return ReadStored(serial_prefix, limit, /*skip_undecodable=*/false);
+}
+
+absl::StatusOr<std::vector<StreamAlarm>> AlarmHub::ReadStored(const std::string& serial_prefix,
+                                                              int limit,
+                                                              bool skip_undecodable) const {
   absl::StatusOr<std::vector<StoredAlarm>> rows = registry_->ListAlarms(serial_prefix, limit);
   if (!rows.ok()) return rows.status();
   std::vector<StreamAlarm> out;
   for (const StoredAlarm& row : *rows) {
     absl::StatusOr<DriftEvidence> evidence = DecodeEvidence(row.evidence);
+    if (!evidence.ok() && skip_undecodable) continue;
     if (!evidence.ok()) {
       return absl::DataLossError(
           absl::StrCat("alarm ", row.id, " of ", row.serial, ": ", evidence.status().message()));

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,9 +38,12 @@ struct StreamAlarm {
 // background writer (so replicas and restarts share them, and a Compensate
 // stream never waits for the registry), and then handed, with its id, to
 // the subscribers whose serial prefix matches (WatchAlarms and the server's
-// log; this server's alarms only). A write that fails UNAVAILABLE is tried
-// again at the next rounds (kStoreAttempts in all); an alarm that still
-// cannot be stored reaches the subscribers with id 0 and store_error.
+// log). A subscriber of Scope::kFleet also gets the alarms other servers on
+// the same registry stored: while one exists, every writer round (each
+// retry interval, 2 s by default) reads the registry's newest
+// kFleetPollLimit alarms and hands on those not seen yet, in id order. A write that fails
+// UNAVAILABLE is tried again at the next rounds (kStoreAttempts in all); an alarm that still cannot
+// be stored reaches the subscribers with id 0 and store_error.
 //
 // Thread-safe. Subscriber callbacks run on the writer thread, in publishing
 // order (except that an alarm whose write is tried again comes after those
@@ -67,12 +71,21 @@ class AlarmHub {
   // A stream whose alarm was raised ended: it no longer counts as alarmed.
   void StreamEnded(const std::string& serial);
 
-  // Calls `on_alarm` for every later alarm whose serial starts with
-  // `serial_prefix` until the returned handle is destroyed (destruction
-  // waits for a callback that is running).
+  // Whose alarms a subscriber gets: this server's streams', or every
+  // alarm stored in the registry from about the subscription on (this
+  // server's at once, other servers' within a writer round of their store;
+  // a burst of more than kFleetPollLimit alarms elsewhere within one round
+  // reaches it cut to the newest kFleetPollLimit).
+  enum class Scope { kThisServer, kFleet };
+  static constexpr int kFleetPollLimit = 1000;
+
+  // Calls `on_alarm` for every later alarm of `scope` whose serial starts
+  // with `serial_prefix` until the returned handle is destroyed
+  // (destruction waits for a callback that is running).
   class Subscription;
   std::unique_ptr<Subscription> Subscribe(std::string serial_prefix,
-                                          std::function<void(const StreamAlarm&)> on_alarm);
+                                          std::function<void(const StreamAlarm&)> on_alarm,
+                                          Scope scope = Scope::kThisServer);
 
   // Flush(), then the registry's alarms whose serial starts with
   // serial_prefix, newest first, at most `limit` (1..1000;
@@ -94,9 +107,21 @@ class AlarmHub {
   // One writer round: stores what is queued, re-queues what should be tried
   // again, delivers the rest.
   absl::Status Round();
-  void Deliver(const StreamAlarm& alarm);
+  // Hands `alarm` to the matching subscribers: all scopes when it is this
+  // server's, kFleet only otherwise.
+  void Deliver(const StreamAlarm& alarm, bool from_this_server);
+  // The kFleet part of a round (writer thread only): the registry's alarms
+  // not seen yet, to the kFleet subscribers. The first poll after a kFleet
+  // subscriber appears only notes what is there.
+  void PollFleet();
+  // The registry's alarms as Recent() gives them, without the Flush();
+  // skip_undecodable leaves out a row whose evidence does not decode
+  // instead of failing with DATA_LOSS.
+  absl::StatusOr<std::vector<StreamAlarm>> ReadStored(const std::string& serial_prefix, int limit,
+                                                      bool skip_undecodable) const;
 
   struct Subscriber {
+    Scope scope = Scope::kThisServer;
     std::string prefix;
     std::function<void(const StreamAlarm&)> on_alarm;
     std::mutex calling;  // held while on_alarm runs
@@ -107,6 +132,10 @@ class AlarmHub {
   std::map<std::string, SerialCounts> counts_;
   std::vector<std::shared_ptr<Subscriber>> subscribers_;
   std::deque<Queued> queue_;
+  // Writer thread only: ids of stored alarms already handed on (or there
+  // before the fleet watch started), for PollFleet.
+  bool fleet_watching_ = false;
+  std::set<std::int64_t> fleet_seen_;
   // Declared after what its rounds read, so it stops first.
   mutable BackgroundWriter writer_;
 

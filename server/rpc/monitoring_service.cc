@@ -12,12 +12,15 @@
 namespace gyrocomp {
 namespace {
 
-// One WatchAlarms call: alarms arrive from the hub on publishers' threads
-// and go out one write at a time, in order.
+// One WatchAlarms call: alarms arrive from the hub's writer thread (this
+// server's and, through the registry, the other replicas') and go out one
+// write at a time, in order.
 class WatchAlarmsReactor final : public grpc::ServerWriteReactor<v1::DriftAlarm> {
  public:
   void Start(AlarmHub& hub, const std::string& prefix) {
-    subscription_ = hub.Subscribe(prefix, [this](const StreamAlarm& a) { Enqueue(a); });
+    // Every server's alarms on the registry this one shares (replicas).
+    subscription_ = hub.Subscribe(
+        prefix, [this](const StreamAlarm& a) { Enqueue(a); }, AlarmHub::Scope::kFleet);
   }
 
   void Refuse(const absl::Status& status) {

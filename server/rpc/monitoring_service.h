@@ -8,7 +8,9 @@ namespace gyrocomp {
 
 // gyrocomp.v1.Monitoring: the drift alarms of the Compensate streams, from
 // the engine's AlarmHub. WatchAlarms streams every later alarm matching the
-// serial prefix until the client cancels or the server stops; ListAlarms
+// serial prefix (this server's, and those other servers on the same
+// registry stored: AlarmHub::Scope::kFleet) until the client cancels or the
+// server stops; ListAlarms
 // answers the registry's. Both need Permission::kWatchAlarms.
 //
 // Thread-safe.

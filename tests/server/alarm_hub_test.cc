@@ -246,6 +246,43 @@ TEST_F(AlarmHubTest, DestructionStoresWhatIsQueued) {
   EXPECT_EQ(rows.size(), 1u);
 }
 
+// Two servers on one registry: a kFleet subscriber of the second gets the
+// first's alarms (with their registry ids) once they are stored, its own
+// alarms once, and nothing from before it subscribed; a kThisServer
+// subscriber gets only its own server's.
+TEST_F(AlarmHubTest, FleetSubscribersGetEveryServersAlarmsOnce) {
+  AlarmHub other(registry_.get(), absl::Hours(1));
+  other.Publish("G-2", 1, "before", Event(true, 0.5));
+  ASSERT_THAT(other.Flush(), IsOk());
+
+  SeenAlarms fleet, local;
+  auto fleet_sub = hub_->Subscribe("G-", fleet.Callback(), AlarmHub::Scope::kFleet);
+  auto local_sub = hub_->Subscribe("G-", local.Callback());
+  ASSERT_THAT(hub_->Flush(), IsOk());  // the fleet watch notes what is there
+  EXPECT_TRUE(fleet.Get().empty());
+
+  other.Publish("G-1", 1, "peer-a", Event(true, 0.4));
+  other.Publish("H-1", 1, "peer-a", Event(true, 0.4));  // another prefix
+  ASSERT_THAT(other.Flush(), IsOk());
+  hub_->Publish("G-2", 1, "peer-b", Event(true, 0.3));
+  ASSERT_THAT(hub_->Flush(), IsOk());
+  ASSERT_THAT(hub_->Flush(), IsOk());  // one more round: nothing twice
+
+  const std::vector<StreamAlarm> got = fleet.Get();
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].peer, "peer-b");  // its own: at once, from the store
+  EXPECT_EQ(got[1].peer, "peer-a");  // the other server's: from the registry
+  EXPECT_EQ(got[1].serial, "G-1");
+  EXPECT_GT(got[1].id, 0);
+  EXPECT_NEAR(got[1].event.evidence.gain, 0.4, 0.0);
+  ASSERT_EQ(local.Get().size(), 1u);
+  EXPECT_EQ(local.Get()[0].peer, "peer-b");
+
+  GYRO_ASSERT_OK_AND_ASSIGN(std::vector<StreamAlarm> stored, hub_->Recent("G-", 10));
+  ASSERT_EQ(stored.size(), 3u);
+  EXPECT_EQ(stored[1].id, got[1].id);  // newest first: peer-b, peer-a, before
+}
+
 TEST(AlarmEvidenceTest, RoundTripsExactlyAndRejectsGarbage) {
   const DriftEvidence e = Event(true, 0.1 + 0.2).evidence;
   const std::string text = EncodeEvidence(e);
