@@ -20,4 +20,8 @@ if(TARGET gyrocomp_client)
   target_link_libraries(gyrocomp PRIVATE gyrocomp_client)
 endif()
 target_include_directories(gyrocomp PRIVATE ${PROJECT_SOURCE_DIR})
+# One translation unit: each of the CLI's files pays the same CLI11,
+# nlohmann-json, gRPC and Eigen headers, so compiling them together takes
+# about a ninth of the CPU (docs/RELIABILITY.md "Time in CI").
+set_target_properties(gyrocomp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_compile_options(gyrocomp PRIVATE ${GYROCOMP_WARNINGS})
