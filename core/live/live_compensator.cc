@@ -46,6 +46,7 @@ void LiveCompensator::StartRecord() {
   counts_ = {};
   samples_ = 0;
   last_t_s_ = 0.0;
+  if (log_ != nullptr) *log_ = {};
 }
 
 LiveCounts LiveCompensator::record_counts() const {
@@ -56,6 +57,10 @@ LiveCounts LiveCompensator::record_counts() const {
 }
 
 void LiveCompensator::AdvanceDecided(std::size_t count) {
+  if (log_ != nullptr) {
+    log_->decided_intensity_v.insert(log_->decided_intensity_v.end(), decided_.begin(),
+                                     decided_.begin() + static_cast<std::ptrdiff_t>(count));
+  }
   StreamingCompensator::Trace trace;
   trace.untracked = std::span<std::uint8_t>(untracked_after_.data(), count);
   if (model_->has_confidence()) trace.spread_hz = std::span<double>(spread_after_.data(), count);
@@ -73,6 +78,9 @@ std::uint32_t LiveCompensator::HandleGap(double t_s, double intensity_v, bool* a
     counts_.stuck_samples += guard_.stuck_samples();
     ++counts_.gap_resets;
     compensator_.RestartFeatures();
+    if (log_ != nullptr) {
+      log_->feature_restarts.push_back(static_cast<std::int64_t>(log_->decided_intensity_v.size()));
+    }
     guard_.Reset();
     *accepted = false;
     return sample_flags::kGapReset;
@@ -146,6 +154,8 @@ void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const dou
       ++samples_;
       ++k;
     }
+    const std::int64_t logged_before =
+        log_ != nullptr ? static_cast<std::int64_t>(log_->decided_intensity_v.size()) : 0;
     AdvanceDecided(count);
     // Sample j is answered with the drift (and mode) after the values
     // decided through it (those before this pass if none yet).
@@ -153,6 +163,7 @@ void LiveCompensator::StepBatch(std::span<const double> t_s, std::span<const dou
       const bool decided = through_[j] > 0;
       const double d = decided ? drift_after_[through_[j] - 1] : drift_before;
       compensated_bias_hz[i + j] = bias_hz[i + j] - d;
+      if (log_ != nullptr) log_->decided_through.push_back(logged_before + through_[j]);
       predicted_drift_hz[i + j] = d;
       const bool untracked = decided ? untracked_after_[through_[j] - 1] != 0 : untracked_before;
       if (untracked && !flags.empty()) flags[i + j] |= sample_flags::kModeUntracked;

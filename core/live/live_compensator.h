@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "core/live/spike_guard.h"
 #include "core/model/compensator.h"
@@ -44,6 +45,22 @@ struct LiveCounts {
   std::int64_t gaps = 0;             // gaps bridged
   std::int64_t missing_samples = 0;  // samples those gaps lacked
   std::int64_t gap_resets = 0;       // gaps over the limit (state restarted)
+};
+
+// What the live path fed the model's StreamingCompensator in one record, so
+// its drift can be reproduced outside gyrocomp from the same values
+// (docs/MATLAB.md). Only offline callers keep one (`gyrocomp apply
+// --format mat`); a stream never does.
+struct LiveDecisionLog {
+  // Every intensity value the compensator advanced on, in order: the
+  // guard's decisions and the gap bridges' straight-line values, V.
+  std::vector<double> decided_intensity_v;
+  // Per raw sample: how many values of decided_intensity_v its answer used;
+  // its predicted_drift_hz is the drift after that many (0 for none).
+  std::vector<std::int64_t> decided_through;
+  // Positions p in decided_intensity_v before which the features restarted
+  // (a gap over max_bridged_gap_s; the drift carries on), ascending.
+  std::vector<std::int64_t> feature_restarts;
 };
 
 // The live compensation pipeline (docs/METHOD.md "The live path"), the one
@@ -90,6 +107,10 @@ class LiveCompensator {
                  std::span<double> drift_sigma_hz = {});
 
   LiveCounts record_counts() const;
+  // Appends what this record feeds the model to *log from here on (null:
+  // nothing, the default); StartRecord() clears it. Allocates per batch
+  // while set. REQUIRES: *log outlives its use here.
+  void set_decision_log(LiveDecisionLog* log) { log_ = log; }
   const Model& model() const { return compensator_.model(); }
   const LiveOptions& options() const { return options_; }
 
@@ -116,6 +137,7 @@ class LiveCompensator {
   std::array<std::uint8_t, kDecidedCapacity> untracked_after_{};
   std::array<double, kDecidedCapacity> spread_after_{};
   std::array<std::uint32_t, kChunk> through_{};  // decided values through raw j
+  LiveDecisionLog* log_ = nullptr;
 };
 
 }  // namespace gyrocomp

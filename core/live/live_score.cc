@@ -4,7 +4,8 @@
 
 namespace gyrocomp {
 
-LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& options) {
+LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& options,
+                LiveDecisionLog* log) {
   const std::size_t n = record.size();
   LiveRun run;
   run.compensation.compensated_bias_hz.resize(n);
@@ -14,6 +15,7 @@ LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& opt
   // Non-owning pointer: the caller's model outlives this call.
   LiveCompensator live(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model),
                        options);
+  live.set_decision_log(log);
   live.StepBatch(record.t_s, record.bias_hz, record.intensity_v,
                  run.compensation.compensated_bias_hz, run.compensation.predicted_drift_hz,
                  run.flags, run.drift_sigma_hz);

@@ -22,8 +22,10 @@ struct LiveRun {
   std::vector<double> drift_sigma_hz;
   LiveCounts counts;
 };
-// REQUIRES: the record is valid (ValidateRecord).
-LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& options = {});
+// REQUIRES: the record is valid (ValidateRecord). `log`, when given,
+// receives what the run fed the model (LiveDecisionLog).
+LiveRun RunLive(const Model& model, const Record& record, const LiveOptions& options = {},
+                LiveDecisionLog* log = nullptr);
 
 // The bias deglitch used only for scoring: a bias spike is not drift, so it
 // would count against every model alike. The same causal SpikeGuard as the

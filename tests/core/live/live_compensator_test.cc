@@ -9,6 +9,7 @@
 
 #include "core/live/live_score.h"
 #include "core/live/sample_flags.h"
+#include "core/model/compensator.h"
 #include "gtest/gtest.h"
 #include "sim/fixtures/models.h"
 
@@ -107,6 +108,63 @@ TEST(LiveCompensatorTest, FlagsSayWhatHappened) {
   }
   EXPECT_GT(reset, 0u);
   EXPECT_EQ(rec.t_s[reset] - rec.t_s[reset - 1], 2001.0);
+}
+
+// LiveDecisionLog: what the live path fed the model is enough to rebuild
+// its answers (the contract matlab/gyrocomp_drift.m relies on).
+TEST(LiveDecisionLogTest, ReplayingTheDecidedValuesGivesTheAnswers) {
+  const Record rec = FaultyRecord();
+  auto model = std::make_shared<const Model>(HopModel({5}, 3, 7));
+  const LiveRun plain = RunLive(*model, rec);
+  LiveDecisionLog log;
+  const LiveRun logged = RunLive(*model, rec, {}, &log);
+  ASSERT_GE(logged.counts.glitch_samples, 1);
+  ASSERT_EQ(logged.counts.gaps, 3);
+  ASSERT_EQ(logged.counts.gap_resets, 1);
+  ASSERT_EQ(log.decided_through.size(), rec.size());
+  ASSERT_EQ(log.feature_restarts.size(), 1u);
+  // Every raw sample's intensity decided once (a glitch or stuck run is
+  // replaced, not dropped), plus the missing samples of the bridged gaps.
+  EXPECT_EQ(log.decided_intensity_v.size(),
+            rec.size() + static_cast<std::size_t>(logged.counts.missing_samples));
+
+  // The replay: the decided values through the model's compensator, the
+  // features restarted where the log says.
+  StreamingCompensator replay(model);
+  std::vector<double> drift_after = {0.0};
+  std::size_t restart = 0;
+  for (std::size_t q = 0; q < log.decided_intensity_v.size(); ++q) {
+    if (restart < log.feature_restarts.size() &&
+        log.feature_restarts[restart] == static_cast<std::int64_t>(q)) {
+      replay.RestartFeatures();
+      ++restart;
+    }
+    drift_after.push_back(replay.Advance(log.decided_intensity_v[q]));
+  }
+  for (std::size_t j = 0; j < rec.size(); ++j) {
+    const auto used = static_cast<std::size_t>(log.decided_through[j]);
+    ASSERT_LE(used, log.decided_intensity_v.size());
+    ASSERT_TRUE(BitEqual(drift_after[used], logged.compensation.predicted_drift_hz[j])) << j;
+    // Keeping a log changes nothing.
+    ASSERT_TRUE(BitEqual(plain.compensation.predicted_drift_hz[j],
+                         logged.compensation.predicted_drift_hz[j]))
+        << j;
+    ASSERT_EQ(plain.flags[j], logged.flags[j]) << j;
+  }
+}
+
+TEST(LiveDecisionLogTest, StartRecordClearsTheLog) {
+  auto model = std::make_shared<const Model>(HopModel({5}, 3, 7));
+  const Record rec = HoppingRecord(100);
+  LiveCompensator live(model);
+  LiveDecisionLog log;
+  live.set_decision_log(&log);
+  std::vector<double> comp(rec.size()), drift(rec.size());
+  live.StepBatch(rec.t_s, rec.bias_hz, rec.intensity_v, comp, drift, {});
+  EXPECT_EQ(log.decided_through.size(), rec.size());
+  live.StartRecord();
+  EXPECT_TRUE(log.decided_intensity_v.empty());
+  EXPECT_TRUE(log.decided_through.empty());
 }
 
 }  // namespace
