@@ -10,7 +10,7 @@ RUN apt-get update \
       libgrpc++-dev libgrpc-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler \
       libabsl-dev libeigen3-dev libsqlite3-dev libsqlitecpp-dev \
       libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev libpq-dev libcpp-httplib-dev \
-      prometheus-cpp-dev \
+      prometheus-cpp-dev libmatio-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
@@ -53,7 +53,7 @@ FROM debian:bookworm
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libgrpc++1.51 libprotobuf32 libspdlog1.10 libsqlite3-0 libpq5 libcpp-httplib0.11 \
-      libprometheus-cpp-core1.0 \
+      libprometheus-cpp-core1.0 libmatio11 \
  && rm -rf /var/lib/apt/lists/*
 RUN groupadd --system --gid 10001 gyrocomp \
  && useradd --system --uid 10001 --gid gyrocomp --home-dir /var/lib/gyrocomp \

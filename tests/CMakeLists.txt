@@ -21,6 +21,7 @@ if(TARGET gyrocomp_rpc)
   add_subdirectory(reliability)
 endif()
 add_subdirectory(client)
+add_subdirectory(matlab)  # --format mat: matio, scipy.io.loadmat, Octave
 add_subdirectory(fleet)
 add_subdirectory(prometheus)  # the alerting rules, through promtool
 if(TARGET gyrocomp_http)
