@@ -15,7 +15,7 @@ endif()
 # the client library.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(gyrocomp ${cli_srcs})
-target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_plot gyrocomp_sim gyrocomp_reproduction gyrocomp_version CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_plot gyrocomp_sim gyrocomp_reproduction gyrocomp_version gyrocomp_matlab CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET gyrocomp_client)
   target_link_libraries(gyrocomp PRIVATE gyrocomp_client)
 endif()

@@ -10,6 +10,7 @@
 #include "absl/time/clock.h"
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
+#include "client/cli/mat_output.h"
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_csv_output.h"
 #include "client/cli/remote_follow.h"
@@ -17,6 +18,8 @@
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
 #include "core/data/sample_channels.h"
+#include "matlab/json_mat.h"
+#include "matlab/series_mat.h"
 
 namespace gyrocomp::cli {
 namespace {
@@ -32,6 +35,7 @@ struct CompensateArgs {
   double idle_timeout_s = 0.0;  // 0: follow until interrupted
   int batch_samples = 8192;
   std::string shadow;  // selector text; empty: no shadow
+  std::string format;  // csv | mat
 };
 
 struct Totals {
@@ -39,17 +43,41 @@ struct Totals {
   std::int64_t samples = 0;
 };
 
+// Where the answers go: CSV rows as they come, or (--format mat) the series
+// written to a .mat file at the end.
+struct AnswerSink {
+  std::unique_ptr<CompensatedCsvWriter> csv;
+  matlab::CompensatedSeries* series = nullptr;
+
+  absl::Status Write(const SampleBatch& part, const CompensatedBatch& answer) {
+    if (series != nullptr) {
+      series->Append(part.record_index, part.record_name,
+                     {.t_s = part.t_s,
+                      .bias_hz = part.bias_hz,
+                      .intensity_v = part.intensity_v,
+                      .temperature_c = part.temperature_c,
+                      .current_ma = part.current_ma,
+                      .compensated_bias_hz = answer.compensated_bias_hz,
+                      .predicted_drift_hz = answer.predicted_drift_hz,
+                      .drift_sigma_hz = answer.drift_sigma_hz,
+                      .live_flags = answer.flags});
+      return absl::OkStatus();
+    }
+    csv->Write(part, answer);
+    return csv->ok() ? absl::OkStatus() : absl::UnavailableError("cannot write the output");
+  }
+};
+
 // Sends `batch` (at most batch_samples at a time) and writes the answers.
 absl::Status Send(CompensateStream& stream, const SampleBatch& batch, int batch_samples,
-                  CompensatedCsvWriter& writer, Totals& totals) {
+                  AnswerSink& sink, Totals& totals) {
   Record r;
   r.name = batch.record_name;
   CopySampleChannels(batch, r);
   for (const SampleBatch& part : SplitRecord(r, batch.record_index, batch_samples)) {
     absl::StatusOr<CompensatedBatch> answer = stream.Process(part);
     if (!answer.ok()) return answer.status();
-    writer.Write(part, *answer);
-    if (!writer.ok()) return absl::UnavailableError("cannot write the output");
+    if (absl::Status s = sink.Write(part, *answer); !s.ok()) return s;
     totals.samples += static_cast<std::int64_t>(part.size());
   }
   totals.records = std::max<std::int64_t>(totals.records, batch.record_index + 1);
@@ -57,7 +85,7 @@ absl::Status Send(CompensateStream& stream, const SampleBatch& batch, int batch_
 }
 
 absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
-                            Totals& totals) {
+                            matlab::CompensatedSeries* series, Totals& totals) {
   absl::StatusOr<std::vector<Record>> records = ReadRecords({a.input});
   if (!records.ok()) return records.status();
   CompensatedCsvWriter::Columns columns;
@@ -65,25 +93,28 @@ absl::Status CompensateFile(const CompensateArgs& a, CompensateStream& stream, s
   columns.temperature = !records->front().temperature_c.empty();
   columns.current = !records->front().current_ma.empty();
   columns.record = records->size() > 1;
-  CompensatedCsvWriter writer(&out, columns);
+  AnswerSink sink;
+  sink.series = series;
+  if (series == nullptr) sink.csv = std::make_unique<CompensatedCsvWriter>(&out, columns);
   for (std::size_t k = 0; k < records->size(); ++k) {
     SampleBatch whole;
     const Record& r = (*records)[k];
     whole.record_index = static_cast<std::uint32_t>(k);
     whole.record_name = r.name;
     CopySampleChannels(r, whole);
-    absl::Status s = Send(stream, whole, a.batch_samples, writer, totals);
+    absl::Status s = Send(stream, whole, a.batch_samples, sink, totals);
     if (!s.ok()) return s;
   }
   return absl::OkStatus();
 }
 
 absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream, std::ostream& out,
-                        Totals& totals) {
+                        matlab::CompensatedSeries* series, Totals& totals) {
   absl::StatusOr<std::unique_ptr<CsvFollower>> follower = CsvFollower::Open(a.input);
   if (!follower.ok()) return follower.status();
   InterruptScope interrupt;
-  std::unique_ptr<CompensatedCsvWriter> writer;
+  AnswerSink sink;
+  sink.series = series;
   absl::Time last_data = absl::Now();
   while (!InterruptScope::Interrupted()) {
     absl::StatusOr<std::vector<SampleBatch>> batches = (*follower)->Poll();
@@ -96,16 +127,16 @@ absl::Status FollowFile(const CompensateArgs& a, CompensateStream& stream, std::
       continue;
     }
     last_data = absl::Now();
-    if (writer == nullptr) {
+    if (series == nullptr && sink.csv == nullptr) {
       CompensatedCsvWriter::Columns columns;
       columns.sigma = stream.info().has_confidence;
       columns.temperature = (*follower)->has_temperature();
       columns.current = (*follower)->has_current();
       columns.record = (*follower)->has_record_column();
-      writer = std::make_unique<CompensatedCsvWriter>(&out, columns);
+      sink.csv = std::make_unique<CompensatedCsvWriter>(&out, columns);
     }
     for (const SampleBatch& batch : *batches) {
-      absl::Status s = Send(stream, batch, a.batch_samples, *writer, totals);
+      absl::Status s = Send(stream, batch, a.batch_samples, sink, totals);
       if (!s.ok()) return s;
     }
   }
@@ -132,8 +163,10 @@ int RunCompensate(const CompensateArgs& a) {
   absl::StatusOr<std::unique_ptr<Client>> client = ConnectFromFlags(a.remote);
   if (!client.ok()) return FailConnect(client.status());
 
+  const bool mat = a.format == "mat";
+  if (mat && a.out.empty()) return Fail(CheckMatOut(a.format, a.out));
   std::ofstream file;
-  if (!a.out.empty()) {
+  if (!a.out.empty() && !mat) {
     file.open(a.out, std::ios::binary | std::ios::trunc);
     if (!file) return Fail(absl::PermissionDeniedError("cannot create '" + a.out + "'"));
   }
@@ -153,10 +186,18 @@ int RunCompensate(const CompensateArgs& a) {
     std::cerr << (a.follow ? ", following " : ", ") << a.input << '\n';
   }
   Totals totals;
-  absl::Status s =
-      a.follow ? FollowFile(a, **stream, out, totals) : CompensateFile(a, **stream, out, totals);
+  matlab::CompensatedSeries series;
+  matlab::CompensatedSeries* to_series = mat ? &series : nullptr;
+  absl::Status s = a.follow ? FollowFile(a, **stream, out, to_series, totals)
+                            : CompensateFile(a, **stream, out, to_series, totals);
   const absl::Status finished = (*stream)->Finish();
   if (s.ok()) s = finished;
+  if (s.ok() && mat) {
+    s = WriteVerbMat(a.out, "compensate",
+                     matlab::MatValue::Struct()
+                         .Set("series", series.ToMat())
+                         .Set("stream", matlab::JsonToMat(ToJson((*stream)->info()))));
+  }
   if (!s.ok()) return Fail(s);
   if (a.remote.json) {
     nlohmann::json j = ToJson((*stream)->info());
@@ -183,7 +224,10 @@ void AddCompensateCommand(CLI::App& app, int* exit_code) {
   AddSelectorFlags(cmd, &args->selector);
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
   cmd->add_option("input", args->input, "input CSV")->required();
-  cmd->add_option("--out", args->out, "output CSV (default: stdout)");
+  cmd->add_option("--out", args->out, "output file (default: stdout; required for mat)");
+  AddFormatOption(cmd, &args->format, {"csv", "mat"},
+                  "csv, or mat: a MATLAB file with the series, written when the stream ends "
+                  "(docs/MATLAB.md)");
   cmd->add_flag("--follow", args->follow,
                 "keep reading rows the bench appends (like tail -f) until interrupted");
   cmd->add_option("--poll-s", args->poll_s, "--follow: seconds between looks at the file")

@@ -5,6 +5,7 @@
 
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
+#include "client/cli/mat_output.h"
 #include "client/cli/noise_output.h"
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_json.h"
@@ -22,9 +23,12 @@ struct EvaluateArgs {
   std::string serial;
   std::vector<std::string> inputs;
   UnitsFlags units;
+  std::string format;  // text | json | mat
+  std::string out;     // --format mat
 };
 
 int RunEvaluate(const EvaluateArgs& a) {
+  if (absl::Status s = CheckMatOut(a.format, a.out); !s.ok()) return Fail(s);
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
   if (!selector.ok()) return Fail(selector.status());
   absl::StatusOr<std::vector<Record>> records = ReadRecords(a.inputs);
@@ -36,7 +40,14 @@ int RunEvaluate(const EvaluateArgs& a) {
   absl::StatusOr<UnitsChoice> units =
       ResolveUnits(a.units, result->overall.scale_factor_hz_per_deg_per_h);
   if (!units.ok()) return Fail(units.status());
-  if (a.remote.json) {
+  if (a.format == "mat") {
+    // The --json document, as MATLAB structs (matlab/json_mat.h).
+    absl::Status s = WriteJsonMat(a.out, "evaluate", "evaluation", ToJson(*result, *units));
+    if (!s.ok()) return Fail(s);
+    if (!a.remote.json) std::cerr << "scores written to " << a.out << '\n';
+    return kExitOk;
+  }
+  if (a.remote.json || a.format == "json") {
     std::cout << ToJson(*result, *units).dump(2) << '\n';
     return kExitOk;
   }
@@ -63,6 +74,10 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--serial", args->serial, "gyro serial number")->required();
   cmd->add_option("inputs", args->inputs, "test CSV files")->required();
   AddUnitsFlags(cmd, &args->units);
+  AddFormatOption(cmd, &args->format, {"text", "json", "mat"},
+                  "text, json, or mat: the JSON's content as a MATLAB file --out names "
+                  "(docs/MATLAB.md)");
+  cmd->add_option("--out", args->out, "--format mat: the file to write");
   cmd->callback([args, exit_code] { *exit_code = RunEvaluate(*args); });
 }
 

@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "client/cli/exit_codes.h"
+#include "client/cli/mat_output.h"
 #include "client/cli/remote_connection.h"
 #include "client/cli/remote_json.h"
 #include "client/cli/remote_verbs.h"
@@ -28,6 +29,7 @@ struct ModelsArgs {
   long long expect = -1;  // -1: no compare-and-set
   std::string file;
   std::string out;
+  std::string format;  // models export: gyroexp | mat
 };
 
 std::string VersionText(std::int64_t v) { return v == 0 ? "-" : std::to_string(v); }
@@ -148,11 +150,31 @@ int RunHistory(Client& client, const ModelsArgs& a) {
   return kExitOk;
 }
 
+// models export --format mat: the model's weights and normalisation and its
+// registry metadata (docs/MATLAB.md).
+int WriteExportMat(const ModelsArgs& a, const ExportedModelFile& exported) {
+  std::string path = a.out;
+  if (path.empty()) {
+    path = exported.file_name.substr(0, exported.file_name.rfind('.')) + ".mat";
+  }
+  absl::StatusOr<matlab::MatValue> variables = ExportFileMat(exported.file_bytes);
+  if (!variables.ok()) return Fail(variables.status());
+  if (absl::Status s = WriteVerbMat(path, "models export", *variables); !s.ok()) return Fail(s);
+  if (a.remote.json) {
+    std::cout << nlohmann::json{{"file", path}, {"model", ToJson(exported.info)}}.dump(2) << '\n';
+  } else {
+    std::cout << "exported " << exported.info.serial << " version " << exported.info.version
+              << " to " << path << '\n';
+  }
+  return kExitOk;
+}
+
 int RunExport(Client& client, const ModelsArgs& a) {
   absl::StatusOr<ModelSelector> selector = SelectorFromFlags(a.selector);
   if (!selector.ok()) return Fail(selector.status());
   absl::StatusOr<ExportedModelFile> exported = client.ExportModel(a.serial, *selector);
   if (!exported.ok()) return Fail(exported.status());
+  if (a.format == "mat") return WriteExportMat(a, *exported);
   const std::string path = a.out.empty() ? exported->file_name : a.out;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(exported->file_bytes.data(), static_cast<std::streamsize>(exported->file_bytes.size()));
@@ -256,6 +278,9 @@ void AddModelsCommands(CLI::App& app, int* exit_code) {
   AddSerial(export_cmd, exp.get());
   AddSelectorFlags(export_cmd, &exp->selector);
   export_cmd->add_option("--out", exp->out, "file to write (default: the suggested name)");
+  AddFormatOption(export_cmd, &exp->format, {"gyroexp", "mat"},
+                  "gyroexp, or mat: the model's weights, normalisation and metadata as a MATLAB "
+                  "file (docs/MATLAB.md)");
 
   auto imp = std::make_shared<ModelsArgs>();
   CLI::App* import_cmd =

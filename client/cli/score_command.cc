@@ -2,6 +2,7 @@
 
 #include "client/cli/exit_codes.h"
 #include "client/cli/inputs.h"
+#include "client/cli/mat_output.h"
 #include "client/cli/offline_verbs.h"
 #include "client/cli/score_output.h"
 #include "client/cli/units_flags.h"
@@ -17,9 +18,12 @@ struct ScoreArgs {
   bool json = false;
   bool offline_hampel = false;
   UnitsFlags units;
+  std::string format;  // text | json | mat
+  std::string out;     // --format mat
 };
 
 int RunScore(const ScoreArgs& a) {
+  if (absl::Status s = CheckMatOut(a.format, a.out); !s.ok()) return Fail(s);
   absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
   if (!units.ok()) return Fail(units.status());
   auto model = LoadModelFile(a.model);
@@ -30,7 +34,13 @@ int RunScore(const ScoreArgs& a) {
   options.offline_hampel = a.offline_hampel;
   auto evaluation = EvaluateModel(*model, *records, options);
   if (!evaluation.ok()) return Fail(evaluation.status());
-  if (a.json) {
+  if (a.format == "mat") {
+    // The --json document, as MATLAB structs (matlab/json_mat.h).
+    absl::Status s =
+        WriteJsonMat(a.out, "score", "evaluation", EvaluationJson(*evaluation, *units));
+    if (!s.ok()) return Fail(s);
+    std::cerr << "scores written to " << a.out << '\n';
+  } else if (a.json || a.format == "json") {
     std::cout << EvaluationJson(*evaluation, *units).dump(2) << '\n';
   } else {
     PrintEvaluation(std::cout, *evaluation, *units);
@@ -45,7 +55,11 @@ void AddScoreCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("score", "score a model on test records");
   cmd->add_option("--model", args->model, "model file")->required();
   cmd->add_option("inputs", args->inputs, "test CSV files")->required();
-  cmd->add_flag("--json", args->json, "JSON output");
+  cmd->add_flag("--json", args->json, "JSON output (--format json)");
+  AddFormatOption(cmd, &args->format, {"text", "json", "mat"},
+                  "text, json, or mat: the JSON's content as a MATLAB file --out names "
+                  "(docs/MATLAB.md)");
+  cmd->add_option("--out", args->out, "--format mat: the file to write");
   cmd->add_flag("--offline-hampel", args->offline_hampel,
                 "offline only: the centred Hampel filter (15 samples of look-ahead) on the raw "
                 "records first; not what a stream does");
