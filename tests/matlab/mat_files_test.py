@@ -285,8 +285,11 @@ def remote(cli, server):
         check_model(e["model"], "models export")
         reg = e["registry"]
         check(reg.serial == "MAT-1" and reg.version == 1, "models export: registry metadata")
-        check("selection" in fields(reg.report) or len(fields(reg.report)) > 0,
-              "models export: the training report")
+        check(reg.report.ensemble_size == len(np.atleast_1d(e["model"].members)) and
+              reg.report.confidence_scale == e["model"].confidence_scale,
+              "models export: the training report as a struct")
+        check(isinstance(reg.parent_version, np.ndarray) and reg.parent_version.size == 0,
+              "models export: no parent version is []")
         gyromdl_of_export(cli.path("v1.gyroexp"), cli.path("v1.gyromdl"))
         cli.run("apply", "--model", "v1.gyromdl", "test.csv", "--format", "mat", "--out",
                 "v1-applied.mat")
