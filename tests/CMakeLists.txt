@@ -22,6 +22,9 @@ if(TARGET gyrocomp_rpc)
 endif()
 add_subdirectory(client)
 add_subdirectory(matlab)  # --format mat: matio, scipy.io.loadmat, Octave
+if(TARGET gyrocomp-server AND TARGET gyrocomp)
+  add_subdirectory(python)  # the Python package against the real server
+endif()
 add_subdirectory(fleet)
 add_subdirectory(prometheus)  # the alerting rules, through promtool
 if(TARGET gyrocomp_http)

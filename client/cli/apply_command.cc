@@ -44,8 +44,9 @@ absl::Status WriteApplyMat(const ApplyArgs& a, const Model& model, const Record&
 }
 
 int RunApply(const ApplyArgs& a) {
-  auto model = LoadModelFile(a.model);
-  if (!model.ok()) return Fail(model.status());
+  auto file = LoadModelFile(a.model);
+  if (!file.ok()) return Fail(file.status());
+  const Model& model = file->model;
   auto records = ReadCsvFile(a.input);
   if (!records.ok()) return Fail(records.status());
   if (records->size() != 1) {
@@ -56,9 +57,9 @@ int RunApply(const ApplyArgs& a) {
   const Record& rec = records->front();
   // The Compensate stream's checks and live path, the record as one batch.
   PeriodCheck period;
-  period.model_period_s = model->sample_period_s;
+  period.model_period_s = model.sample_period_s;
   period.allow_mismatch = a.allow_period_mismatch;
-  period.model_label = "model " + model->serial;
+  period.model_label = "model " + model.serial;
   RecordCursor cursor(period);
   BatchView view;
   view.record_name = rec.name;
@@ -69,10 +70,10 @@ int RunApply(const ApplyArgs& a) {
   LiveOptions options;
   options.bridge_gaps = !a.allow_period_mismatch;
   LiveDecisionLog log;
-  const LiveRun run = RunLive(*model, rec, options, a.format == "mat" ? &log : nullptr);
+  const LiveRun run = RunLive(model, rec, options, a.format == "mat" ? &log : nullptr);
   absl::Status written;
   if (a.format == "mat") {
-    written = WriteApplyMat(a, *model, rec, run, log, options);
+    written = WriteApplyMat(a, model, rec, run, log, options);
   } else {
     const Compensation& c = run.compensation;
     const std::vector<double> flags(run.flags.begin(), run.flags.end());

@@ -2,8 +2,7 @@
 
 #include "absl/time/time.h"
 #include "core/base/status_macros.h"
-#include "core/model/export_file.h"
-#include "core/model/model_codec.h"
+#include "core/model/model_file.h"
 #include "matlab/json_mat.h"
 #include "matlab/mat_file.h"
 #include "matlab/model_mat.h"
@@ -42,8 +41,9 @@ absl::Status WriteJsonMat(const std::string& path, const std::string& verb,
 }
 
 absl::StatusOr<MatValue> ExportFileMat(const std::string& file_bytes) {
-  GYRO_ASSIGN_OR_RETURN(ExportedModel exported, DecodeExportFile(file_bytes));
-  GYRO_ASSIGN_OR_RETURN(Model model, DecodeModel(exported.model_bytes));
+  GYRO_ASSIGN_OR_RETURN(ModelFile decoded, DecodeModelFile(file_bytes));
+  const ExportedModel& exported = decoded.file;
+  const Model& model = decoded.model;
   const nlohmann::json report = nlohmann::json::parse(exported.report_json, nullptr, false);
   MatValue registry =
       MatValue::Struct()

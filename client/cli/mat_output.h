@@ -36,7 +36,7 @@ absl::Status WriteJsonMat(const std::string& path, const std::string& verb,
 // model (matlab::ModelToMat) and registry (serial, version, recipe,
 // created_at, data_fingerprint, station, notes, parent_version and
 // scale_factor_hz_per_deg_per_h ([] when absent), report: the training
-// report's JSON as a struct). The export file's and model codec's errors.
+// report's JSON as a struct). DecodeModelFile's errors.
 absl::StatusOr<matlab::MatValue> ExportFileMat(const std::string& file_bytes);
 
 }  // namespace gyrocomp::cli

@@ -26,13 +26,14 @@ int RunScore(const ScoreArgs& a) {
   if (absl::Status s = CheckMatOut(a.format, a.out); !s.ok()) return Fail(s);
   absl::StatusOr<UnitsChoice> units = ResolveUnits(a.units, 0.0);
   if (!units.ok()) return Fail(units.status());
-  auto model = LoadModelFile(a.model);
-  if (!model.ok()) return Fail(model.status());
+  auto file = LoadModelFile(a.model);
+  if (!file.ok()) return Fail(file.status());
+  const Model& model = file->model;
   auto records = ReadRecords(a.inputs);
   if (!records.ok()) return Fail(records.status());
   EvaluateOptions options;
   options.offline_hampel = a.offline_hampel;
-  auto evaluation = EvaluateModel(*model, *records, options);
+  auto evaluation = EvaluateModel(model, *records, options);
   if (!evaluation.ok()) return Fail(evaluation.status());
   if (a.format == "mat") {
     // The --json document, as MATLAB structs (matlab/json_mat.h).

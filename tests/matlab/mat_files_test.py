@@ -14,8 +14,7 @@ file): trains a version (`gyrocomp train`), then checks that
     two records;
   * `evaluate --format mat` holds the numbers of `evaluate --json`;
   * `models export --format mat` holds the version's registry metadata and
-    the same model as `apply --format mat` run on the model inside the
-    .gyroexp export (its GYROMDL bytes, taken out of the export layout).
+    the same model as `apply --format mat` run on the .gyroexp export.
 With --octave it also runs matlab/gyrocomp_drift.m in GNU Octave on the
 apply outputs (the offline model, and the exported registry model against
 the server's answers) and requires the reproduced compensation within
@@ -26,7 +25,6 @@ import argparse
 import json
 import os
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
@@ -154,17 +152,6 @@ def check_scores(evaluation, document, what):
     walk(evaluation, document, "")
 
 
-def gyromdl_of_export(path, out):
-    """The model codec bytes inside a .gyroexp file (core/model/export_file.h)."""
-    data = open(path, "rb").read()
-    check(data[:8] == b"GYROEXP\0", "export magic")
-    (meta_len,) = struct.unpack_from("<Q", data, 12)
-    (model_len,) = struct.unpack_from("<Q", data, 20 + meta_len)
-    start = 28 + meta_len
-    with open(out, "wb") as f:
-        f.write(data[start:start + model_len])
-
-
 def octave_max_diff(octave, source_dir, model_mat, apply_mat, reference_mat, tmp):
     """max |reproduced - gyrocomp| over compensated, drift and sigma."""
     script = (
@@ -188,10 +175,10 @@ def offline(cli):
                                  ("train3.csv", "startup", 3), ("test.csv", "modehop", 7)]:
         cli.run("simulate", "--serial", "MAT-1", "--scenario", scenario, "--seed", str(seed),
                 "--duration-s", "3000", "--out", name)
-    cli.run("fit", "--serial", "MAT-1", "--out", "m.gyromdl", "train1.csv", "train2.csv",
+    cli.run("fit", "--serial", "MAT-1", "--out", "m.gyroexp", "train1.csv", "train2.csv",
             "train3.csv")
-    cli.run("apply", "--model", "m.gyromdl", "test.csv", "--out", "applied.csv")
-    cli.run("apply", "--model", "m.gyromdl", "test.csv", "--format", "mat", "--out",
+    cli.run("apply", "--model", "m.gyroexp", "test.csv", "--out", "applied.csv")
+    cli.run("apply", "--model", "m.gyroexp", "test.csv", "--format", "mat", "--out",
             "applied.mat")
     a = load(cli.path("applied.mat"))
     check(a["gyrocomp"].file_format == "gyrocomp-mat" and a["gyrocomp"].verb == "apply",
@@ -211,7 +198,7 @@ def offline(cli):
                 continue
             t = float(r["t_s"]) + (2000.0 if k >= 2000 else 0.0)
             f.write("%r,%r,%r\n" % (t, float(r["bias_hz"]), float(r["intensity_v"])))
-    cli.run("apply", "--model", "m.gyromdl", "gapped.csv", "--format", "mat", "--out",
+    cli.run("apply", "--model", "m.gyroexp", "gapped.csv", "--format", "mat", "--out",
             "gapped.mat")
     g = load(cli.path("gapped.mat"))["live"]
     check(g.counts.gaps == 1 and g.counts.gap_resets == 1, "apply: one gap bridged, one reset")
@@ -219,11 +206,11 @@ def offline(cli):
 
     # A training record: its hops go to modes the model knows (the test
     # record's go to one it does not), so the mode levels count.
-    cli.run("apply", "--model", "m.gyromdl", "train1.csv", "--format", "mat", "--out",
+    cli.run("apply", "--model", "m.gyroexp", "train1.csv", "--format", "mat", "--out",
             "train1.mat")
 
-    document = json.loads(cli.run("score", "--model", "m.gyromdl", "test.csv", "--json"))
-    cli.run("score", "--model", "m.gyromdl", "test.csv", "--format", "mat", "--out", "scored.mat")
+    document = json.loads(cli.run("score", "--model", "m.gyroexp", "test.csv", "--json"))
+    cli.run("score", "--model", "m.gyroexp", "test.csv", "--format", "mat", "--out", "scored.mat")
     s = load(cli.path("scored.mat"))
     check_scores(s["evaluation"], document, "score")
     check(fields(s["evaluation"].overall.adev_before) == ["adev_hz", "tau_s"],
@@ -290,8 +277,7 @@ def remote(cli, server):
               "models export: the training report as a struct")
         check(isinstance(reg.parent_version, np.ndarray) and reg.parent_version.size == 0,
               "models export: no parent version is []")
-        gyromdl_of_export(cli.path("v1.gyroexp"), cli.path("v1.gyromdl"))
-        cli.run("apply", "--model", "v1.gyromdl", "test.csv", "--format", "mat", "--out",
+        cli.run("apply", "--model", "v1.gyroexp", "test.csv", "--format", "mat", "--out",
                 "v1-applied.mat")
         v = load(cli.path("v1-applied.mat"))
         for name in fields(e["model"]):

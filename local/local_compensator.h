@@ -1,5 +1,5 @@
-#ifndef GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
-#define GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+#ifndef GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_
+#define GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_
 
 #include <cstdint>
 #include <memory>
@@ -8,19 +8,19 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "client/registry_types.h"
-#include "client/sample_batch.h"
 #include "core/data/record.h"
 #include "core/live/live_compensator.h"
 #include "core/live/record_cursor.h"
 #include "core/model/compensator.h"
 #include "core/model/model.h"
+#include "local/model_info.h"
+#include "local/sample_batch.h"
 
 namespace gyrocomp {
 
 // Compensates in-process with one model and no network: the way navigation
-// software runs offline. Load a model once, from an export file
-// (`gyrocomp models export`, Client::ExportModel) or from the model bytes of
+// software runs offline. Load a model once, from a model file
+// (`gyrocomp fit`, `gyrocomp models export`, Client::ExportModel) or from the model bytes of
 // Client::GetModel(..., include_model = true), then compensate records or
 // live sample streams.
 //
@@ -36,7 +36,9 @@ namespace gyrocomp {
 // model.
 class LocalCompensator {
  public:
-  // Reads and verifies an export file ("GYROEXP" format). NOT_FOUND /
+  // Reads and verifies a model file (core/model/model_file.h: what
+  // `gyrocomp fit` and `gyrocomp models export` write, and the bare model
+  // files older `fit` builds wrote). NOT_FOUND /
   // PERMISSION_DENIED naming the path when it cannot be read; DATA_LOSS for
   // a truncated or corrupt file (checksum, metadata, model digest, model
   // bytes); FAILED_PRECONDITION for a format version this build does not
@@ -115,4 +117,4 @@ class LocalCompensator {
 
 }  // namespace gyrocomp
 
-#endif  // GYROCOMP_CLIENT_LOCAL_COMPENSATOR_H_
+#endif  // GYROCOMP_LOCAL_LOCAL_COMPENSATOR_H_
