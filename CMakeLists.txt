@@ -45,6 +45,7 @@ add_subdirectory(core)
 add_subdirectory(local)  # gyrocomp_local: LocalCompensator and the model file, no gRPC
 add_subdirectory(sim)
 add_subdirectory(reproduction)
+add_subdirectory(matlab)  # gyrocomp_matlab: .mat output (libmatio)
 add_subdirectory(registry)
 if(EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
   add_subdirectory(proto)

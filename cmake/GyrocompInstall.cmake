@@ -110,3 +110,6 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR
   COMPONENT gyrocomp_docs)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
   COMPONENT gyrocomp_docs)
+# The MATLAB/Octave reference script (docs/MATLAB.md), beside the docs.
+install(FILES ${PROJECT_SOURCE_DIR}/matlab/gyrocomp_drift.m
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/gyrocomp/matlab COMPONENT gyrocomp_docs)

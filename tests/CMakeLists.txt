@@ -21,6 +21,7 @@ if(TARGET gyrocomp_rpc)
   add_subdirectory(reliability)
 endif()
 add_subdirectory(client)
+add_subdirectory(matlab)  # --format mat: matio, scipy.io.loadmat, Octave
 if(TARGET gyrocomp-server AND TARGET gyrocomp)
   add_subdirectory(python)  # the Python package against the real server
 endif()
