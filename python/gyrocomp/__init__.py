@@ -13,6 +13,7 @@ streams, evaluate models and manage the model registry::
 docs/PYTHON.md has the whole guide; every call's contract is in its docstring.
 """
 
+from .alarms import AlarmWatch
 from .client import Client
 from .errors import (Aborted, AlreadyExists, Cancelled, DataLoss, DeadlineExceeded, Error,
                      FailedPrecondition, Internal, InvalidArgument, NotFound, PermissionDenied,
@@ -20,19 +21,20 @@ from .errors import (Aborted, AlreadyExists, Cancelled, DataLoss, DeadlineExceed
 from .flags import SampleFlag
 from .records import Batch, Record, as_records, parse_csv, read_csv
 from .results import (AliasEvent, AliasInfo, AllanComparison, AllanCurve, CandidateScore,
-                      CompensatedBatch, EvaluateResult, ExportedModel, GyroSummary, ImportResult,
-                      ModelComparison, ModelDetails, ModelInfo, NoiseCoefficients, NoiseTerm,
-                      RecordScore, ScaleFactor, ScaleFactorEvent, ServerInfo, StreamInfo,
-                      SweepRow, TrainProgress, TrainResult)
+                      CompensatedBatch, DriftAlarm, EvaluateResult, ExportedModel, GyroSummary,
+                      ImportResult, ModelComparison, ModelDetails, ModelInfo, NoiseCoefficients,
+                      NoiseTerm, RecordScore, ScaleFactor, ScaleFactorEvent, ServerInfo,
+                      StreamInfo, SweepRow, TrainProgress, TrainResult)
 from .stream import CompensateStream
 
 __all__ = [
-    "Aborted", "AliasEvent", "AliasInfo", "AllanComparison", "AllanCurve", "AlreadyExists", "Batch",
-    "Cancelled", "CandidateScore", "Client", "CompensateStream", "CompensatedBatch", "DataLoss",
-    "DeadlineExceeded", "Error", "EvaluateResult", "ExportedModel", "FailedPrecondition",
-    "GyroSummary", "ImportResult", "Internal", "InvalidArgument", "ModelComparison", "ModelDetails",
-    "ModelInfo", "NoiseCoefficients", "NoiseTerm", "NotFound", "PermissionDenied", "Record",
-    "RecordScore", "ResourceExhausted", "SampleFlag", "ScaleFactor", "ScaleFactorEvent",
-    "ServerInfo", "StreamInfo", "SweepRow", "TrainProgress", "TrainResult", "Unauthenticated",
-    "Unavailable", "as_records", "parse_csv", "read_csv",
+    "Aborted", "AlarmWatch", "AliasEvent", "AliasInfo", "AllanComparison", "AllanCurve",
+    "AlreadyExists", "Batch", "Cancelled", "CandidateScore", "Client", "CompensateStream",
+    "CompensatedBatch", "DataLoss", "DeadlineExceeded", "DriftAlarm", "Error", "EvaluateResult",
+    "ExportedModel", "FailedPrecondition", "GyroSummary", "ImportResult", "Internal",
+    "InvalidArgument", "ModelComparison", "ModelDetails", "ModelInfo", "NoiseCoefficients",
+    "NoiseTerm", "NotFound", "PermissionDenied", "Record", "RecordScore", "ResourceExhausted",
+    "SampleFlag", "ScaleFactor", "ScaleFactorEvent", "ServerInfo", "StreamInfo", "SweepRow",
+    "TrainProgress", "TrainResult", "Unauthenticated", "Unavailable", "as_records", "parse_csv",
+    "read_csv",
 ]

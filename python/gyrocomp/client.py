@@ -11,12 +11,13 @@ import grpc
 from . import _wire
 from .errors import Cancelled, Internal, InvalidArgument, Unavailable, from_rpc_error
 from .records import as_records
-from .results import (AliasEvent, AliasInfo, EvaluateResult, ExportedModel, GyroSummary,
-                      ImportResult, ModelComparison, ModelDetails, ModelInfo, ScaleFactor,
-                      ScaleFactorEvent, ServerInfo, TrainProgress, TrainResult)
+from .alarms import AlarmWatch
+from .results import (AliasEvent, AliasInfo, DriftAlarm, EvaluateResult, ExportedModel,
+                      GyroSummary, ImportResult, ModelComparison, ModelDetails, ModelInfo,
+                      ScaleFactor, ScaleFactorEvent, ServerInfo, TrainProgress, TrainResult)
 from .stream import CompensateStream
-from .v1 import (compensation_pb2, compensation_pb2_grpc, registry_pb2, registry_pb2_grpc,
-                 server_info_pb2, server_info_pb2_grpc)
+from .v1 import (compensation_pb2, compensation_pb2_grpc, monitoring_pb2, monitoring_pb2_grpc,
+                 registry_pb2, registry_pb2_grpc, server_info_pb2, server_info_pb2_grpc)
 
 Selector = _wire.Selector
 PathOrPem = Union[str, bytes, "os.PathLike[str]"]
@@ -27,6 +28,7 @@ _RETRIED = {
     "gyrocomp.v1.Registry": ("ListGyros", "ListModels", "GetModel", "ListAliases",
                              "AliasHistory", "ExportModel", "GetScaleFactor", "CompareModels"),
     "gyrocomp.v1.ServerInfo": ("GetServerInfo",),
+    "gyrocomp.v1.Monitoring": ("ListAlarms",),
     "grpc.health.v1.Health": ("Check",),
 }
 
@@ -156,6 +158,7 @@ class Client:
         self._compensation = compensation_pb2_grpc.CompensationStub(self._channel)
         self._registry = registry_pb2_grpc.RegistryStub(self._channel)
         self._server_info = server_info_pb2_grpc.ServerInfoStub(self._channel)
+        self._monitoring = monitoring_pb2_grpc.MonitoringStub(self._channel)
         self._health = self._channel.unary_unary(
             "/grpc.health.v1.Health/Check", request_serializer=_health_request,
             response_deserializer=_health_status)
@@ -460,6 +463,33 @@ class Client:
             request.shadow.CopyFrom(chosen)
         response = self._unary(self._registry.CompareModels, request)
         return [ModelComparison.from_proto(c) for c in response.comparisons]
+
+    # ------------------------------------------------------------ Monitoring
+
+    def list_alarms(self, serial_prefix: str = "", limit: int = 100) -> List[DriftAlarm]:
+        """The registry's latest drift alarms, newest first: every replica's.
+
+        Only serials starting with `serial_prefix` ("" all); at most `limit`
+        (1..1000, else InvalidArgument from the server). Roles station and
+        admin (PermissionDenied otherwise).
+        """
+        response = self._unary(self._monitoring.ListAlarms,
+                               monitoring_pb2.ListAlarmsRequest(serial_prefix=serial_prefix,
+                                                                limit=limit))
+        return [DriftAlarm.from_proto(a) for a in response.alarms]
+
+    def watch_alarms(self, serial_prefix: str = "") -> AlarmWatch:
+        """Opens a WatchAlarms stream: every later alarm of the matching serials.
+
+        The connected server's alarms as it stores them, and those other
+        servers on the same registry stored, within about 2 s. Iterate the
+        returned AlarmWatch; cancel() ends it. Roles station and admin (the
+        first iteration raises PermissionDenied otherwise).
+        """
+        call = self._monitoring.WatchAlarms(
+            monitoring_pb2.WatchAlarmsRequest(serial_prefix=serial_prefix),
+            metadata=self._metadata)
+        return AlarmWatch(call)
 
     # ------------------------------------------------------------ Server
 

@@ -413,6 +413,34 @@ class ModelComparison:
 
 
 @dataclasses.dataclass(frozen=True)
+class DriftAlarm(_FromProto):
+    """One drift alarm raised (or cleared) by a Compensate stream, with its evidence.
+
+    gain is the residual drift gain of the deciding window (0: the model is
+    right; +0.3: the gyro drifts 30 % more than predicted), z how many
+    standard errors |gain| is past the tolerance (proto/gyrocomp/v1/
+    monitoring.proto, docs/METHOD.md "Drift alarms").
+    """
+
+    id: int  # the registry's, increasing (0: not stored)
+    at_unix_ms: int
+    serial: str
+    version: int
+    peer: str
+    raised: bool  # False: cleared
+    window_start_t_s: float
+    window_end_t_s: float
+    blocks: int
+    gain: float
+    gain_se: float
+    z: float
+    tolerance: float
+    threshold: float
+    excitation_hz: float
+    residual_sigma_hz: float
+
+
+@dataclasses.dataclass(frozen=True)
 class ServerInfo(_FromProto):
     version: str
     revision: str
