@@ -62,7 +62,7 @@ MatValue MatValue::StructArray(std::vector<MatValue> elements) {
     MatValue aligned = Struct();
     for (const std::string& name : names) {
       const MatValue* field = e.Find(name);
-      aligned.fields.emplace_back(name, field != nullptr ? *field : Empty());
+      aligned.fields.push_back(MatField{name, field != nullptr ? *field : Empty()});
     }
     v.elements.push_back(std::move(aligned));
   }
@@ -83,7 +83,7 @@ MatValue& MatValue::Set(const std::string& name, MatValue value) {
       return *this;
     }
   }
-  fields.emplace_back(name, std::move(value));
+  fields.push_back(MatField{name, std::move(value)});
   return *this;
 }
 

@@ -17,16 +17,18 @@ namespace gyrocomp::matlab {
 //             field names in the same order (StructArray makes them so);
 //   kCell     an n x 1 cell array.
 // A plain value type: copy, move and compare it freely.
+struct MatField;
+
 struct MatValue {
   enum class Kind { kDouble, kLogical, kText, kStruct, kStructs, kCell };
 
   Kind kind = Kind::kDouble;
-  std::size_t rows = 0;         // kDouble
-  std::size_t cols = 0;         // kDouble
-  std::vector<double> numbers;  // kDouble: rows * cols values; kLogical: one, 0 or 1
-  std::string text;             // kText
-  std::vector<std::pair<std::string, MatValue>> fields;  // kStruct
-  std::vector<MatValue> elements;                        // kStructs, kCell
+  std::size_t rows = 0;            // kDouble
+  std::size_t cols = 0;            // kDouble
+  std::vector<double> numbers;     // kDouble: rows * cols values; kLogical: one, 0 or 1
+  std::string text;                // kText
+  std::vector<MatField> fields;    // kStruct, in the order they were set
+  std::vector<MatValue> elements;  // kStructs, kCell
 
   static MatValue Matrix(std::vector<double> column_major, std::size_t rows, std::size_t cols);
   static MatValue Column(std::vector<double> values);  // n x 1
@@ -45,6 +47,13 @@ struct MatValue {
   MatValue& Set(const std::string& name, MatValue value);
   // kStruct: the field, or null.
   const MatValue* Find(const std::string& name) const;
+};
+
+// One field of a kStruct. (A struct of its own rather than a std::pair, so
+// that MatValue can hold them while it is still incomplete.)
+struct MatField {
+  std::string name;
+  MatValue value;
 };
 
 // Whether `name` is a valid MATLAB variable or field name: a letter, then up
