@@ -173,9 +173,15 @@ TEST_F(AlarmHubTest, AnAlarmIsGivenUpAfterItsAttempts) {
   auto sub = hub_->Subscribe("", seen.Callback());
   flaky_->failures = 1000;
   hub_->Publish("G-1", 1, "p", Event(true, 0.3));
-  absl::Status last;
-  for (int i = 0; i < AlarmHub::kStoreAttempts; ++i) last = hub_->Flush();
-  EXPECT_THAT(last, StatusIs(absl::StatusCode::kUnavailable));
+  // Publish starts a round at once, so which Flush covers which attempt
+  // depends on timing: flush until the attempts are used up, then once more
+  // (a given-up alarm is not tried again).
+  absl::Status first = hub_->Flush();
+  EXPECT_THAT(first, StatusIs(absl::StatusCode::kUnavailable));
+  for (int i = 0; i < 10 && flaky_->attempts.load() < AlarmHub::kStoreAttempts; ++i) {
+    hub_->Flush().IgnoreError();
+  }
+  hub_->Flush().IgnoreError();
   EXPECT_EQ(flaky_->attempts.load(), AlarmHub::kStoreAttempts);
   const std::vector<StreamAlarm> got = seen.Get();
   ASSERT_EQ(got.size(), 1u);
