@@ -129,7 +129,11 @@ TEST_F(AlarmHubTest, AnAlarmThatCannotBeStoredStillReachesWatchers) {
   std::vector<StreamAlarm> seen;
   auto sub = hub_->Subscribe("", [&](const StreamAlarm& a) { seen.push_back(a); });
   hub_->Publish("NO-SUCH", 1, "p", Event(true, 0.5));
-  EXPECT_THAT(hub_->Flush(), StatusIs(absl::StatusCode::kNotFound));
+  // Publish starts a round at once; a Flush that finds it finished returns
+  // OK (BackgroundWriter::Flush reports the round it waited for), so the
+  // delivery below is what says why.
+  const absl::Status flushed = hub_->Flush();
+  EXPECT_TRUE(flushed.ok() || absl::IsNotFound(flushed)) << flushed;
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_EQ(seen[0].serial, "NO-SUCH");
   EXPECT_EQ(seen[0].id, 0);
