@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
-#include "core/base/file_io.h"
 #include "core/data/sample_channels.h"
 #include "core/live/live_score.h"
 #include "core/model/model_codec.h"
@@ -11,33 +10,38 @@
 
 namespace gyrocomp {
 
+namespace {
+
+// The metadata a model file carries, as the registry's ModelInfo.
+ModelInfo InfoOf(const ExportedModel& file) {
+  ModelInfo info;
+  info.serial = file.serial;
+  info.version = file.version;
+  info.recipe = file.recipe;
+  info.report_json = file.report_json;
+  info.data_fingerprint = file.data_fingerprint;
+  info.station = file.station;
+  info.notes = file.notes;
+  info.parent_version = file.parent_version.value_or(0);
+  info.created_at = file.created_at;
+  info.model_size_bytes = static_cast<std::int64_t>(file.model_bytes.size());
+  info.scale_factor_hz_per_deg_per_h = file.scale_factor_hz_per_deg_per_h.value_or(0.0);
+  return info;
+}
+
+}  // namespace
+
 absl::StatusOr<LocalCompensator> LocalCompensator::LoadExportFile(const std::string& path) {
-  absl::StatusOr<std::string> bytes = ReadFile(path);
-  if (!bytes.ok()) return bytes.status();
-  absl::StatusOr<LocalCompensator> loaded = FromExportFile(*bytes);
-  if (!loaded.ok()) {
-    return absl::Status(loaded.status().code(),
-                        absl::StrCat("'", path, "': ", loaded.status().message()));
-  }
-  return loaded;
+  absl::StatusOr<ModelFile> loaded = LoadModelFile(path);
+  if (!loaded.ok()) return loaded.status();
+  ModelInfo info = InfoOf(loaded->file);
+  return LocalCompensator(std::make_shared<const Model>(std::move(loaded->model)), std::move(info));
 }
 
 absl::StatusOr<LocalCompensator> LocalCompensator::FromExportFile(std::string_view file_bytes) {
   absl::StatusOr<ModelFile> decoded = DecodeModelFile(file_bytes);
   if (!decoded.ok()) return decoded.status();
-  const ExportedModel* exported = &decoded->file;
-  ModelInfo info;
-  info.serial = exported->serial;
-  info.version = exported->version;
-  info.recipe = exported->recipe;
-  info.report_json = exported->report_json;
-  info.data_fingerprint = exported->data_fingerprint;
-  info.station = exported->station;
-  info.notes = exported->notes;
-  info.parent_version = exported->parent_version.value_or(0);
-  info.created_at = exported->created_at;
-  info.model_size_bytes = static_cast<std::int64_t>(exported->model_bytes.size());
-  info.scale_factor_hz_per_deg_per_h = exported->scale_factor_hz_per_deg_per_h.value_or(0.0);
+  ModelInfo info = InfoOf(decoded->file);
   return LocalCompensator(std::make_shared<const Model>(std::move(decoded->model)),
                           std::move(info));
 }

@@ -84,7 +84,7 @@ class AlarmsTest(ServerTestCase):
         self.assertEqual(same.gain, alarm.gain)
         self.assertEqual(self.station.list_alarms("OTHER-"), [])
         self.assertEqual(other, [])
-        other_thread.is_alive()  # still open until its cleanup cancels it
+        self.assertTrue(other_thread.is_alive())  # open until its cleanup cancels it
 
     def test_bad_requests_and_roles(self):
         with self.assertRaises(gyrocomp.InvalidArgument) as caught:
