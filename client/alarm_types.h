@@ -12,7 +12,7 @@ namespace gyrocomp {
 // A drift alarm of a Compensate stream (gyrocomp.v1.DriftAlarm): the
 // evidence is core's (core/live/drift_monitor.h).
 struct DriftAlarmInfo {
-  std::int64_t id = 0;  // per server process
+  std::int64_t id = 0;  // the registry's, the same on every replica (0: not stored)
   absl::Time at = absl::UnixEpoch();
   std::string serial;
   std::int64_t version = 0;  // the model version the stream ran

@@ -1,4 +1,4 @@
-# Scale-out: gyrocomp-server replicas on one PostgreSQL registry
+# Scale-out: gyrocomp-server replicas on one PostgreSQL registry, their drift alarms included
 # (tests/fleet). One ctest entry: the binary starts its own cluster.
 if(NOT TARGET client_remote_testutil)
   return()

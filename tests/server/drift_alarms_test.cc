@@ -8,86 +8,19 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <mutex>
 #include <thread>
 #include <vector>
 
 #include "gyrocomp/v1/monitoring.grpc.pb.h"
-#include "sim/ageing.h"
-#include "sim/simulator.h"
 #include "tests/server/test_server.h"
+#include "tests/testutil/drift_alarm_fixtures.h"
 
 namespace gyrocomp::testing {
 namespace {
 
 using ::testing::HasSubstr;
 
-// Tuning-set gyro whose aged start-up alarms at 540 s (reproduction/
-// alarm_study.h).
-constexpr char kSerial[] = "AGEING-0001";
-
-std::vector<Record> TrainingRecords() {
-  std::vector<Record> out;
-  for (sim::Scenario s :
-       {sim::Scenario::kStartup, sim::Scenario::kModeHop, sim::Scenario::kCurrentStep}) {
-    for (std::uint64_t seed : {1, 2}) out.push_back(sim::Simulate(kSerial, s, seed)->record);
-  }
-  return out;
-}
-
-Record StartUp(double coupling_change, std::uint64_t seed) {
-  sim::SimOptions o;
-  o.duration_s = 3600.0;
-  const sim::GyroParams p =
-      sim::Aged(sim::ParamsForSerial(kSerial), {.coupling_change = coupling_change});
-  return sim::SimulateGyro(p, sim::Scenario::kStartup, seed, o)->record;
-}
-
-// Collects WatchAlarms messages on a thread until cancelled.
-class Watcher {
- public:
-  Watcher(v1::Monitoring::Stub& stub, const std::string& prefix) {
-    v1::WatchAlarmsRequest request;
-    request.set_serial_prefix(prefix);
-    reader_ = stub.WatchAlarms(&context_, request);
-    thread_ = std::thread([this] {
-      v1::DriftAlarm alarm;
-      while (reader_->Read(&alarm)) {
-        std::lock_guard<std::mutex> lock(mu_);
-        alarms_.push_back(alarm);
-      }
-      status_ = reader_->Finish();
-    });
-  }
-  ~Watcher() { Stop(); }
-  // Waits up to 10 s for at least n alarms.
-  std::vector<v1::DriftAlarm> WaitFor(std::size_t n) {
-    for (int i = 0; i < 1000; ++i) {
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (alarms_.size() >= n) return alarms_;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    std::lock_guard<std::mutex> lock(mu_);
-    return alarms_;
-  }
-  grpc::Status Stop() {
-    if (thread_.joinable()) {
-      context_.TryCancel();
-      thread_.join();
-    }
-    return status_;
-  }
-
- private:
-  grpc::ClientContext context_;
-  std::unique_ptr<grpc::ClientReader<v1::DriftAlarm>> reader_;
-  std::thread thread_;
-  std::mutex mu_;
-  std::vector<v1::DriftAlarm> alarms_;
-  grpc::Status status_;
-};
+constexpr const char* kSerial = kAgeingSerial;
 
 class DriftAlarmsTest : public ::testing::Test {
  protected:
@@ -98,7 +31,7 @@ class DriftAlarmsTest : public ::testing::Test {
     monitoring_ = v1::Monitoring::NewStub(server_->Channel());
     v1::TrainSpec spec;
     spec.set_serial(kSerial);  // the default recipe
-    TrainCall trained = Train(*compensation_, spec, RecordsToBatches(TrainingRecords(), 500));
+    TrainCall trained = Train(*compensation_, spec, RecordsToBatches(AgeingTrainingRecords(), 500));
     ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   }
 
@@ -109,11 +42,11 @@ class DriftAlarmsTest : public ::testing::Test {
 };
 
 TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
-  Watcher watcher(*monitoring_, "AGEING-");
-  Watcher other(*monitoring_, "OTHER-");
+  AlarmWatcher watcher(*monitoring_, "AGEING-");
+  AlarmWatcher other(*monitoring_, "OTHER-");
   // Let the watches reach the server before the alarm is raised.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const Record aged = StartUp(0.3, 7);
+  const Record aged = AgedStartUp(0.3, 7);
   CompensateCall call = Compensate(
       *compensation_, CompensateRequests(Header(kSerial, 1), RecordsToBatches({aged}, 250)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
@@ -169,11 +102,11 @@ TEST_F(DriftAlarmsTest, AgedGyroIsAlarmedToWatchersWithItsEvidence) {
 }
 
 TEST_F(DriftAlarmsTest, HealthyGyroRaisesNoAlarm) {
-  Watcher watcher(*monitoring_, "");
+  AlarmWatcher watcher(*monitoring_, "");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  CompensateCall call =
-      Compensate(*compensation_,
-                 CompensateRequests(Header(kSerial, 1), RecordsToBatches({StartUp(0.0, 7)}, 250)));
+  CompensateCall call = Compensate(
+      *compensation_,
+      CompensateRequests(Header(kSerial, 1), RecordsToBatches({AgedStartUp(0.0, 7)}, 250)));
   ASSERT_TRUE(call.status.ok()) << call.status.error_message();
   grpc::ClientContext context;
   v1::ListAlarmsResponse listed;
