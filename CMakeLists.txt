@@ -56,6 +56,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
 endif()
 add_subdirectory(client)
 include(cmake/GyrocompInstall.cmake)  # cmake --install: components, FHS places
+include(cmake/GyrocompPython.cmake)  # the Python package as an install component
 include(cmake/GyrocompPackage.cmake)  # cpack: the .deb
 
 if(GYROCOMP_BUILD_TESTS)

@@ -14,6 +14,16 @@
 # and .pc files put include/gyrocomp and include on the include path, so
 # both "local/local_compensator.h" and <gyrocomp/local/local_compensator.h>
 # resolve.
+# Libraries, CMake and pkg-config files go into Debian's multiarch folder
+# (lib/x86_64-linux-gnu) under every prefix, not only /usr, where
+# GNUInstallDirs alone would choose it: the .deb installs under /usr from a
+# tree configured for /usr/local, and the linker, pkg-config and
+# find_package search lib/<multiarch> under /usr and /usr/local alike.
+# -DCMAKE_INSTALL_LIBDIR=... still decides.
+if(CMAKE_LIBRARY_ARCHITECTURE AND NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR})
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE} CACHE PATH
+      "Object code libraries (lib/<multiarch>)")
+endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
