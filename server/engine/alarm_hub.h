@@ -66,7 +66,9 @@ class AlarmHub {
                const DriftAlarmEvent& event);
   // Waits until every alarm published before the call has been offered to
   // the registry at least once, and delivered unless it is to be tried
-  // again. The first store error of the round that covered them, else OK.
+  // again. The store error of the round that ended the wait, else OK; OK at
+  // once when earlier rounds had offered them all (an alarm given up on
+  // reaches subscribers with id 0 either way).
   absl::Status Flush();
   // A stream whose alarm was raised ended: it no longer counts as alarmed.
   void StreamEnded(const std::string& serial);

@@ -37,8 +37,10 @@ class BackgroundWriter {
   // Counts one queued item; does not wait. With write_now the writer starts
   // a round at once instead of at its next interval.
   void Queued(bool write_now = false);
-  // Waits as above; the first error of the round that covered the items
-  // (their retry, if any, is the next round's).
+  // Waits as above. Returns the error of the round that ended the wait
+  // (their retry, if any, is the next round's), and OK without waiting
+  // when finished rounds had covered every item already: an error of such
+  // an earlier round is not reported again.
   absl::Status Flush();
 
  private:
