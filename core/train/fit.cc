@@ -61,12 +61,18 @@ double LeaveOneOutStepMse(const std::vector<DriftRecord>& records,
 // Pooled (degrees-of-freedom weighted) std ratio of a model over records,
 // each run through the live path and scored as `gyrocomp score` scores it:
 // the figure that selects models. With `per_record`, also each record's
-// score.
+// score, and with `traces` the records' ValidationTraces from those runs.
 double CompensatedRatio(const Model& model, const std::vector<Record>& records,
-                        std::vector<HeldOutRecordScore>* per_record = nullptr) {
+                        std::vector<HeldOutRecordScore>* per_record = nullptr,
+                        std::vector<ValidationTrace>* traces = nullptr) {
   PooledRatio pooled;
-  for (const Record& r : records) {
-    const RecordScore score = ScoreLiveRun(model, r, RunLive(model, r));
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const Record& r = records[k];
+    const LiveRun run = RunLive(model, r);
+    const RecordScore score = ScoreLiveRun(model, r, run);
+    KeepValidationTrace(k, records.size(), r.name, r.t_s, r.bias_hz,
+                        run.compensation.compensated_bias_hz, run.compensation.predicted_drift_hz,
+                        score, traces);
     pooled.Add(score.std_before_hz, score.std_after_hz, static_cast<double>(r.size()) - 1.0);
     if (per_record != nullptr) {
       per_record->push_back(HeldOutRecordScore{.name = r.name,
@@ -123,16 +129,18 @@ void SetMembers(const std::vector<const Candidate*>& members, Model& model) {
 }
 
 // Leave-one-record-out scores of `members` on the live path
-// (LeaveOneOutLive): `model` with these members, each record run raw.
+// (LeaveOneOutLive): `model` with these members, each record run raw;
+// with `traces`, their ValidationTraces too.
 std::vector<HeldOutRecordScore> MembersLeaveOneOut(const std::vector<const Candidate*>& members,
                                                    const Model& model,
                                                    const std::vector<const Record*>& raw,
-                                                   const std::vector<Record>& clean) {
+                                                   const std::vector<Record>& clean,
+                                                   std::vector<ValidationTrace>* traces = nullptr) {
   Model with = model;
   SetMembers(members, with);
   std::vector<const std::vector<Eigen::VectorXd>*> theta;
   for (const Candidate* c : members) theta.push_back(&c->held_out_theta);
-  return LeaveOneOutLive(with, theta, raw, clean);
+  return LeaveOneOutLive(with, theta, raw, clean, traces);
 }
 
 // Root mean squared error of the compensated bias steps b_t - b_{t-1}
@@ -294,13 +302,15 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
     // Records held out whole: the ensemble of the chosen members, each
     // solved without the record it is scored on, run raw through the live
     // path; the per-step figure from the held-out curves.
-    report.heldout_records = MembersLeaveOneOut(chosen, model, clean_raw, split.train);
+    report.heldout_records =
+        MembersLeaveOneOut(chosen, model, clean_raw, split.train, &report.validation_traces);
     report.validation_ratio = PooledHeldOutRatio(report.heldout_records);
     report.validation_rmse_hz = std::sqrt(LeaveOneOutStepMse(data.drift_train, chosen)) * span_hz;
     report.heldout_basis = kHeldOutWhole;
   } else {
     report.validation_rmse_hz = std::sqrt(FeatureMse(model, held_out)) * span_hz;
-    report.validation_ratio = CompensatedRatio(model, selection, &report.heldout_records);
+    report.validation_ratio =
+        CompensatedRatio(model, selection, &report.heldout_records, &report.validation_traces);
     report.heldout_basis = split.held_out.empty() ? kHeldOutTraining : kHeldOutTails;
   }
   if (model.ensemble.size() >= 2) {

@@ -9,6 +9,7 @@
 #include "core/data/record.h"
 #include "core/model/model.h"
 #include "core/train/recipe.h"
+#include "core/train/validation_trace.h"
 
 namespace gyrocomp {
 
@@ -100,6 +101,10 @@ struct FitReport {
   // (weights num_samples - 1) is validation_ratio.
   std::string heldout_basis;  // kHeldOutTails, kHeldOutWhole or kHeldOutTraining
   std::vector<HeldOutRecordScore> heldout_records;
+  // The first kMaxTracedRecords of heldout_records as the live path ran
+  // them, decimated, with their Allan curves (validation_trace.h), from the
+  // same runs that gave their scores.
+  std::vector<ValidationTrace> validation_traces;
   // Family selection only (Recipe::candidates; empty otherwise): every
   // candidate in the recipe's order, the one stored (its spec; the other
   // fields above are its fit's) and why, in one sentence.

@@ -26,7 +26,8 @@ void SetModeTerms(const std::vector<const Eigen::VectorXd*>& member_coefficients
 
 std::vector<HeldOutRecordScore> LeaveOneOutLive(
     const Model& model, const std::vector<const std::vector<Eigen::VectorXd>*>& held_out_theta,
-    const std::vector<const Record*>& raw, const std::vector<Record>& fallback) {
+    const std::vector<const Record*>& raw, const std::vector<Record>& fallback,
+    std::vector<ValidationTrace>* traces) {
   std::vector<HeldOutRecordScore> out;
   Model without = model;
   std::vector<Eigen::VectorXd> coefficients(held_out_theta.size());
@@ -39,19 +40,31 @@ std::vector<HeldOutRecordScore> LeaveOneOutLive(
     }
     SetModeTerms(pointers, without);
     HeldOutRecordScore row{.name = raw[q]->name, .index = static_cast<int>(q)};
-    if (absl::StatusOr<Evaluation> e = EvaluateModel(without, {*raw[q]}); e.ok()) {
+    std::vector<RecordTrace> ran;
+    if (absl::StatusOr<Evaluation> e =
+            EvaluateModel(without, {*raw[q]}, {}, traces != nullptr ? &ran : nullptr);
+        e.ok()) {
       const RecordScore& s = e->records.front().score;
       row.num_samples = s.num_samples;
       row.std_before_hz = s.std_before_hz;
       row.std_after_hz = s.std_after_hz;
       row.ratio = s.ratio;
+      if (!ran.empty()) {
+        const RecordTrace& t = ran.front();
+        KeepValidationTrace(q, raw.size(), row.name, t.t_s, t.bias_hz, t.compensated_bias_hz,
+                            t.predicted_drift_hz, s, traces);
+      }
     } else {
       const Record& r = fallback[q];
-      const RecordScore s = ScoreLiveRun(without, r, RunLive(without, r));
+      const LiveRun run = RunLive(without, r);
+      const RecordScore s = ScoreLiveRun(without, r, run);
       row.num_samples = static_cast<long>(r.size());
       row.std_before_hz = s.std_before_hz;
       row.std_after_hz = s.std_after_hz;
       row.ratio = s.ratio;
+      KeepValidationTrace(q, raw.size(), row.name, r.t_s, r.bias_hz,
+                          run.compensation.compensated_bias_hz, run.compensation.predicted_drift_hz,
+                          s, traces);
     }
     out.push_back(std::move(row));
   }

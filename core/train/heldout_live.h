@@ -7,6 +7,7 @@
 #include "core/data/record.h"
 #include "core/model/model.h"
 #include "core/train/fit.h"
+#include "core/train/validation_trace.h"
 
 namespace gyrocomp {
 
@@ -26,10 +27,12 @@ void SetModeTerms(const std::vector<const Eigen::VectorXd*>& member_coefficients
 // order. A record EvaluateModel refuses (a sample period other than the
 // model's) is scored on fallback[q], the preprocessed record, through
 // RunLive. REQUIRES: every held_out_theta[m] has raw.size() entries and
-// fallback has raw.size() records.
+// fallback has raw.size() records. With `traces` set, it also receives the
+// records' ValidationTraces from those runs (KeepValidationTrace).
 std::vector<HeldOutRecordScore> LeaveOneOutLive(
     const Model& model, const std::vector<const std::vector<Eigen::VectorXd>*>& held_out_theta,
-    const std::vector<const Record*>& raw, const std::vector<Record>& fallback);
+    const std::vector<const Record*>& raw, const std::vector<Record>& fallback,
+    std::vector<ValidationTrace>* traces = nullptr);
 
 // The degrees-of-freedom weighted pool of the records' std ratios
 // (weights num_samples - 1), as FitReport::validation_ratio pools them.

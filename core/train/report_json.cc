@@ -1,5 +1,7 @@
 #include "core/train/report_json.h"
 
+#include "core/train/validation_trace_json.h"
+
 namespace gyrocomp {
 
 void AddSelectionJson(nlohmann::json& j, const std::vector<CandidateScore>& candidates,
@@ -55,6 +57,9 @@ std::string FitReportToJson(const FitReport& report, const std::vector<SweepRow>
     }
     j["heldout_basis"] = report.heldout_basis;
     j["heldout_records"] = std::move(rows);
+  }
+  if (!report.validation_traces.empty()) {
+    j["validation_traces"] = ValidationTracesToJson(report.validation_traces);
   }
   AddSelectionJson(j, report.candidates, report.selected, report.selection_reason);
   if (!sweep.empty()) {

@@ -15,6 +15,8 @@ namespace gyrocomp {
 // and "sweep_picked" when a sweep ran, and "heldout_basis" with
 // "heldout_records" (rows with name, index, num_samples, std_before_hz,
 // std_after_hz, ratio: FitReport::heldout_records) when the report has them,
+// "validation_traces" (FitReport::validation_traces, the form of
+// validation_trace_json.h) when it has any,
 // and for a family selection "candidates" (rows with recipe, heldout_ratio,
 // selection_score, worst_record_ratio, rejected, seconds), "selected" and
 // "selection_reason".

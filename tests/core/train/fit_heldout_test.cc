@@ -1,9 +1,14 @@
 // The training report's per-record held-out scores (FitReport::
 // heldout_records): one per record the overall validation_ratio pools,
-// from the same scoring, and pooling them gives that ratio back.
+// from the same scoring, and pooling them gives that ratio back; and its
+// validation traces (FitReport::validation_traces): one per held-out
+// record, from the live runs that gave those scores, decimated as
+// core/train/validation_trace.h says.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -13,6 +18,7 @@
 #include "core/train/heldout_live.h"
 #include "core/train/recipe_options.h"
 #include "core/train/record_split.h"
+#include "core/train/report_json.h"
 #include "gtest/gtest.h"
 #include "tests/testutil/scenario_records.h"
 
@@ -96,6 +102,95 @@ TEST(FitHeldOutTest, RecordsTooShortForATailAreScoredInSampleAndSaySo) {
     EXPECT_EQ(row.num_samples, 100);
   }
   EXPECT_EQ(Pooled(f.report.heldout_records), f.report.validation_ratio);
+}
+
+// Block means of `values` in blocks of k, rounded (the header's rule,
+// written out again here).
+std::vector<double> Means(const std::vector<double>& values, std::size_t k) {
+  std::vector<double> out;
+  for (auto block = values.begin(); block != values.end();) {
+    const auto next = block + std::min<std::ptrdiff_t>(k, values.end() - block);
+    out.push_back(
+        RoundForTrace(std::accumulate(block, next, 0.0) / static_cast<double>(next - block)));
+    block = next;
+  }
+  return out;
+}
+
+std::vector<double> Rounded(const std::vector<AllanPoint>& curve) {
+  std::vector<double> out;
+  for (const AllanPoint& p : curve) out.push_back(RoundForTrace(p.adev_hz));
+  return out;
+}
+
+TEST(FitHeldOutTest, TailsAreTracedAsTheLivePathCompensatedThem) {
+  const std::vector<Record> train = Simulated(1800);
+  const Recipe recipe = RecipeFromSpec("lm:restarts=1:max_epochs=10").value();
+  const FitResult f = Fit("DILAG-1002", train, recipe).value();
+  ASSERT_EQ(f.report.heldout_basis, kHeldOutTails);
+  const std::vector<Record> tails = HeldOutTails(train, recipe);
+  ASSERT_EQ(f.report.validation_traces.size(), tails.size());
+  for (std::size_t k = 0; k < tails.size(); ++k) {
+    const ValidationTrace& tr = f.report.validation_traces[k];
+    const HeldOutRecordScore& row = f.report.heldout_records[k];
+    EXPECT_EQ(tr.name, row.name);
+    EXPECT_EQ(tr.index, row.index);
+    EXPECT_EQ(tr.num_samples, row.num_samples);
+    // 360 samples, 250 points at most: blocks of 2.
+    ASSERT_EQ(tr.samples_per_point, 2);
+    EXPECT_EQ(tr.t_s.size(), 180u);
+    // What a Compensate stream answers for this tail, at every kept point.
+    const LiveRun run = RunLive(f.model, tails[k]);
+    EXPECT_EQ(tr.t_s, Means(tails[k].t_s, 2)) << tr.name;
+    EXPECT_EQ(tr.bias_hz, Means(tails[k].bias_hz, 2)) << tr.name;
+    EXPECT_EQ(tr.compensated_bias_hz, Means(run.compensation.compensated_bias_hz, 2)) << tr.name;
+    EXPECT_EQ(tr.predicted_drift_hz, Means(run.compensation.predicted_drift_hz, 2)) << tr.name;
+    // The Allan curves of the held-out score itself.
+    const RecordScore score = ScoreLiveRun(f.model, tails[k], run);
+    ASSERT_FALSE(score.adev_before.empty());
+    EXPECT_EQ(tr.adev_before_hz, Rounded(score.adev_before));
+    EXPECT_EQ(tr.adev_after_hz, Rounded(score.adev_after));
+    EXPECT_EQ(tr.tau_s.size(), score.adev_before.size());
+  }
+}
+
+TEST(FitHeldOutTest, RecordsHeldOutWholeAreTracedRawAndDecimated) {
+  const std::vector<Record> train = Simulated(900);
+  const FitResult f =
+      Fit("DILAG-1002", train, RecipeFromSpec("oe:restarts=2:ensemble=2").value()).value();
+  ASSERT_EQ(f.report.heldout_basis, kHeldOutWhole);
+  ASSERT_EQ(f.report.validation_traces.size(), train.size());
+  for (std::size_t k = 0; k < train.size(); ++k) {
+    const ValidationTrace& tr = f.report.validation_traces[k];
+    EXPECT_EQ(tr.name, train[k].name);
+    EXPECT_EQ(tr.num_samples, f.report.heldout_records[k].num_samples);
+    const auto n = static_cast<std::size_t>(tr.num_samples);
+    ASSERT_EQ(n, train[k].size());  // the raw record, as a stream sends it
+    const auto k_samples = static_cast<std::size_t>(tr.samples_per_point);
+    EXPECT_EQ(k_samples, (n + 249) / 250);
+    EXPECT_LE(tr.t_s.size(), 250u);
+    EXPECT_EQ(tr.bias_hz, Means(train[k].bias_hz, k_samples)) << tr.name;
+    EXPECT_EQ(tr.t_s, Means(train[k].t_s, k_samples)) << tr.name;
+    // compensated = bias - drift per sample, so per block within rounding.
+    for (std::size_t j = 0; j < tr.t_s.size(); ++j) {
+      EXPECT_NEAR(tr.compensated_bias_hz[j], tr.bias_hz[j] - tr.predicted_drift_hz[j],
+                  1e-6 * (std::abs(tr.bias_hz[j]) + std::abs(tr.predicted_drift_hz[j])));
+    }
+    EXPECT_FALSE(tr.tau_s.empty());
+  }
+}
+
+TEST(FitHeldOutTest, SameSeedSameTraces) {
+  const std::vector<Record> train = Simulated(900);
+  const Recipe recipe = RecipeFromSpec("lm:restarts=2:max_epochs=10:seed=7").value();
+  const FitResult a = Fit("DILAG-1002", train, recipe).value();
+  const FitResult b = Fit("DILAG-1002", train, recipe).value();
+  ASSERT_FALSE(a.report.validation_traces.empty());
+  EXPECT_EQ(FitReportToJson(a.report), FitReportToJson(b.report));
+  for (std::size_t k = 0; k < a.report.validation_traces.size(); ++k) {
+    EXPECT_EQ(a.report.validation_traces[k].compensated_bias_hz,
+              b.report.validation_traces[k].compensated_bias_hz);
+  }
 }
 
 }  // namespace
