@@ -117,7 +117,14 @@ int RunShow(Client& client, const ModelsArgs& a) {
   t.AddRow({"notes", m.notes.empty() ? "-" : m.notes});
   t.Print(std::cout);
   if (!m.report_json.empty()) {
-    std::cout << "\nreport:\n" << (report.is_discarded() ? m.report_json : report.dump(2)) << '\n';
+    // The validation traces are for plots (the console, --json): a count
+    // here, not thousands of lines of numbers.
+    nlohmann::json shown = report;
+    if (shown.is_object() && shown.contains("validation_traces")) {
+      shown["validation_traces"] =
+          absl::StrCat(shown["validation_traces"].size(), " records (see --json or the console)");
+    }
+    std::cout << "\nreport:\n" << (report.is_discarded() ? m.report_json : shown.dump(2)) << '\n';
   }
   return kExitOk;
 }

@@ -14,6 +14,7 @@
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
+#include "server/http/validation_figures.h"
 
 namespace gyrocomp {
 namespace {
@@ -226,8 +227,14 @@ absl::StatusOr<json> ConsoleApi::Model(const std::string& serial, std::int64_t v
       compared.push_back(ComparisonJson(c));
     }
   }
-  return json{
+  json out = {
       {"info", VersionJson(info)}, {"aliases", at}, {"report", report}, {"comparisons", compared}};
+  // A report whose traces do not parse still shows; the card says why it
+  // has no plots.
+  absl::StatusOr<json> figures = ValidationFiguresJson(report);
+  out["validation_figures"] = figures.ok() ? *figures : json::array();
+  if (!figures.ok()) out["validation_figures_error"] = std::string(figures.status().message());
+  return out;
 }
 
 absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::string& serial,

@@ -40,8 +40,11 @@ class ConsoleApi {
   absl::StatusOr<nlohmann::json> Gyro(const std::string& serial);
 
   // A version's model card: its metadata, the aliases at it, the training
-  // report as stored (parsed JSON) and the live shadow comparisons it is
-  // the primary or the shadow of (all replicas', as CompareModels).
+  // report as stored (parsed JSON), the live shadow comparisons it is
+  // the primary or the shadow of (all replicas', as CompareModels), and
+  // "validation_figures": the plots of the report's validation traces
+  // (validation_figures.h; empty for a report without them, with
+  // "validation_figures_error" when they do not parse).
   absl::StatusOr<nlohmann::json> Model(const std::string& serial, std::int64_t version);
 
   // Moves `alias` to `version` with compare-and-set (expected_version 0:

@@ -287,13 +287,69 @@ def test_model_card(c):
           "model card held-out ratios %s = report %s" % (ratios, [r["ratio"] for r in expected]))
     samples = [int(t) for t in c.texts("#heldout-table tbody tr td.samples")]
     check(samples == [r["num_samples"] for r in expected], "held-out samples %s" % samples)
+    check_validation_traces(c, stored)
     c.b.find_element(By.ID, "files").send_keys(os.path.join(c.bench.tmp, "test.csv"))
     c.b.find_element(By.CSS_SELECTOR, "#plot-form button").click()
     c.wait.until(lambda b: b.find_element(By.TAG_NAME, "body").get_attribute("data-evaluated"))
-    charts = [e.get_attribute("data-chart") for e in c.b.find_elements(By.CSS_SELECTOR, "svg[data-chart]")]
-    check(charts == ["bias-0", "drift-0", "allan-0"], "model card plots: %s" % charts)
+    charts = [e.get_attribute("data-chart")
+              for e in c.b.find_elements(By.CSS_SELECTOR, "#figures svg[data-chart]")]
+    check(charts == ["bias-0", "drift-0", "allan-0"], "model card upload plots: %s" % charts)
+    check(c.b.find_elements(By.CSS_SELECTOR, "#trace-figures svg[data-chart='trace-bias-0']"),
+          "the training's plots stay beside the uploaded ones")
     check_fitted_lines(c, "allan-0", "model card")
     c.shot("model")
+
+
+def chart_series(c, chart):
+    """[(data-series, data-points)] of one chart on the page."""
+    return c.b.execute_script("""
+        return Array.from(document.querySelectorAll(
+            "svg[data-chart='" + arguments[0] + "'] g.series"),
+          (g) => [g.getAttribute('data-series'), Number(g.getAttribute('data-points'))]);""", chart)
+
+
+def check_validation_traces(c, stored):
+    """Before any upload, the card plots the training's held-out records from the stored report,
+    exactly the traces gRPC GetModel's report_json carries (`gyrocomp models show --json`)."""
+    traces = stored.get("validation_traces", [])
+    rows = stored["heldout_records"]
+    check(len(traces) == len(rows) and
+          [t["name"] for t in traces] == [r["name"] for r in rows] and
+          [t["num_samples"] for t in traces] == [r["num_samples"] for r in rows],
+          "GetModel's report carries a validation trace per held-out record: %s"
+          % [(t["name"], t["num_samples"], len(t["t_s"])) for t in traces])
+    check(all(0 < len(t["t_s"]) <= 250 and len(t["bias_hz"]) == len(t["t_s"]) ==
+              len(t["compensated_bias_hz"]) == len(t["predicted_drift_hz"]) and
+              len(t["tau_s"]) == len(t["adev_before_hz"]) == len(t["adev_after_hz"]) > 0
+              for t in traces), "traces are decimated to at most 250 points, Allan curves kept")
+    check(not c.b.find_elements(By.CSS_SELECTOR, "#figures svg"), "no upload yet")
+    options = c.b.execute_script("""return Array.from(document.querySelectorAll(
+        '#trace-select option'), (o) => o.getAttribute('data-record'));""")
+    check(options == [t["name"] for t in traces], "trace selector lists %s" % options)
+    for n, t in enumerate(traces):
+        if n > 0:
+            c.b.find_element(By.CSS_SELECTOR, "#trace-select option[value='%d']" % n).click()
+            c.wait.until(lambda b: b.find_elements(
+                By.CSS_SELECTOR, "#trace-figures svg[data-chart='trace-bias-%d']" % n))
+        charts = [e.get_attribute("data-chart")
+                  for e in c.b.find_elements(By.CSS_SELECTOR, "#trace-figures svg[data-chart]")]
+        check(charts == ["trace-bias-%d" % n, "trace-drift-%d" % n, "trace-allan-%d" % n],
+              "%s: bias, drift and Allan figures without an upload: %s" % (t["name"], charts))
+        points = len(t["t_s"])
+        check(chart_series(c, "trace-bias-%d" % n) == [["raw", points], ["compensated", points]],
+              "%s: raw and compensated bias, %d points" % (t["name"], points))
+        check(chart_series(c, "trace-drift-%d" % n) == [["raw-offset", points], ["drift", points]],
+              "%s: predicted drift beside the raw bias" % t["name"])
+        taus = len(t["tau_s"])
+        check(chart_series(c, "trace-allan-%d" % n) == [["before", taus], ["after", taus]],
+              "%s: Allan deviation before and after, %d taus" % (t["name"], taus))
+        scale = c.b.find_element(By.CSS_SELECTOR,
+                                 "svg[data-chart='trace-allan-%d'] g[data-axis='x']" % n)
+        check(scale.get_attribute("data-scale") == "log", "%s: Allan x axis is log" % t["name"])
+    c.b.find_element(By.CSS_SELECTOR, "#trace-select option[value='0']").click()
+    text = c.bench.gyro("models", "show", "WEB-0001", "--version", "2").stdout
+    check('"validation_traces": "%d records' % len(traces) in text,
+          "models show (text) names the traces instead of printing them")
 
 
 def check_fitted_lines(c, chart, where, record=None):
@@ -328,14 +384,15 @@ def check_fitted_lines(c, chart, where, record=None):
 
 def without_heldout_records(src, dst):
     """An export file (core/model/export_file.h) like one written before the training report had
-    per-record held-out scores: the same file with those keys taken out of its report and the
-    SHA-256 trailer recomputed."""
+    per-record held-out scores and validation traces: the same file with those keys taken out of
+    its report and the SHA-256 trailer recomputed."""
     data = open(src, "rb").read()
     head, (meta_len,) = data[:12], struct.unpack("<Q", data[12:20])
     meta = json.loads(data[20:20 + meta_len])
     report = json.loads(meta["report_json"])
     report.pop("heldout_basis")
     report.pop("heldout_records")
+    report.pop("validation_traces")
     meta["report_json"] = json.dumps(report, separators=(",", ":"))
     new_meta = json.dumps(meta, separators=(",", ":")).encode()
     body = head + struct.pack("<Q", len(new_meta)) + new_meta + data[20 + meta_len:-32]
@@ -359,6 +416,11 @@ def test_old_report_model_card(c):
     check(c.b.find_elements(By.ID, "heldout-missing") and
           not c.b.find_elements(By.ID, "heldout-table"),
           "old report: the card says it has no per-record held-out scores")
+    check(c.b.find_elements(By.ID, "traces-missing") and
+          not c.b.find_elements(By.CSS_SELECTOR, "#trace-select, #trace-figures svg"),
+          "old report: no training plots, the card says they need an upload")
+    check(c.b.find_elements(By.CSS_SELECTOR, "#plot-form input#files"),
+          "old report: the upload form is there")
 
 
 def datasheet_value(c, figure, unit):

@@ -1,6 +1,7 @@
 // Model card: a version's metadata, its training report (recipe,
 // architecture, members, errors, data fingerprint, per-record held-out
-// scores, sweep table) and plots of validation records evaluated against it.
+// scores, sweep table), plots of its held-out records from the report
+// (validation_traces.js) and of records uploaded and evaluated against it.
 'use strict';
 
 const serial = param('serial');
@@ -100,6 +101,7 @@ function show(card) {
     .map(([key, label]) => [label, Array.isArray(report[key]) ? report[key].join('-') : num(report[key], 6), key])));
   document.getElementById('heldout').replaceChildren(...heldoutSection(report));
   document.getElementById('comparisons').replaceChildren(...comparisonSection(card.comparisons || []));
+  document.getElementById('traces').replaceChildren(...tracesSection(card));
   if (Array.isArray(report.sweep) && report.sweep.length) {
     const cols = Object.keys(report.sweep[0]);
     document.getElementById('sweep').replaceChildren(el('h2', {}, 'Sweep'),

@@ -1,10 +1,12 @@
 // The model card's training report through ConsoleApi over a real SQLite
 // registry: a version trained now carries its per-record held-out scores
-// (core/train/report_json.h), and a version stored with an older report
-// without them still loads with the report as it was stored.
+// and validation traces (core/train/report_json.h), drawn as figures, and a
+// version stored with an older report without them still loads with the
+// report as it was stored.
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/model/model_codec.h"
 #include "core/train/fit.h"
@@ -144,6 +146,66 @@ TEST(ConsoleModelCardTest, NewAndOldReportsBothLoad) {
   EXPECT_EQ(old["report"], nlohmann::json::parse(kOldReport));
   EXPECT_FALSE(old["report"].contains("heldout_records"));
   EXPECT_EQ(old["info"]["heldout_ratio"].get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace gyrocomp
+
+namespace gyrocomp {
+namespace {
+
+// NewReport() with a trace for each held-out record, kept as Fit keeps them.
+std::string ReportWithTraces() {
+  FitReport r = NewReport();
+  for (const HeldOutRecordScore& row : r.heldout_records) {
+    std::vector<double> t(static_cast<std::size_t>(row.num_samples)), b(t.size()), d(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i] = static_cast<double>(i);
+      d[i] = 0.001 * t[i];
+      b[i] = 5.0 + d[i];
+    }
+    RecordScore score;
+    score.adev_before = {{1, 1.0, 0.02, 100}, {2, 2.0, 0.03, 90}};
+    score.adev_after = {{1, 1.0, 0.01, 100}, {2, 2.0, 0.007, 90}};
+    KeepValidationTrace(static_cast<std::size_t>(row.index), r.heldout_records.size(), row.name, t,
+                        b, std::vector<double>(t.size(), 5.0), d, score, &r.validation_traces);
+  }
+  return FitReportToJson(r);
+}
+
+TEST(ConsoleModelCardTest, StoredTracesAreDrawnAndBrokenOnesDoNotStopTheCard) {
+  testing::TempDir dir;
+  GYRO_ASSERT_OK_AND_ASSIGN(std::unique_ptr<ModelRegistry> registry,
+                            OpenSqliteRegistry(dir.File("r.db")));
+  const std::int64_t with = Put(*registry, ReportWithTraces());
+  const std::int64_t old = Put(*registry, kOldReport);
+  nlohmann::json broken_report = nlohmann::json::parse(ReportWithTraces());
+  broken_report["validation_traces"][1].erase("t_s");
+  const std::int64_t broken = Put(*registry, broken_report.dump());
+  Engine engine(std::move(registry), EngineOptions{});
+  OpenStreams streams;
+  ConsoleApi api(&engine, &streams);
+
+  GYRO_ASSERT_OK_AND_ASSIGN(nlohmann::json card, api.Model("CARD-1", with));
+  ASSERT_EQ(card["validation_figures"].size(), 2u);
+  EXPECT_EQ(card["validation_figures"][1]["name"], "b.csv");
+  EXPECT_EQ(card["validation_figures"][0]["points"], 120);  // 120 samples, 250 at most
+  EXPECT_THAT(card["validation_figures"][1]["figures"]["bias"].get<std::string>(),
+              ::testing::HasSubstr("data-chart=\"trace-bias-1\""));
+  EXPECT_FALSE(card.contains("validation_figures_error"));
+  // The card's report is the stored one, traces included (as GetModel).
+  EXPECT_EQ(card["report"]["validation_traces"].size(), 2u);
+
+  GYRO_ASSERT_OK_AND_ASSIGN(nlohmann::json old_card, api.Model("CARD-1", old));
+  EXPECT_TRUE(old_card["validation_figures"].empty());
+  EXPECT_FALSE(old_card.contains("validation_figures_error"));
+  EXPECT_EQ(old_card["report"], nlohmann::json::parse(kOldReport));
+
+  GYRO_ASSERT_OK_AND_ASSIGN(nlohmann::json broken_card, api.Model("CARD-1", broken));
+  EXPECT_TRUE(broken_card["validation_figures"].empty());
+  EXPECT_THAT(broken_card["validation_figures_error"].get<std::string>(),
+              ::testing::HasSubstr("validation_traces[1].t_s"));
+  EXPECT_EQ(broken_card["report"]["recipe"], "lm");
 }
 
 }  // namespace
