@@ -14,6 +14,7 @@
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
+#include "server/http/report_ratio.h"
 #include "server/http/validation_figures.h"
 
 namespace gyrocomp {
@@ -29,15 +30,10 @@ std::string TimeText(absl::Time t) {
 
 json Nullable(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
 
-// The held-out ratio a training report names (FitReport::validation_ratio),
-// or null for a report without one (an imported model's may be empty).
+// The held-out ratio a training report names (report_ratio.h), or null.
 json HeldoutRatio(const std::string& report_json) {
-  const json report = json::parse(report_json, nullptr, false);
-  if (report.is_object() && report.contains("validation_ratio") &&
-      report["validation_ratio"].is_number()) {
-    return report["validation_ratio"];
-  }
-  return nullptr;
+  const std::optional<double> ratio = ReportHeldoutRatio(report_json);
+  return ratio.has_value() ? json(*ratio) : json(nullptr);
 }
 
 json VersionJson(const ModelVersionInfo& m) {
