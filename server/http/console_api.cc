@@ -14,6 +14,8 @@
 #include "core/plot/report_figures.h"
 #include "nlohmann/json.hpp"
 #include "registry/page_token.h"
+#include "server/http/report_ratio.h"
+#include "server/http/validation_figures.h"
 
 namespace gyrocomp {
 namespace {
@@ -28,15 +30,10 @@ std::string TimeText(absl::Time t) {
 
 json Nullable(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
 
-// The held-out ratio a training report names (FitReport::validation_ratio),
-// or null for a report without one (an imported model's may be empty).
+// The held-out ratio a training report names (report_ratio.h), or null.
 json HeldoutRatio(const std::string& report_json) {
-  const json report = json::parse(report_json, nullptr, false);
-  if (report.is_object() && report.contains("validation_ratio") &&
-      report["validation_ratio"].is_number()) {
-    return report["validation_ratio"];
-  }
-  return nullptr;
+  const std::optional<double> ratio = ReportHeldoutRatio(report_json);
+  return ratio.has_value() ? json(*ratio) : json(nullptr);
 }
 
 json VersionJson(const ModelVersionInfo& m) {
@@ -226,8 +223,14 @@ absl::StatusOr<json> ConsoleApi::Model(const std::string& serial, std::int64_t v
       compared.push_back(ComparisonJson(c));
     }
   }
-  return json{
+  json out = {
       {"info", VersionJson(info)}, {"aliases", at}, {"report", report}, {"comparisons", compared}};
+  // A report whose traces do not parse still shows; the card says why it
+  // has no plots.
+  absl::StatusOr<json> figures = ValidationFiguresJson(report);
+  out["validation_figures"] = figures.ok() ? *figures : json::array();
+  if (!figures.ok()) out["validation_figures_error"] = std::string(figures.status().message());
+  return out;
 }
 
 absl::StatusOr<json> ConsoleApi::SetAlias(const Caller& caller, const std::string& serial,
