@@ -14,6 +14,7 @@
 #include "core/data/preprocess.h"
 #include "core/data/record.h"
 #include "core/metrics/allan.h"
+#include "core/metrics/noise_coefficients.h"
 #include "core/metrics/score.h"
 
 namespace gyrocomp {
@@ -76,6 +77,17 @@ void BM_OverlappingAllanCurve(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_OverlappingAllanCurve)->Arg(100000)->Arg(1000000);
+
+// The IEEE 952 fit of a whole record's curve, uncertainties included (their
+// covariance of the curve's points is most of the cost).
+void BM_FitNoiseCoefficients(benchmark::State& state) {
+  const Record record = MakeRecord(static_cast<int>(state.range(0)));
+  const std::vector<AllanPoint> curve = OverlappingAllanCurve(record.bias_hz, 1.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(FitNoiseCoefficients(curve));
+  }
+}
+BENCHMARK(BM_FitNoiseCoefficients)->Arg(4096)->Arg(100000)->Arg(1000000);
 
 void BM_ScoreCompensation(benchmark::State& state) {
   const Record record = MakeRecord(static_cast<int>(state.range(0)));

@@ -3,10 +3,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "core/metrics/allan.h"
+#include "core/metrics/allan_covariance.h"
 
 namespace gyrocomp {
 namespace {
@@ -21,6 +21,7 @@ std::array<double, kTerms> Basis(double tau_s) {
 }
 
 struct FitPoint {
+  AllanPoint point;
   double tau_s;
   double avar;
   double clusters;
@@ -28,6 +29,7 @@ struct FitPoint {
 };
 
 using Coefficients = std::array<double, kTerms>;
+using Matrix = std::array<Coefficients, kTerms>;
 
 double ModelAvar(const Coefficients& x, double tau_s) {
   const std::array<double, kTerms> g = Basis(tau_s);
@@ -38,10 +40,11 @@ double ModelAvar(const Coefficients& x, double tau_s) {
 
 // Weighted least squares restricted to the terms in `mask`, by Gaussian
 // elimination with partial pivoting on the normal equations of the
-// column-scaled design (the columns span ~10 decades). Returns false when
-// the system is singular.
+// column-scaled design (the columns span ~10 decades). `inverse`, when
+// given, receives (GᵀWG)⁻¹ of the terms in `mask` (zero elsewhere). Returns
+// false when the system is singular.
 bool SolveSubset(const std::vector<FitPoint>& points, const std::vector<double>& weights,
-                 unsigned mask, Coefficients* x, Coefficients* variance = nullptr) {
+                 unsigned mask, Coefficients* x, Matrix* inverse = nullptr) {
   std::array<int, kTerms> cols{};
   int k = 0;
   for (int j = 0; j < kTerms; ++j) {
@@ -93,11 +96,13 @@ bool SolveSubset(const std::vector<FitPoint>& points, const std::vector<double>&
     }
   }
   *x = Coefficients{};
-  if (variance) *variance = Coefficients{};
+  if (inverse) *inverse = Matrix{};
   for (int c = 0; c < k; ++c) {
     (*x)[cols[c]] = static_cast<double>(a[c][k] / a[c][c] / scale[c]);
-    if (variance) {
-      (*variance)[cols[c]] = static_cast<double>(a[c][k + 1 + c] / a[c][c] / (scale[c] * scale[c]));
+    if (!inverse) continue;
+    for (int d = 0; d < k; ++d) {
+      (*inverse)[cols[c]][cols[d]] =
+          static_cast<double>(a[c][k + 1 + d] / a[c][c] / (scale[c] * scale[d]));
     }
   }
   return true;
@@ -115,9 +120,10 @@ double WeightedResidual(const std::vector<FitPoint>& points, const std::vector<d
 
 // Exact non-negative least squares for four unknowns: the NNLS optimum is
 // the unconstrained optimum on its own active set, so the best feasible
-// subset solution is it.
+// subset solution is it. `inverse` as in SolveSubset, for the optimum's
+// active set.
 Coefficients Nnls(const std::vector<FitPoint>& points, const std::vector<double>& weights,
-                  Coefficients* variance = nullptr) {
+                  Matrix* inverse = nullptr) {
   Coefficients best{};
   unsigned best_mask = 0;
   double best_residual = WeightedResidual(points, weights, best);
@@ -134,11 +140,11 @@ Coefficients Nnls(const std::vector<FitPoint>& points, const std::vector<double>
       best_mask = mask;
     }
   }
-  if (variance) {
+  if (inverse) {
     Coefficients unused;
-    *variance = Coefficients{};
+    *inverse = Matrix{};
     if (best_mask != 0) {
-      SolveSubset(points, weights, best_mask, &unused, variance);
+      SolveSubset(points, weights, best_mask, &unused, inverse);
     }
   }
   return best;
@@ -156,17 +162,10 @@ std::vector<double> Weights(const std::vector<FitPoint>& points, const Coefficie
   return w;
 }
 
-NoiseTerm ReadTerm(const std::vector<FitPoint>& points, const Coefficients& x,
-                   const Coefficients& variance, int j) {
-  // Allan points of the red noises (flicker, rate random walk) at
-  // neighbouring τ share their slow fluctuations, so both error figures
-  // below understate their spread. The factor 2 is calibrated by
-  // simulation, not derived: docs/METRICS.md "Uncertainty" gives the
-  // measured coverage and the derivations tried.
-  constexpr std::array<double, kTerms> kRedNoiseFactor = {1.0, 2.0, 2.0, 1.0};
+// The identification and range of term j (uncertainty left 0).
+NoiseTerm ReadTerm(const std::vector<FitPoint>& points, const Coefficients& x, int j) {
   NoiseTerm term;
   term.value = std::sqrt(x[j]);
-  double best_error = std::numeric_limits<double>::infinity();
   for (const FitPoint& p : points) {
     if (p.clusters < kMinRangeClusters) continue;
     const double total = ModelAvar(x, p.tau_s);
@@ -180,7 +179,6 @@ NoiseTerm ReadTerm(const std::vector<FitPoint>& points, const Coefficients& x,
       term.tau_max_s = p.tau_s;
     }
     ++term.num_points;
-    best_error = std::fmin(best_error, p.epsilon / share);
   }
   if (term.num_points < kMinDominantPoints) {
     NoiseTerm unidentified;
@@ -188,10 +186,42 @@ NoiseTerm ReadTerm(const std::vector<FitPoint>& points, const Coefficients& x,
     return unidentified;
   }
   term.identified = true;
-  // d√x / √x = dx / (2x).
-  const double fit_error = 0.5 * std::sqrt(variance[j]) / x[j];
-  term.relative_uncertainty = kRedNoiseFactor[j] * std::fmax(best_error, fit_error);
   return term;
+}
+
+// The 1σ relative uncertainty of √x_j: the fit is x = A σ̂² with
+// A = (GᵀWG)⁻¹ GᵀW at its final weights and active set, so
+// Var(x_j) = A_j Σ A_jᵀ with Σ the covariance of the points' AVAR
+// estimates under the fitted model (allan_covariance.h), and
+// d√x / √x = dx / (2x).
+double RelativeUncertainty(const std::vector<FitPoint>& points, const std::vector<double>& weights,
+                           const Matrix& inverse, const std::vector<double>& sigma,
+                           const Coefficients& x, int j) {
+  const std::size_t n = points.size();
+  std::vector<double> row(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::array<double, kTerms> g = Basis(points[i].tau_s);
+    for (int c = 0; c < kTerms; ++c) row[i] += inverse[j][c] * weights[i] * g[c];
+  }
+  double variance = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < n; ++k) variance += row[i] * sigma[i * n + k] * row[k];
+  }
+  return 0.5 * std::sqrt(std::fmax(variance, 0.0)) / x[j];
+}
+
+// Σ of the points' AVAR estimates under the model x, row-major.
+std::vector<double> AvarCovariance(const std::vector<FitPoint>& points, const Coefficients& x) {
+  const AllanNoiseModel model = {x[0], x[1], x[2], x[3]};
+  const std::size_t n = points.size();
+  std::vector<double> sigma(n * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = i; k < n; ++k) {
+      sigma[i * n + k] = sigma[k * n + i] =
+          AllanVarianceCovariance(model, points[i].point, points[k].point);
+    }
+  }
+  return sigma;
 }
 
 }  // namespace
@@ -210,19 +240,26 @@ NoiseCoefficients FitNoiseCoefficients(const std::vector<AllanPoint>& curve) {
     if (!(clusters >= 2.0) || !(p.tau_s > 0.0) || !std::isfinite(avar) || !(avar > 0.0)) {
       continue;
     }
-    points.push_back({p.tau_s, avar, clusters, 1.0 / std::sqrt(2.0 * (clusters - 1.0))});
+    points.push_back({p, p.tau_s, avar, clusters, 1.0 / std::sqrt(2.0 * (clusters - 1.0))});
   }
   NoiseCoefficients out;
   if (points.empty()) return out;
-  Coefficients variance{};
-  Coefficients x = Nnls(points, Weights(points, nullptr));
+  Matrix inverse{};
+  std::vector<double> weights = Weights(points, nullptr);
+  Coefficients x = Nnls(points, weights);
   for (int it = 1; it < kReweightIterations; ++it) {
-    x = Nnls(points, Weights(points, &x), it + 1 == kReweightIterations ? &variance : nullptr);
+    weights = Weights(points, &x);
+    x = Nnls(points, weights, it + 1 == kReweightIterations ? &inverse : nullptr);
   }
-  out.angle_random_walk = ReadTerm(points, x, variance, 0);
-  out.bias_instability = ReadTerm(points, x, variance, 1);
-  out.rate_random_walk = ReadTerm(points, x, variance, 2);
-  out.rate_ramp = ReadTerm(points, x, variance, 3);
+  std::array<NoiseTerm*, kTerms> terms = {&out.angle_random_walk, &out.bias_instability,
+                                          &out.rate_random_walk, &out.rate_ramp};
+  std::vector<double> sigma;
+  for (int j = 0; j < kTerms; ++j) {
+    *terms[j] = ReadTerm(points, x, j);
+    if (!terms[j]->identified) continue;
+    if (sigma.empty()) sigma = AvarCovariance(points, x);
+    terms[j]->relative_uncertainty = RelativeUncertainty(points, weights, inverse, sigma, x, j);
+  }
   return out;
 }
 

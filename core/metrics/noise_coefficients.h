@@ -38,10 +38,17 @@ namespace gyrocomp {
 // range is the τ span of those points. Otherwise it is "not identifiable"
 // from this record (value still reported as fitted, usually 0).
 //
-// Uncertainty. A coefficient read where its term has share f at a point with
-// percentage error ε has relative error ε / f (the other terms held); the
-// reported 1σ relative uncertainty is the smallest of these over the fit
-// range, i.e. IEEE 952's single-point error at the best point of the range.
+// Uncertainty. The fit is linear in the points' AVAR estimates at its
+// final weights and active set: x = A σ̂², A = (GᵀWG)⁻¹GᵀW. So
+// Var(x_j) = A_j Σ A_jᵀ, with Σ the covariance of the estimates under the
+// fitted model (core/metrics/allan_covariance.h: per point the variance
+// behind NIST SP 1065's equivalent degrees of freedom for each noise type,
+// between points the correlation of the overlapping clusters). The
+// reported 1σ relative uncertainty of √x_j is ½ sd(x_j) / x_j. It is the
+// statistical error only: a record whose noise departs from the four-term
+// model (e.g. point-sampled rather than integrated flicker, which lies
+// above the floor at τ < 16 τ0) can bias a term by more; docs/METRICS.md
+// "Uncertainty" gives the measured coverage.
 // Pure functions, thread-safe.
 
 inline constexpr double kDominantShare = 0.5;
@@ -54,7 +61,8 @@ struct NoiseTerm {
   bool identified = false;
   // Native unit, see above; the fitted value even when not identified.
   double value = 0.0;
-  // 1σ relative uncertainty of value (0 when not identified).
+  // 1σ relative (statistical) uncertainty of value (0 when not
+  // identified).
   double relative_uncertainty = 0.0;
   // Averaging times the term was read on, seconds (0 when not identified).
   double tau_min_s = 0.0;

@@ -59,17 +59,16 @@ inline void InverseFftUnscaled(std::vector<std::complex<double>>* a) {
   }
 }
 
-// Flicker (1/f) rate noise by spectral synthesis: a sum of the n/2 - 1
-// Fourier sinusoids of the record, bin k with Gaussian quadratures of
-// variance h / k each. Its one-sided PSD is h_-1 / f with h_-1 = h, for
-// every sample period. For B of IEEE 952 (two-sided PSD B² / (2π f)),
-// h = B² / π. REQUIRES: y->size() is a power of two.
-inline void AddFlicker(double h, std::mt19937_64& rng, std::vector<double>* y) {
+// Gaussian noise by spectral synthesis: a sum of the n/2 - 1 Fourier
+// sinusoids of the record, bin k with Gaussian quadratures of variance
+// bin_variance(k) each. REQUIRES: y->size() is a power of two.
+template <typename BinVariance>
+void AddSpectralSynthesis(BinVariance bin_variance, std::mt19937_64& rng, std::vector<double>* y) {
   const std::size_t n = y->size();
   std::vector<std::complex<double>> z(n);
   std::normal_distribution<double> g(0.0, 1.0);
   for (std::size_t k = 1; k < n / 2; ++k) {
-    const double sd = std::sqrt(h / static_cast<double>(k));
+    const double sd = std::sqrt(bin_variance(k));
     const double a = sd * g(rng);
     const double b = sd * g(rng);
     // (1/n)(Z_k e^{iθ} + conj(Z_k) e^{-iθ}) = a cos θ + b sin θ.
@@ -82,21 +81,71 @@ inline void AddFlicker(double h, std::mt19937_64& rng, std::vector<double>* y) {
   }
 }
 
-// Expected Allan variance at averaging factor m of AddFlicker's process on
-// n samples: each sinusoid of angular frequency ω = 2πk/n (per sample) and
-// variance v passes the m-average difference with
+// Expected Allan variance at averaging factor m of AddSpectralSynthesis's
+// process on n samples: each sinusoid of angular frequency ω = 2πk/n (per
+// sample) and variance v passes the m-average difference with
 //   |H|² = 4 sin⁴(mω/2) / (m² sin²(ω/2)),
-// so AVAR(m) = Σ_k (h/k) · 2 sin⁴(π k m/n) / (m² sin²(π k/n)).
-inline double FlickerExpectedAvar(double h, std::size_t n, int m) {
+// so AVAR(m) = Σ_k v_k · 2 sin⁴(π k m/n) / (m² sin²(π k/n)).
+template <typename BinVariance>
+double SpectralSynthesisExpectedAvar(BinVariance bin_variance, std::size_t n, int m) {
   double total = 0.0;
   for (std::size_t k = 1; k < n / 2; ++k) {
     const double x = std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
     const double s_m = std::sin(m * x);
     const double s_1 = std::sin(x);
-    total += (h / static_cast<double>(k)) * 2.0 * s_m * s_m * s_m * s_m /
-             (static_cast<double>(m) * m * s_1 * s_1);
+    total +=
+        bin_variance(k) * 2.0 * s_m * s_m * s_m * s_m / (static_cast<double>(m) * m * s_1 * s_1);
   }
   return total;
+}
+
+// Flicker (1/f) rate noise, point-sampled: bin k gets variance h / k, a
+// one-sided PSD h_-1 / f with h_-1 = h, for every sample period. For B of
+// IEEE 952 (two-sided PSD B² / (2π f)), h = B² / π. REQUIRES: y->size() is
+// a power of two.
+inline void AddFlicker(double h, std::mt19937_64& rng, std::vector<double>* y) {
+  AddSpectralSynthesis([h](std::size_t k) { return h / static_cast<double>(k); }, rng, y);
+}
+
+// Expected Allan variance of AddFlicker's process on n samples.
+inline double FlickerExpectedAvar(double h, std::size_t n, int m) {
+  return SpectralSynthesisExpectedAvar([h](std::size_t k) { return h / static_cast<double>(k); }, n,
+                                       m);
+}
+
+// Flicker as an integrating sensor (a ring laser gyro's fringe counter)
+// sees it: each sample the average over its period of a continuous rate
+// of one-sided PSD h / f. Sampling the averages folds every image of the
+// spectrum onto the record's bins, so bin k (f = k/n per sample) gets
+//   S(f) = h sin²(πf)/π² Σ_{j ∈ Z} 1/|f + j|³,
+// and its Allan variance is the flat floor 2 ln 2 · h from m = 1 on (the
+// point samples of AddFlicker lie above it at m < 16), down to the
+// missing frequencies below 1/n at the last octaves.
+inline double IntegratedFlickerBinVariance(double h, std::size_t n, std::size_t k) {
+  const double f = static_cast<double>(k) / static_cast<double>(n);
+  constexpr int kImages = 64;
+  double images = 1.0 / (f * f * f);
+  for (int j = 1; j <= kImages; ++j) {
+    const double below = j - f, above = j + f;
+    images += 1.0 / (below * below * below) + 1.0 / (above * above * above);
+  }
+  // Σ_{j > J} 1/(j ± f)³ ≈ 1 / (2 (J + 1/2 ± f)²).
+  const double lo = kImages + 0.5 - f, hi = kImages + 0.5 + f;
+  images += 0.5 / (lo * lo) + 0.5 / (hi * hi);
+  const double s = std::sin(std::numbers::pi * f);
+  return h * s * s / (std::numbers::pi * std::numbers::pi) * images / static_cast<double>(n);
+}
+
+// REQUIRES: y->size() is a power of two.
+inline void AddIntegratedFlicker(double h, std::mt19937_64& rng, std::vector<double>* y) {
+  const std::size_t n = y->size();
+  AddSpectralSynthesis([h, n](std::size_t k) { return IntegratedFlickerBinVariance(h, n, k); }, rng,
+                       y);
+}
+
+inline double IntegratedFlickerExpectedAvar(double h, std::size_t n, int m) {
+  return SpectralSynthesisExpectedAvar(
+      [h, n](std::size_t k) { return IntegratedFlickerBinVariance(h, n, k); }, n, m);
 }
 
 // A linear rate ramp r per second: σ(τ) = r τ / √2 exactly.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <string>
@@ -15,10 +16,12 @@ namespace gyrocomp {
 namespace {
 
 using ::gyrocomp::testing::AddFlicker;
+using ::gyrocomp::testing::AddIntegratedFlicker;
 using ::gyrocomp::testing::AddRamp;
 using ::gyrocomp::testing::AddRandomWalk;
 using ::gyrocomp::testing::AddWhite;
 using ::gyrocomp::testing::FlickerExpectedAvar;
+using ::gyrocomp::testing::IntegratedFlickerExpectedAvar;
 
 NoiseCoefficients Fit(const std::vector<double>& y, double tau0_s) {
   return FitNoiseCoefficients(OverlappingAllanCurve(y, tau0_s));
@@ -75,6 +78,42 @@ TEST(NoiseCoefficientsTest, FlickerSynthesisHasTheIeeeFloor) {
   }
   // The first points of sampled flicker lie above the floor.
   EXPECT_GT(FlickerExpectedAvar(h, n, 1) / floor, 1.15);
+}
+
+// The integrating sensor's flicker is on the floor from m = 1 on, and so is
+// what the fit's model assumes.
+TEST(NoiseCoefficientsTest, IntegratedFlickerSynthesisIsOnTheFloorFromTheFirstPoint) {
+  const double b_hz = 0.01;
+  const double h = b_hz * b_hz / std::numbers::pi;
+  const double floor = kFlickerFloorFactor * kFlickerFloorFactor * b_hz * b_hz;
+  const std::size_t n = 1 << 16;
+  for (int m = 1; m <= static_cast<int>(n / 64); m *= 2) {
+    EXPECT_NEAR(IntegratedFlickerExpectedAvar(h, n, m) / floor, 1.0, 0.01) << "m " << m;
+  }
+}
+
+// The fit of the noise-free expected curve (flicker B = 1 + white 0.3):
+// exact on integrated flicker; on point-sampled flicker the excess of the
+// first points is taken partly for white noise and B comes out 0.75 % low,
+// whatever the record length. That bias, not the interval, is why B's
+// coverage on AddFlicker falls at long records (docs/METRICS.md).
+TEST(NoiseCoefficientsTest, PointSampledFlickerBiasesTheFitOfItsExpectedCurve) {
+  for (int log2_samples : {12, 16}) {
+    const std::size_t n = std::size_t{1} << log2_samples;
+    std::vector<AllanPoint> point_sampled, integrated;
+    for (int m : OctaveTauGrid(n)) {
+      const std::int64_t terms = static_cast<std::int64_t>(n) - 2 * m + 1;
+      const double white = 0.09 / m;
+      const double h = 1.0 / std::numbers::pi;
+      point_sampled.push_back({m, 1.0 * m, std::sqrt(FlickerExpectedAvar(h, n, m) + white), terms});
+      integrated.push_back(
+          {m, 1.0 * m, std::sqrt(IntegratedFlickerExpectedAvar(h, n, m) + white), terms});
+    }
+    EXPECT_NEAR(FitNoiseCoefficients(point_sampled).bias_instability.value, 0.9925, 0.0005)
+        << log2_samples;
+    EXPECT_NEAR(FitNoiseCoefficients(integrated).bias_instability.value, 1.0, 0.001)
+        << log2_samples;
+  }
 }
 
 TEST(NoiseCoefficientsTest, FlickerGivesBiasInstability) {
@@ -171,13 +210,19 @@ TEST(NoiseCoefficientsTest, ModelDeviationAddsTheTerms) {
   EXPECT_NEAR(ModelAllanDeviation(c, tau), std::sqrt(avar), 1e-15);
 }
 
-// Over many seeds the 1σ intervals cover the truth at about their rate or
-// more (conservative for the red noises; the measured rates are in
-// docs/METRICS.md).
+// Over many seeds the 1σ intervals cover the truth at their rate, 68.3 %:
+// with 200 seeds the binomial spread is ±3.3 %, so a correct interval lands
+// in 0.58 .. 0.78 (±3 sd). The measured rates, and the record lengths
+// where the estimate of B on point-sampled flicker is biased by more than
+// its interval, are in docs/METRICS.md "Uncertainty".
+enum class Series { kWhite, kFlicker, kIntegratedFlicker, kRandomWalk };
+
 struct CoverageCase {
-  const char* name;
-  int kind;               // 0 white (N), 1 flicker (B), 2 random walk (K)
+  Series series;
   int log2_samples = 12;  // record length 2^log2_samples
+  // The estimate's own bias exceeds its interval (see below): the coverage
+  // is known to fall short of 1σ.
+  bool biased = false;
 };
 
 class NoiseCoverageTest : public ::testing::TestWithParam<CoverageCase> {};
@@ -185,27 +230,34 @@ class NoiseCoverageTest : public ::testing::TestWithParam<CoverageCase> {};
 TEST_P(NoiseCoverageTest, IntervalsCoverTheTruth) {
   constexpr int kSeeds = 200;
   int identified = 0, covered = 0;
+  // Of the relative errors and the intervals, for docs/METRICS.md.
+  double error_sum = 0.0, error_squares = 0.0, uncertainty_sum = 0.0;
   for (int seed = 0; seed < kSeeds; ++seed) {
     std::mt19937_64 rng(5000 + seed);
     std::vector<double> y(std::size_t{1} << GetParam().log2_samples, 0.0);
     double truth = 0.0;
     const NoiseTerm* term = nullptr;
     NoiseCoefficients c;
-    switch (GetParam().kind) {
-      case 0:
+    switch (GetParam().series) {
+      case Series::kWhite:
         AddWhite(1.0, rng, &y);
         truth = 1.0;
         c = Fit(y, 1.0);
         term = &c.angle_random_walk;
         break;
-      case 1:
-        AddFlicker(1.0 / std::numbers::pi, rng, &y);
+      case Series::kFlicker:
+      case Series::kIntegratedFlicker:
+        if (GetParam().series == Series::kFlicker) {
+          AddFlicker(1.0 / std::numbers::pi, rng, &y);
+        } else {
+          AddIntegratedFlicker(1.0 / std::numbers::pi, rng, &y);
+        }
         AddWhite(0.3, rng, &y);
         truth = 1.0;
         c = Fit(y, 1.0);
         term = &c.bias_instability;
         break;
-      default:
+      case Series::kRandomWalk:
         AddRandomWalk(0.01, rng, &y);
         AddWhite(0.03, rng, &y);
         truth = 0.01;
@@ -218,34 +270,70 @@ TEST_P(NoiseCoverageTest, IntervalsCoverTheTruth) {
     if (RelativeError(term->value, truth) <= term->relative_uncertainty) {
       ++covered;
     }
+    const double error = term->value / truth - 1.0;
+    error_sum += error;
+    error_squares += error * error;
+    uncertainty_sum += term->relative_uncertainty;
   }
   ASSERT_GT(identified, kSeeds * 9 / 10);
   const double rate = static_cast<double>(covered) / identified;
+  const double mean_error = error_sum / identified;
   RecordProperty("coverage", std::to_string(rate));
-  // A 1σ interval covers 68 %; 200 seeds give ±3.3 % of sampling spread.
-  EXPECT_GT(rate, 0.58) << GetParam().name;
-  EXPECT_LT(rate, 0.99) << GetParam().name;
+  RecordProperty("mean_error", std::to_string(mean_error));
+  RecordProperty("sd_error",
+                 std::to_string(std::sqrt(error_squares / identified - mean_error * mean_error)));
+  RecordProperty("mean_uncertainty", std::to_string(uncertainty_sum / identified));
+  if (GetParam().biased) {
+    EXPECT_LT(rate, 0.58);
+    return;
+  }
+  EXPECT_GT(rate, 0.58);
+  EXPECT_LT(rate, 0.78);
 }
 
-// "N", "B", "K"; "B_2e16" for a record of other than 2^12 samples.
+// "N", "B", "B_integrated", "K"; "_2e16" for a record of other than 2^12
+// samples.
 std::string CaseName(const ::testing::TestParamInfo<CoverageCase>& info) {
-  std::string name = info.param.kind == 0 ? "N" : info.param.kind == 1 ? "B" : "K";
+  std::string name;
+  switch (info.param.series) {
+    case Series::kWhite:
+      name = "N";
+      break;
+    case Series::kFlicker:
+      name = "B";
+      break;
+    case Series::kIntegratedFlicker:
+      name = "B_integrated";
+      break;
+    case Series::kRandomWalk:
+      name = "K";
+      break;
+  }
   if (info.param.log2_samples != 12) name += "_2e" + std::to_string(info.param.log2_samples);
   return name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Terms, NoiseCoverageTest,
-                         ::testing::Values(CoverageCase{"white N", 0}, CoverageCase{"flicker B", 1},
-                                           CoverageCase{"random walk K", 2}),
+                         ::testing::Values(CoverageCase{Series::kWhite},
+                                           CoverageCase{Series::kFlicker},
+                                           CoverageCase{Series::kIntegratedFlicker},
+                                           CoverageCase{Series::kRandomWalk}),
                          CaseName);
-// The same on longer records, for docs/METRICS.md (about two minutes; run
-// with --gtest_also_run_disabled_tests --gtest_filter='*LongRecords*').
-INSTANTIATE_TEST_SUITE_P(
-    DISABLED_LongRecords, NoiseCoverageTest,
-    ::testing::Values(CoverageCase{"white N", 0, 14}, CoverageCase{"flicker B", 1, 14},
-                      CoverageCase{"random walk K", 2, 14}, CoverageCase{"white N", 0, 16},
-                      CoverageCase{"flicker B", 1, 16}, CoverageCase{"random walk K", 2, 16}),
-    CaseName);
+// The same on longer records, for docs/METRICS.md (a few minutes; run with
+// --gtest_also_run_disabled_tests --gtest_filter='*LongRecords*'). On
+// point-sampled flicker (AddFlicker) the fitted B is biased by -0.75 % at
+// every length, the excess of its first Allan points being taken partly
+// for white noise; at 2^16 samples that bias is larger than the interval.
+INSTANTIATE_TEST_SUITE_P(DISABLED_LongRecords, NoiseCoverageTest,
+                         ::testing::Values(CoverageCase{Series::kWhite, 14},
+                                           CoverageCase{Series::kFlicker, 14},
+                                           CoverageCase{Series::kIntegratedFlicker, 14},
+                                           CoverageCase{Series::kRandomWalk, 14},
+                                           CoverageCase{Series::kWhite, 16},
+                                           CoverageCase{Series::kFlicker, 16, /*biased=*/true},
+                                           CoverageCase{Series::kIntegratedFlicker, 16},
+                                           CoverageCase{Series::kRandomWalk, 16}),
+                         CaseName);
 
 }  // namespace
 }  // namespace gyrocomp
