@@ -33,11 +33,12 @@ namespace gyrocomp {
 // n(L) = max(0, min(M, M', M + L, M' - L)) pairs:
 //   Cov(σ̂²(m), σ̂²(m')) = Σ_L n(L) (2 c(L)² + 4 r_m r_m' c(L))
 //                          / (4 m² m'² M M' τ0⁴).
-// c has kinks only at the lags p - q; the sum is exact (every lag) within
-// 2 min(m, m') of them while min(m, m') <= 8, and otherwise the trapezoid
-// rule on nodes 1/8 of min(m, m') apart there and geometrically spaced in
-// between (relative error well below 1 % of the covariance). Cost: a few
-// hundred nodes per pair of points, independent of the record length.
+// c has kinks only at the lags p - q; the sum takes every lag within
+// 2 min(m, m') of them while min(m, m') < 32, else nodes min(m, m') / 16
+// apart there, and geometrically spaced nodes (a gap of an eighth of the
+// distance to the nearest kink window) in between, by the trapezoid rule:
+// within 0.6 % of the every-lag sum in the checks, with O(log n) nodes per
+// pair of points.
 //
 // Pooled curves (several records summed into one point) are treated as one
 // record of num_terms differences: that counts pairs across record
