@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -224,6 +225,12 @@ struct CoverageCase {
   // is known to fall short of 1σ.
   bool biased = false;
 };
+
+// Names the case in gtest's output (not the struct's bytes, padding included).
+void PrintTo(const CoverageCase& c, std::ostream* os) {
+  *os << "series " << static_cast<int>(c.series) << ", 2^" << c.log2_samples
+      << (c.biased ? ", biased" : "");
+}
 
 class NoiseCoverageTest : public ::testing::TestWithParam<CoverageCase> {};
 
