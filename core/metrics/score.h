@@ -11,13 +11,13 @@
 
 namespace gyrocomp {
 
-// How well a compensation did on one record: raw bias_hz b_t against the
-// compensated bias c_t = b_t - D_t (D the predicted drift, D_0 = D_1 = 0, see
+// How well a compensation did, on one record (RecordScore) or on several
+// pooled (OverallScore): raw bias_hz b_t against the compensated bias
+// c_t = b_t - D_t (D the predicted drift, D_0 = D_1 = 0, see
 // core/model/compensator.h). Every field is in Hz unless named otherwise.
-// Plain value type.
-struct RecordScore {
+// Plain value types.
+struct ScoreFigures {
   std::int64_t num_samples = 0;
-  double sample_period_s = 0.0;  // as used for stability and tau
 
   // Sample standard deviations (n-1), the method's headline numbers.
   double std_before_hz = 0.0;
@@ -38,16 +38,14 @@ struct RecordScore {
   // Bias stability (BiasStability) at kShortStabilityAveragingS (10 s) and
   // kLongStabilityAveragingS (100 s); absent when the record holds fewer than
   // two blocks of that length or the sample period is longer than the
-  // averaging. *_blocks is the number of blocks used (0 when absent).
+  // averaging.
   std::optional<double> stability_10s_before_hz;
   std::optional<double> stability_10s_after_hz;
   std::optional<double> stability_100s_before_hz;
   std::optional<double> stability_100s_after_hz;
-  std::int64_t stability_10s_blocks = 0;
-  std::int64_t stability_100s_blocks = 0;
 
   // Overlapping Allan deviation on the octave grid (OverlappingAllanCurve),
-  // same taus before and after.
+  // same taus before and after, increasing tau.
   std::vector<AllanPoint> adev_before;
   std::vector<AllanPoint> adev_after;
 
@@ -55,6 +53,14 @@ struct RecordScore {
   // (FitNoiseCoefficients).
   NoiseCoefficients noise_before;
   NoiseCoefficients noise_after;
+};
+
+// One record's score: the figures above of that record.
+struct RecordScore : ScoreFigures {
+  double sample_period_s = 0.0;  // as used for stability and tau
+  // The number of blocks each stability figure used (0 when it is absent).
+  std::int64_t stability_10s_blocks = 0;
+  std::int64_t stability_100s_blocks = 0;
 };
 
 // Scores one record. sample_period_s <= 0 means "estimate it from t_s" as the
@@ -89,22 +95,8 @@ absl::Status ValidateScoreInputs(const std::vector<double>& t_s, const std::vect
 //      Σ_r terms_r adev_r^2 / Σ_r terms_r, then sqrt; num_terms is the sum.
 //    Records with different sample periods contribute at different taus;
 //  - noise_*: fitted to the pooled adev_* curves.
-struct OverallScore {
+struct OverallScore : ScoreFigures {
   int num_records = 0;
-  std::int64_t num_samples = 0;
-  double std_before_hz = 0.0;
-  double std_after_hz = 0.0;
-  double ratio = 0.0;
-  std::int64_t num_steps = 0;
-  double step_rmse_hz = 0.0;
-  std::optional<double> stability_10s_before_hz;
-  std::optional<double> stability_10s_after_hz;
-  std::optional<double> stability_100s_before_hz;
-  std::optional<double> stability_100s_after_hz;
-  std::vector<AllanPoint> adev_before;  // increasing tau
-  std::vector<AllanPoint> adev_after;
-  NoiseCoefficients noise_before;
-  NoiseCoefficients noise_after;
 };
 
 // An empty input gives num_records 0, zero figures, ratio 1 and no

@@ -23,8 +23,7 @@ nlohmann::json AdevJson(const std::vector<AllanPoint>& points,
   return out;
 }
 
-template <typename Score>
-nlohmann::json CommonJson(const Score& s, const std::optional<ScaleFactor>& deg_per_h) {
+nlohmann::json CommonJson(const ScoreFigures& s, const std::optional<ScaleFactor>& deg_per_h) {
   nlohmann::json j = {
       {"num_samples", s.num_samples},
       {"std_before_hz", s.std_before_hz},

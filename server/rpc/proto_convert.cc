@@ -44,11 +44,10 @@ void NoiseToProto(const NoiseCoefficients& c, v1::NoiseCoefficients* out) {
   NoiseTermToProto(c.rate_ramp, out->mutable_rate_ramp());
 }
 
-template <typename Score>
-void ScoreToProto(const Score& s, const std::string& name, std::int64_t num_samples,
-                  double sample_period_s, v1::RecordScore* out) {
+void ScoreToProto(const ScoreFigures& s, const std::string& name, double sample_period_s,
+                  v1::RecordScore* out) {
   out->set_name(name);
-  out->set_num_samples(num_samples);
+  out->set_num_samples(s.num_samples);
   out->set_sample_period_s(sample_period_s);
   out->set_std_before_hz(s.std_before_hz);
   out->set_std_after_hz(s.std_after_hz);
@@ -183,7 +182,7 @@ void ToProto(const TrainingOutcome& outcome, v1::TrainResult* out) {
   if (outcome.training_score.has_value()) {
     const OverallScore& score = *outcome.training_score;
     v1::RecordScore* t = out->mutable_training_score();
-    ScoreToProto(score, "training records", score.num_samples, 0.0, t);
+    ScoreToProto(score, "training records", 0.0, t);
     t->set_scale_factor_hz_per_deg_per_h(outcome.scale_factor_hz_per_deg_per_h);
   }
 }
@@ -192,12 +191,11 @@ void ToProto(const Evaluation& evaluation, double scale_factor_hz_per_deg_per_h,
              v1::EvaluateResponse* out) {
   for (const RecordEvaluation& r : evaluation.records) {
     v1::RecordScore* score = out->add_records();
-    ScoreToProto(r.score, r.name, r.score.num_samples, r.score.sample_period_s, score);
+    ScoreToProto(r.score, r.name, r.score.sample_period_s, score);
     score->set_scale_factor_hz_per_deg_per_h(scale_factor_hz_per_deg_per_h);
   }
   // Pooled over records: there is no single sample period.
-  ScoreToProto(evaluation.overall, "overall", evaluation.overall.num_samples, 0.0,
-               out->mutable_overall());
+  ScoreToProto(evaluation.overall, "overall", 0.0, out->mutable_overall());
   out->mutable_overall()->set_scale_factor_hz_per_deg_per_h(scale_factor_hz_per_deg_per_h);
 }
 
