@@ -14,14 +14,14 @@ endif()
 # The `gyrocomp` CLI: offline verbs need only core and sim; remote verbs use
 # the client library.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
-add_executable(gyrocomp ${cli_srcs})
+# One translation unit: each of the CLI's files pays the same CLI11,
+# nlohmann-json, gRPC and Eigen headers, so compiling them together takes
+# about a ninth of the CPU (docs/RELIABILITY.md "Time in CI").
+gyrocomp_unity_sources(cli_units gyrocomp 1 ${cli_srcs})
+add_executable(gyrocomp ${cli_units})
 target_link_libraries(gyrocomp PRIVATE gyrocomp_core gyrocomp_plot gyrocomp_sim gyrocomp_reproduction gyrocomp_version gyrocomp_matlab CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET gyrocomp_client)
   target_link_libraries(gyrocomp PRIVATE gyrocomp_client)
 endif()
 target_include_directories(gyrocomp PRIVATE ${PROJECT_SOURCE_DIR})
-# One translation unit: each of the CLI's files pays the same CLI11,
-# nlohmann-json, gRPC and Eigen headers, so compiling them together takes
-# about a ninth of the CPU (docs/RELIABILITY.md "Time in CI").
-set_target_properties(gyrocomp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_compile_options(gyrocomp PRIVATE ${GYROCOMP_WARNINGS})

@@ -6,11 +6,49 @@ if(GYROCOMP_WERROR)
   list(APPEND GYROCOMP_WARNINGS -Werror)
 endif()
 
-# gyrocomp_library(NAME [DEPS public...] [PRIVATE_DEPS private...])
+# gyrocomp_unity_sources(VAR NAME BATCHES SOURCES...): writes BATCHES unity
+# translation units for target NAME into the build tree, each #including its
+# share of SOURCES by the path under the source root, and sets VAR to them.
+# The units' text is the same in every checkout, so ccache (with its
+# base_dir, scripts/build) reuses them from a clone at another path, which
+# CMake's UNITY_BUILD (absolute paths) cannot. The files' file-local names
+# (anonymous namespaces, statics) must differ within a unit.
+function(gyrocomp_unity_sources var name batches)
+  set(srcs ${ARGN})
+  list(SORT srcs)
+  list(LENGTH srcs n)
+  math(EXPR per "(${n} + ${batches} - 1) / ${batches}")
+  set(units "")
+  set(text "")
+  set(in_unit 0)
+  set(k 0)
+  foreach(src IN LISTS srcs)
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${src})
+    string(APPEND text "#include \"${rel}\"\n")
+    math(EXPR in_unit "${in_unit} + 1")
+    if(in_unit EQUAL per)
+      set(unit ${CMAKE_CURRENT_BINARY_DIR}/${name}_unity_${k}.cc)
+      file(CONFIGURE OUTPUT ${unit} CONTENT "${text}" @ONLY)
+      list(APPEND units ${unit})
+      set(text "")
+      set(in_unit 0)
+      math(EXPR k "${k} + 1")
+    endif()
+  endforeach()
+  if(NOT text STREQUAL "")
+    set(unit ${CMAKE_CURRENT_BINARY_DIR}/${name}_unity_${k}.cc)
+    file(CONFIGURE OUTPUT ${unit} CONTENT "${text}" @ONLY)
+    list(APPEND units ${unit})
+  endif()
+  set(${var} ${units} PARENT_SCOPE)
+endfunction()
+
+# gyrocomp_library(NAME [UNITY] [DEPS public...] [PRIVATE_DEPS private...])
 # One static library from every *.cc in the calling folder. Includes are
-# repo-rooted ("core/nn/network.h").
+# repo-rooted ("core/nn/network.h"). UNITY compiles the files as two unity
+# translation units (gyrocomp_unity_sources above).
 function(gyrocomp_library name)
-  cmake_parse_arguments(A "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(A "UNITY" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   list(FILTER srcs EXCLUDE REGEX ".*_main\\.cc$")
   if(NOT srcs)
@@ -19,6 +57,12 @@ function(gyrocomp_library name)
     target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
     target_link_libraries(${name} INTERFACE ${A_DEPS})
     return()
+  endif()
+  if(A_UNITY)
+    # Two translation units, one a core: every file of such a library pays
+    # the same gRPC, protobuf and abseil headers (docs/RELIABILITY.md "Time
+    # in CI").
+    gyrocomp_unity_sources(srcs ${name} 2 ${srcs})
   endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC
