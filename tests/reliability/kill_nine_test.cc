@@ -1,5 +1,6 @@
 // kill -9 of the real gyrocomp-server in the middle of 20 concurrent
-// trainings and alias moves, 20 rounds on one registry. After each kill:
+// trainings and alias moves, 20 rounds on one registry, each killed soon
+// after its first acknowledged version. After each kill:
 // the store passes its integrity check, every version a client was told
 // about is there with its data fingerprint and decodes, every stored
 // version is whole (decodes, consecutive numbers), every acknowledged alias
@@ -152,7 +153,7 @@ TEST(KillNineTest, TwentyRoundsOfKillsDuringTrainingsAndAliasMovesLoseNothing) {
     data.push_back(RecordsToBatches(SimRecords(serial, 2, 3), 300));
   Acknowledged acked;
   std::mt19937 rng(20261214);
-  std::uniform_int_distribution<int> kill_after_ms(20, 300);
+  std::uniform_int_distribution<int> kill_after_ms(0, 100);
   int acknowledged_versions = 0;
   for (int round = 1; round <= kRounds; ++round) {
     ServerProcess server(dir, absl::StrCat("r", round),
@@ -168,6 +169,20 @@ TEST(KillNineTest, TwentyRoundsOfKillsDuringTrainingsAndAliasMovesLoseNothing) {
     for (int m = 0; m < kAliasMovers; ++m) {
       clients.emplace_back(MoveAliases, server.Channel(), kSerials[m], &acked, &stop);
     }
+    // The kill comes 0-100 ms after the round's first acknowledged
+    // version, so every round does real work however fast the build is
+    // (sanitizers), with most of its trainings still queued or running.
+    const std::size_t before = [&] {
+      std::lock_guard<std::mutex> lock(acked.mu);
+      return acked.versions.size();
+    }();
+    for (int waited_ms = 0; waited_ms < 60000; waited_ms += 5) {
+      {
+        std::lock_guard<std::mutex> lock(acked.mu);
+        if (acked.versions.size() > before) break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms(rng)));
     const int status = server.Kill(SIGKILL);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
@@ -180,7 +195,7 @@ TEST(KillNineTest, TwentyRoundsOfKillsDuringTrainingsAndAliasMovesLoseNothing) {
   }
   // The rounds did real work: versions and alias moves were acknowledged
   // before the kills.
-  EXPECT_GT(acknowledged_versions, kRounds);
+  EXPECT_GE(acknowledged_versions, kRounds);
   EXPECT_GT(acked.alias_event_ids.size(), 0u);
   std::printf("kill -9 rounds: %d, acknowledged versions: %d, acknowledged alias moves: %zu\n",
               kRounds, acknowledged_versions, acked.alias_event_ids.size());
