@@ -153,7 +153,8 @@ absl::StatusOr<std::vector<Figures>> FromCompensatedCsv(const PlotArgs& a,
       RecordTrace trace{.t_s = rec.t_s,
                         .bias_hz = rec.bias_hz,
                         .compensated_bias_hz = columns[0][r].bias_hz,
-                        .predicted_drift_hz = columns[1][r].bias_hz};
+                        .predicted_drift_hz = columns[1][r].bias_hz,
+                        .drift_sigma_hz = {}};
       const RecordScore score = ScoreCompensation(
           trace.t_s, trace.bias_hz, trace.compensated_bias_hz, MedianSamplePeriod(rec));
       out.push_back(TraceFigures(rec.name, trace, score, units));

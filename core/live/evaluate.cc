@@ -54,7 +54,8 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<R
       kept.push_back(RecordTrace{.t_s = std::move(rec.t_s),
                                  .bias_hz = std::move(rec.bias_hz),
                                  .compensated_bias_hz = run.compensation.compensated_bias_hz,
-                                 .predicted_drift_hz = run.compensation.predicted_drift_hz});
+                                 .predicted_drift_hz = run.compensation.predicted_drift_hz,
+                                 .drift_sigma_hz = run.drift_sigma_hz});
     }
   }
   out.overall = AggregateScores(scores);

@@ -38,6 +38,8 @@ struct RecordTrace {
   std::vector<double> bias_hz;
   std::vector<double> compensated_bias_hz;
   std::vector<double> predicted_drift_hz;
+  // The answers' confidence, Hz; empty for a model without confidence.
+  std::vector<double> drift_sigma_hz;
 };
 
 struct EvaluateOptions {

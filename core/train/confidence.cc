@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/live/live_score.h"
+#include "core/train/confidence_level.h"
 
 namespace gyrocomp {
 namespace {
@@ -67,16 +68,23 @@ std::vector<double> DriftErrorEstimate(std::span<const double> c) {
 }
 
 ConfidenceCalibration CalibrateConfidence(const std::vector<HeldOutTrace>& traces) {
-  std::vector<double> ratios = Ratios(traces);
+  std::vector<std::vector<double>> per_record;
+  std::vector<double> ratios;
+  for (const HeldOutTrace& trace : traces) {
+    per_record.push_back(Ratios({trace}));
+    std::sort(per_record.back().begin(), per_record.back().end());
+    ratios.insert(ratios.end(), per_record.back().begin(), per_record.back().end());
+  }
   ConfidenceCalibration out;
   out.samples = static_cast<long>(ratios.size());
   if (out.samples < kMinCalibrationSamples) return out;
+  out.level = CrossValidatedLevel(per_record, kOneSigmaCoverage, kMaxCalibrationLevel);
   const auto rank = static_cast<std::size_t>(
-      std::ceil(kOneSigmaCoverage * static_cast<double>(ratios.size())) - 1.0);
+      std::max(0.0, std::ceil(out.level * static_cast<double>(ratios.size())) - 1.0));
   std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(rank),
                    ratios.end());
   const double scale = ratios[rank];
-  if (!std::isfinite(scale) || !(scale > 0.0)) return out;
+  if (!std::isfinite(scale) || !(scale > 0.0)) return ConfidenceCalibration{.samples = out.samples};
   out.scale = scale;
   const auto inside =
       std::count_if(ratios.begin(), ratios.end(), [scale](double r) { return r <= scale; });
@@ -96,6 +104,12 @@ ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<
   Model unit = model;
   unit.confidence_scale = 1.0;
   return OnLiveTraces(unit, records, CalibrateConfidence);
+}
+
+ConfidenceCalibration CalibrateOnHeldOutRuns(const std::vector<RecordTrace>& runs) {
+  std::vector<HeldOutTrace> traces;
+  for (const RecordTrace& r : runs) traces.push_back({r.compensated_bias_hz, r.drift_sigma_hz});
+  return CalibrateConfidence(traces);
 }
 
 double LiveConfidenceCoverage(const Model& model, const std::vector<Record>& records) {

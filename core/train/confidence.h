@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/data/record.h"
+#include "core/live/evaluate.h"
 #include "core/model/model.h"
 
 namespace gyrocomp {
@@ -17,16 +18,21 @@ namespace gyrocomp {
 // is estimated from its compensated bias c as
 //   e(t) = mean(c over the w samples ending at t) - mean(c over its first w),
 // the drift error accumulated since the record's start (the means take the
-// white noise down by sqrt(w)); `scale` is the 68.27th percentile of
-// |e(t)| / s(t) over t >= 2w - 1, so about 68 % of the held-out errors fall
-// within +-sigma.
+// white noise down by sqrt(w)); `scale` is the quantile of |e(t)| / s(t)
+// over t >= 2w - 1 of all the records at the level CrossValidatedLevel
+// (confidence_level.h) gives for a target of 68.27 %: the level at which a
+// scale fitted on all records but one covers 68.27 % of that one, on mean
+// over the records. So about 68 % of a fresh record's errors fall within
+// +-sigma, and at least 68 % of the held-out ones.
 inline constexpr int kConfidenceWindow = 100;  // w, samples
 inline constexpr double kOneSigmaCoverage = 0.6827;
+inline constexpr double kMaxCalibrationLevel = 0.95;
 
 struct ConfidenceCalibration {
   double scale = 0.0;     // 0: not enough held-out samples (no confidence)
   double coverage = 0.0;  // share of held-out |e| <= scale * s
   long samples = 0;       // held-out samples the scale was fitted on
+  double level = 0.0;     // the quantile level the scale was taken at
 };
 
 // One held-out record: its compensated bias and the members' spread after
@@ -57,6 +63,11 @@ double ConfidenceCoverage(const std::vector<HeldOutTrace>& traces);
 // how the model's own sigma covers the records (0 for a model without
 // confidence).
 ConfidenceCalibration CalibrateOnLivePath(const Model& model, const std::vector<Record>& records);
+
+// CalibrateConfidence on records that have already run through the live
+// path at confidence scale 1 (LeaveOneOutLive's runs: each record
+// compensated by the model solved without it).
+ConfidenceCalibration CalibrateOnHeldOutRuns(const std::vector<RecordTrace>& runs);
 double LiveConfidenceCoverage(const Model& model, const std::vector<Record>& records);
 
 }  // namespace gyrocomp

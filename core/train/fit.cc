@@ -86,36 +86,6 @@ double CompensatedRatio(const Model& model, const std::vector<Record>& records,
   return pooled.Ratio();
 }
 
-// The confidence scale from leave-one-record-out drift curves: record r's
-// residual is its bias less the chosen members' mean curve solved without
-// it, its spread the members' sample std of those curves (normalised
-// units; the scale is a ratio).
-ConfidenceCalibration CalibrateOnLeaveOneOut(const std::vector<DriftRecord>& records,
-                                             const std::vector<const Candidate*>& members) {
-  std::vector<std::vector<double>> residual(records.size()), spread(records.size());
-  std::vector<HeldOutTrace> traces;
-  const double m = static_cast<double>(members.size());
-  for (std::size_t r = 0; r < records.size(); ++r) {
-    const Eigen::Index n = records[r].bias.size();
-    residual[r].resize(static_cast<std::size_t>(n));
-    spread[r].resize(static_cast<std::size_t>(n));
-    for (Eigen::Index t = 0; t < n; ++t) {
-      double mean = 0.0;
-      for (const Candidate* c : members) mean += c->held_out_drift[r][t];
-      mean /= m;
-      double sq = 0.0;
-      for (const Candidate* c : members) {
-        const double d = c->held_out_drift[r][t] - mean;
-        sq += d * d;
-      }
-      residual[r][static_cast<std::size_t>(t)] = records[r].bias[t] - mean;
-      spread[r][static_cast<std::size_t>(t)] = std::sqrt(sq / (m - 1.0));
-    }
-    traces.push_back({residual[r], spread[r]});
-  }
-  return CalibrateConfidence(traces);
-}
-
 // The members' networks and, with hop tracking, the mean of their mode
 // terms (SetModeTerms).
 void SetMembers(const std::vector<const Candidate*>& members, Model& model) {
@@ -135,12 +105,13 @@ std::vector<HeldOutRecordScore> MembersLeaveOneOut(const std::vector<const Candi
                                                    const Model& model,
                                                    const std::vector<const Record*>& raw,
                                                    const std::vector<Record>& clean,
-                                                   std::vector<ValidationTrace>* traces = nullptr) {
+                                                   std::vector<ValidationTrace>* traces = nullptr,
+                                                   std::vector<RecordTrace>* runs = nullptr) {
   Model with = model;
   SetMembers(members, with);
   std::vector<const std::vector<Eigen::VectorXd>*> theta;
   for (const Candidate* c : members) theta.push_back(&c->held_out_theta);
-  return LeaveOneOutLive(with, theta, raw, clean, traces);
+  return LeaveOneOutLive(with, theta, raw, clean, traces, runs);
 }
 
 // Root mean squared error of the compensated bias steps b_t - b_{t-1}
@@ -298,12 +269,13 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
   // come from the compensator.
   report.train_rmse_hz = model.hops.enabled() ? CompensatedStepRmse(model, split.train)
                                               : std::sqrt(FeatureMse(model, train)) * span_hz;
+  std::vector<RecordTrace> heldout_runs;
   if (!candidates.front().held_out_theta.empty()) {
     // Records held out whole: the ensemble of the chosen members, each
     // solved without the record it is scored on, run raw through the live
     // path; the per-step figure from the held-out curves.
-    report.heldout_records =
-        MembersLeaveOneOut(chosen, model, clean_raw, split.train, &report.validation_traces);
+    report.heldout_records = MembersLeaveOneOut(chosen, model, clean_raw, split.train,
+                                                &report.validation_traces, &heldout_runs);
     report.validation_ratio = PooledHeldOutRatio(report.heldout_records);
     report.validation_rmse_hz = std::sqrt(LeaveOneOutStepMse(data.drift_train, chosen)) * span_hz;
     report.heldout_basis = kHeldOutWhole;
@@ -314,9 +286,8 @@ absl::StatusOr<FitResult> Fit(const std::string& serial, const std::vector<Recor
     report.heldout_basis = split.held_out.empty() ? kHeldOutTraining : kHeldOutTails;
   }
   if (model.ensemble.size() >= 2) {
-    const ConfidenceCalibration cal = !candidates.front().held_out_drift.empty()
-                                          ? CalibrateOnLeaveOneOut(data.drift_train, chosen)
-                                          : CalibrateOnLivePath(model, selection);
+    const ConfidenceCalibration cal = !heldout_runs.empty() ? CalibrateOnHeldOutRuns(heldout_runs)
+                                                            : CalibrateOnLivePath(model, selection);
     model.confidence_scale = cal.scale;
     report.confidence_scale = cal.scale;
     report.confidence_coverage = cal.coverage;

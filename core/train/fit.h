@@ -85,9 +85,10 @@ struct FitReport {
   std::string data_fingerprint;  // hex SHA-256 of the raw training data
   // Confidence calibration (core/train/confidence.h), for an ensemble of at
   // least 2: Model::confidence_scale, the share of held-out drift errors
-  // within +-1 sigma at that scale, and how many held-out samples it was
-  // fitted on (leave-one-record-out curves when the recipe holds records
-  // out whole, else the selection records through the live path).
+  // within +-1 sigma at that scale (its cross-validated level, at least
+  // 68.27 %), and how many held-out samples it was fitted on (the
+  // leave-one-record-out live runs when the recipe holds records out
+  // whole, else the selection records through the live path).
   double confidence_scale = 0.0;
   double confidence_coverage = 0.0;
   long confidence_samples = 0;

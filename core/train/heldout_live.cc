@@ -27,12 +27,17 @@ void SetModeTerms(const std::vector<const Eigen::VectorXd*>& member_coefficients
 std::vector<HeldOutRecordScore> LeaveOneOutLive(
     const Model& model, const std::vector<const std::vector<Eigen::VectorXd>*>& held_out_theta,
     const std::vector<const Record*>& raw, const std::vector<Record>& fallback,
-    std::vector<ValidationTrace>* traces) {
+    std::vector<ValidationTrace>* traces, std::vector<RecordTrace>* runs) {
   std::vector<HeldOutRecordScore> out;
   Model without = model;
+  if (runs != nullptr) {
+    runs->clear();
+    without.confidence_scale = 1.0;  // the sigma is then the members' spread
+  }
   std::vector<Eigen::VectorXd> coefficients(held_out_theta.size());
   std::vector<const Eigen::VectorXd*> pointers;
   for (const Eigen::VectorXd& c : coefficients) pointers.push_back(&c);
+  const bool keep = traces != nullptr || runs != nullptr;
   for (std::size_t q = 0; q < raw.size(); ++q) {
     for (std::size_t m = 0; m < held_out_theta.size(); ++m) {
       coefficients[m] =
@@ -41,30 +46,33 @@ std::vector<HeldOutRecordScore> LeaveOneOutLive(
     SetModeTerms(pointers, without);
     HeldOutRecordScore row{.name = raw[q]->name, .index = static_cast<int>(q)};
     std::vector<RecordTrace> ran;
-    if (absl::StatusOr<Evaluation> e =
-            EvaluateModel(without, {*raw[q]}, {}, traces != nullptr ? &ran : nullptr);
+    RecordScore s;
+    if (absl::StatusOr<Evaluation> e = EvaluateModel(without, {*raw[q]}, {}, keep ? &ran : nullptr);
         e.ok()) {
-      const RecordScore& s = e->records.front().score;
+      s = e->records.front().score;
       row.num_samples = s.num_samples;
-      row.std_before_hz = s.std_before_hz;
-      row.std_after_hz = s.std_after_hz;
-      row.ratio = s.ratio;
-      if (!ran.empty()) {
-        const RecordTrace& t = ran.front();
-        KeepValidationTrace(q, raw.size(), row.name, t.t_s, t.bias_hz, t.compensated_bias_hz,
-                            t.predicted_drift_hz, s, traces);
-      }
     } else {
       const Record& r = fallback[q];
-      const LiveRun run = RunLive(without, r);
-      const RecordScore s = ScoreLiveRun(without, r, run);
+      LiveRun run = RunLive(without, r);
+      s = ScoreLiveRun(without, r, run);
       row.num_samples = static_cast<long>(r.size());
-      row.std_before_hz = s.std_before_hz;
-      row.std_after_hz = s.std_after_hz;
-      row.ratio = s.ratio;
-      KeepValidationTrace(q, raw.size(), row.name, r.t_s, r.bias_hz,
-                          run.compensation.compensated_bias_hz, run.compensation.predicted_drift_hz,
-                          s, traces);
+      if (keep) {
+        ran.push_back(
+            RecordTrace{.t_s = r.t_s,
+                        .bias_hz = r.bias_hz,
+                        .compensated_bias_hz = std::move(run.compensation.compensated_bias_hz),
+                        .predicted_drift_hz = std::move(run.compensation.predicted_drift_hz),
+                        .drift_sigma_hz = std::move(run.drift_sigma_hz)});
+      }
+    }
+    row.std_before_hz = s.std_before_hz;
+    row.std_after_hz = s.std_after_hz;
+    row.ratio = s.ratio;
+    if (keep) {
+      RecordTrace& t = ran.front();
+      KeepValidationTrace(q, raw.size(), row.name, t.t_s, t.bias_hz, t.compensated_bias_hz,
+                          t.predicted_drift_hz, s, traces);
+      if (runs != nullptr) runs->push_back(std::move(t));
     }
     out.push_back(std::move(row));
   }

@@ -5,6 +5,7 @@
 
 #include "Eigen/Core"
 #include "core/data/record.h"
+#include "core/live/evaluate.h"
 #include "core/model/model.h"
 #include "core/train/fit.h"
 #include "core/train/validation_trace.h"
@@ -28,11 +29,14 @@ void SetModeTerms(const std::vector<const Eigen::VectorXd*>& member_coefficients
 // model's) is scored on fallback[q], the preprocessed record, through
 // RunLive. REQUIRES: every held_out_theta[m] has raw.size() entries and
 // fallback has raw.size() records. With `traces` set, it also receives the
-// records' ValidationTraces from those runs (KeepValidationTrace).
+// records' ValidationTraces from those runs (KeepValidationTrace); with
+// `runs` set, every record's run, in order, its drift_sigma_hz at
+// confidence scale 1 (the members' spread; empty with fewer than 2
+// members): what the confidence is calibrated on.
 std::vector<HeldOutRecordScore> LeaveOneOutLive(
     const Model& model, const std::vector<const std::vector<Eigen::VectorXd>*>& held_out_theta,
     const std::vector<const Record*>& raw, const std::vector<Record>& fallback,
-    std::vector<ValidationTrace>* traces = nullptr);
+    std::vector<ValidationTrace>* traces = nullptr, std::vector<RecordTrace>* runs = nullptr);
 
 // The degrees-of-freedom weighted pool of the records' std ratios
 // (weights num_samples - 1), as FitReport::validation_ratio pools them.

@@ -128,7 +128,9 @@ TEST_F(LiveFaultsTest, AnEnsembleModelAnswersWithItsConfidence) {
       Train(*compensation_, spec, RecordsToBatches(SimRecords(kEnsemble, 3, 21), 128));
   ASSERT_TRUE(trained.status.ok()) << trained.status.error_message();
   EXPECT_GT(trained.result.confidence_scale(), 0.0);
-  EXPECT_NEAR(trained.result.confidence_coverage(), 0.6827, 0.01);
+  // The held-out share at the cross-validated level: at least 68.27 %.
+  EXPECT_GE(trained.result.confidence_coverage(), 0.6827);
+  EXPECT_LE(trained.result.confidence_coverage(), 0.96);
   EXPECT_GT(trained.result.confidence_samples(), 0);
 
   grpc::ClientContext context;

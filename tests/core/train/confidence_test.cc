@@ -3,6 +3,7 @@
 
 #include "core/train/confidence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/model/model_codec.h"
+#include "core/train/confidence_level.h"
 #include "core/train/fit.h"
 #include "core/train/recipe.h"
 #include "gtest/gtest.h"
@@ -59,6 +61,64 @@ TEST(ConfidenceTest, ScaleIsTheOneSigmaQuantileOfErrorOverSpread) {
   EXPECT_NEAR(ConfidenceCoverage({{c_a, s_a}, {c_b, s_b}}), 1000.0 / 1500.0, 1e-12);
 }
 
+// A trace whose ratios |e| / s after t = 2w - 1 are `ratios`: c is a unit
+// ramp, so e(t) = t - (w - 1) > 0, and s = e / ratio.
+struct Trace {
+  std::vector<double> c, s;
+  explicit Trace(const std::vector<double>& ratios)
+      : c(Ramp(2 * kW - 1 + static_cast<int>(ratios.size()), 1.0)), s(c.size(), 1.0) {
+    for (std::size_t k = 0; k < ratios.size(); ++k) {
+      s[k + 2 * kW - 1] = static_cast<double>(k + kW) / ratios[k];
+    }
+  }
+  HeldOutTrace held_out() const { return {c, s}; }
+};
+
+std::vector<double> Grid(int n, double step) {
+  std::vector<double> v;
+  for (int k = 1; k <= n; ++k) v.push_back(step * k);
+  return v;
+}
+
+TEST(ConfidenceLevelTest, RecordsAlikeKeepTheTargetLevel) {
+  const std::vector<double> a = Grid(1000, 0.001);
+  EXPECT_DOUBLE_EQ(CrossValidatedLevel({a, a, a}, kOneSigmaCoverage, kMaxCalibrationLevel),
+                   kOneSigmaCoverage);
+  // One record, or none with ratios: nothing to cross-validate.
+  EXPECT_DOUBLE_EQ(CrossValidatedLevel({a, {}}, kOneSigmaCoverage, kMaxCalibrationLevel),
+                   kOneSigmaCoverage);
+}
+
+TEST(ConfidenceLevelTest, RecordsThatDifferRaiseTheLevelUntilTheLeftOutOneIsCovered) {
+  // A: 0.001 ... 1, B: 0.002 ... 2 (1000 each). Left out, A is covered
+  // by B's p-quantile 2p entirely (p >= 1/2), B by A's p-quantile p for
+  // the share p / 2, so the mean coverage (1 + p / 2) / 2 reaches 0.6827
+  // at p = 0.7308.
+  const std::vector<double> a = Grid(1000, 0.001), b = Grid(1000, 0.002);
+  EXPECT_NEAR(CrossValidatedLevel({a, b}, kOneSigmaCoverage, kMaxCalibrationLevel),
+              2.0 * (2.0 * kOneSigmaCoverage - 1.0), 0.002);
+  // Records too unlike for any level up to the cap: the cap.
+  const std::vector<double> far = Grid(1000, 1000.0);
+  EXPECT_DOUBLE_EQ(CrossValidatedLevel({a, far}, kOneSigmaCoverage, kMaxCalibrationLevel),
+                   kMaxCalibrationLevel);
+}
+
+TEST(ConfidenceTest, ScaleIsTakenAtTheCrossValidatedLevel) {
+  const std::vector<double> a = Grid(1000, 0.001), b = Grid(1000, 0.002);
+  const ConfidenceCalibration cal = CalibrateConfidence({Trace(a).held_out(), Trace(b).held_out()});
+  EXPECT_EQ(cal.samples, 2000);
+  EXPECT_NEAR(cal.level, 2.0 * (2.0 * kOneSigmaCoverage - 1.0), 0.002);
+  // The scale is the pooled quantile at that level, so it covers that
+  // share of the held-out ratios (more than 68.27 %).
+  std::vector<double> pooled = a;
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  std::sort(pooled.begin(), pooled.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(cal.level * 2000.0) - 1.0);
+  EXPECT_NEAR(cal.scale, pooled[rank], 1e-9);
+  EXPECT_NEAR(cal.coverage, cal.level, 1.0 / 2000.0);
+  EXPECT_GT(cal.coverage, kOneSigmaCoverage);
+}
+
 TEST(ConfidenceTest, TooFewHeldOutSamplesGiveNoConfidence) {
   const std::vector<double> c = Ramp(2 * kW - 1 + 100, 1.0);
   const std::vector<double> s(c.size(), 1.0);
@@ -81,9 +141,9 @@ std::vector<Record> Simulated(const std::string& serial, std::uint64_t seed, dou
 }
 
 // Trains the default recipe on seeds 401-402 of each serial (two 30-minute
-// records of each scenario), checks its calibration on the held-out curves
+// records of each scenario), checks its calibration on the held-out runs
 // and that the scale survives the model file, and returns the mean share
-// of the errors on fresh records (seed 503) that its sigma covers.
+// of the errors on fresh records (seeds 503-504) that its sigma covers.
 double MeanFreshCoverage(const std::vector<std::string>& serials, sim::SimProfile profile) {
   double coverage_sum = 0.0;
   int gyros = 0;
@@ -98,45 +158,52 @@ double MeanFreshCoverage(const std::vector<std::string>& serials, sim::SimProfil
       continue;
     }
     EXPECT_GT(fit.report.confidence_samples, 1000) << serial;
-    EXPECT_NEAR(fit.report.confidence_coverage, kOneSigmaCoverage, 0.01) << serial;
+    // The cross-validated level: at least the target on the held-out runs.
+    EXPECT_GE(fit.report.confidence_coverage, kOneSigmaCoverage) << serial;
+    EXPECT_LE(fit.report.confidence_coverage, kMaxCalibrationLevel + 0.01) << serial;
     EXPECT_EQ(fit.model.confidence_scale, fit.report.confidence_scale);
     EXPECT_EQ(DecodeModel(EncodeModel(fit.model)).value().confidence_scale,
               fit.model.confidence_scale);
-    const double coverage =
-        LiveConfidenceCoverage(fit.model, Simulated(serial, 503, 1800.0, profile));
-    std::printf("%s (%s): scale %.3f, fresh coverage %.3f\n", serial.c_str(),
-                std::string(sim::SimProfileName(profile)).c_str(), fit.model.confidence_scale,
-                coverage);
+    std::vector<Record> fresh;
+    for (std::uint64_t seed : {503u, 504u}) {
+      for (Record& r : Simulated(serial, seed, 1800.0, profile)) fresh.push_back(std::move(r));
+    }
+    const double coverage = LiveConfidenceCoverage(fit.model, fresh);
+    std::printf("%s (%s): scale %.3f, held-out coverage %.3f, fresh coverage %.3f\n",
+                serial.c_str(), std::string(sim::SimProfileName(profile)).c_str(),
+                fit.model.confidence_scale, fit.report.confidence_coverage, coverage);
     coverage_sum += coverage;
     ++gyros;
   }
   return gyros > 0 ? coverage_sum / gyros : 0.0;
 }
 
+std::vector<std::string> Serials(int first, int count) {
+  std::vector<std::string> out;
+  for (int k = 0; k < count; ++k) out.push_back("DILAG-" + std::to_string(first + k));
+  return out;
+}
+
 // The default recipe's ensemble gets a confidence calibrated on its
-// leave-one-record-out curves; on fresh records of the same gyros it covers
-// about the share it was calibrated to. Seeds 401-402 train, 503 tests;
-// neither was used to choose the window or the rule.
+// leave-one-record-out runs through the live path; on fresh records of the
+// same gyros its sigma covers about the share it was calibrated to, within
+// the band 60-76 %: below it the sigma would be overconfident, above it
+// needlessly wide. Seeds 401-402 train, 503-504 test; the calibration
+// was chosen on other serials and seeds (docs/METHOD.md "Confidence").
 TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecords) {
-  // Leave-one-record-out errors are those of a model that saw one record
-  // of a scenario less, so the calibrated sigma is conservative on fresh
-  // records (measured: 0.855 / 0.847 / 0.987); a sigma that covered less
-  // than 60 % would be overconfident, one that covered everything useless.
-  const double mean =
-      MeanFreshCoverage({"DILAG-1001", "DILAG-1002", "DILAG-1003"}, sim::SimProfile::kEasy);
+  const double mean = MeanFreshCoverage(Serials(1001, 6), sim::SimProfile::kEasy);
+  std::printf("easy bench: mean fresh coverage %.3f\n", mean);
   EXPECT_GT(mean, 0.60);
-  EXPECT_LT(mean, 0.98);
+  EXPECT_LT(mean, 0.76);
 }
 
 // The same on the hard bench (sim/profile.h: monitor gain drift and
 // tempco, flicker, variable hops, neighbour starts, glitches and gaps).
 TEST(ConfidenceTest, TrainedEnsembleConfidenceCoversFreshRecordsOnTheHardBench) {
-  // Measured 0.873 / 0.834 / 0.761 (mean 0.823): conservative, as on the
-  // easy bench, for the same reason.
-  const double mean =
-      MeanFreshCoverage({"DILAG-2001", "DILAG-2002", "DILAG-2003"}, sim::SimProfile::kHard);
+  const double mean = MeanFreshCoverage(Serials(2001, 6), sim::SimProfile::kHard);
+  std::printf("hard bench: mean fresh coverage %.3f\n", mean);
   EXPECT_GT(mean, 0.60);
-  EXPECT_LT(mean, 0.95);
+  EXPECT_LT(mean, 0.76);
 }
 
 }  // namespace
