@@ -51,7 +51,7 @@ void KeepValidationTrace(std::size_t index, std::size_t scored_records, const st
   const std::size_t k = std::max<std::size_t>(1, (n + points - 1) / points);
   ValidationTrace trace{.name = name,
                         .index = static_cast<int>(index),
-                        .num_samples = static_cast<long>(n),
+                        .num_samples = static_cast<std::int64_t>(n),
                         .samples_per_point = static_cast<int>(k),
                         .t_s = BlockMeans(t_s, k),
                         .bias_hz = BlockMeans(bias_hz, k),

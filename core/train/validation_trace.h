@@ -2,6 +2,7 @@
 #define GYROCOMP_CORE_TRAIN_VALIDATION_TRACE_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -37,10 +38,10 @@ namespace gyrocomp {
 // of the whole record, octave taus), tau_s and the two deviations in Hz,
 // rounded the same way.
 struct ValidationTrace {
-  std::string name;           // as the record's HeldOutRecordScore
-  int index = 0;              // as the record's HeldOutRecordScore
-  long num_samples = 0;       // n: samples of the scored record
-  int samples_per_point = 1;  // k
+  std::string name;              // as the record's HeldOutRecordScore
+  int index = 0;                 // as the record's HeldOutRecordScore
+  std::int64_t num_samples = 0;  // n: samples of the scored record
+  int samples_per_point = 1;     // k
   std::vector<double> t_s;
   std::vector<double> bias_hz;
   std::vector<double> compensated_bias_hz;

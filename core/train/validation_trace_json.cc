@@ -61,7 +61,7 @@ absl::StatusOr<ValidationTrace> TraceFromJson(const json& in, std::size_t k) {
     if (!in.contains(key) || !in[key].is_number_integer()) return Bad(k, key, "not an integer");
   }
   t.index = in["index"].get<int>();
-  t.num_samples = in["num_samples"].get<long>();
+  t.num_samples = in["num_samples"].get<std::int64_t>();
   t.samples_per_point = in["samples_per_point"].get<int>();
   GYRO_RETURN_IF_ERROR(ReadSeries(in, k, kPointSeries, t));
   GYRO_RETURN_IF_ERROR(ReadSeries(in, k, kAllanSeries, t));

@@ -15,6 +15,7 @@
 #include "client/client.h"
 #include "gtest/gtest.h"
 #include "gyrocomp/v1/monitoring.grpc.pb.h"
+#include "tests/fleet/fleet_client.h"
 #include "tests/testutil/drift_alarm_fixtures.h"
 #include "tests/testutil/postgres_cluster.h"
 #include "tests/testutil/server_process.h"
@@ -22,15 +23,6 @@
 
 namespace gyrocomp::testing {
 namespace {
-
-std::unique_ptr<Client> ClientOf(const ServerProcess& server) {
-  ClientOptions options;
-  options.addresses = {server.address()};
-  options.connect_timeout = absl::Seconds(20);
-  auto client = Client::Create(options);
-  EXPECT_THAT(client, IsOk());
-  return client.ok() ? *std::move(client) : nullptr;
-}
 
 v1::ListAlarmsResponse ListAlarms(v1::Monitoring::Stub& stub) {
   grpc::ClientContext context;
@@ -48,7 +40,7 @@ TEST(FleetAlarmsTest, AnAlarmRaisedOnOneReplicaReachesWatchersOnAnother) {
   options.registry_path = db;
   GYRO_ASSERT_OK_AND_ASSIGN(auto replica_a, ServerProcess::Start(options));
   GYRO_ASSERT_OK_AND_ASSIGN(auto replica_b, ServerProcess::Start(options));
-  auto client_a = ClientOf(*replica_a);
+  auto client_a = FleetClient({replica_a->address()});
   ASSERT_NE(client_a, nullptr);
   auto monitoring_a = v1::Monitoring::NewStub(replica_a->Channel());
   auto monitoring_b = v1::Monitoring::NewStub(replica_b->Channel());

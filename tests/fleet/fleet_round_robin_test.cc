@@ -25,6 +25,7 @@
 #include "httplib.h"
 #include "tests/client/remote/cli_runner.h"
 #include "tests/client/remote/test_data.h"
+#include "tests/fleet/fleet_client.h"
 #include "tests/testutil/fake_dns_server.h"
 #include "tests/testutil/postgres_cluster.h"
 #include "tests/testutil/server_process.h"
@@ -117,16 +118,6 @@ class FleetRoundRobinTest : public ::testing::Test {
     for (const char* host : kHosts) out.push_back(absl::StrCat(host, ":", port_));
     return out;
   }
-  static std::unique_ptr<Client> Connect(const std::vector<std::string>& addresses,
-                                         bool round_robin) {
-    ClientOptions options;
-    options.addresses = addresses;
-    options.round_robin = round_robin;
-    options.connect_timeout = absl::Seconds(20);
-    absl::StatusOr<std::unique_ptr<Client>> client = Client::Create(options);
-    EXPECT_THAT(client, IsOk());
-    return client.ok() ? *std::move(client) : nullptr;
-  }
   // ListGyros calls each replica has answered so far.
   static std::vector<double> ListGyrosCalls() {
     std::vector<double> out;
@@ -157,7 +148,7 @@ class FleetRoundRobinTest : public ::testing::Test {
 };
 
 TEST_F(FleetRoundRobinTest, DnsNameWithSeveralAddressesIsBalancedOverAll) {
-  auto client = Connect({DnsTarget()}, true);
+  auto client = FleetClient({DnsTarget()}, true);
   ASSERT_NE(client, nullptr);
   const std::vector<double> spread = SpreadOf(*client, 30);
   std::printf("DNS name, round robin: ListGyros per replica %s\n", Show(spread).c_str());
@@ -167,7 +158,7 @@ TEST_F(FleetRoundRobinTest, DnsNameWithSeveralAddressesIsBalancedOverAll) {
 }
 
 TEST_F(FleetRoundRobinTest, SeveralLiteralAddressesAreBalancedOverAll) {
-  auto client = Connect(LiteralAddresses(), true);
+  auto client = FleetClient(LiteralAddresses(), true);
   ASSERT_NE(client, nullptr);
   const std::vector<double> spread = SpreadOf(*client, 30);
   std::printf("three addresses, round robin: ListGyros per replica %s\n", Show(spread).c_str());
@@ -176,7 +167,7 @@ TEST_F(FleetRoundRobinTest, SeveralLiteralAddressesAreBalancedOverAll) {
 }
 
 TEST_F(FleetRoundRobinTest, WithoutRoundRobinADnsNameSticksToOneReplica) {
-  auto client = Connect({DnsTarget()}, false);
+  auto client = FleetClient({DnsTarget()}, false);
   ASSERT_NE(client, nullptr);
   const std::vector<double> spread = SpreadOf(*client, 12);
   std::printf("DNS name, no round robin: ListGyros per replica %s\n", Show(spread).c_str());
@@ -236,7 +227,7 @@ TEST_F(FleetRoundRobinTest, CliRoundRobinFlagSpreadsCallsOverReplicas) {
 // gyrocomp_registry_gyros, _versions and _size_bytes count the shared
 // PostgreSQL registry, the same on every replica.
 TEST_F(FleetRoundRobinTest, RegistrySizeMetricsCountThePostgresRegistry) {
-  auto client = Connect({LiteralAddresses()[0]}, false);
+  auto client = FleetClient({LiteralAddresses()[0]}, false);
   ASSERT_NE(client, nullptr);
   const std::vector<Record> records = StartupRecords("RR-SIZE", 3);
   TrainSpec spec;

@@ -27,6 +27,7 @@
 #include "local/sample_batch.h"
 #include "registry/postgres_registry.h"
 #include "tests/client/remote/test_data.h"
+#include "tests/fleet/fleet_client.h"
 #include "tests/testutil/postgres_cluster.h"
 #include "tests/testutil/server_process.h"
 #include "tests/testutil/status_matchers.h"
@@ -49,16 +50,7 @@ TrainSpec LinearSpec(const std::string& serial, int seed) {
   return spec;
 }
 
-std::unique_ptr<Client> ClientFor(const std::vector<std::string>& addresses, bool round_robin) {
-  ClientOptions options;
-  options.addresses = addresses;
-  options.round_robin = round_robin;
-  options.connect_timeout = absl::Seconds(20);
-  options.batch_samples = 100;  // several batches per record
-  auto client = Client::Create(options);
-  EXPECT_THAT(client, IsOk());
-  return client.ok() ? *std::move(client) : nullptr;
-}
+constexpr int kBatchSamples = 100;  // several batches per record
 
 // Streams `records` through Compensate streams on `client`, batch by batch;
 // when a stream breaks, checks the message, opens a new one (another
@@ -80,7 +72,8 @@ int CompensateWithResume(Client& client, const std::string& serial,
     bool broke = false;
     const std::size_t first = next;  // record 0 of this stream
     for (std::size_t r = first; r < records.size() && !broke; ++r) {
-      const auto batches = SplitRecord(records[r], static_cast<std::uint32_t>(r - first), 100);
+      const auto batches =
+          SplitRecord(records[r], static_cast<std::uint32_t>(r - first), kBatchSamples);
       for (const SampleBatch& batch : batches) {
         absl::StatusOr<CompensatedBatch> out = (*stream)->Process(batch);
         if (!out.ok()) {
@@ -132,7 +125,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
     ASSERT_EQ(records[serial].size(), 3u);
   }
   {
-    auto seed = ClientFor(addresses, true);
+    auto seed = FleetClient(addresses, true, kBatchSamples);
     for (const char* serial : kSerials) {
       ASSERT_THAT(seed->Train(LinearSpec(serial, 1), records[serial]), IsOk());
     }
@@ -149,7 +142,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   std::vector<std::thread> load;
   for (int t = 0; t < 3; ++t) {
     load.emplace_back([&, t] {
-      auto client = ClientFor(addresses, true);
+      auto client = FleetClient(addresses, true, kBatchSamples);
       for (int k = 0; k < 5; ++k) {
         const std::string serial = kSerials[(t + k) % 2];
         auto trained = client->Train(LinearSpec(serial, 10 * t + k + 2), records[serial]);
@@ -168,7 +161,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   }
   for (int t = 0; t < 3; ++t) {
     load.emplace_back([&, t] {
-      auto client = ClientFor(addresses, true);
+      auto client = FleetClient(addresses, true, kBatchSamples);
       for (int k = 0; k < 6; ++k) {
         moves += CompensateWithResume(*client, kSerials[(t + k) % 2],
                                       records[kSerials[(t + k) % 2]], &records_done, &failures);
@@ -182,7 +175,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
   std::atomic<int> failover_moves{0};
   std::atomic<int> failover_records{0};
   load.emplace_back([&] {
-    auto client = ClientFor(addresses, false);
+    auto client = FleetClient(addresses, false, kBatchSamples);
     bool last_pass = false;
     while (!last_pass) {
       last_pass = killed.load();
@@ -215,7 +208,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
 
   // Nothing acknowledged is lost; versions are distinct and consecutive.
   const std::vector<std::string> survivors = {addresses[1], addresses[2]};
-  auto check = ClientFor(survivors, false);
+  auto check = FleetClient(survivors, false, kBatchSamples);
   for (const char* serial : kSerials) {
     GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> models, check->ListAllModels(serial));
     std::vector<std::int64_t> versions;
@@ -234,7 +227,7 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
 
   // Each survivor still trains and compensates on its own.
   for (const std::string& address : survivors) {
-    auto one = ClientFor({address}, false);
+    auto one = FleetClient({address}, false, kBatchSamples);
     GYRO_ASSERT_OK_AND_ASSIGN(TrainResult trained,
                               one->Train(LinearSpec("FLEET-A", 99), records["FLEET-A"]));
     CompensateStreamInfo info;
@@ -246,8 +239,8 @@ TEST(PostgresFleetTest, ThreeReplicasSurviveLosingOne) {
 
   // Propagation: move "production" through replica 1 and time until a new
   // stream on replica 2 serves the new version.
-  auto mover = ClientFor({addresses[1]}, false);
-  auto watcher = ClientFor({addresses[2]}, false);
+  auto mover = FleetClient({addresses[1]}, false, kBatchSamples);
+  auto watcher = FleetClient({addresses[2]}, false, kBatchSamples);
   GYRO_ASSERT_OK_AND_ASSIGN(std::vector<ModelInfo> versions, check->ListAllModels("FLEET-A"));
   ASSERT_GE(versions.size(), 2u);
   std::vector<double> propagation_ms;
