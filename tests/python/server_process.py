@@ -64,6 +64,12 @@ class ServerProcess:
                 raise RuntimeError("gyrocomp-server did not come up: " + f.read())
         self.address = f"127.0.0.1:{port}"
 
+    def kill(self) -> None:
+        """Ends the server with SIGKILL (a crash: no goodbye to its clients)."""
+        if self._process.poll() is None:
+            self._process.kill()
+            self._process.wait()
+
     def stop(self) -> None:
         if self._process.poll() is None:
             self._process.terminate()
