@@ -6,6 +6,7 @@ so which one answered shows in what it lists."""
 
 import socket
 import tempfile
+import threading
 import unittest
 
 import gyrocomp
@@ -69,6 +70,30 @@ class FailoverTest(unittest.TestCase):
 
     def test_calls_move_to_the_other_server_when_one_crashes(self):
         self.check_move(self.a.kill)
+
+    def test_a_stream_on_the_crashed_server_ends_with_unavailable(self):
+        [record] = gyrocomp.read_csv(self.record)
+        crashed = threading.Event()
+
+        def bench():
+            yield record
+            crashed.wait(timeout=30)
+            yield record
+
+        target = f"ipv4:127.0.0.1:{port_of(self.a)},127.0.0.1:{port_of(self.b)}"
+        with gyrocomp.Client(target, connect_timeout_s=10) as client:
+            stream = client.compensate(ON_A, bench())
+            answers = iter(stream)
+            self.assertEqual(next(answers).record_index, 0)
+            self.a.kill()
+            crashed.set()
+            with self.assertRaises(gyrocomp.Unavailable):
+                for _ in answers:
+                    pass
+            # The caller reopens it, on B now.
+            [out] = client.compensate(ON_B, record).collect()
+            self.assertEqual(len(out.compensated_bias_hz), 600)
+
 
 if __name__ == "__main__":
     unittest.main()
