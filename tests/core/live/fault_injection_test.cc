@@ -183,8 +183,8 @@ double OracleRatio(const std::vector<sim::SimulatedRecord>& sims) {
 // the same gyro with the same event rate, within 1 point.
 // DISABLED: not met yet. Measured: the model's excess over the oracle is 2.9
 // points on the 1-hour records and 8.7 points on the 8-hour one (ratios
-// 7.3 % and 11.9 %). Which part wanders on long records (the anchored
-// network's drift sum, or the guard's holds) is not yet measured.
+// 7.3 % and 11.9 %). The cause is the drift sum's path dependence, not
+// noise (docs/METHOD.md "Open").
 TEST(FaultInjectionTest, DISABLED_EightHourRecordScoresLikeOneHourRecords) {
   const Model& model = TrainedModel();
   sim::SimOptions hour;
