@@ -18,26 +18,14 @@ set -euo pipefail
 build=${1:-build}
 seconds=${2:-10}
 reps=${3:-2}
-work=$(mktemp -d)
-server_pid=
-cleanup() {
-  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$work"
-}
-trap cleanup EXIT
+# shellcheck source=bench/loadgen/server_lib.sh
+source "$(dirname "$0")/server_lib.sh"
 
 cli="$build/client/gyrocomp"
 for seed in 1 2 3; do
   "$cli" simulate --serial BENCH-OE --scenario modehop --seed "$seed" --out "$work/r$seed.csv" >/dev/null
 done
-"${GYROCOMP_SERVER:-$build/server/gyrocomp-server}" --listen 127.0.0.1:0 --registry "$work/registry.db" \
-  --port-file "$work/port" --log-level warn &
-server_pid=$!
-for _ in $(seq 100); do
-  [ -f "$work/port" ] && break
-  sleep 0.1
-done
-target="127.0.0.1:$(cat "$work/port")"
+start_server "${GYROCOMP_SERVER:-$build/server/gyrocomp-server}"
 for model in "BENCH-OE:${OE_RECIPE:-oe}" BENCH-PAPER:paper; do
   "$cli" train --server "$target" --serial "${model%%:*}" --recipe "${model#*:}" --alias production \
     --timeout 600 "$work"/r*.csv | tail -1

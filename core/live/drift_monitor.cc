@@ -90,11 +90,26 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
   head_ = (head_ + 1) % options_.window_blocks;
   count_ = std::min(count_ + 1, options_.window_blocks);
 
-  DriftEvidence full;
-  if (!Fit(-1, &full)) return std::nullopt;
-  last_ = full;
+  close_t_s_ = t_s_;
+  last_ = DriftEvidence{};
+  last_pending_ = false;
+  Sums full;
+  if (!WindowSums(-1, &full)) return std::nullopt;
+  const double gain = full.sxy / full.sxx;
+  // Without the residual spread, whether the window can change the state:
+  // z = (|gain| - tolerance) / se with se > 0, so |gain| <= tolerance
+  // never raises (raise_z > 0) and |gain| >= tolerance never clears
+  // (clear_z > 0). Only then is the spread (a median) needed now.
+  const double margin = std::fabs(gain) - options_.gain_tolerance;
+  if (alarmed_ ? (margin >= 0.0 && options_.clear_z > 0.0)
+               : (margin <= 0.0 && options_.raise_z > 0.0)) {
+    last_pending_ = true;
+    return std::nullopt;
+  }
+  DriftEvidence evidence = Evidence(-1, full);
+  last_ = evidence;
   if (!alarmed_) {
-    if (full.z < options_.raise_z) return std::nullopt;
+    if (evidence.z < options_.raise_z) return std::nullopt;
     // The most informative block left out must still raise it.
     int strongest = 0;
     for (int i = 1; i < count_; ++i) {
@@ -103,35 +118,50 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
         strongest = i;
       }
     }
-    DriftEvidence without;
-    if (!Fit(strongest, &without) || without.z < options_.raise_z) return std::nullopt;
+    Sums without;
+    if (!WindowSums(strongest, &without) || Evidence(strongest, without).z < options_.raise_z) {
+      return std::nullopt;
+    }
     alarmed_ = true;
     ++alarms_raised_;
-    full.threshold = options_.raise_z;
-    return DriftAlarmEvent{true, full};
+    evidence.threshold = options_.raise_z;
+    return DriftAlarmEvent{true, evidence};
   }
-  if (full.gain_se <= 0.0 ||
-      (options_.gain_tolerance - std::fabs(full.gain)) / full.gain_se < options_.clear_z) {
+  if (evidence.gain_se <= 0.0 ||
+      (options_.gain_tolerance - std::fabs(evidence.gain)) / evidence.gain_se < options_.clear_z) {
     return std::nullopt;
   }
   alarmed_ = false;
-  full.threshold = options_.clear_z;
-  return DriftAlarmEvent{false, full};
+  evidence.threshold = options_.clear_z;
+  return DriftAlarmEvent{false, evidence};
 }
 
-bool DriftMonitor::Fit(int skip, DriftEvidence* out) {
-  const int used = count_ - (skip >= 0 ? 1 : 0);
-  if (count_ < options_.min_blocks || used < 2) return false;
-  double sxx = 0.0;
-  double sxy = 0.0;
+const DriftEvidence& DriftMonitor::last() const {
+  if (last_pending_) {
+    Sums full;
+    WindowSums(-1, &full);  // it fitted when the block closed
+    last_ = Evidence(-1, full);
+    last_pending_ = false;
+  }
+  return last_;
+}
+
+bool DriftMonitor::WindowSums(int skip, Sums* out) const {
+  out->used = count_ - (skip >= 0 ? 1 : 0);
+  if (count_ < options_.min_blocks || out->used < 2) return false;
+  out->sxx = 0.0;
+  out->sxy = 0.0;
   for (int i = 0; i < count_; ++i) {
     if (i == skip) continue;
     const Diff& d = diffs_[static_cast<std::size_t>(i)];
-    sxx += d.dp * d.dp;
-    sxy += d.dc * d.dp;
+    out->sxx += d.dp * d.dp;
+    out->sxy += d.dc * d.dp;
   }
-  if (!(sxx > 0.0)) return false;
-  const double gain = sxy / sxx;
+  return out->sxx > 0.0;
+}
+
+DriftEvidence DriftMonitor::Evidence(int skip, const Sums& sums) const {
+  const double gain = sums.sxy / sums.sxx;
   int m = 0;
   for (int i = 0; i < count_; ++i) {
     if (i == skip) continue;
@@ -142,17 +172,18 @@ bool DriftMonitor::Fit(int skip, DriftEvidence* out) {
   std::nth_element(scratch_.begin(), mid, scratch_.begin() + m);
   const double sigma = std::max(1.4826 * *mid, 1e-12);
 
+  DriftEvidence out;
   const int oldest = count_ < options_.window_blocks ? 0 : head_;
-  out->window_start_t_s = diff_start_t_s_[static_cast<std::size_t>(oldest)];
-  out->window_end_t_s = t_s_;
-  out->blocks = used;
-  out->gain = gain;
-  out->gain_se = sigma / std::sqrt(sxx);
-  out->tolerance = options_.gain_tolerance;
-  out->z = (std::fabs(gain) - options_.gain_tolerance) / out->gain_se;
-  out->excitation_hz = std::sqrt(sxx / used);
-  out->residual_sigma_hz = sigma;
-  return true;
+  out.window_start_t_s = diff_start_t_s_[static_cast<std::size_t>(oldest)];
+  out.window_end_t_s = close_t_s_;
+  out.blocks = sums.used;
+  out.gain = gain;
+  out.gain_se = sigma / std::sqrt(sums.sxx);
+  out.tolerance = options_.gain_tolerance;
+  out.z = (std::fabs(gain) - options_.gain_tolerance) / out.gain_se;
+  out.excitation_hz = std::sqrt(sums.sxx / sums.used);
+  out.residual_sigma_hz = sigma;
+  return out;
 }
 
 }  // namespace gyrocomp

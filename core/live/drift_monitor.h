@@ -99,8 +99,12 @@ class DriftMonitor {
                                      double predicted_drift_hz, std::uint32_t flags);
 
   bool alarmed() const { return alarmed_; }
-  // The estimate of the last full evaluation (blocks 0 before the first).
-  const DriftEvidence& last() const { return last_; }
+  // The window's estimate as of the last closed block: blocks 0 before the
+  // first fit and when the window at that block could not be fitted (too
+  // few blocks, or the predicted drift never moved). Computed on first
+  // use after each block (CloseBlock needs the residual spread only when
+  // the window could raise or clear the alarm).
+  const DriftEvidence& last() const;
   std::int64_t alarms_raised() const { return alarms_raised_; }
   const DriftMonitorOptions& options() const { return options_; }
 
@@ -109,10 +113,18 @@ class DriftMonitor {
     double dc = 0.0;
     double dp = 0.0;
   };
+  // The fit's sums over the window, optionally without diffs_[skip].
+  struct Sums {
+    double sxx = 0.0;  // sum of dp^2
+    double sxy = 0.0;  // sum of dc * dp
+    int used = 0;      // differences summed
+  };
   void BreakChain();
   std::optional<DriftAlarmEvent> CloseBlock();
-  // Fits the window, optionally without diffs_[skip]; false when too few.
-  bool Fit(int skip, DriftEvidence* out);
+  // False when the window has too few blocks or no excitation (sxx 0).
+  bool WindowSums(int skip, Sums* out) const;
+  // The full estimate from the sums (the residual spread is a median).
+  DriftEvidence Evidence(int skip, const Sums& sums) const;
 
   DriftMonitorOptions options_;
   long block_samples_ = 1;
@@ -136,10 +148,12 @@ class DriftMonitor {
   std::vector<double> diff_start_t_s_;
   int head_ = 0;   // next slot
   int count_ = 0;  // diffs in the window
-  std::vector<double> scratch_;
+  mutable std::vector<double> scratch_;  // residuals for the median
+  double close_t_s_ = 0.0;                // t_s_ when the last block closed
   bool alarmed_ = false;
   std::int64_t alarms_raised_ = 0;
-  DriftEvidence last_;
+  mutable DriftEvidence last_;
+  mutable bool last_pending_ = false;  // last_ is still to be computed
 };
 
 }  // namespace gyrocomp
