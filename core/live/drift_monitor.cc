@@ -96,10 +96,11 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
   Sums full;
   if (!WindowSums(-1, &full)) return std::nullopt;
   const double gain = full.sxy / full.sxx;
-  // Without the residual spread, whether the window can change the state:
+  // Whether the window can change the state, without the residual spread:
   // z = (|gain| - tolerance) / se with se > 0, so |gain| <= tolerance
   // never raises (raise_z > 0) and |gain| >= tolerance never clears
-  // (clear_z > 0). Only then is the spread (a median) needed now.
+  // (clear_z > 0). Only a window that could is given its spread (a
+  // median) now.
   const double margin = std::fabs(gain) - options_.gain_tolerance;
   if (alarmed_ ? (margin >= 0.0 && options_.clear_z > 0.0)
                : (margin <= 0.0 && options_.raise_z > 0.0)) {
