@@ -146,10 +146,10 @@ class DriftMonitor {
   // Window ring of block differences and their start times.
   std::vector<Diff> diffs_;
   std::vector<double> diff_start_t_s_;
-  int head_ = 0;   // next slot
-  int count_ = 0;  // diffs in the window
+  int head_ = 0;                         // next slot
+  int count_ = 0;                        // diffs in the window
   mutable std::vector<double> scratch_;  // residuals for the median
-  double close_t_s_ = 0.0;                // t_s_ when the last block closed
+  double close_t_s_ = 0.0;               // t_s_ when the last block closed
   bool alarmed_ = false;
   std::int64_t alarms_raised_ = 0;
   mutable DriftEvidence last_;
