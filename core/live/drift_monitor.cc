@@ -92,7 +92,7 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
 
   close_t_s_ = t_s_;
   last_ = DriftEvidence{};
-  last_pending_ = false;
+  unevaluated_.reset();
   Sums full;
   if (!WindowSums(-1, &full)) return std::nullopt;
   const double gain = full.sxy / full.sxx;
@@ -104,7 +104,7 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
   const double margin = std::fabs(gain) - options_.gain_tolerance;
   if (alarmed_ ? (margin >= 0.0 && options_.clear_z > 0.0)
                : (margin <= 0.0 && options_.raise_z > 0.0)) {
-    last_pending_ = true;
+    unevaluated_ = full;
     return std::nullopt;
   }
   DriftEvidence evidence = Evidence(-1, full);
@@ -138,11 +138,9 @@ std::optional<DriftAlarmEvent> DriftMonitor::CloseBlock() {
 }
 
 const DriftEvidence& DriftMonitor::last() const {
-  if (last_pending_) {
-    Sums full;
-    WindowSums(-1, &full);  // it fitted when the block closed
-    last_ = Evidence(-1, full);
-    last_pending_ = false;
+  if (unevaluated_) {
+    last_ = Evidence(-1, *unevaluated_);
+    unevaluated_.reset();
   }
   return last_;
 }

@@ -153,7 +153,9 @@ class DriftMonitor {
   bool alarmed_ = false;
   std::int64_t alarms_raised_ = 0;
   mutable DriftEvidence last_;
-  mutable bool last_pending_ = false;  // last_ is still to be computed
+  // The last closed block's window sums while last_ is still to be
+  // computed from them.
+  mutable std::optional<Sums> unevaluated_;
 };
 
 }  // namespace gyrocomp

@@ -40,7 +40,7 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<R
           model.serial, " was trained at ", model.sample_period_s,
           " s; resample the record or train a model at this period"));
     }
-    const LiveRun run = RunLive(model, rec);
+    LiveRun run = RunLive(model, rec);
     RecordEvaluation ev;
     ev.name = raw.name;
     ev.score = ScoreLiveRun(model, rec, run, &ev.bias_deglitched);
@@ -51,11 +51,12 @@ absl::StatusOr<Evaluation> EvaluateModel(const Model& model, const std::vector<R
     scores.push_back(ev.score);
     out.records.push_back(std::move(ev));
     if (traces != nullptr) {
-      kept.push_back(RecordTrace{.t_s = std::move(rec.t_s),
-                                 .bias_hz = std::move(rec.bias_hz),
-                                 .compensated_bias_hz = run.compensation.compensated_bias_hz,
-                                 .predicted_drift_hz = run.compensation.predicted_drift_hz,
-                                 .drift_sigma_hz = run.drift_sigma_hz});
+      kept.push_back(
+          RecordTrace{.t_s = std::move(rec.t_s),
+                      .bias_hz = std::move(rec.bias_hz),
+                      .compensated_bias_hz = std::move(run.compensation.compensated_bias_hz),
+                      .predicted_drift_hz = std::move(run.compensation.predicted_drift_hz),
+                      .drift_sigma_hz = std::move(run.drift_sigma_hz)});
     }
   }
   out.overall = AggregateScores(scores);
